@@ -1,0 +1,12 @@
+# Algorithms only: no I/O, no threads of their own, no wall clock.
+add_library(intent_core
+  motion/kd_tree.cpp
+  motion/velocity_obstacle.cpp
+  motion/velocity_selection.cpp
+  motion/hrvo_decision.cpp
+  motion/hrvo_simulator.cpp
+  sim/scenarios.cpp
+  sim/run_summary.cpp
+)
+target_include_directories(intent_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(intent_core PRIVATE intent_warnings)

@@ -1,0 +1,77 @@
+#include "motion/hrvo_decision.h"
+
+#include <cassert>
+
+namespace intent::motion {
+
+namespace {
+
+AgentKinematics kinematics(const WorldView& world, std::size_t i) {
+  const AgentState& a = world.agents[i];
+  return {a.position, a.velocity, world.preferred_velocities[i], a.params.radius_m};
+}
+
+}  // namespace
+
+void gatherNeighbourhood(const WorldView& world, std::size_t agent, std::vector<NeighbourHit>& hits,
+                         Neighbourhood& out) {
+  assert(world.index != nullptr && world.index->size() == world.agents.size());
+  assert(world.preferred_velocities.size() == world.agents.size());
+  const AgentState& self = world.agents[agent];
+  const AgentParams& p = self.params;
+  world.index->nearest(self.position, agent, p.neighbour_distance_m, p.max_neighbours, hits);
+
+  out.agents.clear();
+  const AgentKinematics me = kinematics(world, agent);
+  for (const NeighbourHit& hit : hits) {
+    const double tie_break = hit.index > agent ? 1.0 : -1.0;
+    out.agents.push_back(neighbourObstacle(me, kinematics(world, hit.index),
+                                           p.uncertainty_offset_mps, world.dt_s, tie_break));
+  }
+  out.walls.clear();
+  for (const WallSegment& wall : world.walls) {
+    if (distanceToWall(self.position, wall) >= p.neighbour_distance_m) continue;
+    out.walls.push_back(wallObstacle(self.position, p.radius_m, wall, p.wall_time_horizon_s,
+                                     p.uncertainty_offset_mps, world.dt_s));
+  }
+}
+
+Decision chooseVelocity(const AgentState& self, const Neighbourhood& neighbourhood,
+                        Vec2 preferred_velocity, double dt_s, DecisionScratch& scratch,
+                        SelectionMethod method) {
+  auto& obstacles = scratch.obstacles;
+  obstacles.clear();
+  for (const NeighbourObstacle& n : neighbourhood.agents)
+    obstacles.push_back(n.forPreferredVelocity(preferred_velocity));
+  obstacles.insert(obstacles.end(), neighbourhood.walls.begin(), neighbourhood.walls.end());
+
+  const double max_speed = self.params.max_speed_mps;
+  const SelectionResult chosen =
+      method == SelectionMethod::kPruned
+          ? selectVelocity(obstacles, preferred_velocity, max_speed, scratch.selection)
+          : selectVelocityExhaustive(obstacles, preferred_velocity, max_speed, scratch.selection);
+  const Vec2 change = clampedLength(chosen.velocity - self.velocity,
+                                    self.params.max_acceleration_mps2 * dt_s);
+  return {self.velocity + change, chosen.valid};
+}
+
+Decision decide(const WorldView& world, std::size_t agent, DecisionScratch& scratch,
+                SelectionMethod method) {
+  gatherNeighbourhood(world, agent, scratch.hits, scratch.neighbourhood);
+  return chooseVelocity(world.agents[agent], scratch.neighbourhood,
+                        world.preferred_velocities[agent], world.dt_s, scratch, method);
+}
+
+void decideForGoals(const WorldView& world, std::size_t agent, std::span<const Vec2> goals,
+                    std::span<Decision> out, DecisionScratch& scratch, SelectionMethod method) {
+  assert(out.size() == goals.size());
+  gatherNeighbourhood(world, agent, scratch.hits, scratch.neighbourhood);
+  const AgentState& self = world.agents[agent];
+  for (std::size_t g = 0; g < goals.size(); ++g) {
+    const Vec2 preferred =
+        preferredVelocity(self.position, goals[g], self.params.preferred_speed_mps, world.dt_s);
+    out[g] = chooseVelocity(self, scratch.neighbourhood, preferred, world.dt_s, scratch, method);
+  }
+}
+
+}  // namespace intent::motion

@@ -1,0 +1,229 @@
+#include "motion/velocity_selection.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace intent::motion {
+
+namespace {
+
+// Candidates are keyed by the legs they lie on (leg L = side L%2 of obstacle L/2, stored +1 so
+// that 0 means "none") and a kind: 0 crossing, 1 projection, 2 and 3 the near and far circle
+// crossing.
+constexpr std::uint64_t candidateKey(std::uint32_t leg_a, std::uint32_t leg_b, std::uint32_t kind) {
+  return (static_cast<std::uint64_t>(leg_a + 1) << 33) |
+         (static_cast<std::uint64_t>(leg_b + 1) << 2) | kind;
+}
+
+Vec2 legDirection(const VelocityObstacle& vo, std::uint32_t leg) {
+  return (leg & 1u) == 0 ? vo.side1 : vo.side2;
+}
+
+bool isValid(std::span<const VelocityObstacle> obstacles, const VelocityCandidate& c) {
+  for (std::uint32_t m = 0; m < obstacles.size(); ++m) {
+    if (m == c.obstacle_a || m == c.obstacle_b) continue;
+    if (contains(obstacles[m], c.velocity)) return false;
+  }
+  return true;
+}
+
+double worstPenetration(std::span<const VelocityObstacle> obstacles, const VelocityCandidate& c) {
+  double worst = 0.0;
+  for (std::uint32_t m = 0; m < obstacles.size(); ++m) {
+    if (m == c.obstacle_a || m == c.obstacle_b) continue;
+    worst = std::max(worst, penetration(obstacles[m], c.velocity));
+  }
+  return worst;
+}
+
+VelocityCandidate preferredCandidate(Vec2 preferred, double max_speed) {
+  return {clampedLength(preferred, max_speed), kNoObstacle, kNoObstacle, 0};
+}
+
+// (b) projection of the preferred velocity on leg `leg`.
+template <class Emit>
+void projectionCandidate(const VelocityObstacle& vo, std::uint32_t leg, Vec2 preferred,
+                         double max_speed_sq, Emit&& emit) {
+  const Vec2 dir = legDirection(vo, leg);
+  const double t = dot(preferred - vo.apex, dir);
+  if (!(t > 0.0)) return;
+  const Vec2 v = vo.apex + t * dir;
+  if (normSq(v) < max_speed_sq) emit(VelocityCandidate{v, leg / 2, leg / 2, candidateKey(leg, leg, 1)});
+}
+
+// (c) where leg `leg` crosses the max-speed circle.
+template <class Emit>
+void circleCandidates(const VelocityObstacle& vo, std::uint32_t leg, double max_speed_sq,
+                      Emit&& emit) {
+  const Vec2 dir = legDirection(vo, leg);
+  const double b = dot(vo.apex, dir);
+  const double disc = b * b - (normSq(vo.apex) - max_speed_sq);
+  if (!(disc > 0.0)) return;
+  const double root = std::sqrt(disc);
+  const double t_near = -b - root;
+  const double t_far = -b + root;
+  if (t_near >= 0.0)
+    emit(VelocityCandidate{vo.apex + t_near * dir, leg / 2, leg / 2, candidateKey(leg, leg, 2)});
+  if (t_far >= 0.0)
+    emit(VelocityCandidate{vo.apex + t_far * dir, leg / 2, leg / 2, candidateKey(leg, leg, 3)});
+}
+
+// (d) crossing of legs a < b (always computed in that order, so both search strategies produce
+// bitwise the same point).
+template <class Emit>
+void crossingCandidate(std::span<const VelocityObstacle> obstacles, std::uint32_t a,
+                       std::uint32_t b, double max_speed_sq, Emit&& emit) {
+  const VelocityObstacle& va = obstacles[a / 2];
+  const VelocityObstacle& vb = obstacles[b / 2];
+  if (a / 2 == b / 2) {  // an obstacle's own legs meet at its apex
+    if (normSq(va.apex) < max_speed_sq)
+      emit(VelocityCandidate{va.apex, a / 2, a / 2, candidateKey(a, b, 0)});
+    return;
+  }
+  const Vec2 da = legDirection(va, a);
+  const Vec2 db = legDirection(vb, b);
+  const double denom = det(da, db);
+  if (denom == 0.0) return;  // parallel legs never cross
+  const Vec2 offset = va.apex - vb.apex;
+  const double s_num = det(db, offset);
+  const double t_num = det(da, offset);
+  // Rays, not lines: both parameters must be >= 0. Checked on the numerators' signs first,
+  // which rejects most pairs without a division.
+  if (denom > 0.0 ? (s_num < 0.0 || t_num < 0.0) : (s_num > 0.0 || t_num > 0.0)) return;
+  const double s = s_num / denom;
+  const Vec2 v = va.apex + s * da;
+  if (normSq(v) < max_speed_sq) emit(VelocityCandidate{v, a / 2, b / 2, candidateKey(a, b, 0)});
+}
+
+// Square of a distance lower bound, lowered by slack (m/s) to absorb rounding.
+double safeBoundSq(double distance, double slack) {
+  const double lowered = distance - slack;
+  return lowered > 0.0 ? lowered * lowered : 0.0;
+}
+
+struct Best {
+  bool found = false;
+  double distance_sq = std::numeric_limits<double>::infinity();
+  std::uint64_t key = 0;
+  Vec2 velocity;
+
+  bool beats(double d2, std::uint64_t k) const {
+    return !found || d2 < distance_sq || (d2 == distance_sq && k < key);
+  }
+};
+
+SelectionResult leastPenetration(std::span<const VelocityObstacle> obstacles, Vec2 preferred,
+                                 const std::vector<VelocityCandidate>& candidates) {
+  double best_worst = std::numeric_limits<double>::infinity();
+  double best_d2 = best_worst;
+  std::uint64_t best_key = 0;
+  Vec2 best_v = candidates.front().velocity;
+  for (const VelocityCandidate& c : candidates) {
+    const double worst = worstPenetration(obstacles, c);
+    const double d2 = normSq(c.velocity - preferred);
+    if (worst < best_worst || (worst == best_worst && (d2 < best_d2 || (d2 == best_d2 && c.key < best_key)))) {
+      best_worst = worst;
+      best_d2 = d2;
+      best_key = c.key;
+      best_v = c.velocity;
+    }
+  }
+  return {best_v, false};
+}
+
+}  // namespace
+
+void enumerateCandidates(std::span<const VelocityObstacle> obstacles, Vec2 preferred,
+                         double max_speed_mps, std::vector<VelocityCandidate>& out) {
+  out.clear();
+  const double max_speed_sq = max_speed_mps * max_speed_mps;
+  const auto emit = [&](const VelocityCandidate& c) { out.push_back(c); };
+  out.push_back(preferredCandidate(preferred, max_speed_mps));
+  const auto legs = static_cast<std::uint32_t>(2 * obstacles.size());
+  for (std::uint32_t leg = 0; leg < legs; ++leg) {
+    projectionCandidate(obstacles[leg / 2], leg, preferred, max_speed_sq, emit);
+    circleCandidates(obstacles[leg / 2], leg, max_speed_sq, emit);
+  }
+  for (std::uint32_t a = 0; a < legs; ++a)
+    for (std::uint32_t b = a + 1; b < legs; ++b)
+      crossingCandidate(obstacles, a, b, max_speed_sq, emit);
+}
+
+SelectionResult selectVelocityExhaustive(std::span<const VelocityObstacle> obstacles,
+                                         Vec2 preferred, double max_speed_mps,
+                                         SelectionScratch& scratch) {
+  enumerateCandidates(obstacles, preferred, max_speed_mps, scratch.candidates);
+  Best best;
+  for (const VelocityCandidate& c : scratch.candidates) {
+    const double d2 = normSq(c.velocity - preferred);
+    if (best.beats(d2, c.key) && isValid(obstacles, c)) best = {true, d2, c.key, c.velocity};
+  }
+  if (best.found) return {best.velocity, true};
+  return leastPenetration(obstacles, preferred, scratch.candidates);
+}
+
+SelectionResult selectVelocity(std::span<const VelocityObstacle> obstacles, Vec2 preferred,
+                               double max_speed_mps, SelectionScratch& scratch) {
+  const VelocityCandidate first = preferredCandidate(preferred, max_speed_mps);
+  if (isValid(obstacles, first)) return {first.velocity, true};
+
+  // Every candidate but (a) lies on a leg, inside the max-speed disc; the distance from the
+  // preferred velocity to that part of the leg bounds all of them from below. Bounds are
+  // lowered by far more than any rounding error (which near a tie is absolute, a few ulps of
+  // the velocities involved), so the search never passes over the candidate the exhaustive
+  // search picks.
+  const double slack = 1e-12 * (1.0 + max_speed_mps + norm(preferred));
+  const double max_speed_sq = max_speed_mps * max_speed_mps;
+  auto& legs = scratch.legs;
+  legs.clear();
+  const auto leg_count = static_cast<std::uint32_t>(2 * obstacles.size());
+  for (std::uint32_t leg = 0; leg < leg_count; ++leg) {
+    const VelocityObstacle& vo = obstacles[leg / 2];
+    const Vec2 dir = legDirection(vo, leg);
+    const double b = dot(vo.apex, dir);
+    const double disc = b * b - (normSq(vo.apex) - max_speed_sq);
+    if (disc < 0.0) continue;  // the ray misses the disc: no candidate on it
+    const double root = std::sqrt(disc);
+    const double t_hi = -b + root;
+    if (t_hi < 0.0) continue;
+    const double t_lo = std::max(0.0, -b - root);
+    const double t = std::clamp(dot(preferred - vo.apex, dir), t_lo, t_hi);
+    legs.push_back({vo.apex, dir, safeBoundSq(norm(vo.apex + t * dir - preferred), slack), leg});
+  }
+  std::sort(legs.begin(), legs.end(), [](const auto& x, const auto& y) {
+    return x.lower_bound_sq < y.lower_bound_sq ||
+           (x.lower_bound_sq == y.lower_bound_sq && x.index < y.index);
+  });
+  const double circle_bound_sq = safeBoundSq(max_speed_mps - norm(preferred), slack);
+
+  // Legs in bound order; a leg whose bound exceeds the best distance found so far cannot hold
+  // a nearer candidate, nor can any leg after it.
+  Best best;
+  const auto consider = [&](const VelocityCandidate& c) {
+    const double d2 = normSq(c.velocity - preferred);
+    if (best.beats(d2, c.key) && isValid(obstacles, c)) best = {true, d2, c.key, c.velocity};
+  };
+  for (std::size_t i = 0; i < legs.size(); ++i) {
+    if (best.found && legs[i].lower_bound_sq > best.distance_sq) break;
+    const std::uint32_t leg = legs[i].index;
+    projectionCandidate(obstacles[leg / 2], leg, preferred, max_speed_sq, consider);
+    if (!best.found || circle_bound_sq <= best.distance_sq)
+      circleCandidates(obstacles[leg / 2], leg, max_speed_sq, consider);
+    // Crossings with legs visited earlier were considered when those were visited. A crossing
+    // lies on both legs, so it is no nearer than the later leg's bound.
+    for (std::size_t j = i + 1; j < legs.size(); ++j) {
+      if (best.found && legs[j].lower_bound_sq > best.distance_sq) break;
+      const std::uint32_t other = legs[j].index;
+      crossingCandidate(obstacles, std::min(leg, other), std::max(leg, other), max_speed_sq,
+                        consider);
+    }
+  }
+  if (best.found) return {best.velocity, true};
+
+  // No valid candidate anywhere: boxed in.
+  enumerateCandidates(obstacles, preferred, max_speed_mps, scratch.candidates);
+  return leastPenetration(obstacles, preferred, scratch.candidates);
+}
+
+}  // namespace intent::motion

@@ -1,0 +1,67 @@
+#pragma once
+// Choosing a velocity outside a set of velocity obstacles, as close as possible to the
+// preferred velocity (HRVO's ClearPath-style candidate search).
+//
+// Candidates, each tagged with the obstacles whose boundary it lies on:
+//   (a) the preferred velocity, shortened to max speed;
+//   (b) its projection on every leg ray, when strictly inside the max-speed disc;
+//   (c) every point where a leg ray crosses the max-speed circle;
+//   (d) every crossing of two leg rays strictly inside the disc (an obstacle's own two legs
+//       cross at its apex).
+// A candidate is valid when it is inside no obstacle other than its own. The result is the valid
+// candidate nearest the preferred velocity, ties broken by a fixed candidate key, so the answer
+// never depends on the order obstacles arrive in beyond their index. When no candidate is valid
+// (the agent is boxed in), the fallback is the candidate whose deepest penetration into any
+// obstacle is smallest: the least bad violation, not an arbitrary one.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "geometry/vec2.h"
+#include "motion/velocity_obstacle.h"
+
+namespace intent::motion {
+
+struct VelocityCandidate {
+  Vec2 velocity;
+  std::uint32_t obstacle_a;  // obstacles it lies on, kNoObstacle when none
+  std::uint32_t obstacle_b;
+  std::uint64_t key;         // total order among candidates at equal distance
+};
+inline constexpr std::uint32_t kNoObstacle = 0xffffffffu;
+
+// Reusable buffers, one per thread, so the per-step hot path never allocates.
+struct SelectionScratch {
+  struct Leg {
+    Vec2 apex;
+    Vec2 direction;
+    double lower_bound_sq;  // squared distance from the preferred velocity to the part in the disc
+    std::uint32_t index;    // 2*obstacle + (0 for side1, 1 for side2)
+  };
+  std::vector<Leg> legs;
+  std::vector<VelocityCandidate> candidates;  // every candidate, for the exhaustive search
+};
+
+struct SelectionResult {
+  Vec2 velocity;
+  bool valid;  // false: no collision-free candidate existed, velocity is the fallback
+};
+
+// The exact selection, pruned: legs are visited in order of a lower bound on the distance of
+// any candidate on them, and the search stops once no remaining leg can hold a nearer one.
+// Same answer as selectVelocityExhaustive, bit for bit.
+SelectionResult selectVelocity(std::span<const VelocityObstacle> obstacles, Vec2 preferred,
+                               double max_speed_mps, SelectionScratch& scratch);
+
+// Reference: enumerate every candidate, test every one. Kept for tests and as the benchmark's
+// baseline.
+SelectionResult selectVelocityExhaustive(std::span<const VelocityObstacle> obstacles,
+                                         Vec2 preferred, double max_speed_mps,
+                                         SelectionScratch& scratch);
+
+// All candidates (a)-(d), in key order of generation. Exposed for tests.
+void enumerateCandidates(std::span<const VelocityObstacle> obstacles, Vec2 preferred,
+                         double max_speed_mps, std::vector<VelocityCandidate>& out);
+
+}  // namespace intent::motion

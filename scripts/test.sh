@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Sets up (installs what is missing), builds and runs every test:
+#   1. Release build (assertions kept) in build/: unit, integration and command-line tests.
+#   2. AddressSanitizer + UndefinedBehaviorSanitizer build of core and its unit tests in
+#      build/asan/.
+# Benchmarks are built (build/bin/intent-bench) but never run as timed tests.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+./scripts/setup.sh
+jobs=$(nproc)
+
+echo "== release build"
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j "$jobs"
+ctest --test-dir build -j "$jobs" --output-on-failure --timeout 600
+
+echo "== sanitizer build (core unit tests)"
+cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      -DINTENT_SANITIZE=ON -DINTENT_CORE_TESTS_ONLY=ON
+cmake --build build/asan -j "$jobs"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  ctest --test-dir build/asan -j "$jobs" --output-on-failure --timeout 600
+
+echo "== all tests passed"

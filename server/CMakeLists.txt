@@ -1,0 +1,5 @@
+find_package(Threads REQUIRED)
+
+add_library(intent_runtime runtime/thread_pool.cpp)
+target_include_directories(intent_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(intent_runtime PUBLIC intent_core Threads::Threads PRIVATE intent_warnings)

@@ -1,0 +1,7 @@
+find_package(benchmark REQUIRED)
+add_executable(intent-bench bench_hrvo.cpp)
+target_link_libraries(intent-bench PRIVATE intent_core intent_runtime benchmark::benchmark_main
+                      intent_warnings)
+# Built, never run as a timed test; a one-pass smoke run only checks it still starts.
+add_test(NAME bench.lists COMMAND $<TARGET_FILE:intent-bench> --benchmark_list_tests)
+set_tests_properties(bench.lists PROPERTIES LABELS bench PASS_REGULAR_EXPRESSION "BM_HrvoStep/")

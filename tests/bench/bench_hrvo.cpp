@@ -1,0 +1,112 @@
+// HRVO step throughput. One iteration = one step of the whole crowd. The crowd cycles through
+// the first 200 steps of its scenario and is rebuilt outside the timed region, so every
+// iteration sees the same mix of sparse and converging agents.
+//
+// Counters: agent_steps/s (items per second); ns_per_agent_step is the figure to compare.
+
+#include <benchmark/benchmark.h>
+
+#include <memory>
+#include <vector>
+
+#include "runtime/thread_pool.h"
+#include "sim/scenarios.h"
+
+namespace {
+
+using intent::motion::HrvoSimulator;
+using intent::motion::SelectionMethod;
+using intent::sim::Scenario;
+
+constexpr int kCycleSteps = 200;
+
+HrvoSimulator makeCrowd(Scenario scenario, std::size_t agents, SelectionMethod method) {
+  HrvoSimulator base = intent::sim::makeScenario(scenario, agents);
+  HrvoSimulator sim({base.timeStep(), method});
+  for (const auto& a : base.agents()) sim.addAgent(a);
+  return sim;
+}
+
+void runSteps(benchmark::State& state, Scenario scenario, SelectionMethod method,
+              intent::ParallelFor& executor) {
+  const auto agents = static_cast<std::size_t>(state.range(0));
+  HrvoSimulator sim = makeCrowd(scenario, agents, method);
+  int steps = 0;
+  for (auto _ : state) {
+    if (steps == kCycleSteps) {
+      state.PauseTiming();
+      sim = makeCrowd(scenario, agents, method);
+      steps = 0;
+      state.ResumeTiming();
+    }
+    sim.step(executor);
+    ++steps;
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(agents));
+  state.counters["ns_per_agent_step"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * static_cast<double>(agents) * 1e-9,
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["threads"] = static_cast<double>(executor.workerCount());
+}
+
+void BM_HrvoStep(benchmark::State& state) {
+  intent::SerialFor serial;
+  runSteps(state, Scenario::kCircle, SelectionMethod::kPruned, serial);
+}
+
+// Baseline for the ratio: the same step with the exhaustive candidate search (every candidate
+// built, every one tested), which is how public HRVO implementations choose.
+void BM_HrvoStepExhaustive(benchmark::State& state) {
+  intent::SerialFor serial;
+  runSteps(state, Scenario::kCircle, SelectionMethod::kExhaustive, serial);
+}
+
+void BM_HrvoStepParallel(benchmark::State& state) {
+  intent::runtime::ThreadPool pool(0);
+  runSteps(state, Scenario::kCircle, SelectionMethod::kPruned, pool);
+}
+
+void BM_HrvoDense(benchmark::State& state) {
+  intent::SerialFor serial;
+  runSteps(state, Scenario::kLattice, SelectionMethod::kPruned, serial);
+}
+
+void BM_HrvoDenseExhaustive(benchmark::State& state) {
+  intent::SerialFor serial;
+  runSteps(state, Scenario::kLattice, SelectionMethod::kExhaustive, serial);
+}
+
+// The counterfactual query as goal inference will use it: one agent in a converging circle
+// crowd, G goals, neighbourhood shared by all goals.
+void BM_CounterfactualGoals(benchmark::State& state) {
+  const auto goal_count = static_cast<std::size_t>(state.range(0));
+  HrvoSimulator sim = intent::sim::makeCircle(1000);
+  for (int s = 0; s < 150; ++s) sim.step();
+  std::vector<intent::Vec2> preferred, positions;
+  intent::motion::preferredVelocitiesTowardGoals(sim.agents(), sim.timeStep(), preferred);
+  intent::motion::positionsOf(sim.agents(), positions);
+  const intent::motion::KdTree index(positions);
+  const intent::motion::WorldView world{sim.agents(), preferred, sim.walls(), &index, sim.timeStep()};
+  std::vector<intent::Vec2> goals;
+  for (std::size_t g = 0; g < goal_count; ++g)
+    goals.push_back({-50.0 + static_cast<double>(g % 10) * 10.0, -25.0 + static_cast<double>(g / 10) * 5.0});
+  std::vector<intent::motion::Decision> out(goal_count);
+  intent::motion::DecisionScratch scratch;
+  std::size_t agent = 0;
+  for (auto _ : state) {
+    intent::motion::decideForGoals(world, agent, goals, out, scratch);
+    benchmark::DoNotOptimize(out.data());
+    agent = (agent + 1) % sim.agentCount();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(goal_count));
+}
+
+}  // namespace
+
+BENCHMARK(BM_HrvoStep)->Arg(100)->Arg(1000)->Arg(5000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_HrvoStepExhaustive)->Arg(100)->Arg(1000)->Arg(5000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_HrvoStepParallel)->Arg(100)->Arg(1000)->Arg(5000)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_HrvoDense)->Arg(100)->Arg(1000)->Arg(5000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_HrvoDenseExhaustive)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CounterfactualGoals)->Arg(1)->Arg(100)->Unit(benchmark::kMicrosecond);
