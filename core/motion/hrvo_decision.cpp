@@ -46,10 +46,15 @@ Decision chooseVelocity(const AgentState& self, const Neighbourhood& neighbourho
   obstacles.insert(obstacles.end(), neighbourhood.walls.begin(), neighbourhood.walls.end());
 
   const double max_speed = self.params.max_speed_mps;
-  const SelectionResult chosen =
-      method == SelectionMethod::kPruned
-          ? selectVelocity(obstacles, preferred_velocity, max_speed, scratch.selection)
-          : selectVelocityExhaustive(obstacles, preferred_velocity, max_speed, scratch.selection);
+  SelectionResult chosen{};
+  switch (method) {
+    case SelectionMethod::kFast:
+      chosen = selectVelocity(obstacles, preferred_velocity, max_speed, scratch.selection);
+      break;
+    case SelectionMethod::kExhaustive:
+      chosen = selectVelocityExhaustive(obstacles, preferred_velocity, max_speed, scratch.selection);
+      break;
+  }
   const Vec2 change = clampedLength(chosen.velocity - self.velocity,
                                     self.params.max_acceleration_mps2 * dt_s);
   return {self.velocity + change, chosen.valid};

@@ -32,9 +32,10 @@ struct DecisionScratch {
   SelectionScratch selection;
 };
 
-// Which candidate search chooseVelocity runs. Both give the same answer; the exhaustive one is
-// the reference for tests and the benchmarks' baseline.
-enum class SelectionMethod { kPruned, kExhaustive };
+// Which candidate search chooseVelocity runs (velocity_selection.h). All give the same answer,
+// bit for bit; they differ in speed. kExhaustive is the reference for tests and the benchmarks'
+// baseline.
+enum class SelectionMethod { kFast, kExhaustive };
 
 struct Decision {
   Vec2 velocity;        // m/s, after the acceleration limit
@@ -46,16 +47,16 @@ void gatherNeighbourhood(const WorldView& world, std::size_t agent, std::vector<
 
 Decision chooseVelocity(const AgentState& self, const Neighbourhood& neighbourhood,
                         Vec2 preferred_velocity, double dt_s, DecisionScratch& scratch,
-                        SelectionMethod method = SelectionMethod::kPruned);
+                        SelectionMethod method = SelectionMethod::kFast);
 
 // The decision for agent `agent` with its preferred velocity from the view.
 Decision decide(const WorldView& world, std::size_t agent, DecisionScratch& scratch,
-                SelectionMethod method = SelectionMethod::kPruned);
+                SelectionMethod method = SelectionMethod::kFast);
 
 // The counterfactual query: for each goals[g], the velocity `agent` would take this step if that
 // were its goal, everyone else as in the view. out.size() must equal goals.size().
 void decideForGoals(const WorldView& world, std::size_t agent, std::span<const Vec2> goals,
                     std::span<Decision> out, DecisionScratch& scratch,
-                    SelectionMethod method = SelectionMethod::kPruned);
+                    SelectionMethod method = SelectionMethod::kFast);
 
 }  // namespace intent::motion

@@ -17,7 +17,7 @@ namespace intent::motion {
 
 struct SimulatorParams {
   double time_step_s = 0.1;  // length of one step
-  SelectionMethod selection = SelectionMethod::kPruned;  // kExhaustive: reference search
+  SelectionMethod selection = SelectionMethod::kFast;  // kExhaustive: reference search
 };
 
 class HrvoSimulator {

@@ -134,33 +134,49 @@ SelectionResult leastPenetration(std::span<const VelocityObstacle> obstacles, Ve
 
 }  // namespace
 
-void enumerateCandidates(std::span<const VelocityObstacle> obstacles, Vec2 preferred,
-                         double max_speed_mps, std::vector<VelocityCandidate>& out) {
-  out.clear();
+namespace {
+
+// Calls emit for every candidate (a)-(d), in key order.
+template <class Emit>
+void forEachCandidate(std::span<const VelocityObstacle> obstacles, Vec2 preferred,
+                      double max_speed_mps, Emit&& emit) {
   const double max_speed_sq = max_speed_mps * max_speed_mps;
-  const auto emit = [&](const VelocityCandidate& c) { out.push_back(c); };
-  out.push_back(preferredCandidate(preferred, max_speed_mps));
+  emit(preferredCandidate(preferred, max_speed_mps));
   const auto legs = static_cast<std::uint32_t>(2 * obstacles.size());
   for (std::uint32_t leg = 0; leg < legs; ++leg) {
     projectionCandidate(obstacles[leg / 2], leg, preferred, max_speed_sq, emit);
     circleCandidates(obstacles[leg / 2], leg, max_speed_sq, emit);
   }
   for (std::uint32_t a = 0; a < legs; ++a)
-    for (std::uint32_t b = a + 1; b < legs; ++b)
-      crossingCandidate(obstacles, a, b, max_speed_sq, emit);
+    for (std::uint32_t b = a + 1; b < legs; ++b) crossingCandidate(obstacles, a, b, max_speed_sq, emit);
+}
+
+}  // namespace
+
+void enumerateCandidates(std::span<const VelocityObstacle> obstacles, Vec2 preferred,
+                         double max_speed_mps, std::vector<VelocityCandidate>& out) {
+  out.clear();
+  forEachCandidate(obstacles, preferred, max_speed_mps,
+                   [&](const VelocityCandidate& c) { out.push_back(c); });
 }
 
 SelectionResult selectVelocityExhaustive(std::span<const VelocityObstacle> obstacles,
                                          Vec2 preferred, double max_speed_mps,
                                          SelectionScratch& scratch) {
-  enumerateCandidates(obstacles, preferred, max_speed_mps, scratch.candidates);
-  Best best;
-  for (const VelocityCandidate& c : scratch.candidates) {
-    const double d2 = normSq(c.velocity - preferred);
-    if (best.beats(d2, c.key) && isValid(obstacles, c)) best = {true, d2, c.key, c.velocity};
-  }
-  if (best.found) return {best.velocity, true};
-  return leastPenetration(obstacles, preferred, scratch.candidates);
+  // As public HRVO implementations do it: every candidate built and stored, ordered by
+  // distance, tested in that order until one is valid.
+  auto& all = scratch.candidates;
+  enumerateCandidates(obstacles, preferred, max_speed_mps, all);
+  auto& order = scratch.order;
+  order.clear();
+  for (std::uint32_t i = 0; i < all.size(); ++i)
+    order.push_back({normSq(all[i].velocity - preferred), all[i].key, i});
+  std::sort(order.begin(), order.end(), [](const auto& x, const auto& y) {
+    return x.distance_sq < y.distance_sq || (x.distance_sq == y.distance_sq && x.key < y.key);
+  });
+  for (const auto& o : order)
+    if (isValid(obstacles, all[o.slot])) return {all[o.slot].velocity, true};
+  return leastPenetration(obstacles, preferred, all);
 }
 
 SelectionResult selectVelocity(std::span<const VelocityObstacle> obstacles, Vec2 preferred,
@@ -168,55 +184,37 @@ SelectionResult selectVelocity(std::span<const VelocityObstacle> obstacles, Vec2
   const VelocityCandidate first = preferredCandidate(preferred, max_speed_mps);
   if (isValid(obstacles, first)) return {first.velocity, true};
 
-  // Every candidate but (a) lies on a leg, inside the max-speed disc; the distance from the
-  // preferred velocity to that part of the leg bounds all of them from below. Bounds are
-  // lowered by far more than any rounding error (which near a tie is absolute, a few ulps of
-  // the velocities involved), so the search never passes over the candidate the exhaustive
-  // search picks.
+  // The answer is the minimum of (distance, key) over valid candidates, whatever order they
+  // are visited in. A candidate on a leg is no nearer than the leg's line, so once a valid
+  // candidate is known, legs (and pairs of legs) whose line is farther are skipped without
+  // building their candidates. Bounds are lowered by far more than rounding error, so a
+  // candidate that could tie or win is never skipped.
   const double slack = 1e-12 * (1.0 + max_speed_mps + norm(preferred));
   const double max_speed_sq = max_speed_mps * max_speed_mps;
-  auto& legs = scratch.legs;
-  legs.clear();
+  auto& bounds = scratch.line_bounds_sq;
   const auto leg_count = static_cast<std::uint32_t>(2 * obstacles.size());
+  bounds.resize(leg_count);
   for (std::uint32_t leg = 0; leg < leg_count; ++leg) {
     const VelocityObstacle& vo = obstacles[leg / 2];
-    const Vec2 dir = legDirection(vo, leg);
-    const double b = dot(vo.apex, dir);
-    const double disc = b * b - (normSq(vo.apex) - max_speed_sq);
-    if (disc < 0.0) continue;  // the ray misses the disc: no candidate on it
-    const double root = std::sqrt(disc);
-    const double t_hi = -b + root;
-    if (t_hi < 0.0) continue;
-    const double t_lo = std::max(0.0, -b - root);
-    const double t = std::clamp(dot(preferred - vo.apex, dir), t_lo, t_hi);
-    legs.push_back({vo.apex, dir, safeBoundSq(norm(vo.apex + t * dir - preferred), slack), leg});
+    bounds[leg] = safeBoundSq(std::abs(det(legDirection(vo, leg), preferred - vo.apex)), slack);
   }
-  std::sort(legs.begin(), legs.end(), [](const auto& x, const auto& y) {
-    return x.lower_bound_sq < y.lower_bound_sq ||
-           (x.lower_bound_sq == y.lower_bound_sq && x.index < y.index);
-  });
-  const double circle_bound_sq = safeBoundSq(max_speed_mps - norm(preferred), slack);
 
-  // Legs in bound order; a leg whose bound exceeds the best distance found so far cannot hold
-  // a nearer candidate, nor can any leg after it.
   Best best;
   const auto consider = [&](const VelocityCandidate& c) {
     const double d2 = normSq(c.velocity - preferred);
     if (best.beats(d2, c.key) && isValid(obstacles, c)) best = {true, d2, c.key, c.velocity};
   };
-  for (std::size_t i = 0; i < legs.size(); ++i) {
-    if (best.found && legs[i].lower_bound_sq > best.distance_sq) break;
-    const std::uint32_t leg = legs[i].index;
+  const auto hopeless = [&](double bound_sq) { return best.found && bound_sq > best.distance_sq; };
+  for (std::uint32_t leg = 0; leg < leg_count; ++leg) {
+    if (hopeless(bounds[leg])) continue;
     projectionCandidate(obstacles[leg / 2], leg, preferred, max_speed_sq, consider);
-    if (!best.found || circle_bound_sq <= best.distance_sq)
-      circleCandidates(obstacles[leg / 2], leg, max_speed_sq, consider);
-    // Crossings with legs visited earlier were considered when those were visited. A crossing
-    // lies on both legs, so it is no nearer than the later leg's bound.
-    for (std::size_t j = i + 1; j < legs.size(); ++j) {
-      if (best.found && legs[j].lower_bound_sq > best.distance_sq) break;
-      const std::uint32_t other = legs[j].index;
-      crossingCandidate(obstacles, std::min(leg, other), std::max(leg, other), max_speed_sq,
-                        consider);
+    circleCandidates(obstacles[leg / 2], leg, max_speed_sq, consider);
+  }
+  for (std::uint32_t a = 0; a < leg_count; ++a) {
+    if (hopeless(bounds[a])) continue;
+    for (std::uint32_t b = a + 1; b < leg_count; ++b) {
+      if (hopeless(bounds[b])) continue;
+      crossingCandidate(obstacles, a, b, max_speed_sq, consider);
     }
   }
   if (best.found) return {best.velocity, true};

@@ -33,14 +33,14 @@ inline constexpr std::uint32_t kNoObstacle = 0xffffffffu;
 
 // Reusable buffers, one per thread, so the per-step hot path never allocates.
 struct SelectionScratch {
-  struct Leg {
-    Vec2 apex;
-    Vec2 direction;
-    double lower_bound_sq;  // squared distance from the preferred velocity to the part in the disc
-    std::uint32_t index;    // 2*obstacle + (0 for side1, 1 for side2)
+  std::vector<double> line_bounds_sq;  // per leg: squared distance to its line, lowered
+  struct Ranked {
+    double distance_sq;
+    std::uint64_t key;
+    std::uint32_t slot;  // in candidates
   };
-  std::vector<Leg> legs;
   std::vector<VelocityCandidate> candidates;  // every candidate, for the exhaustive search
+  std::vector<Ranked> order;
 };
 
 struct SelectionResult {
@@ -48,14 +48,15 @@ struct SelectionResult {
   bool valid;  // false: no collision-free candidate existed, velocity is the fallback
 };
 
-// The exact selection, pruned: legs are visited in order of a lower bound on the distance of
-// any candidate on them, and the search stops once no remaining leg can hold a nearer one.
-// Same answer as selectVelocityExhaustive, bit for bit.
+// The selection. Every candidate is considered, but one whose leg's line is already farther
+// than the best valid candidate found is skipped unbuilt, and only candidates nearer than that
+// best are tested for validity. Nothing is stored; same answer as selectVelocityExhaustive,
+// bit for bit.
 SelectionResult selectVelocity(std::span<const VelocityObstacle> obstacles, Vec2 preferred,
                                double max_speed_mps, SelectionScratch& scratch);
 
-// Reference: enumerate every candidate, test every one. Kept for tests and as the benchmark's
-// baseline.
+// Reference, as public HRVO implementations choose: store every candidate, sort by distance,
+// test in that order. Kept for tests and as the benchmarks' baseline.
 SelectionResult selectVelocityExhaustive(std::span<const VelocityObstacle> obstacles,
                                          Vec2 preferred, double max_speed_mps,
                                          SelectionScratch& scratch);

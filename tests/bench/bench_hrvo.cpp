@@ -52,11 +52,12 @@ void runSteps(benchmark::State& state, Scenario scenario, SelectionMethod method
 
 void BM_HrvoStep(benchmark::State& state) {
   intent::SerialFor serial;
-  runSteps(state, Scenario::kCircle, SelectionMethod::kPruned, serial);
+  runSteps(state, Scenario::kCircle, SelectionMethod::kFast, serial);
 }
 
-// Baseline for the ratio: the same step with the exhaustive candidate search (every candidate
-// built, every one tested), which is how public HRVO implementations choose.
+// Baseline for the ratio: the same step with the reference candidate search (every candidate
+// built and stored, sorted by distance, tested in order), which is how public HRVO
+// implementations choose.
 void BM_HrvoStepExhaustive(benchmark::State& state) {
   intent::SerialFor serial;
   runSteps(state, Scenario::kCircle, SelectionMethod::kExhaustive, serial);
@@ -64,12 +65,12 @@ void BM_HrvoStepExhaustive(benchmark::State& state) {
 
 void BM_HrvoStepParallel(benchmark::State& state) {
   intent::runtime::ThreadPool pool(0);
-  runSteps(state, Scenario::kCircle, SelectionMethod::kPruned, pool);
+  runSteps(state, Scenario::kCircle, SelectionMethod::kFast, pool);
 }
 
 void BM_HrvoDense(benchmark::State& state) {
   intent::SerialFor serial;
-  runSteps(state, Scenario::kLattice, SelectionMethod::kPruned, serial);
+  runSteps(state, Scenario::kLattice, SelectionMethod::kFast, serial);
 }
 
 void BM_HrvoDenseExhaustive(benchmark::State& state) {

@@ -87,16 +87,16 @@ TEST(Counterfactual, DecisionsDoNotDependOnAgentOrder) {
   }
 }
 
-TEST(Determinism, PrunedAndExhaustiveSearchesStepTheSameCrowd) {
+TEST(Determinism, FastAndExhaustiveSearchesStepTheSameCrowd) {
   for (auto scenario : {sim::Scenario::kCircle, sim::Scenario::kLattice}) {
-    HrvoSimulator pruned = sim::makeScenario(scenario, 100);
-    HrvoSimulator exhaustive({pruned.timeStep(), SelectionMethod::kExhaustive});
-    for (const auto& a : pruned.agents()) exhaustive.addAgent(a);
+    HrvoSimulator fast = sim::makeScenario(scenario, 100);
+    HrvoSimulator exhaustive({fast.timeStep(), SelectionMethod::kExhaustive});
+    for (const auto& a : fast.agents()) exhaustive.addAgent(a);
     for (int s = 0; s < 400; ++s) {
-      pruned.step();
+      fast.step();
       exhaustive.step();
-      for (std::size_t i = 0; i < pruned.agentCount(); ++i)
-        ASSERT_EQ(pruned.agent(i).velocity, exhaustive.agent(i).velocity) << "step " << s << " agent " << i;
+      for (std::size_t i = 0; i < fast.agentCount(); ++i)
+        ASSERT_EQ(fast.agent(i).velocity, exhaustive.agent(i).velocity) << "step " << s << " agent " << i;
     }
   }
 }

@@ -62,7 +62,7 @@ TEST(SelectVelocity, ProjectsOntoTheNearerLegOfASingleCone) {
   EXPECT_NEAR(r.velocity.y, t * vo.side2.y, 1e-12);
 }
 
-TEST(SelectVelocity, PrunedSearchEqualsExhaustiveSearchBitForBit) {
+TEST(SelectVelocity, FastSearchEqualsExhaustiveSearchBitForBit) {
   std::mt19937_64 rng(2015);
   std::uniform_real_distribution<double> pref(-2.5, 2.5);
   SelectionScratch a, b;
@@ -70,16 +70,16 @@ TEST(SelectVelocity, PrunedSearchEqualsExhaustiveSearchBitForBit) {
   for (int trial = 0; trial < 20000; ++trial) {
     const auto obstacles = randomObstacles(rng, static_cast<std::size_t>(trial % 13));
     const Vec2 preferred{pref(rng), pref(rng)};
-    const auto pruned = selectVelocity(obstacles, preferred, 2.0, a);
+    const auto fast = selectVelocity(obstacles, preferred, 2.0, a);
     const auto full = selectVelocityExhaustive(obstacles, preferred, 2.0, b);
-    ASSERT_EQ(pruned.valid, full.valid) << "trial " << trial;
-    ASSERT_EQ(pruned.velocity, full.velocity) << "trial " << trial;
-    if (!pruned.valid) ++fallbacks;
+    ASSERT_EQ(fast.valid, full.valid) << "trial " << trial;
+    ASSERT_EQ(fast.velocity, full.velocity) << "trial " << trial;
+    if (!fast.valid) ++fallbacks;
   }
   EXPECT_GT(fallbacks, 10);  // the sample does exercise the boxed-in case
 }
 
-TEST(SelectVelocity, PrunedEqualsExhaustiveNearTies) {
+TEST(SelectVelocity, FastEqualsExhaustiveNearTies) {
   // The hard case for pruning: every apex within rounding distance of the preferred velocity,
   // as for neighbours walking alongside (the circle crowd produces these constantly).
   std::mt19937_64 rng(42);
@@ -91,10 +91,10 @@ TEST(SelectVelocity, PrunedEqualsExhaustiveNearTies) {
     std::vector<VelocityObstacle> obstacles;
     for (int k = 0; k < 2 + trial % 9; ++k)
       obstacles.push_back(cone(preferred + Vec2{tiny(rng), tiny(rng)}, angle(rng), half(rng)));
-    const auto pruned = selectVelocity(obstacles, preferred, 2.0, a);
+    const auto fast = selectVelocity(obstacles, preferred, 2.0, a);
     const auto full = selectVelocityExhaustive(obstacles, preferred, 2.0, b);
-    ASSERT_EQ(pruned.valid, full.valid) << "trial " << trial;
-    ASSERT_EQ(pruned.velocity, full.velocity) << "trial " << trial;
+    ASSERT_EQ(fast.valid, full.valid) << "trial " << trial;
+    ASSERT_EQ(fast.velocity, full.velocity) << "trial " << trial;
   }
 }
 
