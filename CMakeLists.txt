@@ -30,8 +30,9 @@ foreach(lang C CXX)
 endforeach()
 
 # Bitwise-reproducible floating point in every build type: no fused multiply-add contraction,
-# no -march=native, no fast-math.
-add_compile_options(-ffp-contract=off)
+# no -march=native, no fast-math. -fno-trapping-math changes no result (we never read FP
+# exception flags); it lets the compiler vectorise branch-free loops over doubles.
+add_compile_options(-ffp-contract=off -fno-trapping-math)
 
 if(INTENT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)

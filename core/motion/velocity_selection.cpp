@@ -69,11 +69,40 @@ void circleCandidates(const VelocityObstacle& vo, std::uint32_t leg, double max_
     emit(VelocityCandidate{vo.apex + t_far * dir, leg / 2, leg / 2, candidateKey(leg, leg, 3)});
 }
 
-// (d) crossing of legs a < b (always computed in that order, so both search strategies produce
-// bitwise the same point).
+// Crossings of ray (a, da) with n rays (b[i], db[i]): where they cross at parameters >= 0
+// strictly inside the max-speed disc, out_x/out_y get the point and out_d2 its squared distance
+// from `preferred`; elsewhere out_d2 is infinity. Straight-line arithmetic with no branches, so
+// the loop vectorises; the one-pair case goes through the same code, so the exhaustive search
+// sees bitwise the same points.
+void crossRays(double ax, double ay, double dax, double day, const double* __restrict bx,
+               const double* __restrict by, const double* __restrict dbx,
+               const double* __restrict dby, std::size_t n, double max_speed_sq, Vec2 preferred,
+               double* __restrict out_x, double* __restrict out_y, double* __restrict out_d2) {
+  constexpr double kNone = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double denom = dax * dby[i] - day * dbx[i];
+    const double ox = ax - bx[i];
+    const double oy = ay - by[i];
+    const double s_num = dbx[i] * oy - dby[i] * ox;
+    const double t_num = dax * oy - day * ox;
+    const double divisor = denom != 0.0 ? denom : 1.0;  // parallel legs never cross
+    const double s = s_num / divisor;
+    const double t = t_num / divisor;
+    const double x = ax + s * dax;
+    const double y = ay + s * day;
+    const double ex = x - preferred.x;
+    const double ey = y - preferred.y;
+    const bool inside = (denom != 0.0) & (s >= 0.0) & (t >= 0.0) & (x * x + y * y < max_speed_sq);
+    out_x[i] = x;
+    out_y[i] = y;
+    out_d2[i] = inside ? ex * ex + ey * ey : kNone;
+  }
+}
+
+// (d) crossing of legs a < b.
 template <class Emit>
 void crossingCandidate(std::span<const VelocityObstacle> obstacles, std::uint32_t a,
-                       std::uint32_t b, double max_speed_sq, Emit&& emit) {
+                       std::uint32_t b, Vec2 preferred, double max_speed_sq, Emit&& emit) {
   const VelocityObstacle& va = obstacles[a / 2];
   const VelocityObstacle& vb = obstacles[b / 2];
   if (a / 2 == b / 2) {  // an obstacle's own legs meet at its apex
@@ -83,17 +112,11 @@ void crossingCandidate(std::span<const VelocityObstacle> obstacles, std::uint32_
   }
   const Vec2 da = legDirection(va, a);
   const Vec2 db = legDirection(vb, b);
-  const double denom = det(da, db);
-  if (denom == 0.0) return;  // parallel legs never cross
-  const Vec2 offset = va.apex - vb.apex;
-  const double s_num = det(db, offset);
-  const double t_num = det(da, offset);
-  // Rays, not lines: both parameters must be >= 0. Checked on the numerators' signs first,
-  // which rejects most pairs without a division.
-  if (denom > 0.0 ? (s_num < 0.0 || t_num < 0.0) : (s_num > 0.0 || t_num > 0.0)) return;
-  const double s = s_num / denom;
-  const Vec2 v = va.apex + s * da;
-  if (normSq(v) < max_speed_sq) emit(VelocityCandidate{v, a / 2, b / 2, candidateKey(a, b, 0)});
+  double x, y, d2;
+  crossRays(va.apex.x, va.apex.y, da.x, da.y, &vb.apex.x, &vb.apex.y, &db.x, &db.y, 1,
+            max_speed_sq, preferred, &x, &y, &d2);
+  if (d2 != std::numeric_limits<double>::infinity())
+    emit(VelocityCandidate{{x, y}, a / 2, b / 2, candidateKey(a, b, 0)});
 }
 
 // Square of a distance lower bound, lowered by slack (m/s) to absorb rounding.
@@ -148,7 +171,7 @@ void forEachCandidate(std::span<const VelocityObstacle> obstacles, Vec2 preferre
     circleCandidates(obstacles[leg / 2], leg, max_speed_sq, emit);
   }
   for (std::uint32_t a = 0; a < legs; ++a)
-    for (std::uint32_t b = a + 1; b < legs; ++b) crossingCandidate(obstacles, a, b, max_speed_sq, emit);
+    for (std::uint32_t b = a + 1; b < legs; ++b) crossingCandidate(obstacles, a, b, preferred, max_speed_sq, emit);
 }
 
 }  // namespace
@@ -191,12 +214,17 @@ SelectionResult selectVelocity(std::span<const VelocityObstacle> obstacles, Vec2
   // candidate that could tie or win is never skipped.
   const double slack = 1e-12 * (1.0 + max_speed_mps + norm(preferred));
   const double max_speed_sq = max_speed_mps * max_speed_mps;
-  auto& bounds = scratch.line_bounds_sq;
+  SelectionScratch::Legs& legs = scratch.legs;
   const auto leg_count = static_cast<std::uint32_t>(2 * obstacles.size());
-  bounds.resize(leg_count);
+  legs.resize(leg_count);
   for (std::uint32_t leg = 0; leg < leg_count; ++leg) {
     const VelocityObstacle& vo = obstacles[leg / 2];
-    bounds[leg] = safeBoundSq(std::abs(det(legDirection(vo, leg), preferred - vo.apex)), slack);
+    const Vec2 dir = legDirection(vo, leg);
+    legs.apex_x[leg] = vo.apex.x;
+    legs.apex_y[leg] = vo.apex.y;
+    legs.dir_x[leg] = dir.x;
+    legs.dir_y[leg] = dir.y;
+    legs.bound_sq[leg] = safeBoundSq(std::abs(det(dir, preferred - vo.apex)), slack);
   }
 
   Best best;
@@ -206,15 +234,37 @@ SelectionResult selectVelocity(std::span<const VelocityObstacle> obstacles, Vec2
   };
   const auto hopeless = [&](double bound_sq) { return best.found && bound_sq > best.distance_sq; };
   for (std::uint32_t leg = 0; leg < leg_count; ++leg) {
-    if (hopeless(bounds[leg])) continue;
+    if (hopeless(legs.bound_sq[leg])) continue;
     projectionCandidate(obstacles[leg / 2], leg, preferred, max_speed_sq, consider);
     circleCandidates(obstacles[leg / 2], leg, max_speed_sq, consider);
   }
+  // Crossings, a row at a time: the arithmetic for the whole row first (vectorised), then
+  // validity only for those nearer than the best so far.
+  auto& row = scratch.row;
+  row.resize(leg_count);
   for (std::uint32_t a = 0; a < leg_count; ++a) {
-    if (hopeless(bounds[a])) continue;
-    for (std::uint32_t b = a + 1; b < leg_count; ++b) {
-      if (hopeless(bounds[b])) continue;
-      crossingCandidate(obstacles, a, b, max_speed_sq, consider);
+    if (hopeless(legs.bound_sq[a])) continue;
+    const double ax = legs.apex_x[a], ay = legs.apex_y[a];
+    const double dax = legs.dir_x[a], day = legs.dir_y[a];
+    const std::size_t n = leg_count - (a + 1);
+    crossRays(ax, ay, dax, day, &legs.apex_x[a + 1], &legs.apex_y[a + 1], &legs.dir_x[a + 1],
+              &legs.dir_y[a + 1], n, max_speed_sq, preferred, &row.x[a + 1], &row.y[a + 1],
+              &row.distance_sq[a + 1]);
+    const std::uint32_t first = a + 1;
+    if ((a & 1u) == 0 && first < leg_count) {
+      crossingCandidate(obstacles, a, first, preferred, max_speed_sq, consider);  // the apex
+    } else if (first < leg_count) {
+      const double d2 = row.distance_sq[first];
+      if (d2 != std::numeric_limits<double>::infinity() && !hopeless(legs.bound_sq[first]) &&
+          best.beats(d2, candidateKey(a, first, 0)))
+        consider(VelocityCandidate{{row.x[first], row.y[first]}, a / 2, first / 2, candidateKey(a, first, 0)});
+    }
+    for (std::uint32_t b = a + 2; b < leg_count; ++b) {
+      const double d2 = row.distance_sq[b];
+      if (d2 == std::numeric_limits<double>::infinity() || hopeless(legs.bound_sq[b]) ||
+          !best.beats(d2, candidateKey(a, b, 0)))
+        continue;
+      consider(VelocityCandidate{{row.x[b], row.y[b]}, a / 2, b / 2, candidateKey(a, b, 0)});
     }
   }
   if (best.found) return {best.velocity, true};

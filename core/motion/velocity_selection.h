@@ -14,6 +14,7 @@
 // (the agent is boxed in), the fallback is the candidate whose deepest penetration into any
 // obstacle is smallest: the least bad violation, not an arbitrary one.
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -33,7 +34,23 @@ inline constexpr std::uint32_t kNoObstacle = 0xffffffffu;
 
 // Reusable buffers, one per thread, so the per-step hot path never allocates.
 struct SelectionScratch {
-  std::vector<double> line_bounds_sq;  // per leg: squared distance to its line, lowered
+  // Legs as structure of arrays, so that the crossing loop vectorises.
+  struct Legs {
+    std::vector<double> apex_x, apex_y, dir_x, dir_y;
+    std::vector<double> bound_sq;  // squared distance from the preferred velocity to the line
+    void resize(std::size_t n) {
+      for (auto* v : {&apex_x, &apex_y, &dir_x, &dir_y, &bound_sq}) v->resize(n);
+    }
+  };
+  // One row of leg crossings: the point, and its squared distance (infinity: no candidate).
+  struct Row {
+    std::vector<double> x, y, distance_sq;
+    void resize(std::size_t n) {
+      for (auto* v : {&x, &y, &distance_sq}) v->resize(n);
+    }
+  };
+  Legs legs;
+  Row row;
   struct Ranked {
     double distance_sq;
     std::uint64_t key;
