@@ -20,12 +20,17 @@ Vec2 legDirection(const VelocityObstacle& vo, std::uint32_t leg) {
   return (leg & 1u) == 0 ? vo.side1 : vo.side2;
 }
 
+// Branch-free over all obstacles (the same test as contains()): with a handful of obstacles,
+// scanning them all beats mispredicting an early exit.
 bool isValid(std::span<const VelocityObstacle> obstacles, const VelocityCandidate& c) {
-  for (std::uint32_t m = 0; m < obstacles.size(); ++m) {
-    if (m == c.obstacle_a || m == c.obstacle_b) continue;
-    if (contains(obstacles[m], c.velocity)) return false;
+  bool blocked = false;
+  const auto n = static_cast<std::uint32_t>(obstacles.size());
+  for (std::uint32_t m = 0; m < n; ++m) {
+    const Vec2 w = c.velocity - obstacles[m].apex;
+    const bool inside = (det(obstacles[m].side1, w) > 0.0) & (det(obstacles[m].side2, w) < 0.0);
+    blocked |= inside & (m != c.obstacle_a) & (m != c.obstacle_b);
   }
-  return true;
+  return !blocked;
 }
 
 double worstPenetration(std::span<const VelocityObstacle> obstacles, const VelocityCandidate& c) {
