@@ -7,6 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "runtime/thread_pool.h"
@@ -27,8 +28,13 @@ HrvoSimulator makeCrowd(Scenario scenario, std::size_t agents, SelectionMethod m
   return sim;
 }
 
-void runSteps(benchmark::State& state, Scenario scenario, SelectionMethod method,
-              intent::ParallelFor& executor) {
+enum class Threads { kOne, kAllCores };
+
+void runSteps(benchmark::State& state, Scenario scenario, SelectionMethod method, Threads threads) {
+  intent::SerialFor serial;
+  std::optional<intent::runtime::ThreadPool> pool;
+  if (threads == Threads::kAllCores) pool.emplace(0);
+  intent::ParallelFor& executor = pool ? static_cast<intent::ParallelFor&>(*pool) : serial;
   const auto agents = static_cast<std::size_t>(state.range(0));
   HrvoSimulator sim = makeCrowd(scenario, agents, method);
   int steps = 0;
@@ -50,33 +56,13 @@ void runSteps(benchmark::State& state, Scenario scenario, SelectionMethod method
   state.counters["threads"] = static_cast<double>(executor.workerCount());
 }
 
-void BM_HrvoStep(benchmark::State& state) {
-  intent::SerialFor serial;
-  runSteps(state, Scenario::kCircle, SelectionMethod::kFast, serial);
-}
-
-// Baseline for the ratio: the same step with the reference candidate search (every candidate
-// built and stored, sorted by distance, tested in order), which is how public HRVO
-// implementations choose.
-void BM_HrvoStepExhaustive(benchmark::State& state) {
-  intent::SerialFor serial;
-  runSteps(state, Scenario::kCircle, SelectionMethod::kExhaustive, serial);
-}
-
-void BM_HrvoStepParallel(benchmark::State& state) {
-  intent::runtime::ThreadPool pool(0);
-  runSteps(state, Scenario::kCircle, SelectionMethod::kFast, pool);
-}
-
-void BM_HrvoDense(benchmark::State& state) {
-  intent::SerialFor serial;
-  runSteps(state, Scenario::kLattice, SelectionMethod::kFast, serial);
-}
-
-void BM_HrvoDenseExhaustive(benchmark::State& state) {
-  intent::SerialFor serial;
-  runSteps(state, Scenario::kLattice, SelectionMethod::kExhaustive, serial);
-}
+void BM_HrvoStep(benchmark::State& s) { runSteps(s, Scenario::kCircle, SelectionMethod::kFast, Threads::kOne); }
+void BM_HrvoStepParallel(benchmark::State& s) { runSteps(s, Scenario::kCircle, SelectionMethod::kFast, Threads::kAllCores); }
+void BM_HrvoDense(benchmark::State& s) { runSteps(s, Scenario::kLattice, SelectionMethod::kFast, Threads::kOne); }
+// Baselines for the ratios: the same steps with the reference candidate search (every candidate
+// built and stored, sorted by distance, tested in order), as public HRVO implementations choose.
+void BM_HrvoStepExhaustive(benchmark::State& s) { runSteps(s, Scenario::kCircle, SelectionMethod::kExhaustive, Threads::kOne); }
+void BM_HrvoDenseExhaustive(benchmark::State& s) { runSteps(s, Scenario::kLattice, SelectionMethod::kExhaustive, Threads::kOne); }
 
 // The counterfactual query as goal inference will use it: one agent in a converging circle
 // crowd, G goals, neighbourhood shared by all goals.
