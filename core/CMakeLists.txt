@@ -5,6 +5,11 @@ add_library(intent_core
   motion/velocity_selection.cpp
   motion/hrvo_decision.cpp
   motion/hrvo_simulator.cpp
+  inference/goal_set.cpp
+  inference/goal_discovery.cpp
+  inference/motion_fit.cpp
+  inference/goal_inference.cpp
+  inference/prediction.cpp
   sim/scenarios.cpp
   sim/run_summary.cpp
 )

@@ -10,6 +10,9 @@ add_executable(intent_core_tests
   core/motion/test_counterfactual.cpp
   core/motion/test_walls.cpp
   core/sim/test_scenarios.cpp
+  core/inference/test_goal_set.cpp
+  core/inference/test_motion_fit.cpp
+  core/inference/test_goal_inference.cpp
 )
 target_link_libraries(intent_core_tests PRIVATE intent_core GTest::gtest_main intent_warnings)
 gtest_discover_tests(intent_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,210 @@
+#include "inference/goal_inference.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <unordered_set>
+
+#include "motion/hrvo_simulator.h"
+#include "motion/world_view.h"
+
+namespace intent::inference {
+
+namespace {
+
+// log N(x; mean, cov) for a 2-d Gaussian.
+double logGaussian(Vec2 x, Vec2 mean, const Covariance2& cov) {
+  const double det_cov = cov.xx * cov.yy - cov.xy * cov.xy;
+  const Vec2 d = x - mean;
+  // d^T cov^-1 d with the 2x2 inverse written out.
+  const double mahalanobis = (cov.yy * d.x * d.x - 2.0 * cov.xy * d.x * d.y + cov.xx * d.y * d.y) / det_cov;
+  return -std::log(2.0 * std::numbers::pi) - 0.5 * std::log(det_cov) - 0.5 * mahalanobis;
+}
+
+bool finite(Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
+
+}  // namespace
+
+GoalInference::GoalInference(std::vector<Goal> goals, InferenceParams params)
+    : goals_(std::move(goals)), params_(std::move(params)) {
+  if (goals_.empty()) throw std::invalid_argument("GoalInference needs at least one goal");
+  validateGoals(goals_);
+  if (!(params_.goal_switch_rate_per_s >= 0.0))
+    throw std::invalid_argument("InferenceParams.goal_switch_rate_per_s must be >= 0");
+  if (!(params_.fixed_velocity_sigma_mps > 0.0))
+    throw std::invalid_argument("InferenceParams.fixed_velocity_sigma_mps must be > 0");
+  if (!(params_.max_log_posterior_gap > 0.0) || params_.max_log_posterior_gap > 700.0)
+    throw std::invalid_argument("InferenceParams.max_log_posterior_gap must be in (0, 700]");
+  if (!(params_.fit.velocity_sigma_floor_mps > 0.0))
+    throw std::invalid_argument("InferenceParams.fit.velocity_sigma_floor_mps must be > 0");
+  for (const Goal& g : goals_) goal_positions_.push_back(g.position);
+}
+
+const AgentBelief* GoalInference::belief(std::uint64_t id) const {
+  const auto it = belief_index_.find(id);
+  return it == belief_index_.end() ? nullptr : &beliefs_[it->second];
+}
+
+void GoalInference::validate(double stamp_s, std::span<const ObservedAgent> agents) const {
+  if (!std::isfinite(stamp_s)) throw std::invalid_argument("update: stamp is not finite");
+  if (started_ && !(stamp_s > last_stamp_))
+    throw std::invalid_argument("update: stamp " + std::to_string(stamp_s) +
+                                " s does not follow the last one, " + std::to_string(last_stamp_) + " s");
+  std::unordered_set<std::uint64_t> seen;
+  for (const ObservedAgent& a : agents) {
+    if (!seen.insert(a.id).second)
+      throw std::invalid_argument("update: agent id " + std::to_string(a.id) + " appears twice");
+    if (!finite(a.position) || !finite(a.velocity))
+      throw std::invalid_argument("update: agent " + std::to_string(a.id) + " has a non-finite position or velocity");
+  }
+}
+
+motion::AgentState GoalInference::modelState(Vec2 position, Vec2 velocity, const FittedMotion& fit) const {
+  motion::AgentParams p = params_.agent;
+  p.preferred_speed_mps = fit.preferred_speed_mps;
+  p.max_speed_mps = fit.max_speed_mps;
+  p.max_acceleration_mps2 = fit.max_acceleration_mps2;
+  return {position, velocity, position, p};
+}
+
+bool GoalInference::insideAnyGoal(Vec2 p) const {
+  for (const Goal& g : goals_)
+    if (normSq(p - g.position) <= g.radius_m * g.radius_m) return true;
+  return false;
+}
+
+void GoalInference::expectedVelocities(const Snapshot& previous, std::size_t k,
+                                       const ObservedAgent& now, double dt,
+                                       std::vector<Vec2>& out) {
+  out.resize(goals_.size());
+  const motion::AgentState& self = previous.agents[k];
+  if (params_.model == VelocityModel::kConstantVelocity) {
+    const double speed = norm(now.velocity);
+    for (std::size_t g = 0; g < goals_.size(); ++g)
+      out[g] = normalized(goal_positions_[g] - self.position) * speed;
+    return;
+  }
+  if (params_.method == CounterfactualMethod::kSharedNeighbourhood) {
+    const motion::WorldView world{previous.agents, previous.preferred, {}, &previous.tree, dt};
+    decisions_.resize(goals_.size());
+    motion::decideForGoals(world, k, goal_positions_, decisions_, scratch_);
+    for (std::size_t g = 0; g < goals_.size(); ++g) out[g] = decisions_[g].velocity;
+    return;
+  }
+  // The paper's literal algorithm: a copy of the whole crowd per goal, stepped once. Everyone
+  // else heads where they were going (a goal far along their velocity, at their speed), so
+  // their preferred velocity is their observed one, as in the shared path.
+  for (std::size_t g = 0; g < goals_.size(); ++g) {
+    motion::HrvoSimulator copy({dt});
+    for (std::size_t i = 0; i < previous.agents.size(); ++i) {
+      motion::AgentState a = previous.agents[i];
+      if (i == k) {
+        a.goal = goal_positions_[g];
+      } else {
+        a.goal = a.position + previous.preferred[i] * 1e3;
+        a.params.preferred_speed_mps = norm(previous.preferred[i]);
+      }
+      copy.addAgent(a);
+    }
+    copy.step();
+    out[g] = copy.agent(k).velocity;
+  }
+}
+
+void GoalInference::updatePosterior(Track& track, std::span<const Vec2> expected, Vec2 observed,
+                                    const FittedMotion& fit, double dt_s) const {
+  const std::size_t n = goals_.size();
+  const double log_uniform = -std::log(static_cast<double>(n));
+  std::vector<double>& lp = track.log_posterior;
+  // Goal switching: mix the last posterior with the uniform distribution.
+  const double eps = 1.0 - std::exp(-params_.goal_switch_rate_per_s * dt_s);
+  if (eps > 0.0) {
+    for (std::size_t g = 0; g < n; ++g)
+      lp[g] = std::log((1.0 - eps) * std::exp(lp[g]) + eps * std::exp(log_uniform));
+  }
+  const double sigma = params_.fixed_velocity_sigma_mps;
+  const Covariance2 cov = params_.fit_velocity_noise ? fit.velocity_noise
+                                                     : Covariance2{sigma * sigma, 0.0, sigma * sigma};
+  for (std::size_t g = 0; g < n; ++g) lp[g] += logGaussian(observed, expected[g], cov);
+  // Normalise (log-sum-exp), then hold every goal within the gap of the best.
+  const double best = *std::max_element(lp.begin(), lp.end());
+  double sum = 0.0;
+  for (double v : lp) sum += std::exp(v - best);
+  const double log_norm = best + std::log(sum);
+  const double floor = best - log_norm - params_.max_log_posterior_gap;
+  for (double& v : lp) v = std::max(v - log_norm, floor);
+}
+
+void GoalInference::update(double stamp_s, std::span<const ObservedAgent> agents) {
+  validate(stamp_s, agents);
+  const double dt = started_ ? stamp_s - last_stamp_ : 0.0;
+  const std::size_t n = goals_.size();
+  const double log_uniform = -std::log(static_cast<double>(n));
+
+  std::unordered_map<std::uint64_t, Track> tracks;
+  std::vector<AgentBelief> beliefs;
+  beliefs.reserve(agents.size());
+  Snapshot next;
+  for (const ObservedAgent& a : agents) {
+    auto old = tracks_.find(a.id);
+    Track track = old != tracks_.end() ? std::move(old->second) : Track{MotionFit(params_.fit), {}, false, 0};
+    const bool seen_before = !track.log_posterior.empty();
+    const FittedMotion fit = track.fit.estimate();  // as of the previous stamp
+    AgentBelief b;
+    b.id = a.id;
+    if (!seen_before) {
+      track.log_posterior.assign(n, log_uniform);
+      track.inside_goal = insideAnyGoal(a.position);
+    } else {
+      const std::size_t k = snapshot_.index.at(a.id);
+      expectedVelocities(snapshot_, k, a, dt, b.expected_velocities);
+      updatePosterior(track, b.expected_velocities, a.velocity, fit, dt);
+      ++track.updates;
+      const bool inside = insideAnyGoal(a.position);
+      if (params_.reset_on_reaching_goal && inside && !track.inside_goal) {
+        track.log_posterior.assign(n, log_uniform);
+        track.updates = 0;
+      }
+      track.inside_goal = inside;
+    }
+    track.fit.add(stamp_s, a.velocity);
+    b.motion = track.fit.estimate();
+    b.updates = track.updates;
+
+    const double best = *std::max_element(track.log_posterior.begin(), track.log_posterior.end());
+    double sum = 0.0;
+    b.posterior.resize(n);
+    for (std::size_t g = 0; g < n; ++g) sum += (b.posterior[g] = std::exp(track.log_posterior[g] - best));
+    for (double& p : b.posterior) p /= sum;
+    b.most_likely = static_cast<std::size_t>(
+        std::max_element(b.posterior.begin(), b.posterior.end()) - b.posterior.begin());
+    b.expected_time_to_goal_s =
+        norm(goal_positions_[b.most_likely] - a.position) / std::max(b.motion.preferred_speed_mps, 1e-3);
+
+    next.index.emplace(a.id, next.ids.size());
+    next.ids.push_back(a.id);
+    motion::AgentState state = modelState(a.position, a.velocity, b.motion);
+    state.goal = goal_positions_[b.most_likely];
+    next.agents.push_back(state);
+    next.preferred.push_back(a.velocity);
+    tracks.emplace(a.id, std::move(track));
+    beliefs.push_back(std::move(b));
+  }
+  std::vector<Vec2> positions;
+  motion::positionsOf(next.agents, positions);
+  next.tree = motion::KdTree(positions);
+
+  // Commit only now: a throw above leaves the previous state intact.
+  tracks_ = std::move(tracks);
+  snapshot_ = std::move(next);
+  beliefs_ = std::move(beliefs);
+  belief_index_.clear();
+  for (std::size_t i = 0; i < beliefs_.size(); ++i) belief_index_.emplace(beliefs_[i].id, i);
+  last_stamp_ = stamp_s;
+  started_ = true;
+}
+
+}  // namespace intent::inference

@@ -1,0 +1,139 @@
+#pragma once
+// Counterfactual goal inference (Bordallo et al., IROS 2015, Algorithm 1): for every observed
+// agent, a posterior over candidate goals, updated at each stamp from how well "the velocity it
+// would have chosen if g were its goal" explains the velocity it did choose.
+//
+//   GoalInference inference(goals, params);
+//   inference.update(stamp_s, agents);          // everyone observed at this stamp
+//   const AgentBelief* b = inference.belief(id); // posterior, most likely goal, ...
+//
+// Per update and agent j seen at the previous stamp too:
+//   v_jg   = the motion model's velocity for j with goal g, from the previous stamp's state,
+//            everyone else as observed then (HRVO: one shared neighbourhood for all goals);
+//   L_g    = N(v_j observed; v_jg, Sigma_j), Sigma_j fitted from j's track (floored);
+//   prior  = (1 - eps) * last posterior + eps / G, eps = 1 - exp(-switch_rate * dt);
+//   post   ∝ prior * L_g, in log space.
+// New agents start uniform; entering a goal's radius starts the posterior over.
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <unordered_map>
+#include <vector>
+
+#include "inference/goal_set.h"
+#include "inference/motion_fit.h"
+#include "motion/agent.h"
+#include "motion/hrvo_decision.h"
+
+namespace intent::inference {
+
+enum class VelocityModel {
+  kCounterfactualHrvo,  // the paper's method
+  kConstantVelocity,    // straight toward each goal at the agent's current speed, nobody else
+};
+
+enum class CounterfactualMethod {
+  kSharedNeighbourhood,  // build j's obstacles once, test every goal against them (default)
+  kCopySimulation,       // the paper's literal algorithm: copy the crowd and step it per (j, g)
+};
+
+struct InferenceParams {
+  VelocityModel model = VelocityModel::kCounterfactualHrvo;
+  CounterfactualMethod method = CounterfactualMethod::kSharedNeighbourhood;
+  // Hazard rate of a change of mind, per second. 0 reproduces the paper's plain recursion,
+  // which can never return to a goal it has ruled out.
+  double goal_switch_rate_per_s = 0.1;
+  // false: every agent's likelihood uses fixed_velocity_sigma_mps per axis (the paper's 0.5).
+  bool fit_velocity_noise = true;
+  double fixed_velocity_sigma_mps = 0.5;
+  MotionFitParams fit;
+  // Fields the track does not determine (radius, neighbour distance and count, uncertainty
+  // offset); speed and acceleration limits come from each agent's fit.
+  motion::AgentParams agent = [] {
+    motion::AgentParams p;
+    p.radius_m = 0.25;
+    p.neighbour_distance_m = 10.0;
+    p.max_neighbours = 10;
+    return p;
+  }();
+  bool reset_on_reaching_goal = true;
+  // A goal's log posterior is held at most this many nats below the best goal's, so no
+  // posterior is ever exactly 0 in double precision (e^-700 ≈ 1e-304).
+  double max_log_posterior_gap = 700.0;
+};
+
+struct ObservedAgent {
+  std::uint64_t id;
+  Vec2 position;  // m
+  Vec2 velocity;  // m/s
+};
+
+struct AgentBelief {
+  std::uint64_t id = 0;
+  std::vector<double> posterior;           // over goals(), sums to 1, every entry > 0
+  std::size_t most_likely = 0;             // index into goals()
+  double expected_time_to_goal_s = 0.0;    // to the most likely goal at the fitted speed
+  std::size_t updates = 0;                 // likelihood updates since the (re)start
+  FittedMotion motion{};                   // fitted from the track so far
+  std::vector<Vec2> expected_velocities;   // v_jg of the last update (empty on the first)
+};
+
+class GoalInference {
+ public:
+  // Throws std::invalid_argument for an empty or invalid goal set or bad parameters.
+  GoalInference(std::vector<Goal> goals, InferenceParams params = {});
+
+  // Everyone observed at stamp_s. Stamps must increase; ids must be unique and values finite
+  // (std::invalid_argument otherwise, and the state is left as it was). Agents missing from
+  // this update are forgotten.
+  void update(double stamp_s, std::span<const ObservedAgent> agents);
+
+  std::span<const Goal> goals() const { return goals_; }
+  const InferenceParams& params() const { return params_; }
+  // nullptr for an agent not in the last update.
+  const AgentBelief* belief(std::uint64_t id) const;
+  // In the order of the last update's agents.
+  std::span<const AgentBelief> beliefs() const { return beliefs_; }
+  // The last update's agents as the motion model sees them (fitted parameters, most likely
+  // goals): the start state for predictions.
+  std::span<const motion::AgentState> modelAgents() const { return snapshot_.agents; }
+  double lastStamp() const { return last_stamp_; }
+
+ private:
+  struct Track {
+    MotionFit fit;
+    std::vector<double> log_posterior;
+    bool inside_goal = false;
+    std::size_t updates = 0;
+  };
+  struct Snapshot {
+    std::vector<std::uint64_t> ids;
+    std::vector<motion::AgentState> agents;  // params from each agent's fit
+    std::vector<Vec2> preferred;             // observed velocities
+    std::unordered_map<std::uint64_t, std::size_t> index;
+    motion::KdTree tree;                     // over agents' positions
+  };
+
+  void validate(double stamp_s, std::span<const ObservedAgent> agents) const;
+  void expectedVelocities(const Snapshot& previous, std::size_t k, const ObservedAgent& now,
+                          double dt_s, std::vector<Vec2>& out);
+  void updatePosterior(Track& track, std::span<const Vec2> expected, Vec2 observed,
+                       const FittedMotion& fit, double dt_s) const;
+  bool insideAnyGoal(Vec2 p) const;
+  motion::AgentState modelState(Vec2 position, Vec2 velocity, const FittedMotion& fit) const;
+
+  std::vector<Goal> goals_;
+  std::vector<Vec2> goal_positions_;
+  InferenceParams params_;
+  double last_stamp_ = 0.0;
+  bool started_ = false;
+  std::unordered_map<std::uint64_t, Track> tracks_;
+  Snapshot snapshot_;
+  std::vector<AgentBelief> beliefs_;
+  std::unordered_map<std::uint64_t, std::size_t> belief_index_;
+  motion::DecisionScratch scratch_;
+  std::vector<motion::Decision> decisions_;
+};
+
+}  // namespace intent::inference
