@@ -10,6 +10,7 @@ add_library(intent_core
   inference/motion_fit.cpp
   inference/goal_inference.cpp
   inference/prediction.cpp
+  eval/goal_evaluation.cpp
   sim/scenarios.cpp
   sim/run_summary.cpp
 )

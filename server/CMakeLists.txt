@@ -3,3 +3,8 @@ find_package(Threads REQUIRED)
 add_library(intent_runtime runtime/thread_pool.cpp)
 target_include_directories(intent_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(intent_runtime PUBLIC intent_core Threads::Threads PRIVATE intent_warnings)
+
+# Readers for third-party data files (trajectories, goals); errors name file and line.
+add_library(intent_data data/trajectories.cpp)
+target_include_directories(intent_data PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(intent_data PUBLIC intent_core PRIVATE intent_warnings)

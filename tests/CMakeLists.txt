@@ -13,6 +13,7 @@ add_executable(intent_core_tests
   core/inference/test_goal_set.cpp
   core/inference/test_motion_fit.cpp
   core/inference/test_goal_inference.cpp
+  core/eval/test_goal_evaluation.cpp
 )
 target_link_libraries(intent_core_tests PRIVATE intent_core GTest::gtest_main intent_warnings)
 gtest_discover_tests(intent_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
@@ -35,6 +36,25 @@ if(NOT INTENT_CORE_TESTS_ONLY)
            COMMAND sh -c "$<TARGET_FILE:intent-sim> --scenario circle --agents -3; test $? -eq 2")
   set_tests_properties(cli.sim_bad_arguments_exit_2 cli.sim_missing_scenario_exit_2
                        cli.sim_bad_count_exit_2 PROPERTIES LABELS cli)
+
+  add_executable(intent_data_tests data/test_trajectories.cpp)
+  target_link_libraries(intent_data_tests PRIVATE intent_data GTest::gtest_main intent_warnings)
+  gtest_discover_tests(intent_data_tests PROPERTIES LABELS data DISCOVERY_TIMEOUT 60)
+
+  # Evaluations on the real third-party data, read in place. Skipped (exit 77) with a message
+  # where the data is not there.
+  set(INTENT_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Third-party data sets (shared/data)")
+  add_test(NAME eval.goals_eth_ucy
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/eval_goals_eth_ucy.sh $<TARGET_FILE:intent-eval> ${INTENT_DATA_DIR})
+  set_tests_properties(eval.goals_eth_ucy PROPERTIES LABELS "eval;data" SKIP_RETURN_CODE 77 TIMEOUT 120)
+  add_test(NAME cli.eval_bad_arguments_exit_2
+           COMMAND sh -c "$<TARGET_FILE:intent-eval> goals --data /nonexistent --discover-goals; test $? -eq 2")
+  add_test(NAME cli.eval_bad_file_names_file_and_line
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/eval_bad_file.sh $<TARGET_FILE:intent-eval>)
+  add_test(NAME cli.eval_csv_trajectories_with_goals
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/eval_goals_csv.sh $<TARGET_FILE:intent-eval>)
+  set_tests_properties(cli.eval_bad_arguments_exit_2 cli.eval_bad_file_names_file_and_line
+                       cli.eval_csv_trajectories_with_goals PROPERTIES LABELS cli)
 
   add_subdirectory(bench)
 endif()

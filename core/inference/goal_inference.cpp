@@ -38,6 +38,8 @@ GoalInference::GoalInference(std::vector<Goal> goals, InferenceParams params)
     throw std::invalid_argument("InferenceParams.fixed_velocity_sigma_mps must be > 0");
   if (!(params_.max_log_posterior_gap > 0.0) || params_.max_log_posterior_gap > 700.0)
     throw std::invalid_argument("InferenceParams.max_log_posterior_gap must be in (0, 700]");
+  if (!(params_.forget_after_s >= 0.0))
+    throw std::invalid_argument("InferenceParams.forget_after_s must be >= 0");
   if (!(params_.fit.velocity_sigma_floor_mps > 0.0))
     throw std::invalid_argument("InferenceParams.fit.velocity_sigma_floor_mps must be > 0");
   for (const Goal& g : goals_) goal_positions_.push_back(g.position);
@@ -150,15 +152,18 @@ void GoalInference::update(double stamp_s, std::span<const ObservedAgent> agents
   Snapshot next;
   for (const ObservedAgent& a : agents) {
     auto old = tracks_.find(a.id);
-    Track track = old != tracks_.end() ? std::move(old->second) : Track{MotionFit(params_.fit), {}, false, 0};
+    Track track = old != tracks_.end() ? std::move(old->second) : Track{MotionFit(params_.fit), {}, false, 0, 0.0};
+    if (old != tracks_.end()) tracks_.erase(old);
     const bool seen_before = !track.log_posterior.empty();
+    // The counterfactual needs this agent's state at the previous stamp.
+    const bool in_last_update = seen_before && snapshot_.index.count(a.id) > 0;
     const FittedMotion fit = track.fit.estimate();  // as of the previous stamp
     AgentBelief b;
     b.id = a.id;
     if (!seen_before) {
       track.log_posterior.assign(n, log_uniform);
       track.inside_goal = insideAnyGoal(a.position);
-    } else {
+    } else if (in_last_update) {
       const std::size_t k = snapshot_.index.at(a.id);
       expectedVelocities(snapshot_, k, a, dt, b.expected_velocities);
       updatePosterior(track, b.expected_velocities, a.velocity, fit, dt);
@@ -171,6 +176,7 @@ void GoalInference::update(double stamp_s, std::span<const ObservedAgent> agents
       track.inside_goal = inside;
     }
     track.fit.add(stamp_s, a.velocity);
+    track.last_seen_s = stamp_s;
     b.motion = track.fit.estimate();
     b.updates = track.updates;
 
@@ -193,6 +199,9 @@ void GoalInference::update(double stamp_s, std::span<const ObservedAgent> agents
     tracks.emplace(a.id, std::move(track));
     beliefs.push_back(std::move(b));
   }
+  // Absent agents are kept for a while; tracks_ now holds only those not seen in this update.
+  for (auto& [id, track] : tracks_)
+    if (stamp_s - track.last_seen_s <= params_.forget_after_s) tracks.emplace(id, std::move(track));
   std::vector<Vec2> positions;
   motion::positionsOf(next.agents, positions);
   next.tree = motion::KdTree(positions);

@@ -58,6 +58,9 @@ struct InferenceParams {
     return p;
   }();
   bool reset_on_reaching_goal = true;
+  // An agent missing from updates keeps its posterior and fit this long; back within it, it
+  // resumes (its first update back only re-anchors its state), later it starts over.
+  double forget_after_s = 2.0;
   // A goal's log posterior is held at most this many nats below the best goal's, so no
   // posterior is ever exactly 0 in double precision (e^-700 ≈ 1e-304).
   double max_log_posterior_gap = 700.0;
@@ -86,7 +89,7 @@ class GoalInference {
 
   // Everyone observed at stamp_s. Stamps must increase; ids must be unique and values finite
   // (std::invalid_argument otherwise, and the state is left as it was). Agents missing from
-  // this update are forgotten.
+  // updates for longer than params.forget_after_s are forgotten.
   void update(double stamp_s, std::span<const ObservedAgent> agents);
 
   std::span<const Goal> goals() const { return goals_; }
@@ -106,6 +109,7 @@ class GoalInference {
     std::vector<double> log_posterior;
     bool inside_goal = false;
     std::size_t updates = 0;
+    double last_seen_s = 0.0;
   };
   struct Snapshot {
     std::vector<std::uint64_t> ids;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <random>
@@ -34,7 +35,9 @@ motion::AgentParams personParams(const InferenceParams& ip) {
   return p;
 }
 
-double angleBetween(Vec2 a, Vec2 b) { return std::acos(dot(normalized(a), normalized(b))); }
+double angleBetween(Vec2 a, Vec2 b) {
+  return std::acos(std::clamp(dot(normalized(a), normalized(b)), -1.0, 1.0));
+}
 
 TEST(GoalInference, ThePapersFaceToFaceExample) {
   // Agents 1 and 2 walk between goals 1 and 2, head on, 3 m apart. To evade, agent 1 veers so
@@ -131,12 +134,13 @@ TEST(GoalInference, APersonWhoChangesTheirMindIsFollowedWithGoalSwitching) {
 TEST(GoalInference, ThePlainRecursionCannotFollowAChangeOfMind) {
   // With eps = 0, a minute of evidence for goal 0 push goal 1 down to the floor, 700
   // nats behind (where the paper's linear-space recursion would hold exactly 0 forever). One
-  // update regains at most |v_g0 - v_g1|^2 / (2 sigma^2) <= (2 a dt)^2 / (2 * 0.1^2) = 8 nats
-  // (a = 2 m/s^2, dt = 0.1 s, sigma >= 0.1 m/s), so catching up takes at least 88 updates:
-  // nothing in the next five seconds can do it.
+  // update regains at most |v_g0 - v_g1|^2 / (2 sigma^2) <= (2 a dt)^2 / (2 * 0.1^2) = 32 nats
+  // (a = 4 m/s^2, dt = 0.1 s, sigma >= 0.1 m/s), so catching up takes at least 22 updates:
+  // nothing in the next two seconds can do it, whatever the person does. With goal switching
+  // the same person is followed within a second or two (the test above).
   const auto after = changeOfMind(0.0);
   EXPECT_LT(after.front(), 1e-250);
-  for (std::size_t i = 1; i < after.size(); ++i) EXPECT_LT(after[i], 0.5) << i;
+  for (std::size_t i = 1; i <= 20; ++i) EXPECT_LT(after[i], 0.5) << i;
 }
 
 TEST(GoalInference, ThousandGoalsThousandAgentsStayFiniteAndNormalised) {
@@ -221,6 +225,23 @@ TEST(GoalInference, BadInputIsRejectedAndLosesNothing) {
   EXPECT_NO_THROW(inference.update(1.1, ok));
   EXPECT_EQ(inference.belief(1)->updates, 1u);
   EXPECT_THROW(GoalInference({}, {}), std::invalid_argument);
+}
+
+TEST(GoalInference, AShortAbsenceKeepsTheBeliefALongOneForgetsIt) {
+  GoalInference inference(goalsAt({{10, 0}, {-10, 0}}), {});
+  std::vector<ObservedAgent> walker{{1, {0, 0}, {1.3, 0}}};
+  const std::vector<ObservedAgent> other{{2, {0, 9}, {0, 0}}};
+  double t = 0;
+  for (int s = 0; s < 10; ++s, walker[0].position.x += 0.13) inference.update(t += 0.1, walker);
+  const double before = inference.belief(1)->posterior[0];
+  EXPECT_GT(before, 0.9);
+  inference.update(t += 0.5, other);  // the walker is missed for a moment
+  EXPECT_EQ(inference.belief(1), nullptr);
+  inference.update(t += 0.1, walker);
+  EXPECT_DOUBLE_EQ(inference.belief(1)->posterior[0], before);  // kept, re-anchored
+  inference.update(t += 3.0, other);
+  inference.update(t += 0.1, walker);
+  EXPECT_DOUBLE_EQ(inference.belief(1)->posterior[0], 0.5);  // gone too long: starts over
 }
 
 TEST(Prediction, RollsEveryoneTowardTheirMostLikelyGoal) {

@@ -1,0 +1,34 @@
+#pragma once
+// Pedestrian trajectory data sets, read into one shape: positions of ids at stamps.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "eval/trajectory.h"
+#include "inference/goal_set.h"
+
+namespace intent::data {
+
+using eval::TrajectorySample;
+
+// Samples sorted by (t_s, id); no id twice at one stamp.
+struct TrajectorySet {
+  std::string source;  // path it came from
+  std::vector<TrajectorySample> samples;
+};
+
+// ETH/UCY obsmat.txt: whitespace columns [frame id x z y vx vz vy], metres. Frames are turned
+// into seconds with seconds_per_frame (ETH seq_eth: 0.4 s per 6 frames; the others: per 10).
+TrajectorySet readObsmat(const std::string& path, double seconds_per_frame);
+
+// CSV "t,id,x,y" (seconds, integer id, metres); an optional header line is skipped.
+TrajectorySet readTrajectoriesCsv(const std::string& path);
+
+// ETH/UCY destinations.txt: one "x y" per line, metres. Goals get ids 0.. and radius_m.
+std::vector<inference::Goal> readDestinations(const std::string& path, double radius_m);
+
+// CSV "id,x,y,radius" (metres); optional header.
+std::vector<inference::Goal> readGoalsCsv(const std::string& path);
+
+}  // namespace intent::data

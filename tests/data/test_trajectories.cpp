@@ -1,0 +1,85 @@
+#include "data/trajectories.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "data/data_file_error.h"
+
+namespace intent::data {
+namespace {
+
+class TempFile {
+ public:
+  explicit TempFile(const std::string& text) {
+    path_ = (std::filesystem::temp_directory_path() /
+             ("intent_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+              std::to_string(counter_++) + ".txt")).string();
+    std::ofstream(path_) << text;
+  }
+  ~TempFile() { std::filesystem::remove(path_); }
+  const std::string& path() const { return path_; }
+
+ private:
+  static inline int counter_ = 0;
+  std::string path_;
+};
+
+TEST(Obsmat, ReadsFramesAsSecondsAndSortsByTimeThenId) {
+  TempFile f("  12 2 1.0 0 2.0 0 0 0\n 6 1 3.0 0 4.0 0 0 0\n\n 12 1 3.5 0 4.5 0 0 0\n");
+  const TrajectorySet set = readObsmat(f.path(), 0.4 / 6.0);
+  ASSERT_EQ(set.samples.size(), 3u);
+  EXPECT_DOUBLE_EQ(set.samples[0].t_s, 0.4);
+  EXPECT_EQ(set.samples[1].id, 1u);
+  EXPECT_DOUBLE_EQ(set.samples[1].t_s, 0.8);
+  EXPECT_EQ(set.samples[2].position, (Vec2{1.0, 2.0}));  // x is column 3, y column 5
+}
+
+TEST(Obsmat, ABadLineIsReportedWithFileAndLine) {
+  TempFile f("6 1 3.0 0 4.0 0 0 0\n12 1 3.5 0 4.5 0 0\n");
+  try {
+    readObsmat(f.path(), 0.1);
+    FAIL() << "accepted a short line";
+  } catch (const DataFileError& e) {
+    EXPECT_EQ(e.line(), 2u);
+    EXPECT_NE(std::string(e.what()).find(f.path() + ":2:"), std::string::npos) << e.what();
+  }
+  TempFile nan("6 1 nan 0 4.0 0 0 0\n");
+  EXPECT_THROW(readObsmat(nan.path(), 0.1), DataFileError);
+  EXPECT_THROW(readObsmat("/nonexistent/obsmat.txt", 0.1), DataFileError);
+}
+
+TEST(TrajectoriesCsv, SkipsAHeaderAndRejectsDuplicates) {
+  TempFile ok("t,id,x,y\n0.0,1,0,0\n0.4,1,0.5,0\n");
+  EXPECT_EQ(readTrajectoriesCsv(ok.path()).samples.size(), 2u);
+  TempFile dup("0.0,1,0,0\n0.0,1,0.5,0\n");
+  EXPECT_THROW(readTrajectoriesCsv(dup.path()), DataFileError);
+  TempFile bad_id("0.0,1.5,0,0\n");
+  EXPECT_THROW(readTrajectoriesCsv(bad_id.path()), DataFileError);
+}
+
+TEST(GoalsCsv, ReadsGoalsAndNamesTheBadLine) {
+  TempFile ok("id,x,y,radius\n3,1,2,0.5\n7,-1,-2,1\n");
+  const auto goals = readGoalsCsv(ok.path());
+  ASSERT_EQ(goals.size(), 2u);
+  EXPECT_EQ(goals[1].id, 7);
+  EXPECT_DOUBLE_EQ(goals[0].radius_m, 0.5);
+  TempFile bad("3,1,2,0.5\n4,1,2,-1\n");
+  try {
+    readGoalsCsv(bad.path());
+    FAIL();
+  } catch (const DataFileError& e) {
+    EXPECT_EQ(e.line(), 2u);
+  }
+}
+
+TEST(Destinations, ReadsPoints) {
+  TempFile f("  -2.0e+01   5.8566027e+00\n   1.5107171e+01   5.5659299e+00\n");
+  const auto goals = readDestinations(f.path(), 1.0);
+  ASSERT_EQ(goals.size(), 2u);
+  EXPECT_DOUBLE_EQ(goals[0].position.x, -20.0);
+}
+
+}  // namespace
+}  // namespace intent::data
