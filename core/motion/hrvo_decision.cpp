@@ -1,5 +1,6 @@
 #include "motion/hrvo_decision.h"
 
+#include <algorithm>
 #include <cassert>
 
 namespace intent::motion {
@@ -36,6 +37,11 @@ void gatherNeighbourhood(const WorldView& world, std::size_t agent, std::vector<
   }
 }
 
+Decision limitAcceleration(const AgentState& self, const SelectionResult& chosen, double dt_s) {
+  const Vec2 change = clampedLength(chosen.velocity - self.velocity, self.params.max_acceleration_mps2 * dt_s);
+  return {self.velocity + change, chosen.valid};
+}
+
 Decision chooseVelocity(const AgentState& self, const Neighbourhood& neighbourhood,
                         Vec2 preferred_velocity, double dt_s, DecisionScratch& scratch,
                         SelectionMethod method) {
@@ -55,9 +61,7 @@ Decision chooseVelocity(const AgentState& self, const Neighbourhood& neighbourho
       chosen = selectVelocityExhaustive(obstacles, preferred_velocity, max_speed, scratch.selection);
       break;
   }
-  const Vec2 change = clampedLength(chosen.velocity - self.velocity,
-                                    self.params.max_acceleration_mps2 * dt_s);
-  return {self.velocity + change, chosen.valid};
+  return limitAcceleration(self, chosen, dt_s);
 }
 
 Decision decide(const WorldView& world, std::size_t agent, DecisionScratch& scratch,
@@ -72,10 +76,56 @@ void decideForGoals(const WorldView& world, std::size_t agent, std::span<const V
   assert(out.size() == goals.size());
   gatherNeighbourhood(world, agent, scratch.hits, scratch.neighbourhood);
   const AgentState& self = world.agents[agent];
+  const auto& neighbours = scratch.neighbourhood.agents;
+  auto& preferred = scratch.goal_preferred;
+  preferred.resize(goals.size());
+  for (std::size_t g = 0; g < goals.size(); ++g)
+    preferred[g] = preferredVelocity(self.position, goals[g], self.params.preferred_speed_mps, world.dt_s);
+
+  if (method != SelectionMethod::kFast || neighbours.size() > 64) {
+    for (std::size_t g = 0; g < goals.size(); ++g)
+      out[g] = chooseVelocity(self, scratch.neighbourhood, preferred[g], world.dt_s, scratch, method);
+    return;
+  }
+  // Which apex each neighbour's obstacle takes for each goal: goals with the same pattern see
+  // the same obstacles.
+  auto& signature = scratch.goal_signature;
+  signature.resize(goals.size());
   for (std::size_t g = 0; g < goals.size(); ++g) {
-    const Vec2 preferred =
-        preferredVelocity(self.position, goals[g], self.params.preferred_speed_mps, world.dt_s);
-    out[g] = chooseVelocity(self, scratch.neighbourhood, preferred, world.dt_s, scratch, method);
+    std::uint64_t bits = 0;
+    for (std::size_t k = 0; k < neighbours.size(); ++k)
+      if (neighbours[k].forPreferredVelocity(preferred[g]).apex == neighbours[k].apex_if_ccw) bits |= 1ull << k;
+    signature[g] = bits;
+  }
+  auto& order = scratch.goal_order;
+  order.resize(goals.size());
+  for (std::uint32_t g = 0; g < order.size(); ++g) order[g] = g;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::uint32_t a, std::uint32_t b) { return signature[a] < signature[b]; });
+  for (std::size_t begin = 0; begin < order.size();) {
+    std::size_t end = begin + 1;
+    while (end < order.size() && signature[order[end]] == signature[order[begin]]) ++end;
+    auto& obstacles = scratch.obstacles;
+    obstacles.clear();
+    for (const NeighbourObstacle& n : neighbours) obstacles.push_back(n.forPreferredVelocity(preferred[order[begin]]));
+    obstacles.insert(obstacles.end(), scratch.neighbourhood.walls.begin(), scratch.neighbourhood.walls.end());
+    // Preparing a shared selection (every fixed candidate built and tested) costs about as
+    // much as sixteen streaming searches (measured: BM_GoalInference/100/10 and /100/100).
+    constexpr std::size_t kMinSharedGroup = 16;
+    if (end - begin < kMinSharedGroup) {
+      for (std::size_t i = begin; i < end; ++i) {
+        const std::uint32_t g = order[i];
+        out[g] = limitAcceleration(self, selectVelocity(obstacles, preferred[g], self.params.max_speed_mps,
+                                                        scratch.selection), world.dt_s);
+      }
+    } else {
+      scratch.shared.prepare(obstacles, self.params.max_speed_mps);
+      for (std::size_t i = begin; i < end; ++i) {
+        const std::uint32_t g = order[i];
+        out[g] = limitAcceleration(self, scratch.shared.select(preferred[g]), world.dt_s);
+      }
+    }
+    begin = end;
   }
 }
 

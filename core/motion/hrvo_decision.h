@@ -10,6 +10,7 @@
 //   chooseVelocity:      pick the apexes for j's preferred velocity, select, limit acceleration.
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -30,6 +31,11 @@ struct DecisionScratch {
   Neighbourhood neighbourhood;
   std::vector<VelocityObstacle> obstacles;
   SelectionScratch selection;
+  // decideForGoals: goals grouped by which hybrid apex each neighbour takes for them.
+  std::vector<Vec2> goal_preferred;
+  std::vector<std::uint64_t> goal_signature;
+  std::vector<std::uint32_t> goal_order;
+  SharedSelection shared;
 };
 
 // Which candidate search chooseVelocity runs (velocity_selection.h). All give the same answer,
@@ -45,6 +51,9 @@ struct Decision {
 void gatherNeighbourhood(const WorldView& world, std::size_t agent, std::vector<NeighbourHit>& hits,
                          Neighbourhood& out);
 
+// The chosen velocity with the change since the last step shortened to max_acceleration * dt.
+Decision limitAcceleration(const AgentState& self, const SelectionResult& chosen, double dt_s);
+
 Decision chooseVelocity(const AgentState& self, const Neighbourhood& neighbourhood,
                         Vec2 preferred_velocity, double dt_s, DecisionScratch& scratch,
                         SelectionMethod method = SelectionMethod::kFast);
@@ -54,7 +63,9 @@ Decision decide(const WorldView& world, std::size_t agent, DecisionScratch& scra
                 SelectionMethod method = SelectionMethod::kFast);
 
 // The counterfactual query: for each goals[g], the velocity `agent` would take this step if that
-// were its goal, everyone else as in the view. out.size() must equal goals.size().
+// were its goal, everyone else as in the view. out.size() must equal goals.size(). Goals for
+// which every neighbour's obstacle takes the same hybrid apex share one set of obstacles and
+// one SharedSelection; the answers are bitwise those of deciding each goal alone.
 void decideForGoals(const WorldView& world, std::size_t agent, std::span<const Vec2> goals,
                     std::span<Decision> out, DecisionScratch& scratch,
                     SelectionMethod method = SelectionMethod::kFast);

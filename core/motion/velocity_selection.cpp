@@ -279,4 +279,62 @@ SelectionResult selectVelocity(std::span<const VelocityObstacle> obstacles, Vec2
   return leastPenetration(obstacles, preferred, scratch.candidates);
 }
 
+void SharedSelection::prepare(std::span<const VelocityObstacle> obstacles, double max_speed_mps) {
+  obstacles_ = obstacles;
+  max_speed_mps_ = max_speed_mps;
+  const double max_speed_sq = max_speed_mps * max_speed_mps;
+  // Validity does not depend on the preferred velocity either, so only the valid ones are kept.
+  fixed_.clear();
+  const auto keep_if_valid = [&](const VelocityCandidate& c) {
+    if (isValid(obstacles_, c)) fixed_.push_back(c);
+  };
+  const auto leg_count = static_cast<std::uint32_t>(2 * obstacles.size());
+  for (std::uint32_t leg = 0; leg < leg_count; ++leg)
+    circleCandidates(obstacles[leg / 2], leg, max_speed_sq, keep_if_valid);
+  SelectionScratch::Legs& legs = scratch_.legs;
+  legs.resize(leg_count);
+  for (std::uint32_t leg = 0; leg < leg_count; ++leg) {
+    const Vec2 dir = legDirection(obstacles[leg / 2], leg);
+    legs.apex_x[leg] = obstacles[leg / 2].apex.x;
+    legs.apex_y[leg] = obstacles[leg / 2].apex.y;
+    legs.dir_x[leg] = dir.x;
+    legs.dir_y[leg] = dir.y;
+  }
+  auto& row = scratch_.row;
+  row.resize(leg_count);
+  for (std::uint32_t a = 0; a < leg_count; ++a) {
+    // The same row arithmetic as selectVelocity, so the points are bitwise the same.
+    crossRays(legs.apex_x[a], legs.apex_y[a], legs.dir_x[a], legs.dir_y[a], &legs.apex_x[a + 1],
+              &legs.apex_y[a + 1], &legs.dir_x[a + 1], &legs.dir_y[a + 1], leg_count - (a + 1),
+              max_speed_sq, Vec2{}, &row.x[a + 1], &row.y[a + 1], &row.distance_sq[a + 1]);
+    for (std::uint32_t b = a + 1; b < leg_count; ++b) {
+      if ((a & 1u) == 0 && b == a + 1) {
+        crossingCandidate(obstacles, a, b, Vec2{}, max_speed_sq, keep_if_valid);  // the apex
+      } else if (row.distance_sq[b] != std::numeric_limits<double>::infinity()) {
+        keep_if_valid(VelocityCandidate{{row.x[b], row.y[b]}, a / 2, b / 2, candidateKey(a, b, 0)});
+      }
+    }
+  }
+}
+
+SelectionResult SharedSelection::select(Vec2 preferred) {
+  const VelocityCandidate first = preferredCandidate(preferred, max_speed_mps_);
+  if (isValid(obstacles_, first)) return {first.velocity, true};
+  const double max_speed_sq = max_speed_mps_ * max_speed_mps_;
+  Best best;
+  for (const VelocityCandidate& c : fixed_) {
+    const double d2 = normSq(c.velocity - preferred);
+    if (best.beats(d2, c.key)) best = {true, d2, c.key, c.velocity};
+  }
+  const auto legs = static_cast<std::uint32_t>(2 * obstacles_.size());
+  for (std::uint32_t leg = 0; leg < legs; ++leg)
+    projectionCandidate(obstacles_[leg / 2], leg, preferred, max_speed_sq, [&](const VelocityCandidate& c) {
+      const double d2 = normSq(c.velocity - preferred);
+      if (best.beats(d2, c.key) && isValid(obstacles_, c)) best = {true, d2, c.key, c.velocity};
+    });
+  if (best.found) return {best.velocity, true};
+  enumerateCandidates(obstacles_, preferred, max_speed_mps_, all_);
+  return leastPenetration(obstacles_, preferred, all_);
+}
+
 }  // namespace intent::motion

@@ -78,6 +78,24 @@ SelectionResult selectVelocityExhaustive(std::span<const VelocityObstacle> obsta
                                          Vec2 preferred, double max_speed_mps,
                                          SelectionScratch& scratch);
 
+// The selection for many preferred velocities against one set of obstacles (one agent, many
+// goals). Candidates (c) and (d), and whether they are valid, do not depend on the preferred
+// velocity: prepare() builds them once and keeps the valid ones; select() then only has to test
+// the preferred velocity and its projections. Bitwise the answer of selectVelocity. The
+// obstacles must stay alive and unchanged between prepare() and the last select().
+class SharedSelection {
+ public:
+  void prepare(std::span<const VelocityObstacle> obstacles, double max_speed_mps);
+  SelectionResult select(Vec2 preferred);
+
+ private:
+  std::span<const VelocityObstacle> obstacles_;
+  double max_speed_mps_ = 0.0;
+  std::vector<VelocityCandidate> fixed_;  // the valid circle crossings, leg crossings, apexes
+  std::vector<VelocityCandidate> all_;    // the fallback's full candidate list
+  SelectionScratch scratch_;
+};
+
 // All candidates (a)-(d), in key order of generation. Exposed for tests.
 void enumerateCandidates(std::span<const VelocityObstacle> obstacles, Vec2 preferred,
                          double max_speed_mps, std::vector<VelocityCandidate>& out);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <numeric>
 #include <random>
@@ -40,6 +41,30 @@ TEST(Counterfactual, EqualsAFullStepOfACopiedSimulationForEveryGoal) {
       const Vec2 stepped = copy.agent(agent).velocity;
       EXPECT_NEAR(answers[g].velocity.x, stepped.x, 1e-12) << "agent " << agent << " goal " << g;
       EXPECT_NEAR(answers[g].velocity.y, stepped.y, 1e-12) << "agent " << agent << " goal " << g;
+    }
+  }
+}
+
+TEST(Counterfactual, GoalsSharingObstaclesGetBitwiseTheAnswersOfDecidingEachAlone) {
+  const HrvoSimulator sim = crowdInMotion();
+  std::vector<Vec2> preferred, positions;
+  preferredVelocitiesTowardGoals(sim.agents(), sim.timeStep(), preferred);
+  positionsOf(sim.agents(), positions);
+  const KdTree index(positions);
+  const WorldView world{sim.agents(), preferred, sim.walls(), &index, sim.timeStep()};
+  std::vector<Vec2> goals;
+  for (int i = 0; i < 400; ++i) goals.push_back({30.0 * std::cos(0.05 * i), 30.0 * std::sin(0.05 * i) + 0.01 * i});
+  DecisionScratch together, alone;
+  std::vector<Decision> out(goals.size());
+  for (std::size_t agent = 0; agent < sim.agentCount(); ++agent) {
+    decideForGoals(world, agent, goals, out, together);
+    gatherNeighbourhood(world, agent, alone.hits, alone.neighbourhood);
+    for (std::size_t g = 0; g < goals.size(); ++g) {
+      const AgentState& self = sim.agent(agent);
+      const Vec2 pref = preferredVelocity(self.position, goals[g], self.params.preferred_speed_mps, world.dt_s);
+      const Decision d = chooseVelocity(self, alone.neighbourhood, pref, world.dt_s, alone);
+      ASSERT_EQ(out[g].velocity, d.velocity) << "agent " << agent << " goal " << g;
+      ASSERT_EQ(out[g].collision_free, d.collision_free);
     }
   }
 }

@@ -98,6 +98,27 @@ TEST(SelectVelocity, FastEqualsExhaustiveNearTies) {
   }
 }
 
+TEST(SharedSelection, GivesSelectVelocitysAnswerForEveryPreferredVelocity) {
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> pref(-2.5, 2.5);
+  SelectionScratch scratch;
+  SharedSelection shared;
+  int fallbacks = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const auto obstacles = randomObstacles(rng, static_cast<std::size_t>(trial % 12));
+    shared.prepare(obstacles, 2.0);
+    for (int g = 0; g < 20; ++g) {
+      const Vec2 preferred{pref(rng), pref(rng)};
+      const auto alone = selectVelocity(obstacles, preferred, 2.0, scratch);
+      const auto together = shared.select(preferred);
+      ASSERT_EQ(together.valid, alone.valid) << trial << "/" << g;
+      ASSERT_EQ(together.velocity, alone.velocity) << trial << "/" << g;
+      if (!alone.valid) ++fallbacks;
+    }
+  }
+  EXPECT_GT(fallbacks, 10);
+}
+
 TEST(SelectVelocity, IsTheNearestCollisionFreeVelocityInTheSpeedDisc) {
   // Against a dense grid of velocities: no collision-free grid point is noticeably nearer to
   // the preferred velocity than the answer, and the answer itself is collision free.
