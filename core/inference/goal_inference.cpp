@@ -43,6 +43,26 @@ GoalInference::GoalInference(std::vector<Goal> goals, InferenceParams params)
   if (!(params_.fit.velocity_sigma_floor_mps > 0.0))
     throw std::invalid_argument("InferenceParams.fit.velocity_sigma_floor_mps must be > 0");
   for (const Goal& g : goals_) goal_positions_.push_back(g.position);
+  const std::size_t n = goals_.size();
+  if (params_.initial_prior.empty()) {
+    log_initial_.assign(n, -std::log(static_cast<double>(n)));
+  } else {
+    if (params_.initial_prior.size() != n)
+      throw std::invalid_argument("InferenceParams.initial_prior has " + std::to_string(params_.initial_prior.size()) +
+                                  " weights for " + std::to_string(n) + " goals");
+    double sum = 0.0;
+    for (double w : params_.initial_prior) {
+      if (!(w >= 0.0) || !std::isfinite(w))
+        throw std::invalid_argument("InferenceParams.initial_prior weights must be finite and >= 0");
+      sum += w;
+    }
+    if (!(sum > 0.0)) throw std::invalid_argument("InferenceParams.initial_prior weights are all zero");
+    // A zero weight is held at the same floor as any ruled-out goal, never at exactly 0.
+    const double floor = -params_.max_log_posterior_gap;
+    for (double w : params_.initial_prior) log_initial_.push_back(w > 0.0 ? std::log(w / sum) : floor);
+    const double best = *std::max_element(log_initial_.begin(), log_initial_.end());
+    for (double& v : log_initial_) v = std::max(v, best + floor);
+  }
 }
 
 const AgentBelief* GoalInference::belief(std::uint64_t id) const {
@@ -144,7 +164,6 @@ void GoalInference::update(double stamp_s, std::span<const ObservedAgent> agents
   validate(stamp_s, agents);
   const double dt = started_ ? stamp_s - last_stamp_ : 0.0;
   const std::size_t n = goals_.size();
-  const double log_uniform = -std::log(static_cast<double>(n));
 
   std::unordered_map<std::uint64_t, Track> tracks;
   std::vector<AgentBelief> beliefs;
@@ -161,7 +180,7 @@ void GoalInference::update(double stamp_s, std::span<const ObservedAgent> agents
     AgentBelief b;
     b.id = a.id;
     if (!seen_before) {
-      track.log_posterior.assign(n, log_uniform);
+      track.log_posterior = log_initial_;
       track.inside_goal = insideAnyGoal(a.position);
     } else if (in_last_update) {
       const std::size_t k = snapshot_.index.at(a.id);
@@ -170,7 +189,7 @@ void GoalInference::update(double stamp_s, std::span<const ObservedAgent> agents
       ++track.updates;
       const bool inside = insideAnyGoal(a.position);
       if (params_.reset_on_reaching_goal && inside && !track.inside_goal) {
-        track.log_posterior.assign(n, log_uniform);
+        track.log_posterior = log_initial_;
         track.updates = 0;
       }
       track.inside_goal = inside;

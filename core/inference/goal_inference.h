@@ -13,7 +13,8 @@
 //   L_g    = N(v_j observed; v_jg, Sigma_j), Sigma_j fitted from j's track (floored);
 //   prior  = (1 - eps) * last posterior + eps / G, eps = 1 - exp(-switch_rate * dt);
 //   post   ∝ prior * L_g, in log space.
-// New agents start uniform; entering a goal's radius starts the posterior over.
+// New agents start from the configured prior (uniform by default); entering a goal's radius
+// starts the posterior over.
 
 #include <cstddef>
 #include <cstdint>
@@ -57,6 +58,9 @@ struct InferenceParams {
     p.max_neighbours = 10;
     return p;
   }();
+  // Where new agents (and agents that reached a goal) start: one weight per goal, in goal
+  // order, normalised here; empty means uniform. Zero weights are allowed; all zero is not.
+  std::vector<double> initial_prior;
   bool reset_on_reaching_goal = true;
   // An agent missing from updates keeps its posterior and fit this long; back within it, it
   // resumes (its first update back only re-anchors its state), later it starts over.
@@ -129,6 +133,7 @@ class GoalInference {
 
   std::vector<Goal> goals_;
   std::vector<Vec2> goal_positions_;
+  std::vector<double> log_initial_;  // log of the normalised initial prior, floored
   InferenceParams params_;
   double last_stamp_ = 0.0;
   bool started_ = false;

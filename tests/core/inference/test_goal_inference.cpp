@@ -244,6 +244,21 @@ TEST(GoalInference, AShortAbsenceKeepsTheBeliefALongOneForgetsIt) {
   EXPECT_DOUBLE_EQ(inference.belief(1)->posterior[0], 0.5);  // gone too long: starts over
 }
 
+TEST(GoalInference, NewAgentsStartFromAConfiguredPrior) {
+  InferenceParams params;
+  params.initial_prior = {3.0, 1.0, 0.0};
+  GoalInference inference(goalsAt({{10, 0}, {-10, 0}, {0, 10}}), params);
+  inference.update(0.0, std::vector<ObservedAgent>{{4, {0, 0}, {0, 0}}});
+  const auto& p = inference.belief(4)->posterior;
+  EXPECT_NEAR(p[0], 0.75, 1e-12);
+  EXPECT_NEAR(p[1], 0.25, 1e-12);
+  EXPECT_GT(p[2], 0.0);  // held at the floor, not 0
+  params.initial_prior = {1.0, 1.0};
+  EXPECT_THROW(GoalInference(goalsAt({{10, 0}, {-10, 0}, {0, 10}}), params), std::invalid_argument);
+  params.initial_prior = {0.0, 0.0, 0.0};
+  EXPECT_THROW(GoalInference(goalsAt({{10, 0}, {-10, 0}, {0, 10}}), params), std::invalid_argument);
+}
+
 TEST(Prediction, RollsEveryoneTowardTheirMostLikelyGoal) {
   const auto goals = goalsAt({{10, 0}, {-10, 0}});
   GoalInference inference(goals, {});
