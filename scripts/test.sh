@@ -11,7 +11,10 @@ cd "$(dirname "$0")/.."
 jobs=$(nproc)
 
 echo "== release build"
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
+# Data sets are read in place: ../shared/data beside the checkout, or INTENT_DATA_DIR.
+data_args=()
+[[ -n "${INTENT_DATA_DIR:-}" ]] && data_args=(-DINTENT_DATA_DIR="$INTENT_DATA_DIR")
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release "${data_args[@]}"
 cmake --build build -j "$jobs"
 ctest --test-dir build -j "$jobs" --output-on-failure --timeout 600
 
