@@ -171,12 +171,13 @@ void GoalInference::update(double stamp_s, std::span<const ObservedAgent> agents
   Snapshot next;
   for (const ObservedAgent& a : agents) {
     auto old = tracks_.find(a.id);
-    Track track = old != tracks_.end() ? std::move(old->second) : Track{MotionFit(params_.fit), {}, false, 0, 0.0};
+    Track track = old != tracks_.end() ? std::move(old->second) : Track{MotionFit(params_.fit), {}, {}, false, 0, 0.0};
+    if (old == tracks_.end()) track.fitted = track.fit.estimate();
     if (old != tracks_.end()) tracks_.erase(old);
     const bool seen_before = !track.log_posterior.empty();
     // The counterfactual needs this agent's state at the previous stamp.
     const bool in_last_update = seen_before && snapshot_.index.count(a.id) > 0;
-    const FittedMotion fit = track.fit.estimate();  // as of the previous stamp
+    const FittedMotion fit = track.fitted;  // as of the previous stamp
     AgentBelief b;
     b.id = a.id;
     if (!seen_before) {
@@ -196,7 +197,8 @@ void GoalInference::update(double stamp_s, std::span<const ObservedAgent> agents
     }
     track.fit.add(stamp_s, a.velocity);
     track.last_seen_s = stamp_s;
-    b.motion = track.fit.estimate();
+    track.fitted = track.fit.estimate();
+    b.motion = track.fitted;
     b.updates = track.updates;
 
     const double best = *std::max_element(track.log_posterior.begin(), track.log_posterior.end());

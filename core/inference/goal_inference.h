@@ -110,6 +110,7 @@ class GoalInference {
  private:
   struct Track {
     MotionFit fit;
+    FittedMotion fitted{};  // fit.estimate() as of the last sample added
     std::vector<double> log_posterior;
     bool inside_goal = false;
     std::size_t updates = 0;

@@ -100,8 +100,10 @@ void decideForGoals(const WorldView& world, std::size_t agent, std::span<const V
   auto& order = scratch.goal_order;
   order.resize(goals.size());
   for (std::uint32_t g = 0; g < order.size(); ++g) order[g] = g;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::uint32_t a, std::uint32_t b) { return signature[a] < signature[b]; });
+  // In place (no buffer) and deterministic: ties keep goal order through the index.
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return signature[a] < signature[b] || (signature[a] == signature[b] && a < b);
+  });
   for (std::size_t begin = 0; begin < order.size();) {
     std::size_t end = begin + 1;
     while (end < order.size() && signature[order[end]] == signature[order[begin]]) ++end;
@@ -110,8 +112,8 @@ void decideForGoals(const WorldView& world, std::size_t agent, std::span<const V
     for (const NeighbourObstacle& n : neighbours) obstacles.push_back(n.forPreferredVelocity(preferred[order[begin]]));
     obstacles.insert(obstacles.end(), scratch.neighbourhood.walls.begin(), scratch.neighbourhood.walls.end());
     // Preparing a shared selection (every fixed candidate built and tested) costs about as
-    // much as sixteen streaming searches (measured: BM_GoalInference/100/10 and /100/100).
-    constexpr std::size_t kMinSharedGroup = 16;
+    // much as four streaming searches (measured: BM_GoalInference/100/10 and /100/100).
+    constexpr std::size_t kMinSharedGroup = 4;
     if (end - begin < kMinSharedGroup) {
       for (std::size_t i = begin; i < end; ++i) {
         const std::uint32_t g = order[i];

@@ -33,11 +33,15 @@ bool isValid(std::span<const VelocityObstacle> obstacles, const VelocityCandidat
   return !blocked;
 }
 
-double worstPenetration(std::span<const VelocityObstacle> obstacles, const VelocityCandidate& c) {
+// The deepest penetration into any obstacle but the candidate's own; stops early (returning a
+// value above `enough`) once it exceeds `enough`, since the caller then discards it anyway.
+double worstPenetration(std::span<const VelocityObstacle> obstacles, const VelocityCandidate& c,
+                        double enough) {
   double worst = 0.0;
   for (std::uint32_t m = 0; m < obstacles.size(); ++m) {
     if (m == c.obstacle_a || m == c.obstacle_b) continue;
     worst = std::max(worst, penetration(obstacles[m], c.velocity));
+    if (worst > enough) return worst;
   }
   return worst;
 }
@@ -148,7 +152,7 @@ SelectionResult leastPenetration(std::span<const VelocityObstacle> obstacles, Ve
   std::uint64_t best_key = 0;
   Vec2 best_v = candidates.front().velocity;
   for (const VelocityCandidate& c : candidates) {
-    const double worst = worstPenetration(obstacles, c);
+    const double worst = worstPenetration(obstacles, c, best_worst);
     const double d2 = normSq(c.velocity - preferred);
     if (worst < best_worst || (worst == best_worst && (d2 < best_d2 || (d2 == best_d2 && c.key < best_key)))) {
       best_worst = worst;
