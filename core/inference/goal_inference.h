@@ -50,12 +50,15 @@ struct InferenceParams {
   double fixed_velocity_sigma_mps = 0.5;
   MotionFitParams fit;
   // Fields the track does not determine (radius, neighbour distance and count, uncertainty
-  // offset); speed and acceleration limits come from each agent's fit.
+  // offset); speed and acceleration limits come from each agent's fit. People react to the few
+  // people within a few metres: 5 m and 6 neighbours score within 0.01 of 10 m and 10 on
+  // ETH/UCY (docs/inference.md) at about half the cost, which grows with the square of the
+  // neighbour count.
   motion::AgentParams agent = [] {
     motion::AgentParams p;
     p.radius_m = 0.25;
-    p.neighbour_distance_m = 10.0;
-    p.max_neighbours = 10;
+    p.neighbour_distance_m = 5.0;
+    p.max_neighbours = 6;
     return p;
   }();
   // Where new agents (and agents that reached a goal) start: one weight per goal, in goal
