@@ -5,6 +5,7 @@ target_include_directories(intent_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(intent_runtime PUBLIC intent_core Threads::Threads PRIVATE intent_warnings)
 
 # Readers for third-party data files (trajectories, goals); errors name file and line.
-add_library(intent_data data/trajectories.cpp)
+find_package(nlohmann_json 3 REQUIRED)
+add_library(intent_data data/trajectories.cpp data/goals_json.cpp)
 target_include_directories(intent_data PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(intent_data PUBLIC intent_core PRIVATE intent_warnings)
+target_link_libraries(intent_data PUBLIC intent_core PRIVATE nlohmann_json::nlohmann_json intent_warnings)

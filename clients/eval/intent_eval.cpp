@@ -29,7 +29,7 @@ constexpr const char* kUsage =
     "  --data DIR           the ETH/UCY folder (../shared/data/eth_ucy): scenes eth, hotel,\n"
     "                       zara01, zara02\n"
     "  --trajectories F     CSV t,id,x,y (seconds, metres)\n"
-    "  --goals F            CSV id,x,y,radius (metres)\n"
+    "  --goals F            CSV id,x,y,radius (metres), or JSON {\"goals\": [{\"id\", \"x\", \"y\", \"radius\"}]}\n"
     "  --discover-goals     goals from track endpoints of the first half; score the second half\n"
     "  --max-goal-distance  skip trajectories ending farther than this from every goal (default 6 m)\n"
     "  --json               one JSON object instead of tables\n";
@@ -163,7 +163,7 @@ int runGoals(int argc, char** argv) {
       auto samples = intent::data::readTrajectoriesCsv(*trajectories).samples;
       const std::string name = std::filesystem::path(*trajectories).stem().string();
       scenes.push_back(discover ? withDiscoveredGoals(name, std::move(samples), "discovered")
-                                : withListedGoals(name, std::move(samples), intent::data::readGoalsCsv(*goals_csv),
+                                : withListedGoals(name, std::move(samples), intent::data::readGoals(*goals_csv),
                                                   "from " + *goals_csv));
     }
   } catch (const intent::data::DataFileError& e) {

@@ -74,6 +74,30 @@ TEST(GoalsCsv, ReadsGoalsAndNamesTheBadLine) {
   }
 }
 
+TEST(GoalsJson, ReadsASitesGoalsAndNamesTheBadValueByItsPath) {
+  TempFile ok(R"({"goals": [{"id": 1, "name": "door", "x": 2.0, "y": 3.5, "radius": 0.8},
+                            {"id": 2, "x": -1, "y": 0}]})");
+  const std::string json_path = ok.path() + ".json";
+  std::filesystem::copy_file(ok.path(), json_path, std::filesystem::copy_options::overwrite_existing);
+  const auto goals = readGoals(json_path);
+  std::filesystem::remove(json_path);
+  ASSERT_EQ(goals.size(), 2u);
+  EXPECT_EQ(goals[0].name, "door");
+  EXPECT_DOUBLE_EQ(goals[0].radius_m, 0.8);
+  EXPECT_DOUBLE_EQ(goals[1].radius_m, 1.0);
+  TempFile bad(R"({"goals": [{"id": 1, "x": 0, "y": 0}, {"id": 2, "x": 0, "y": 1, "radius": -2}]})");
+  try {
+    readGoalsJson(bad.path());
+    FAIL();
+  } catch (const DataFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("/goals/1/radius: must be > 0"), std::string::npos) << e.what();
+  }
+  TempFile broken("{\"goals\": [");
+  EXPECT_THROW(readGoalsJson(broken.path()), DataFileError);
+  TempFile dup(R"({"goals": [{"id": 1, "x": 0, "y": 0}, {"id": 1, "x": 0, "y": 1}]})");
+  EXPECT_THROW(readGoalsJson(dup.path()), DataFileError);
+}
+
 TEST(Destinations, ReadsPoints) {
   TempFile f("  -2.0e+01   5.8566027e+00\n   1.5107171e+01   5.5659299e+00\n");
   const auto goals = readDestinations(f.path(), 1.0);
