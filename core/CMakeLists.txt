@@ -11,6 +11,8 @@ add_library(intent_core
   inference/goal_inference.cpp
   inference/prediction.cpp
   eval/goal_evaluation.cpp
+  metrics/hungarian.cpp
+  metrics/clear_mot.cpp
   sim/scenarios.cpp
   sim/run_summary.cpp
 )
