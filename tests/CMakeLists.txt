@@ -52,9 +52,11 @@ if(NOT INTENT_CORE_TESTS_ONLY)
            COMMAND sh -c "$<TARGET_FILE:intent-eval> goals --data /nonexistent --discover-goals; test $? -eq 2")
   add_test(NAME cli.eval_bad_file_names_file_and_line
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/eval_bad_file.sh $<TARGET_FILE:intent-eval>)
+  add_test(NAME cli.eval_tracking
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/eval_tracking.sh $<TARGET_FILE:intent-eval> ${INTENT_DATA_DIR})
   add_test(NAME cli.eval_csv_trajectories_with_goals
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/eval_goals_csv.sh $<TARGET_FILE:intent-eval>)
-  set_tests_properties(cli.eval_bad_arguments_exit_2 cli.eval_bad_file_names_file_and_line
+  set_tests_properties(cli.eval_tracking cli.eval_bad_arguments_exit_2 cli.eval_bad_file_names_file_and_line
                        cli.eval_csv_trajectories_with_goals PROPERTIES LABELS cli)
 
   add_subdirectory(bench)

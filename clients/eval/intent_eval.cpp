@@ -14,6 +14,8 @@
 #include <nlohmann/json.hpp>
 
 #include "data/data_file_error.h"
+#include "data/mot_files.h"
+#include "metrics/clear_mot.h"
 #include "data/trajectories.h"
 #include "eval/goal_evaluation.h"
 #include "inference/goal_discovery.h"
@@ -24,7 +26,8 @@ using intent::eval::SceneResult;
 using nlohmann::json;
 
 constexpr const char* kUsage =
-    "usage: intent-eval goals --data DIR [--json] [--max-goal-distance M]\n"
+    "usage: intent-eval tracking --gt GT.txt --hyp HYP.txt [--threshold M] [--json]\n"
+    "       intent-eval goals --data DIR [--json] [--max-goal-distance M]\n"
     "       intent-eval goals --trajectories FILE.csv (--goals FILE.csv | --discover-goals) [--json]\n"
     "  --data DIR           the ETH/UCY folder (../shared/data/eth_ucy): scenes eth, hotel,\n"
     "                       zara01, zara02\n"
@@ -32,7 +35,9 @@ constexpr const char* kUsage =
     "  --goals F            CSV id,x,y,radius (metres), or JSON {\"goals\": [{\"id\", \"x\", \"y\", \"radius\"}]}\n"
     "  --discover-goals     goals from track endpoints of the first half; score the second half\n"
     "  --max-goal-distance  skip trajectories ending farther than this from every goal (default 6 m)\n"
-    "  --json               one JSON object instead of tables\n";
+    "  --json               one JSON object instead of tables\n"
+    "tracking: CLEAR MOT of two MOTChallenge 3D files (frame,id,bb_left,bb_top,bb_width,\n"
+    "  bb_height,conf,x,y,z; x y in metres), ground-plane distance gate --threshold (default 1 m)\n";
 
 [[noreturn]] void usageError(const std::string& problem) {
   std::fprintf(stderr, "intent-eval: %s\n%s", problem.c_str(), kUsage);
@@ -203,12 +208,63 @@ int runGoals(int argc, char** argv) {
   return 0;
 }
 
+int runTracking(int argc, char** argv) {
+  std::optional<std::string> gt, hyp;
+  bool as_json = false;
+  intent::metrics::ClearMotParams params;
+  for (int i = 2; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const auto value = [&]() -> std::string {
+      if (i + 1 >= argc) usageError(arg + " needs a value");
+      return argv[++i];
+    };
+    if (arg == "--gt") gt = value();
+    else if (arg == "--hyp") hyp = value();
+    else if (arg == "--json") as_json = true;
+    else if (arg == "--threshold") {
+      const std::string v = value();
+      char* end = nullptr;
+      params.threshold_m = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end != '\0' || !(params.threshold_m > 0.0))
+        usageError("--threshold needs a positive number of metres, got '" + v + "'");
+    } else if (arg == "--help" || arg == "-h") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    } else usageError("unknown argument '" + arg + "'");
+  }
+  if (!gt || !hyp) usageError("tracking needs --gt and --hyp");
+  intent::metrics::ClearMotResult r;
+  try {
+    const auto truth = intent::data::readMot3d(*gt);
+    const auto hypotheses = intent::data::readMot3d(*hyp);
+    r = intent::metrics::evaluateClearMot(intent::data::alignFrames(truth, *gt, hypotheses, *hyp), params);
+  } catch (const intent::data::DataFileError& e) {
+    std::fprintf(stderr, "intent-eval: %s\n", e.what());
+    return 1;
+  }
+  if (as_json) {
+    const json j{{"mota", 100.0 * r.mota}, {"motp", r.motp}, {"fp", r.false_positives}, {"fn", r.false_negatives},
+                 {"idsw", r.id_switches}, {"idf1", 100.0 * r.idf1}, {"mt", r.mostly_tracked},
+                 {"ml", r.mostly_lost}, {"pt", r.partially_tracked}, {"frames", r.frames},
+                 {"gt", r.ground_truth}, {"matches", r.matches}, {"threshold_m", params.threshold_m}};
+    std::cout << j.dump() << "\n";
+    return 0;
+  }
+  std::printf("%zu frames, %zu ground-truth objects, %zu trajectories, gate %.2f m\n", r.frames, r.ground_truth,
+              r.truth_trajectories, params.threshold_m);
+  std::printf("  MOTA %.1f %%  MOTP %.1f %%  IDF1 %.1f %%\n", 100.0 * r.mota, r.motp, 100.0 * r.idf1);
+  std::printf("  FP %zu  FN %zu  ID switches %zu  MT %zu  PT %zu  ML %zu\n", r.false_positives, r.false_negatives,
+              r.id_switches, r.mostly_tracked, r.partially_tracked, r.mostly_lost);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) usageError("which evaluation? (goals)");
+  if (argc < 2) usageError("which evaluation? (tracking or goals)");
   const std::string what = argv[1];
   if (what == "goals") return runGoals(argc, argv);
+  if (what == "tracking") return runTracking(argc, argv);
   if (what == "--help" || what == "-h") {
     std::fputs(kUsage, stdout);
     return 0;
