@@ -13,6 +13,9 @@ add_library(intent_core
   eval/goal_evaluation.cpp
   metrics/hungarian.cpp
   metrics/clear_mot.cpp
+  vision/camera.cpp
+  vision/tsai_camera.cpp
+  vision/pinhole_camera.cpp
   sim/scenarios.cpp
   sim/run_summary.cpp
 )

@@ -38,13 +38,14 @@ if(NOT INTENT_CORE_TESTS_ONLY)
   set_tests_properties(cli.sim_bad_arguments_exit_2 cli.sim_missing_scenario_exit_2
                        cli.sim_bad_count_exit_2 PROPERTIES LABELS cli)
 
-  add_executable(intent_data_tests data/test_trajectories.cpp)
-  target_link_libraries(intent_data_tests PRIVATE intent_data GTest::gtest_main intent_warnings)
-  gtest_discover_tests(intent_data_tests PROPERTIES LABELS data DISCOVERY_TIMEOUT 60)
-
-  # Evaluations on the real third-party data, read in place. Skipped (exit 77) with a message
-  # where the data is not there.
+  # Tests on the real third-party data read it in place and skip, saying so, where it is not there.
   set(INTENT_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Third-party data sets (shared/data)")
+
+  add_executable(intent_data_tests data/test_trajectories.cpp data/test_cameras.cpp)
+  target_link_libraries(intent_data_tests PRIVATE intent_data GTest::gtest_main intent_warnings)
+  gtest_discover_tests(intent_data_tests PROPERTIES LABELS data DISCOVERY_TIMEOUT 60
+                       ENVIRONMENT "INTENT_DATA_DIR=${INTENT_DATA_DIR}")
+
   add_test(NAME eval.goals_eth_ucy
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/eval_goals_eth_ucy.sh $<TARGET_FILE:intent-eval> ${INTENT_DATA_DIR})
   set_tests_properties(eval.goals_eth_ucy PROPERTIES LABELS "eval;data" SKIP_RETURN_CODE 77 TIMEOUT 120)

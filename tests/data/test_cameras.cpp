@@ -1,0 +1,114 @@
+// Camera models against the real PETS 2009 calibration and ground truth (read in place; skipped
+// where the data is not there).
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "data/calibration.h"
+#include "data/data_file_error.h"
+#include "data/mot_files.h"
+
+namespace intent::data {
+namespace {
+
+std::string petsDir() {
+  const char* env = std::getenv("INTENT_DATA_DIR");
+  return std::string(env ? env : "../shared/data") + "/pets09_s2l1";
+}
+
+#define REQUIRE_PETS()                                                                  \
+  if (!std::filesystem::exists(petsDir() + "/calibration_tsai/View_001.xml"))           \
+  GTEST_SKIP() << "PETS 2009 data not found at " << petsDir() << " (set INTENT_DATA_DIR)"
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+double pointInPolygon(const std::vector<Vec2>& poly, Vec2 p) {
+  bool inside = false;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
+    if ((poly[i].y > p.y) != (poly[j].y > p.y) &&
+        p.x < (poly[j].x - poly[i].x) * (p.y - poly[i].y) / (poly[j].y - poly[i].y) + poly[i].x)
+      inside = !inside;
+  return inside;
+}
+
+TEST(TsaiCamera, GroundTruthWorldPointsLandOnTheBoxFeetOfView1) {
+  REQUIRE_PETS();
+  const auto camera = readTsaiCamera(petsDir() + "/calibration_tsai/View_001.xml");
+  const auto gt = readMot3d(petsDir() + "/motchallenge_3dmot2015/gt/gt.txt");
+  std::vector<double> errors;
+  for (const MotRow& r : gt) {
+    const auto px = camera->worldToImage({r.x, r.y, 0.0});
+    ASSERT_TRUE(px.has_value());
+    errors.push_back(norm(*px - Vec2{r.box_left + 0.5 * r.box_width, r.box_top + r.box_height}));
+  }
+  EXPECT_LT(median(errors), 3.0);  // the data README measured 2.2 px
+  EXPECT_LT(*std::max_element(errors.begin(), errors.end()), 4.0);
+}
+
+TEST(Cameras, PixelToGroundInvertsGroundToPixelForViews1_3_8InBothModels) {
+  REQUIRE_PETS();
+  const auto gt = readMot3d(petsDir() + "/motchallenge_3dmot2015/gt/gt.txt");
+  for (const char* view : {"View_001", "View_003", "View_008"}) {
+    const auto tsai = readTsaiCamera(petsDir() + "/calibration_tsai/" + view + ".xml");
+    const vision::PinholeCamera pinhole(
+        view, readPinholeCalibration(petsDir() + "/calibration_opencv_mot3d/calibration.json", view, tsai->width(),
+                                     tsai->height()));
+    std::vector<double> disagreement;
+    for (std::size_t i = 0; i < gt.size(); i += 7) {
+      const Vec2 world{gt[i].x, gt[i].y};
+      // Distortion models hold inside the image only; views 3 and 8 do not see everyone.
+      const auto seen = tsai->worldToImage({world.x, world.y, 0.0});
+      if (!seen || seen->x < 0 || seen->y < 0 || seen->x >= tsai->width() || seen->y >= tsai->height()) continue;
+      for (const vision::Camera* cam : {static_cast<const vision::Camera*>(tsai.get()),
+                                        static_cast<const vision::Camera*>(&pinhole)}) {
+        const auto px = cam->worldToImage({world.x, world.y, 0.0});
+        ASSERT_TRUE(px.has_value()) << view;
+        const auto back = cam->imageToGround(*px);
+        ASSERT_TRUE(back.has_value()) << view;
+        EXPECT_LT(norm(*back - world), 1e-3) << view << " " << cam->name();
+      }
+      const auto a = tsai->worldToImage({world.x, world.y, 0.0});
+      const auto b = pinhole.worldToImage({world.x, world.y, 0.0});
+      disagreement.push_back(norm(*a - *b));
+    }
+    ASSERT_GT(disagreement.size(), 50u) << view;
+    EXPECT_LT(median(disagreement), 5.0) << view << ": the two calibrations should agree to a few pixels";
+  }
+}
+
+TEST(Cameras, View1FootprintContainsTheGroundTruth) {
+  REQUIRE_PETS();
+  const auto camera = readTsaiCamera(petsDir() + "/calibration_tsai/View_001.xml");
+  const auto footprint = camera->groundFootprint();
+  ASSERT_GE(footprint.size(), 10u);
+  const auto gt = readMot3d(petsDir() + "/motchallenge_3dmot2015/gt/gt.txt");
+  std::size_t inside = 0;
+  for (const MotRow& r : gt) inside += pointInPolygon(footprint, {r.x, r.y}) ? 1 : 0;
+  EXPECT_GT(static_cast<double>(inside) / static_cast<double>(gt.size()), 0.97);
+  const vision::Vec3 c = camera->centre();
+  EXPECT_GT(c.z, 5.0);  // mounted high above the ground
+}
+
+TEST(Calibration, AMissingValueNamesFileLineAndField) {
+  const std::string path = (std::filesystem::temp_directory_path() / "intent_bad_tsai.xml").string();
+  std::ofstream(path) << "<Camera name=\"x\">\n<Geometry width=\"768\" height=\"576\" dpx=\"0.005\" dpy=\"0.005\"/>\n"
+                         "<Intrinsic kappa1=\"0\" cx=\"1\" cy=\"1\" sx=\"1\"/>\n<Extrinsic tx=\"0\"/>\n</Camera>\n";
+  try {
+    readTsaiCamera(path);
+    FAIL();
+  } catch (const DataFileError& e) {
+    EXPECT_EQ(e.line(), 3u);
+    EXPECT_NE(std::string(e.what()).find("<Intrinsic> has no focal"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace intent::data
