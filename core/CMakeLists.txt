@@ -16,6 +16,7 @@ add_library(intent_core
   vision/camera.cpp
   vision/tsai_camera.cpp
   vision/pinhole_camera.cpp
+  tracking/kalman_tracker.cpp
   sim/scenarios.cpp
   sim/run_summary.cpp
 )

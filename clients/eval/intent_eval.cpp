@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <memory>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -13,8 +15,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "data/calibration.h"
 #include "data/data_file_error.h"
+#include "data/detections.h"
 #include "data/mot_files.h"
+#include "tracking/kalman_tracker.h"
 #include "metrics/clear_mot.h"
 #include "data/trajectories.h"
 #include "eval/goal_evaluation.h"
@@ -27,6 +32,7 @@ using nlohmann::json;
 
 constexpr const char* kUsage =
     "usage: intent-eval tracking --gt GT.txt --hyp HYP.txt [--threshold M] [--json]\n"
+    "       intent-eval tracking --pets DIR --setup mono|multi [--tracker kalman] [--json] [--out HYP.txt]\n"
     "       intent-eval goals --data DIR [--json] [--max-goal-distance M]\n"
     "       intent-eval goals --trajectories FILE.csv (--goals FILE.csv | --discover-goals) [--json]\n"
     "  --data DIR           the ETH/UCY folder (../shared/data/eth_ucy): scenes eth, hotel,\n"
@@ -37,7 +43,12 @@ constexpr const char* kUsage =
     "  --max-goal-distance  skip trajectories ending farther than this from every goal (default 6 m)\n"
     "  --json               one JSON object instead of tables\n"
     "tracking: CLEAR MOT of two MOTChallenge 3D files (frame,id,bb_left,bb_top,bb_width,\n"
-    "  bb_height,conf,x,y,z; x y in metres), ground-plane distance gate --threshold (default 1 m)\n";
+    "  bb_height,conf,x,y,z; x y in metres), ground-plane distance gate --threshold (default 1 m)\n"
+    "  --pets DIR (../shared/data/pets09_s2l1) runs a tracker over PETS09-S2L1 and scores it:\n"
+    "  mono = view 1, public ACF detections (score > 50); multi = views 1, 3, 8, keypoint-RCNN\n"
+    "  detections (score > 0.5) handed to the tracker together. Only hypotheses inside the ground\n"
+    "  truth's area (its bounding rectangle plus 1 m) count. --tracker kalman: the\n"
+    "  constant-velocity Kalman baseline (PTracking is not built yet).\n";
 
 [[noreturn]] void usageError(const std::string& problem) {
   std::fprintf(stderr, "intent-eval: %s\n%s", problem.c_str(), kUsage);
@@ -208,8 +219,82 @@ int runGoals(int argc, char** argv) {
   return 0;
 }
 
+struct PetsRun {
+  std::vector<intent::metrics::Frame> frames;
+  std::string area;          // the area of interest used, for the report
+  double tracker_fps = 0.0;  // frames per second of tracking alone
+};
+
+// Runs the tracker over PETS09-S2L1 and lines its output up with the ground truth.
+PetsRun runPets(const std::filesystem::path& dir, const std::string& setup, const std::optional<std::string>& out_path) {
+  namespace d = intent::data;
+  const std::string gt_path = (dir / "motchallenge_3dmot2015/gt/gt.txt").string();
+  const auto truth = d::readMot3d(gt_path);
+  std::int64_t frames = 0;
+  double min_x = 1e18, max_x = -1e18, min_y = 1e18, max_y = -1e18;
+  for (const auto& r : truth) {
+    frames = std::max(frames, r.frame);
+    min_x = std::min(min_x, r.x), max_x = std::max(max_x, r.x);
+    min_y = std::min(min_y, r.y), max_y = std::max(max_y, r.y);
+  }
+  const double margin = 1.0;
+  min_x -= margin, max_x += margin, min_y -= margin, max_y += margin;
+
+  std::vector<std::unique_ptr<intent::vision::TsaiCamera>> cameras;
+  std::vector<std::vector<intent::tracking::DetectionFrame>> sources;
+  d::DetectionSourceParams source;
+  source.frames = frames;
+  if (setup == "mono") {
+    cameras.push_back(d::readTsaiCamera((dir / "calibration_tsai/View_001.xml").string()));
+    source.min_score = 50.0;
+    sources.push_back(d::readMotDetections((dir / "motchallenge_3dmot2015/det/det.txt").string(), *cameras.back(), source));
+  } else {
+    source.min_score = 0.5;
+    int index = 0;
+    for (const char* view : {"001", "003", "008"}) {
+      cameras.push_back(d::readTsaiCamera((dir / ("calibration_tsai/View_" + std::string(view) + ".xml")).string()));
+      source.camera = index++;
+      sources.push_back(d::readKeypointDetections(
+          (dir / ("detections_mot3d_keypointrcnn/keypointsrcnn_resnet50_fpn_View_" + std::string(view) + "_finetuned_2.json")).string(),
+          *cameras.back(), source));
+    }
+  }
+  intent::tracking::KalmanTracker tracker;
+  std::vector<d::MotRow> hypotheses;
+  const auto started = std::chrono::steady_clock::now();
+  std::vector<intent::tracking::Detection> all;
+  for (std::int64_t f = 1; f <= frames; ++f) {
+    all.clear();
+    for (const auto& s : sources) {
+      const auto& dets = s[static_cast<std::size_t>(f - 1)].detections;
+      all.insert(all.end(), dets.begin(), dets.end());
+    }
+    const double stamp = sources.front()[static_cast<std::size_t>(f - 1)].stamp_s;
+    for (const auto& t : tracker.update(stamp, all)) {
+      if (t.position_m.x < min_x || t.position_m.x > max_x || t.position_m.y < min_y || t.position_m.y > max_y) continue;
+      hypotheses.push_back({f, static_cast<std::int64_t>(t.id), -1, -1, -1, -1, 1.0, t.position_m.x, t.position_m.y, 0.0, 0});
+    }
+  }
+  PetsRun run;
+  run.tracker_fps = static_cast<double>(frames) / std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  char area[160];
+  std::snprintf(area, sizeof area, "x %.2f..%.2f m, y %.2f..%.2f m (ground truth's extent plus %.0f m)", min_x, max_x,
+                min_y, max_y, margin);
+  run.area = area;
+  if (out_path) {
+    std::ofstream out(*out_path);
+    if (!out) throw d::DataFileError(*out_path, 0, "cannot write");
+    for (const auto& h : hypotheses)
+      out << h.frame << ',' << h.id << ",-1,-1,-1,-1,1," << h.x << ',' << h.y << ",0\n";
+  }
+  if (hypotheses.empty()) return {{}, run.area, run.tracker_fps};
+  run.frames = d::alignFrames(truth, gt_path, hypotheses, "tracker output");
+  return run;
+}
+
 int runTracking(int argc, char** argv) {
-  std::optional<std::string> gt, hyp;
+  std::optional<std::string> gt, hyp, pets, setup, out_path;
+  std::string tracker = "kalman";
   bool as_json = false;
   intent::metrics::ClearMotParams params;
   for (int i = 2; i < argc; ++i) {
@@ -220,6 +305,10 @@ int runTracking(int argc, char** argv) {
     };
     if (arg == "--gt") gt = value();
     else if (arg == "--hyp") hyp = value();
+    else if (arg == "--pets") pets = value();
+    else if (arg == "--setup") setup = value();
+    else if (arg == "--out") out_path = value();
+    else if (arg == "--tracker") tracker = value();
     else if (arg == "--json") as_json = true;
     else if (arg == "--threshold") {
       const std::string v = value();
@@ -232,12 +321,27 @@ int runTracking(int argc, char** argv) {
       return 0;
     } else usageError("unknown argument '" + arg + "'");
   }
-  if (!gt || !hyp) usageError("tracking needs --gt and --hyp");
+  if (pets.has_value() == (gt.has_value() || hyp.has_value()))
+    usageError("tracking needs either --gt and --hyp, or --pets and --setup");
+  if (!pets && (!gt || !hyp)) usageError("tracking needs --gt and --hyp");
+  if (pets) {
+    if (!setup) usageError("--pets needs --setup mono|multi");
+    if (*setup == "frames") usageError("setup 'frames' (detection from raw frames) is not built yet");
+    if (*setup != "mono" && *setup != "multi") usageError("unknown setup '" + *setup + "' (mono or multi)");
+    if (tracker != "kalman") usageError("unknown tracker '" + tracker + "' (kalman; PTracking is not built yet)");
+    if (!std::filesystem::is_directory(*pets)) usageError("no such folder: " + *pets);
+  }
   intent::metrics::ClearMotResult r;
+  PetsRun run;
   try {
-    const auto truth = intent::data::readMot3d(*gt);
-    const auto hypotheses = intent::data::readMot3d(*hyp);
-    r = intent::metrics::evaluateClearMot(intent::data::alignFrames(truth, *gt, hypotheses, *hyp), params);
+    if (pets) {
+      run = runPets(*pets, *setup, out_path);
+      r = intent::metrics::evaluateClearMot(run.frames, params);
+    } else {
+      const auto truth = intent::data::readMot3d(*gt);
+      const auto hypotheses = intent::data::readMot3d(*hyp);
+      r = intent::metrics::evaluateClearMot(intent::data::alignFrames(truth, *gt, hypotheses, *hyp), params);
+    }
   } catch (const intent::data::DataFileError& e) {
     std::fprintf(stderr, "intent-eval: %s\n", e.what());
     return 1;
@@ -247,9 +351,19 @@ int runTracking(int argc, char** argv) {
                  {"idsw", r.id_switches}, {"idf1", 100.0 * r.idf1}, {"mt", r.mostly_tracked},
                  {"ml", r.mostly_lost}, {"pt", r.partially_tracked}, {"frames", r.frames},
                  {"gt", r.ground_truth}, {"matches", r.matches}, {"threshold_m", params.threshold_m}};
-    std::cout << j.dump() << "\n";
+    json out = j;
+    if (pets) {
+      out["setup"] = *setup;
+      out["tracker"] = tracker;
+      out["area"] = run.area;
+      out["tracker_fps"] = run.tracker_fps;
+    }
+    std::cout << out.dump() << "\n";
     return 0;
   }
+  if (pets)
+    std::printf("PETS09-S2L1, setup %s, tracker %s: %.0f frames per second; counted area %s\n", setup->c_str(),
+                tracker.c_str(), run.tracker_fps, run.area.c_str());
   std::printf("%zu frames, %zu ground-truth objects, %zu trajectories, gate %.2f m\n", r.frames, r.ground_truth,
               r.truth_trajectories, params.threshold_m);
   std::printf("  MOTA %.1f %%  MOTP %.1f %%  IDF1 %.1f %%\n", 100.0 * r.mota, r.motp, 100.0 * r.idf1);

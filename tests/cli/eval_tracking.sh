@@ -46,6 +46,17 @@ r = json.load(sys.stdin)
 assert r["mota"] == 100.0 and r["idf1"] == 100.0 and r["frames"] == 795 and r["gt"] == 4650, r
 '
   echo "PETS ground truth against itself: MOTA 100"
+  # The Kalman baseline on view 1's public detections; --out writes what was scored.
+  pets=$data/pets09_s2l1
+  "$eval_bin" tracking --pets "$pets" --setup mono --out "$dir/kalman.txt" --json | python3 -c '
+import json, sys
+r = json.load(sys.stdin)
+assert r["setup"] == "mono" and r["frames"] == 795, r
+assert r["mota"] > 70 and r["motp"] > 60, r
+print("kalman mono:", round(r["mota"], 1), round(r["motp"], 1))
+'
+  "$eval_bin" tracking --gt "$gt" --hyp "$dir/kalman.txt" --json | python3 -c 'import json,sys; assert json.load(sys.stdin)["mota"] > 70'
+  if "$eval_bin" tracking --pets "$pets" --setup stereo 2>/dev/null; then echo "unknown setup accepted"; exit 1; fi
 else
   echo "PETS data not found under '$data': skipped the real-data check"
 fi

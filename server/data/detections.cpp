@@ -1,0 +1,90 @@
+#include "data/detections.h"
+
+#include <algorithm>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "data/data_file_error.h"
+#include "data/mot_files.h"
+
+namespace intent::data {
+
+namespace {
+
+std::vector<tracking::DetectionFrame> emptyFrames(std::int64_t count, double seconds_per_frame) {
+  std::vector<tracking::DetectionFrame> frames(static_cast<std::size_t>(count));
+  for (std::int64_t f = 0; f < count; ++f) {
+    frames[static_cast<std::size_t>(f)].frame = f + 1;
+    frames[static_cast<std::size_t>(f)].stamp_s = static_cast<double>(f) * seconds_per_frame;
+  }
+  return frames;
+}
+
+// Adds a detection whose box foot lands on the ground; a box whose foot ray misses the ground
+// (above the horizon) is not a person standing on it and is dropped.
+void addIfOnGround(tracking::DetectionFrame& frame, const vision::Camera& camera, int camera_index,
+                   const tracking::BoxPx& box, double score, std::optional<Vec2> file_ground) {
+  const auto foot = camera.imageToGround({box.left + 0.5 * box.width, box.top + box.height});
+  if (!foot) return;
+  frame.detections.push_back({camera_index, *foot, score, box, file_ground});
+}
+
+}  // namespace
+
+std::vector<tracking::DetectionFrame> readMotDetections(const std::string& path, const vision::Camera& camera,
+                                                        const DetectionSourceParams& params) {
+  const std::vector<MotRow> rows = readMot3d(path);
+  std::int64_t last = params.frames;
+  for (const MotRow& r : rows) last = std::max(last, params.frames > 0 ? params.frames : r.frame);
+  auto frames = emptyFrames(last, params.seconds_per_frame);
+  for (const MotRow& r : rows) {
+    if (r.frame > last) throw DataFileError(path, r.line, "frame " + std::to_string(r.frame) + " beyond the sequence");
+    if (r.confidence <= params.min_score) continue;
+    addIfOnGround(frames[static_cast<std::size_t>(r.frame - 1)], camera, params.camera,
+                  {r.box_left, r.box_top, r.box_width, r.box_height}, r.confidence, Vec2{r.x, r.y});
+  }
+  return frames;
+}
+
+std::vector<tracking::DetectionFrame> readKeypointDetections(const std::string& path, const vision::Camera& camera,
+                                                             const DetectionSourceParams& params) {
+  using nlohmann::json;
+  std::ifstream in(path);
+  if (!in) throw DataFileError(path, 0, "cannot open");
+  json doc;
+  try {
+    doc = json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw DataFileError(path, 0, std::string("not valid JSON: ") + e.what());
+  }
+  for (const char* key : {"bboxes", "scores"})
+    if (!doc.contains(key) || !doc[key].is_array()) throw DataFileError(path, 0, std::string("/") + key + ": expected an array per frame");
+  const json& boxes = doc["bboxes"];
+  const json& scores = doc["scores"];
+  if (boxes.size() != scores.size()) throw DataFileError(path, 0, "/bboxes and /scores differ in length");
+  const auto count = params.frames > 0 ? params.frames : static_cast<std::int64_t>(boxes.size());
+  if (static_cast<std::int64_t>(boxes.size()) > count)
+    throw DataFileError(path, 0, "/bboxes: " + std::to_string(boxes.size()) + " frames, more than the sequence's " + std::to_string(count));
+  auto frames = emptyFrames(count, params.seconds_per_frame);
+  for (std::size_t f = 0; f < boxes.size(); ++f) {
+    if (boxes[f].size() != scores[f].size())
+      throw DataFileError(path, 0, "/bboxes/" + std::to_string(f) + " and /scores/" + std::to_string(f) + " differ in length");
+    for (std::size_t d = 0; d < boxes[f].size(); ++d) {
+      const json& b = boxes[f][d];
+      const std::string where = "/bboxes/" + std::to_string(f) + "/" + std::to_string(d);
+      if (!b.is_array() || b.size() != 4) throw DataFileError(path, 0, where + ": expected [x1, y1, x2, y2]");
+      for (const json& v : b)
+        if (!v.is_number()) throw DataFileError(path, 0, where + ": expected numbers");
+      if (!scores[f][d].is_number()) throw DataFileError(path, 0, "/scores/" + std::to_string(f) + "/" + std::to_string(d) + ": expected a number");
+      const double score = scores[f][d].get<double>();
+      if (score <= params.min_score) continue;
+      const double x1 = b[0].get<double>(), y1 = b[1].get<double>(), x2 = b[2].get<double>(), y2 = b[3].get<double>();
+      // PETS frame f (from 0) is MOT frame f + 1.
+      addIfOnGround(frames[f], camera, params.camera, {x1, y1, x2 - x1, y2 - y1}, score, std::nullopt);
+    }
+  }
+  return frames;
+}
+
+}  // namespace intent::data
