@@ -15,6 +15,7 @@ add_executable(intent_core_tests
   core/inference/test_goal_inference.cpp
   core/eval/test_goal_evaluation.cpp
   core/metrics/test_clear_mot.cpp
+  core/tracking/test_kalman_tracker.cpp
 )
 target_link_libraries(intent_core_tests PRIVATE intent_core GTest::gtest_main intent_warnings)
 gtest_discover_tests(intent_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)

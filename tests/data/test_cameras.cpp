@@ -10,6 +10,7 @@
 
 #include "data/calibration.h"
 #include "data/data_file_error.h"
+#include "data/detections.h"
 #include "data/mot_files.h"
 
 namespace intent::data {
@@ -94,6 +95,26 @@ TEST(Cameras, View1FootprintContainsTheGroundTruth) {
   EXPECT_GT(static_cast<double>(inside) / static_cast<double>(gt.size()), 0.97);
   const vision::Vec3 c = camera->centre();
   EXPECT_GT(c.z, 5.0);  // mounted high above the ground
+}
+
+TEST(Detections, BoxFeetThroughTheCalibrationAgreeWithTheFilesOwnWorldPoints) {
+  REQUIRE_PETS();
+  const auto camera = readTsaiCamera(petsDir() + "/calibration_tsai/View_001.xml");
+  DetectionSourceParams p;
+  p.min_score = 50.0;
+  const auto frames = readMotDetections(petsDir() + "/motchallenge_3dmot2015/det/det.txt", *camera, p);
+  ASSERT_EQ(frames.size(), 795u);
+  std::vector<double> gaps;
+  for (const auto& f : frames)
+    for (const auto& d : f.detections) gaps.push_back(norm(d.ground_m - *d.file_ground_m));
+  ASSERT_GT(gaps.size(), 3000u);
+  EXPECT_LT(median(gaps), 0.2);  // metres: the file's columns are a check, not the input
+  const auto kp = readKeypointDetections(
+      petsDir() + "/detections_mot3d_keypointrcnn/keypointsrcnn_resnet50_fpn_View_001_finetuned_2.json", *camera,
+      {0, 0.5, 1.0 / 7.0, 795});
+  ASSERT_EQ(kp.size(), 795u);
+  EXPECT_EQ(kp.front().frame, 1);  // PETS frame 0 is MOT frame 1
+  EXPECT_GE(kp.front().detections.size(), 3u);  // the ground truth has 3 people in frame 1
 }
 
 TEST(Calibration, AMissingValueNamesFileLineAndField) {
