@@ -18,12 +18,12 @@ add_executable(intent_core_tests
   core/tracking/test_kalman_tracker.cpp
 )
 target_link_libraries(intent_core_tests PRIVATE intent_core GTest::gtest_main intent_warnings)
-gtest_discover_tests(intent_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(intent_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
 if(NOT INTENT_CORE_TESTS_ONLY)
   add_executable(intent_runtime_tests runtime/test_thread_pool.cpp runtime/test_parallel_step.cpp)
   target_link_libraries(intent_runtime_tests PRIVATE intent_runtime GTest::gtest_main intent_warnings)
-  gtest_discover_tests(intent_runtime_tests PROPERTIES LABELS runtime DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(intent_runtime_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS runtime)
 
   # The command line as a user runs it.
   add_test(NAME cli.sim_swap_json
@@ -44,8 +44,8 @@ if(NOT INTENT_CORE_TESTS_ONLY)
 
   add_executable(intent_data_tests data/test_trajectories.cpp data/test_cameras.cpp)
   target_link_libraries(intent_data_tests PRIVATE intent_data GTest::gtest_main intent_warnings)
-  gtest_discover_tests(intent_data_tests PROPERTIES LABELS data DISCOVERY_TIMEOUT 60
-                       ENVIRONMENT "INTENT_DATA_DIR=${INTENT_DATA_DIR}")
+  gtest_discover_tests(intent_data_tests DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS data ENVIRONMENT "INTENT_DATA_DIR=${INTENT_DATA_DIR}")
 
   add_test(NAME eval.goals_eth_ucy
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/eval_goals_eth_ucy.sh $<TARGET_FILE:intent-eval> ${INTENT_DATA_DIR})
