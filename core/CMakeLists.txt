@@ -17,6 +17,7 @@ add_library(intent_core
   vision/tsai_camera.cpp
   vision/pinhole_camera.cpp
   tracking/kalman_tracker.cpp
+  tracking/kclusterize.cpp
   sim/scenarios.cpp
   sim/run_summary.cpp
 )
