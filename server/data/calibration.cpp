@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "data/data_file_error.h"
+#include "data/json_file.h"
 
 namespace intent::data {
 
@@ -97,14 +98,7 @@ std::unique_ptr<vision::TsaiCamera> readTsaiCamera(const std::string& path) {
 vision::PinholeCalibration readPinholeCalibration(const std::string& path, const std::string& view, int width,
                                                   int height) {
   using nlohmann::json;
-  std::ifstream in(path);
-  if (!in) throw DataFileError(path, 0, "cannot open");
-  json doc;
-  try {
-    doc = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw DataFileError(path, 0, std::string("not valid JSON: ") + e.what());
-  }
+  const json doc = readJsonFile(path);
   if (!doc.contains(view)) throw DataFileError(path, 0, "/" + view + ": no such camera");
   const json& cam = doc[view];
   const auto numbers = [&](const char* key, std::size_t count, double* out) {

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "data/data_file_error.h"
+#include "data/json_file.h"
 #include "data/mot_files.h"
 
 namespace intent::data {
@@ -50,14 +51,7 @@ std::vector<tracking::DetectionFrame> readMotDetections(const std::string& path,
 std::vector<tracking::DetectionFrame> readKeypointDetections(const std::string& path, const vision::Camera& camera,
                                                              const DetectionSourceParams& params) {
   using nlohmann::json;
-  std::ifstream in(path);
-  if (!in) throw DataFileError(path, 0, "cannot open");
-  json doc;
-  try {
-    doc = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw DataFileError(path, 0, std::string("not valid JSON: ") + e.what());
-  }
+  const json doc = readJsonFile(path);
   for (const char* key : {"bboxes", "scores"})
     if (!doc.contains(key) || !doc[key].is_array()) throw DataFileError(path, 0, std::string("/") + key + ": expected an array per frame");
   const json& boxes = doc["bboxes"];

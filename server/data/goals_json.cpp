@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "data/data_file_error.h"
+#include "data/json_file.h"
 #include "data/trajectories.h"
 
 namespace intent::data {
@@ -24,15 +25,7 @@ double finiteNumber(const json& j, const std::string& path, const std::string& w
 }  // namespace
 
 std::vector<inference::Goal> readGoalsJson(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw DataFileError(path, 0, "cannot open");
-  json doc;
-  try {
-    doc = json::parse(in);
-  } catch (const json::parse_error& e) {
-    // nlohmann reports a byte offset; say it as it is.
-    throw DataFileError(path, 0, std::string("not valid JSON: ") + e.what());
-  }
+  const json doc = readJsonFile(path);
   if (!doc.is_object() || !doc.contains("goals") || !doc["goals"].is_array())
     throw DataFileError(path, 0, "/goals: expected an array of goals");
   std::vector<inference::Goal> goals;
