@@ -18,6 +18,7 @@ add_library(intent_core
   vision/pinhole_camera.cpp
   tracking/kalman_tracker.cpp
   tracking/kclusterize.cpp
+  tracking/local_tracker.cpp
   sim/scenarios.cpp
   sim/run_summary.cpp
 )

@@ -20,6 +20,7 @@
 #include "data/detections.h"
 #include "data/mot_files.h"
 #include "tracking/kalman_tracker.h"
+#include "tracking/local_tracker.h"
 #include "metrics/clear_mot.h"
 #include "data/trajectories.h"
 #include "eval/goal_evaluation.h"
@@ -32,7 +33,7 @@ using nlohmann::json;
 
 constexpr const char* kUsage =
     "usage: intent-eval tracking --gt GT.txt --hyp HYP.txt [--threshold M] [--json]\n"
-    "       intent-eval tracking --pets DIR --setup mono|multi [--tracker kalman] [--json] [--out HYP.txt]\n"
+    "       intent-eval tracking --pets DIR --setup mono|multi [--tracker kalman|ptracking] [--json] [--out HYP.txt]\n"
     "       intent-eval goals --data DIR [--json] [--max-goal-distance M]\n"
     "       intent-eval goals --trajectories FILE.csv (--goals FILE.csv | --discover-goals) [--json]\n"
     "  --data DIR           the ETH/UCY folder (../shared/data/eth_ucy): scenes eth, hotel,\n"
@@ -48,7 +49,8 @@ constexpr const char* kUsage =
     "  mono = view 1, public ACF detections (score > 50); multi = views 1, 3, 8, keypoint-RCNN\n"
     "  detections (score > 0.5) handed to the tracker together. Only hypotheses inside the ground\n"
     "  truth's area (its bounding rectangle plus 1 m) count. --tracker kalman: the\n"
-    "  constant-velocity Kalman baseline (PTracking is not built yet).\n";
+    "  constant-velocity Kalman baseline; ptracking: the particle filter's local estimation\n"
+    "  (one filter over all views' detections; the global fusion is not built yet).\n";
 
 [[noreturn]] void usageError(const std::string& problem) {
   std::fprintf(stderr, "intent-eval: %s\n%s", problem.c_str(), kUsage);
@@ -226,7 +228,8 @@ struct PetsRun {
 };
 
 // Runs the tracker over PETS09-S2L1 and lines its output up with the ground truth.
-PetsRun runPets(const std::filesystem::path& dir, const std::string& setup, const std::optional<std::string>& out_path) {
+PetsRun runPets(const std::filesystem::path& dir, const std::string& setup, const std::string& tracker_name,
+               const std::optional<std::string>& out_path) {
   namespace d = intent::data;
   const std::string gt_path = (dir / "motchallenge_3dmot2015/gt/gt.txt").string();
   const auto truth = d::readMot3d(gt_path);
@@ -259,7 +262,11 @@ PetsRun runPets(const std::filesystem::path& dir, const std::string& setup, cons
           *cameras.back(), source));
     }
   }
-  intent::tracking::KalmanTracker tracker;
+  intent::tracking::KalmanTracker kalman;
+  intent::tracking::LocalTracker particles;
+  const auto track = [&](double stamp, std::span<const intent::tracking::Detection> dets) {
+    return tracker_name == "kalman" ? kalman.update(stamp, dets) : particles.update(stamp, dets);
+  };
   std::vector<d::MotRow> hypotheses;
   const auto started = std::chrono::steady_clock::now();
   std::vector<intent::tracking::Detection> all;
@@ -270,7 +277,7 @@ PetsRun runPets(const std::filesystem::path& dir, const std::string& setup, cons
       all.insert(all.end(), dets.begin(), dets.end());
     }
     const double stamp = sources.front()[static_cast<std::size_t>(f - 1)].stamp_s;
-    for (const auto& t : tracker.update(stamp, all)) {
+    for (const auto& t : track(stamp, all)) {
       if (t.position_m.x < min_x || t.position_m.x > max_x || t.position_m.y < min_y || t.position_m.y > max_y) continue;
       hypotheses.push_back({f, static_cast<std::int64_t>(t.id), -1, -1, -1, -1, 1.0, t.position_m.x, t.position_m.y, 0.0, 0});
     }
@@ -328,14 +335,15 @@ int runTracking(int argc, char** argv) {
     if (!setup) usageError("--pets needs --setup mono|multi");
     if (*setup == "frames") usageError("setup 'frames' (detection from raw frames) is not built yet");
     if (*setup != "mono" && *setup != "multi") usageError("unknown setup '" + *setup + "' (mono or multi)");
-    if (tracker != "kalman") usageError("unknown tracker '" + tracker + "' (kalman; PTracking is not built yet)");
+    if (tracker != "kalman" && tracker != "ptracking")
+      usageError("unknown tracker '" + tracker + "' (kalman or ptracking)");
     if (!std::filesystem::is_directory(*pets)) usageError("no such folder: " + *pets);
   }
   intent::metrics::ClearMotResult r;
   PetsRun run;
   try {
     if (pets) {
-      run = runPets(*pets, *setup, out_path);
+      run = runPets(*pets, *setup, tracker, out_path);
       r = intent::metrics::evaluateClearMot(run.frames, params);
     } else {
       const auto truth = intent::data::readMot3d(*gt);

@@ -115,7 +115,13 @@ std::vector<GaussianComponent> kclusterize(std::span<const WeightedPoint> points
     for (const Members& m : clusters) {
       Vec2 c;
       for (std::size_t i : m) c += points[i].position;
-      moved.push_back(c / static_cast<double>(m.size()));
+      const Vec2 mean = c / static_cast<double>(m.size());
+      // Seeds pulled into the same cloud would split it: one drawn within q/2 of a seed kept
+      // before it (clusters come in seed order, heaviest seed first) is dropped.
+      bool duplicate = false;
+      for (const Vec2& kept : moved)
+        if (normSq(kept - mean) < 0.25 * q * q) duplicate = true;
+      if (!duplicate) moved.push_back(mean);
     }
     if (moved == seeds) break;
     seeds = std::move(moved);

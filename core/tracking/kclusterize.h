@@ -3,7 +3,8 @@
 // being told how many clusters there are.
 //   1. Seeds, heaviest particle first: a particle farther than q from every seed is a new seed.
 //   2. Every particle joins its nearest seed; seeds move to their members' means for a few
-//      rounds (k-means style), so seeds planted in a cloud's tail are pulled back into it.
+//      rounds (k-means style), so seeds planted in a cloud's tail are pulled back into it, and
+//      a seed that comes within q/2 of a heavier one is dropped (the two were one cloud).
 //   3. A cluster with fewer than min_particles members is noise and is dropped.
 //   4. A cluster whose two farthest particles are more than q apart is split in two around
 //      them, if the two halves are more than q apart themselves (two people, not one cloud).
