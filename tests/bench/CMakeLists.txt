@@ -1,5 +1,5 @@
 find_package(benchmark REQUIRED)
-add_executable(intent-bench bench_hrvo.cpp bench_inference.cpp)
+add_executable(intent-bench bench_hrvo.cpp bench_inference.cpp bench_tracking.cpp)
 target_link_libraries(intent-bench PRIVATE intent_core intent_runtime benchmark::benchmark_main
                       intent_warnings)
 # Built, never run as a timed test; a one-pass smoke run only checks it still starts.

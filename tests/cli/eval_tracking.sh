@@ -56,6 +56,12 @@ assert r["mota"] > 70 and r["motp"] > 60, r
 print("kalman mono:", round(r["mota"], 1), round(r["motp"], 1))
 '
   "$eval_bin" tracking --gt "$gt" --hyp "$dir/kalman.txt" --json | python3 -c 'import json,sys; assert json.load(sys.stdin)["mota"] > 70'
+  "$eval_bin" tracking --pets "$pets" --setup mono --tracker ptracking --json | python3 -c '
+import json, sys
+r = json.load(sys.stdin)
+assert r["tracker"] == "ptracking" and r["mota"] > 70, r
+print("ptracking mono:", round(r["mota"], 1), round(r["motp"], 1))
+'
   if "$eval_bin" tracking --pets "$pets" --setup stereo 2>/dev/null; then echo "unknown setup accepted"; exit 1; fi
 else
   echo "PETS data not found under '$data': skipped the real-data check"
