@@ -19,6 +19,7 @@ add_library(intent_core
   tracking/kalman_tracker.cpp
   tracking/kclusterize.cpp
   tracking/local_tracker.cpp
+  tracking/track_book.cpp
   sim/scenarios.cpp
   sim/run_summary.cpp
 )

@@ -9,11 +9,12 @@
 
 namespace intent::tracking {
 
-LocalTracker::LocalTracker(const LocalTrackerParams& params) : params_(params), rng_(params.seed) {
-  if (params_.particles < 10 || !(params_.observation_std_m > 0) || !(params_.gate_m > 0) ||
-      !(params_.proposal_fraction >= 0 && params_.proposal_fraction <= 1) || params_.hits_to_confirm < 1)
-    throw std::invalid_argument("LocalTrackerParams: need >= 10 particles, positive noise and gate, "
-                                "proposal_fraction in [0, 1], hits_to_confirm >= 1");
+LocalTracker::LocalTracker(const LocalTrackerParams& params)
+    : params_(params), rng_(params.seed), book_(params.tracks) {
+  if (params_.particles < 10 || !(params_.observation_std_m > 0) ||
+      !(params_.proposal_fraction >= 0 && params_.proposal_fraction <= 1))
+    throw std::invalid_argument("LocalTrackerParams: need >= 10 particles, positive noise, "
+                                "proposal_fraction in [0, 1]");
 }
 
 void LocalTracker::predict(double dt) {
@@ -37,8 +38,8 @@ void LocalTracker::propose(std::span<const Detection> detections) {
     const Detection& d = detections[k % detections.size()];
     // A redrawn particle borrows the velocity of the track it lands nearest (if any is close).
     Vec2 velocity;
-    double nearest = params_.gate_m;
-    for (const Track& t : tracks_)
+    double nearest = params_.tracks.gate_m;
+    for (const BookTrack& t : book_.tracks())
       if (const double dist = norm(t.position - d.ground_m); dist < nearest) {
         nearest = dist;
         velocity = t.velocity;
@@ -120,53 +121,14 @@ std::vector<TrackEstimate> LocalTracker::update(double stamp_s, std::span<const 
     predict(dt);
     propose(detections);
   }
-  for (Track& t : tracks_) t.position += t.velocity * dt;
   weigh(detections);
   resample();
   clusterize(detections.size());
-
-  // Associate components with tracks' predictions: confirmed tracks first, so that a
-  // candidate born last frame next to a briefly missed person cannot take their identity.
-  const std::size_t nc = belief_.size();
-  std::vector<int> track_of(nc, -1);
-  for (const bool confirmed : {true, false}) {
-    std::vector<std::size_t> rows, cols;
-    for (std::size_t i = 0; i < tracks_.size(); ++i)
-      if ((tracks_[i].hits >= params_.hits_to_confirm) == confirmed) rows.push_back(i);
-    for (std::size_t c = 0; c < nc; ++c)
-      if (track_of[c] < 0) cols.push_back(c);
-    if (rows.empty() || cols.empty()) continue;
-    const double forbidden = 1e6 * params_.gate_m;
-    std::vector<double> cost(rows.size() * cols.size());
-    for (std::size_t a = 0; a < rows.size(); ++a)
-      for (std::size_t b = 0; b < cols.size(); ++b) {
-        const double d = norm(belief_[cols[b]].gaussian.mean - tracks_[rows[a]].position);
-        cost[a * cols.size() + b] = d <= params_.gate_m ? d : forbidden;
-      }
-    const auto assign = metrics::minCostAssignment(cost, rows.size(), cols.size());
-    for (std::size_t a = 0; a < rows.size(); ++a)
-      if (assign[a] >= 0 && cost[a * cols.size() + static_cast<std::size_t>(assign[a])] < forbidden)
-        track_of[cols[static_cast<std::size_t>(assign[a])]] = static_cast<int>(rows[a]);
-  }
-  std::vector<TrackEstimate> out;
-  for (std::size_t c = 0; c < nc; ++c) {
-    const BeliefComponent& comp = belief_[c];
-    if (track_of[c] < 0) {
-      // A component no track claims: a candidate person, reported once seen again.
-      tracks_.push_back({next_id_++, comp.gaussian.mean, comp.velocity_mps, 1, stamp_s, stamp_s});
-      continue;
-    }
-    Track& t = tracks_[static_cast<std::size_t>(track_of[c])];
-    t.position = comp.gaussian.mean;
-    t.velocity = comp.velocity_mps;
-    ++t.hits;
-    t.last_seen_s = stamp_s;
-    if (t.hits >= params_.hits_to_confirm)
-      out.push_back({t.id, t.position, t.velocity, comp.gaussian.covariance.xx, comp.gaussian.covariance.xy,
-                     comp.gaussian.covariance.yy, stamp_s - t.born_s});
-  }
-  std::erase_if(tracks_, [&](const Track& t) { return stamp_s - t.last_seen_s > params_.max_coast_s; });
-  return out;
+  std::vector<TrackObservation> observations;
+  for (const BeliefComponent& c : belief_)
+    observations.push_back({c.gaussian.mean, c.velocity_mps, c.gaussian.covariance.xx, c.gaussian.covariance.xy,
+                            c.gaussian.covariance.yy});
+  return book_.update(stamp_s, observations);
 }
 
 }  // namespace intent::tracking

@@ -19,6 +19,7 @@
 #include "tracking/detection.h"
 #include "tracking/kalman_tracker.h"
 #include "tracking/kclusterize.h"
+#include "tracking/track_book.h"
 
 namespace intent::tracking {
 
@@ -40,9 +41,7 @@ struct LocalTrackerParams {
   // A component carrying less than this share of one detection's mass (1 / detections) is
   // the tail of some cloud, not a person.
   double min_component_share = 0.2;
-  double gate_m = 1.0;                   // component <-> track association gate
-  int hits_to_confirm = 2;               // delayed birth
-  double max_coast_s = 1.0;              // deleted after this long without a component
+  TrackBookParams tracks{};              // association gate 1 m, birth after 2, deletion after 1 s
   std::uint64_t seed = 1;                // the only source of randomness
 };
 
@@ -70,12 +69,6 @@ class LocalTracker {
   std::span<const Particle> particles() const { return particles_; }
 
  private:
-  struct Track {
-    std::uint64_t id;
-    Vec2 position, velocity;
-    int hits;
-    double born_s, last_seen_s;
-  };
   void predict(double dt);
   void propose(std::span<const Detection> detections);
   void weigh(std::span<const Detection> detections);
@@ -87,8 +80,7 @@ class LocalTracker {
   std::vector<Particle> particles_;
   std::vector<Particle> scratch_;
   std::vector<BeliefComponent> belief_;
-  std::vector<Track> tracks_;
-  std::uint64_t next_id_ = 1;
+  TrackBook book_;
   double last_stamp_ = 0.0;
   bool started_ = false;
 };

@@ -1,0 +1,65 @@
+#include "tracking/track_book.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "metrics/hungarian.h"
+
+namespace intent::tracking {
+
+TrackBook::TrackBook(const TrackBookParams& params) : params_(params) {
+  if (!(params_.gate_m > 0) || params_.hits_to_confirm < 1 || !(params_.max_coast_s >= 0))
+    throw std::invalid_argument("TrackBookParams: gate must be > 0, hits_to_confirm >= 1, max_coast_s >= 0");
+}
+
+std::vector<TrackEstimate> TrackBook::update(double stamp_s, std::span<const TrackObservation> observations) {
+  if (!std::isfinite(stamp_s) || (started_ && !(stamp_s > last_stamp_)))
+    throw std::invalid_argument("TrackBook::update: stamp " + std::to_string(stamp_s) + " does not advance");
+  const double dt = started_ ? stamp_s - last_stamp_ : 0.0;
+  last_stamp_ = stamp_s;
+  started_ = true;
+  for (BookTrack& t : tracks_) t.position += t.velocity * dt;
+
+  const std::size_t n = observations.size();
+  std::vector<int> track_of(n, -1);
+  for (const bool confirmed : {true, false}) {
+    std::vector<std::size_t> rows, cols;
+    for (std::size_t i = 0; i < tracks_.size(); ++i)
+      if ((tracks_[i].hits >= params_.hits_to_confirm) == confirmed) rows.push_back(i);
+    for (std::size_t c = 0; c < n; ++c)
+      if (track_of[c] < 0) cols.push_back(c);
+    if (rows.empty() || cols.empty()) continue;
+    const double forbidden = 1e6 * params_.gate_m;
+    std::vector<double> cost(rows.size() * cols.size());
+    for (std::size_t a = 0; a < rows.size(); ++a)
+      for (std::size_t b = 0; b < cols.size(); ++b) {
+        const double d = norm(observations[cols[b]].position_m - tracks_[rows[a]].position);
+        cost[a * cols.size() + b] = d <= params_.gate_m ? d : forbidden;
+      }
+    const auto assign = metrics::minCostAssignment(cost, rows.size(), cols.size());
+    for (std::size_t a = 0; a < rows.size(); ++a)
+      if (assign[a] >= 0 && cost[a * cols.size() + static_cast<std::size_t>(assign[a])] < forbidden)
+        track_of[cols[static_cast<std::size_t>(assign[a])]] = static_cast<int>(rows[a]);
+  }
+  std::vector<TrackEstimate> out;
+  for (std::size_t c = 0; c < n; ++c) {
+    const TrackObservation& o = observations[c];
+    if (track_of[c] < 0) {
+      tracks_.push_back({next_id_++, o.position_m, o.velocity_mps, 1, stamp_s, stamp_s});
+      continue;
+    }
+    BookTrack& t = tracks_[static_cast<std::size_t>(track_of[c])];
+    t.position = o.position_m;
+    t.velocity = o.velocity_mps;
+    ++t.hits;
+    t.last_seen_s = stamp_s;
+    if (t.hits >= params_.hits_to_confirm)
+      out.push_back({t.id, t.position, t.velocity, o.covariance_xx, o.covariance_xy, o.covariance_yy, stamp_s - t.born_s});
+  }
+  std::erase_if(tracks_, [&](const BookTrack& t) { return stamp_s - t.last_seen_s > params_.max_coast_s; });
+  return out;
+}
+
+}  // namespace intent::tracking
