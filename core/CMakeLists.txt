@@ -20,6 +20,7 @@ add_library(intent_core
   tracking/kclusterize.cpp
   tracking/local_tracker.cpp
   tracking/track_book.cpp
+  tracking/global_fusion.cpp
   sim/scenarios.cpp
   sim/run_summary.cpp
 )

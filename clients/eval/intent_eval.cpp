@@ -20,6 +20,7 @@
 #include "data/detections.h"
 #include "data/mot_files.h"
 #include "tracking/kalman_tracker.h"
+#include "tracking/global_fusion.h"
 #include "tracking/local_tracker.h"
 #include "metrics/clear_mot.h"
 #include "data/trajectories.h"
@@ -49,8 +50,8 @@ constexpr const char* kUsage =
     "  mono = view 1, public ACF detections (score > 50); multi = views 1, 3, 8, keypoint-RCNN\n"
     "  detections (score > 0.5) handed to the tracker together. Only hypotheses inside the ground\n"
     "  truth's area (its bounding rectangle plus 1 m) count. --tracker kalman: the\n"
-    "  constant-velocity Kalman baseline; ptracking: the particle filter's local estimation\n"
-    "  (one filter over all views' detections; the global fusion is not built yet).\n";
+    "  constant-velocity Kalman baseline; ptracking: a particle filter per view, their\n"
+    "  Gaussian mixtures fused into global tracks.\n";
 
 [[noreturn]] void usageError(const std::string& problem) {
   std::fprintf(stderr, "intent-eval: %s\n%s", problem.c_str(), kUsage);
@@ -263,9 +264,19 @@ PetsRun runPets(const std::filesystem::path& dir, const std::string& setup, cons
     }
   }
   intent::tracking::KalmanTracker kalman;
-  intent::tracking::LocalTracker particles;
+  // PTracking: one local filter per camera, their mixtures fused (with one camera, the local
+  // filter's own tracks).
+  std::vector<intent::tracking::LocalTracker> local(sources.size());
+  intent::tracking::GlobalFusion fusion;
+  std::int64_t frame_index = 0;
   const auto track = [&](double stamp, std::span<const intent::tracking::Detection> dets) {
-    return tracker_name == "kalman" ? kalman.update(stamp, dets) : particles.update(stamp, dets);
+    if (tracker_name == "kalman") return kalman.update(stamp, dets);
+    if (sources.size() == 1) return local[0].update(stamp, dets);
+    for (std::size_t c = 0; c < sources.size(); ++c) {
+      local[c].update(stamp, sources[c][static_cast<std::size_t>(frame_index)].detections);
+      fusion.receive(static_cast<int>(c), stamp, local[c].belief());
+    }
+    return fusion.update(stamp);
   };
   std::vector<d::MotRow> hypotheses;
   const auto started = std::chrono::steady_clock::now();
@@ -277,6 +288,7 @@ PetsRun runPets(const std::filesystem::path& dir, const std::string& setup, cons
       all.insert(all.end(), dets.begin(), dets.end());
     }
     const double stamp = sources.front()[static_cast<std::size_t>(f - 1)].stamp_s;
+    frame_index = f - 1;
     for (const auto& t : track(stamp, all)) {
       if (t.position_m.x < min_x || t.position_m.x > max_x || t.position_m.y < min_y || t.position_m.y > max_y) continue;
       hypotheses.push_back({f, static_cast<std::int64_t>(t.id), -1, -1, -1, -1, 1.0, t.position_m.x, t.position_m.y, 0.0, 0});
