@@ -19,9 +19,13 @@ namespace intent::tracking {
 struct GlobalFusionParams {
   std::size_t particles_per_component = 40;  // drawn from each camera's component
   double freshness_s = 0.3;                  // a belief older than this is not fused
+  // One person's views must fall in one cluster. Foot points from different cameras disagree
+  // by up to about 1.5 m (PETS09-S2L1: 90th percentile 1.45 m in view 3, 0.39 m in view 1), so
+  // q is 1.5 m here; people closer than q/2 to each other merge in the fused view. Measured
+  // (multi MOTA): q 0.8 m 33.2, 1.2 m 61.0, 1.5 m 64.7, 2.0 m 64.3.
   KClusterizeParams clusters = [] {
     KClusterizeParams c;
-    c.q_m = 0.8;  // as the local filters: one person's views must fall in one cluster
+    c.q_m = 1.5;
     return c;
   }();
   TrackBookParams tracks{};
