@@ -33,24 +33,11 @@ std::vector<TrackEstimate> GlobalFusion::update(double stamp_s) {
     }
   }
   const auto comps = kclusterize(points, params_.clusters);
-  std::vector<Vec2> velocity_sum(comps.size());
-  std::vector<double> count(comps.size(), 0.0);
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    std::size_t best = comps.size();
-    double best_d = params_.clusters.q_m * params_.clusters.q_m;
-    for (std::size_t c = 0; c < comps.size(); ++c)
-      if (const double d = normSq(points[i].position - comps[c].mean); d <= best_d) {
-        best_d = d;
-        best = c;
-      }
-    if (best == comps.size()) continue;
-    velocity_sum[best] += velocities[i];
-    count[best] += 1.0;
-  }
+  const std::vector<Vec2> velocity = componentMeans(points, velocities, comps, params_.clusters.q_m);
   std::vector<TrackObservation> observations;
   for (std::size_t c = 0; c < comps.size(); ++c)
-    observations.push_back({comps[c].mean, count[c] > 0 ? velocity_sum[c] / count[c] : Vec2{}, comps[c].covariance.xx,
-                            comps[c].covariance.xy, comps[c].covariance.yy});
+    observations.push_back({comps[c].mean, velocity[c], comps[c].covariance.xx, comps[c].covariance.xy,
+                            comps[c].covariance.yy});
   return book_.update(stamp_s, observations);
 }
 

@@ -151,4 +151,24 @@ std::vector<GaussianComponent> kclusterize(std::span<const WeightedPoint> points
   return comps;
 }
 
+std::vector<Vec2> componentMeans(std::span<const WeightedPoint> points, std::span<const Vec2> values,
+                                 std::span<const GaussianComponent> components, double q_m) {
+  std::vector<Vec2> sum(components.size());
+  std::vector<double> weight(components.size(), 0.0);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    std::size_t best = components.size();
+    double best_d = q_m * q_m;
+    for (std::size_t c = 0; c < components.size(); ++c)
+      if (const double d = normSq(points[i].position - components[c].mean); d <= best_d) {
+        best_d = d;
+        best = c;
+      }
+    if (best == components.size()) continue;
+    sum[best] += values[i] * points[i].weight;
+    weight[best] += points[i].weight;
+  }
+  for (std::size_t c = 0; c < components.size(); ++c) sum[c] = weight[c] > 0.0 ? sum[c] / weight[c] : Vec2{};
+  return sum;
+}
+
 }  // namespace intent::tracking

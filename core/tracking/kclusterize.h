@@ -43,4 +43,9 @@ struct KClusterizeParams {
 std::vector<GaussianComponent> kclusterize(std::span<const WeightedPoint> points,
                                            const KClusterizeParams& params = {});
 
+// Each component's weighted mean of a per-point quantity (e.g. particle velocities): every
+// point counts toward the nearest component mean within q; a component nobody reaches gets 0.
+std::vector<Vec2> componentMeans(std::span<const WeightedPoint> points, std::span<const Vec2> values,
+                                 std::span<const GaussianComponent> components, double q_m);
+
 }  // namespace intent::tracking

@@ -81,24 +81,14 @@ void LocalTracker::clusterize(std::size_t detections) {
   for (const Particle& p : particles_) points.push_back({p.position, p.weight});
   const auto comps = kclusterize(points, params_.clusters);
   belief_.clear();
-  std::vector<Vec2> velocity_sum(comps.size());
-  std::vector<double> weight_sum(comps.size(), 0.0);
-  for (const Particle& p : particles_) {
-    std::size_t best = comps.size();
-    double best_d = params_.clusters.q_m * params_.clusters.q_m;
-    for (std::size_t c = 0; c < comps.size(); ++c)
-      if (const double d = normSq(p.position - comps[c].mean); d <= best_d) {
-        best_d = d;
-        best = c;
-      }
-    if (best == comps.size()) continue;
-    velocity_sum[best] += p.velocity * p.weight;
-    weight_sum[best] += p.weight;
-  }
+  std::vector<Vec2> velocities;
+  velocities.reserve(particles_.size());
+  for (const Particle& p : particles_) velocities.push_back(p.velocity);
+  const std::vector<Vec2> component_velocity = componentMeans(points, velocities, comps, params_.clusters.q_m);
   const double min_weight = params_.min_component_share / static_cast<double>(std::max<std::size_t>(1, detections));
   for (std::size_t c = 0; c < comps.size(); ++c) {
     if (comps[c].weight < min_weight) continue;
-    belief_.push_back({comps[c], weight_sum[c] > 0 ? velocity_sum[c] / weight_sum[c] : Vec2{}});
+    belief_.push_back({comps[c], component_velocity[c]});
   }
 }
 
