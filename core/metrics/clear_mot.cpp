@@ -65,26 +65,19 @@ ClearMotResult evaluateClearMot(const std::vector<Frame>& frames, const ClearMot
         }
       }
     }
-    // 2. Hungarian on the rest; pairs beyond the gate cost more than any real assignment.
+    // 2. Hungarian on the rest, within the gate.
     std::vector<std::size_t> free_gt, free_hyp;
     for (std::size_t i = 0; i < gt.size(); ++i) if (gt_match[i] < 0) free_gt.push_back(i);
     for (std::size_t j = 0; j < hyp.size(); ++j) if (!hyp_taken[j]) free_hyp.push_back(j);
-    if (!free_gt.empty() && !free_hyp.empty()) {
-      const double forbidden = 1e6 * gate * static_cast<double>(free_gt.size() + 1);
-      std::vector<double> cost(free_gt.size() * free_hyp.size());
-      for (std::size_t a = 0; a < free_gt.size(); ++a)
-        for (std::size_t b = 0; b < free_hyp.size(); ++b) {
-          const double d = norm(gt[free_gt[a]].position - hyp[free_hyp[b]].position);
-          cost[a * free_hyp.size() + b] = d <= gate ? d : forbidden;
-        }
-      const std::vector<int> assign = minCostAssignment(cost, free_gt.size(), free_hyp.size());
-      for (std::size_t a = 0; a < free_gt.size(); ++a) {
-        if (assign[a] < 0) continue;
-        const std::size_t b = static_cast<std::size_t>(assign[a]);
-        if (cost[a * free_hyp.size() + b] >= forbidden) continue;
-        gt_match[free_gt[a]] = static_cast<int>(free_hyp[b]);
-        hyp_taken[free_hyp[b]] = true;
-      }
+    std::vector<double> distance(free_gt.size() * free_hyp.size());
+    for (std::size_t a = 0; a < free_gt.size(); ++a)
+      for (std::size_t b = 0; b < free_hyp.size(); ++b)
+        distance[a * free_hyp.size() + b] = norm(gt[free_gt[a]].position - hyp[free_hyp[b]].position);
+    const std::vector<int> assign = gatedAssignment(distance, free_gt.size(), free_hyp.size(), gate);
+    for (std::size_t a = 0; a < free_gt.size(); ++a) {
+      if (assign[a] < 0) continue;
+      gt_match[free_gt[a]] = static_cast<int>(free_hyp[static_cast<std::size_t>(assign[a])]);
+      hyp_taken[free_hyp[static_cast<std::size_t>(assign[a])]] = true;
     }
     // 3. Count.
     std::unordered_map<std::int64_t, std::int64_t> this_frame;

@@ -1,5 +1,6 @@
 #include "metrics/hungarian.h"
 
+#include <algorithm>
 #include <cassert>
 #include <limits>
 
@@ -73,6 +74,18 @@ std::vector<int> minCostAssignment(const std::vector<double>& cost, std::size_t 
   for (std::size_t c = 0; c < cols; ++c)
     if (col_to_row[c] >= 0) row_to_col[static_cast<std::size_t>(col_to_row[c])] = static_cast<int>(c);
   return row_to_col;
+}
+
+std::vector<int> gatedAssignment(const std::vector<double>& distance, std::size_t rows, std::size_t cols,
+                                 double gate) {
+  assert(distance.size() == rows * cols);
+  const double forbidden = 1e6 * gate * static_cast<double>(std::min(rows, cols) + 1);
+  std::vector<double> cost(distance.size());
+  for (std::size_t k = 0; k < distance.size(); ++k) cost[k] = distance[k] <= gate ? distance[k] : forbidden;
+  std::vector<int> assign = minCostAssignment(cost, rows, cols);
+  for (std::size_t r = 0; r < rows; ++r)
+    if (assign[r] >= 0 && distance[r * cols + static_cast<std::size_t>(assign[r])] > gate) assign[r] = -1;
+  return assign;
 }
 
 }  // namespace intent::metrics

@@ -12,4 +12,11 @@ namespace intent::metrics {
 // Deterministic: the same matrix gives the same assignment.
 std::vector<int> minCostAssignment(const std::vector<double>& cost, std::size_t rows, std::size_t cols);
 
+// Matching under a gate: for each row, the column it is matched to, or -1. distance is
+// rows x cols, row-major; a pair farther than gate is never matched, and among the matchings
+// with the most pairs inside the gate the total distance is minimal. (Pairs beyond the gate get
+// a cost larger than any sum of allowed ones and are dropped afterwards.)
+std::vector<int> gatedAssignment(const std::vector<double>& distance, std::size_t rows, std::size_t cols,
+                                 double gate);
+
 }  // namespace intent::metrics

@@ -64,19 +64,13 @@ std::vector<TrackEstimate> KalmanTracker::update(double stamp_s, std::span<const
   // Associate: minimum total distance, pairs beyond the gate never.
   const std::size_t nt = tracks_.size(), nd = detections.size();
   std::vector<int> track_of_detection(nd, -1);
-  if (nt > 0 && nd > 0) {
-    const double forbidden = 1e6 * params_.gate_m;
-    std::vector<double> cost(nt * nd);
-    for (std::size_t i = 0; i < nt; ++i)
-      for (std::size_t j = 0; j < nd; ++j) {
-        const double d = norm(detections[j].ground_m - Vec2{tracks_[i].x[0], tracks_[i].x[1]});
-        cost[i * nd + j] = d <= params_.gate_m ? d : forbidden;
-      }
-    const std::vector<int> assign = metrics::minCostAssignment(cost, nt, nd);
-    for (std::size_t i = 0; i < nt; ++i)
-      if (assign[i] >= 0 && cost[i * nd + static_cast<std::size_t>(assign[i])] < forbidden)
-        track_of_detection[static_cast<std::size_t>(assign[i])] = static_cast<int>(i);
-  }
+  std::vector<double> distance(nt * nd);
+  for (std::size_t i = 0; i < nt; ++i)
+    for (std::size_t j = 0; j < nd; ++j)
+      distance[i * nd + j] = norm(detections[j].ground_m - Vec2{tracks_[i].x[0], tracks_[i].x[1]});
+  const std::vector<int> assign = metrics::gatedAssignment(distance, nt, nd, params_.gate_m);
+  for (std::size_t i = 0; i < nt; ++i)
+    if (assign[i] >= 0) track_of_detection[static_cast<std::size_t>(assign[i])] = static_cast<int>(i);
   std::vector<bool> updated(nt, false);
   for (std::size_t j = 0; j < nd; ++j) {
     const int i = track_of_detection[j];

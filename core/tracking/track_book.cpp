@@ -30,18 +30,13 @@ std::vector<TrackEstimate> TrackBook::update(double stamp_s, std::span<const Tra
       if ((tracks_[i].hits >= params_.hits_to_confirm) == confirmed) rows.push_back(i);
     for (std::size_t c = 0; c < n; ++c)
       if (track_of[c] < 0) cols.push_back(c);
-    if (rows.empty() || cols.empty()) continue;
-    const double forbidden = 1e6 * params_.gate_m;
-    std::vector<double> cost(rows.size() * cols.size());
+    std::vector<double> distance(rows.size() * cols.size());
     for (std::size_t a = 0; a < rows.size(); ++a)
-      for (std::size_t b = 0; b < cols.size(); ++b) {
-        const double d = norm(observations[cols[b]].position_m - tracks_[rows[a]].position);
-        cost[a * cols.size() + b] = d <= params_.gate_m ? d : forbidden;
-      }
-    const auto assign = metrics::minCostAssignment(cost, rows.size(), cols.size());
+      for (std::size_t b = 0; b < cols.size(); ++b)
+        distance[a * cols.size() + b] = norm(observations[cols[b]].position_m - tracks_[rows[a]].position);
+    const auto assign = metrics::gatedAssignment(distance, rows.size(), cols.size(), params_.gate_m);
     for (std::size_t a = 0; a < rows.size(); ++a)
-      if (assign[a] >= 0 && cost[a * cols.size() + static_cast<std::size_t>(assign[a])] < forbidden)
-        track_of[cols[static_cast<std::size_t>(assign[a])]] = static_cast<int>(rows[a]);
+      if (assign[a] >= 0) track_of[cols[static_cast<std::size_t>(assign[a])]] = static_cast<int>(rows[a]);
   }
   std::vector<TrackEstimate> out;
   for (std::size_t c = 0; c < n; ++c) {

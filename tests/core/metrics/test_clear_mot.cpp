@@ -44,6 +44,18 @@ TEST(Hungarian, MatchesBruteForceOnRandomMatrices) {
   }
 }
 
+TEST(GatedAssignment, NeverMatchesBeyondTheGateAndPrefersMorePairsInside) {
+  // Row 0 is nearest column 0, but taking it would leave row 1 (only column 0 in its gate)
+  // unmatched: two pairs in the gate beat one cheaper pair.
+  const std::vector<double> d{0.1, 0.9,   // row 0
+                              0.5, 5.0};  // row 1
+  const auto a = gatedAssignment(d, 2, 2, 1.0);
+  EXPECT_EQ(a[0], 1);
+  EXPECT_EQ(a[1], 0);
+  const auto far = gatedAssignment({3.0, 4.0}, 1, 2, 1.0);
+  EXPECT_EQ(far[0], -1);
+}
+
 Frame frame(std::int64_t n, std::vector<FrameObject> gt, std::vector<FrameObject> hyp) {
   return {n, std::move(gt), std::move(hyp)};
 }
