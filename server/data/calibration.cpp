@@ -1,7 +1,6 @@
 #include "data/calibration.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -11,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "data/data_file_error.h"
+#include "data/parse_number.h"
 #include "data/json_file.h"
 
 namespace intent::data {
@@ -49,11 +49,7 @@ double number(const std::map<std::string, std::string>& attrs, const std::string
               std::size_t line, const std::string& tag) {
   const auto it = attrs.find(key);
   if (it == attrs.end()) throw DataFileError(path, line, "<" + tag + "> has no " + key);
-  double v = 0.0;
-  const auto [ptr, ec] = std::from_chars(it->second.data(), it->second.data() + it->second.size(), v);
-  if (ec != std::errc() || ptr != it->second.data() + it->second.size() || !std::isfinite(v))
-    throw DataFileError(path, line, "<" + tag + "> " + key + " is not a finite number: '" + it->second + "'");
-  return v;
+  return parseFiniteNumber(it->second, path, line, "<" + tag + "> " + key);
 }
 
 }  // namespace

@@ -1,36 +1,14 @@
 #include "data/mot_files.h"
 
 #include <algorithm>
-#include <charconv>
-#include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
 
 #include "data/data_file_error.h"
+#include "data/parse_number.h"
 
 namespace intent::data {
-
-namespace {
-
-double parseNumber(const std::string& text, const std::string& path, std::size_t line, const char* what) {
-  std::size_t b = text.find_first_not_of(" \t\r"), e = text.find_last_not_of(" \t\r");
-  const std::string t = b == std::string::npos ? std::string() : text.substr(b, e - b + 1);
-  double value = 0.0;
-  const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
-  if (t.empty() || ec != std::errc() || ptr != t.data() + t.size() || !std::isfinite(value))
-    throw DataFileError(path, line, std::string(what) + " is not a finite number: '" + t + "'");
-  return value;
-}
-
-std::int64_t parseInteger(const std::string& text, const std::string& path, std::size_t line, const char* what) {
-  const double v = parseNumber(text, path, line, what);
-  if (v != std::floor(v) || std::abs(v) > 9.0e15)
-    throw DataFileError(path, line, std::string(what) + " must be an integer, got '" + text + "'");
-  return static_cast<std::int64_t>(v);
-}
-
-}  // namespace
 
 std::vector<MotRow> readMot3d(const std::string& path) {
   std::ifstream in(path);
@@ -47,14 +25,14 @@ std::vector<MotRow> readMot3d(const std::string& path) {
                                        std::to_string(f.size()));
     MotRow r{parseInteger(f[0], path, n, "frame"),
              parseInteger(f[1], path, n, "id"),
-             parseNumber(f[2], path, n, "bb_left"),
-             parseNumber(f[3], path, n, "bb_top"),
-             parseNumber(f[4], path, n, "bb_width"),
-             parseNumber(f[5], path, n, "bb_height"),
-             parseNumber(f[6], path, n, "conf"),
-             parseNumber(f[7], path, n, "x"),
-             parseNumber(f[8], path, n, "y"),
-             parseNumber(f[9], path, n, "z"),
+             parseFiniteNumber(f[2], path, n, "bb_left"),
+             parseFiniteNumber(f[3], path, n, "bb_top"),
+             parseFiniteNumber(f[4], path, n, "bb_width"),
+             parseFiniteNumber(f[5], path, n, "bb_height"),
+             parseFiniteNumber(f[6], path, n, "conf"),
+             parseFiniteNumber(f[7], path, n, "x"),
+             parseFiniteNumber(f[8], path, n, "y"),
+             parseFiniteNumber(f[9], path, n, "z"),
              n};
     if (r.frame < 1) throw DataFileError(path, n, "frame numbers start at 1 (MOTChallenge), got " + f[0]);
     rows.push_back(r);

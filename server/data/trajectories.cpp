@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "data/data_file_error.h"
+#include "data/parse_number.h"
 
 namespace intent::data {
 
@@ -39,16 +40,6 @@ std::vector<std::string> fields(const std::string& line, char separator) {
     f = b == std::string::npos ? std::string() : f.substr(b, e - b + 1);
   }
   return out;
-}
-
-double number(const std::string& text, const std::string& path, std::size_t line, const char* what) {
-  double value = 0.0;
-  const char* begin = text.data();
-  const char* end = begin + text.size();
-  const auto [ptr, ec] = std::from_chars(begin, end, value);
-  if (ec != std::errc() || ptr != end || !std::isfinite(value))
-    throw DataFileError(path, line, std::string(what) + " is not a finite number: '" + text + "'");
-  return value;
 }
 
 std::uint64_t identifier(double value, const std::string& path, std::size_t line) {
@@ -85,10 +76,10 @@ TrajectorySet readObsmat(const std::string& path, double seconds_per_frame) {
     if (isBlank(line)) continue;
     const auto f = fields(line, ' ');
     if (f.size() != 8) throw DataFileError(path, n, "expected 8 columns, found " + std::to_string(f.size()));
-    const double frame = number(f[0], path, n, "frame");
-    const std::uint64_t id = identifier(number(f[1], path, n, "id"), path, n);
+    const double frame = parseFiniteNumber(f[0], path, n, "frame");
+    const std::uint64_t id = identifier(parseFiniteNumber(f[1], path, n, "id"), path, n);
     set.samples.push_back({frame * seconds_per_frame, id,
-                           {number(f[2], path, n, "x"), number(f[4], path, n, "y")}});
+                           {parseFiniteNumber(f[2], path, n, "x"), parseFiniteNumber(f[4], path, n, "y")}});
   }
   sortAndCheck(set);
   return set;
@@ -103,8 +94,8 @@ TrajectorySet readTrajectoriesCsv(const std::string& path) {
     const auto f = fields(line, ',');
     if (n == 1 && looksLikeHeader(f)) continue;
     if (f.size() != 4) throw DataFileError(path, n, "expected 4 columns t,id,x,y, found " + std::to_string(f.size()));
-    set.samples.push_back({number(f[0], path, n, "t"), identifier(number(f[1], path, n, "id"), path, n),
-                           {number(f[2], path, n, "x"), number(f[3], path, n, "y")}});
+    set.samples.push_back({parseFiniteNumber(f[0], path, n, "t"), identifier(parseFiniteNumber(f[1], path, n, "id"), path, n),
+                           {parseFiniteNumber(f[2], path, n, "x"), parseFiniteNumber(f[3], path, n, "y")}});
   }
   sortAndCheck(set);
   return set;
@@ -120,7 +111,7 @@ std::vector<inference::Goal> readDestinations(const std::string& path, double ra
     if (f.size() != 2) throw DataFileError(path, n, "expected 2 columns x y, found " + std::to_string(f.size()));
     const int id = static_cast<int>(goals.size());
     goals.push_back({id, "destination " + std::to_string(id),
-                     {number(f[0], path, n, "x"), number(f[1], path, n, "y")}, radius_m});
+                     {parseFiniteNumber(f[0], path, n, "x"), parseFiniteNumber(f[1], path, n, "y")}, radius_m});
   }
   if (goals.empty()) throw DataFileError(path, 0, "no destinations");
   return goals;
@@ -136,13 +127,13 @@ std::vector<inference::Goal> readGoalsCsv(const std::string& path) {
     const auto f = fields(line, ',');
     if (n == 1 && looksLikeHeader(f)) continue;
     if (f.size() != 4) throw DataFileError(path, n, "expected 4 columns id,x,y,radius, found " + std::to_string(f.size()));
-    const double id = number(f[0], path, n, "id");
+    const double id = parseFiniteNumber(f[0], path, n, "id");
     if (id != std::floor(id) || std::abs(id) > 1e9) throw DataFileError(path, n, "id must be an integer");
     if (!ids.insert(static_cast<int>(id)).second) throw DataFileError(path, n, "duplicate goal id " + f[0]);
-    const double radius = number(f[3], path, n, "radius");
+    const double radius = parseFiniteNumber(f[3], path, n, "radius");
     if (!(radius > 0.0)) throw DataFileError(path, n, "radius must be > 0, got " + f[3]);
     goals.push_back({static_cast<int>(id), "goal " + f[0],
-                     {number(f[1], path, n, "x"), number(f[2], path, n, "y")}, radius});
+                     {parseFiniteNumber(f[1], path, n, "x"), parseFiniteNumber(f[2], path, n, "y")}, radius});
   }
   if (goals.empty()) throw DataFileError(path, 0, "no goals");
   return goals;
