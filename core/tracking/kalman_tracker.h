@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "tracking/detection.h"
+#include "tracking/track_estimate.h"
 
 namespace intent::tracking {
 
@@ -18,14 +19,6 @@ struct KalmanTrackerParams {
   int hits_to_confirm = 2;               // delayed birth: seen this many times before reported
   double max_unseen_s = 1.0;             // deleted after this long without a detection
   double initial_speed_std_mps = 1.5;    // velocity uncertainty of a new track
-};
-
-struct TrackEstimate {
-  std::uint64_t id;
-  Vec2 position_m;
-  Vec2 velocity_mps;
-  double covariance_xx, covariance_xy, covariance_yy;  // position, m^2
-  double age_s;
 };
 
 class KalmanTracker {

@@ -27,10 +27,11 @@ void LocalTracker::predict(double dt) {
   }
 }
 
-void LocalTracker::propose(std::span<const Detection> detections) {
+// Redraws `fraction` of the particles around the detections.
+void LocalTracker::propose(std::span<const Detection> detections, double fraction) {
   if (detections.empty()) return;
   std::normal_distribution<double> unit(0.0, 1.0);
-  const auto count = static_cast<std::size_t>(params_.proposal_fraction * static_cast<double>(params_.particles));
+  const auto count = static_cast<std::size_t>(fraction * static_cast<double>(params_.particles));
   // The particles replaced are spread over the set (a stride), not a block, so no region of the
   // cloud is systematically emptied.
   const std::size_t stride = std::max<std::size_t>(1, particles_.size() / std::max<std::size_t>(1, count));
@@ -101,15 +102,10 @@ std::vector<TrackEstimate> LocalTracker::update(double stamp_s, std::span<const 
     // Until something is seen the particles sit on the first detections (or nowhere useful).
     particles_.assign(params_.particles, Particle{{}, {}, 1.0});
     started_ = true;
-    if (!detections.empty()) {
-      const double keep = params_.proposal_fraction;
-      params_.proposal_fraction = 1.0;
-      propose(detections);
-      params_.proposal_fraction = keep;
-    }
+    propose(detections, 1.0);
   } else {
     predict(dt);
-    propose(detections);
+    propose(detections, params_.proposal_fraction);
   }
   weigh(detections);
   resample();

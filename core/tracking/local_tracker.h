@@ -17,7 +17,6 @@
 #include <vector>
 
 #include "tracking/detection.h"
-#include "tracking/kalman_tracker.h"
 #include "tracking/kclusterize.h"
 #include "tracking/track_book.h"
 
@@ -70,7 +69,7 @@ class LocalTracker {
 
  private:
   void predict(double dt);
-  void propose(std::span<const Detection> detections);
+  void propose(std::span<const Detection> detections, double fraction);
   void weigh(std::span<const Detection> detections);
   void resample();
   void clusterize(std::size_t detections);

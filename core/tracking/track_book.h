@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "geometry/vec2.h"
-#include "tracking/kalman_tracker.h"
+#include "tracking/track_estimate.h"
 
 namespace intent::tracking {
 
