@@ -94,7 +94,7 @@ void decideForGoals(const WorldView& world, std::size_t agent, std::span<const V
   for (std::size_t g = 0; g < goals.size(); ++g) {
     std::uint64_t bits = 0;
     for (std::size_t k = 0; k < neighbours.size(); ++k)
-      if (neighbours[k].forPreferredVelocity(preferred[g]).apex == neighbours[k].apex_if_ccw) bits |= 1ull << k;
+      if (neighbours[k].takesCcwApex(preferred[g])) bits |= 1ull << k;
     signature[g] = bits;
   }
   auto& order = scratch.goal_order;

@@ -42,10 +42,13 @@ struct NeighbourObstacle {
   Vec2 apex_if_cw;
   bool overlapping;  // discs overlap: a half-plane, same apex either way
 
+  // Whether j's preferred velocity selects apex_if_ccw (overlapping discs: always).
+  bool takesCcwApex(Vec2 own_preferred_velocity) const {
+    return overlapping || det(relative_position, own_preferred_velocity - other_preferred_velocity) > 0.0;
+  }
+
   VelocityObstacle forPreferredVelocity(Vec2 own_preferred_velocity) const {
-    if (overlapping) return {apex_if_ccw, side1, side2};
-    const bool ccw = det(relative_position, own_preferred_velocity - other_preferred_velocity) > 0.0;
-    return {ccw ? apex_if_ccw : apex_if_cw, side1, side2};
+    return {takesCcwApex(own_preferred_velocity) ? apex_if_ccw : apex_if_cw, side1, side2};
   }
 };
 
