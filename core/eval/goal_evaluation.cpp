@@ -151,10 +151,15 @@ SceneResult evaluateGoals(const std::vector<TrajectorySample>& samples,
   const std::size_t fractions = params.observed_fractions.size();
   for (const Method& method : methods) {
     inference::GoalInference inference(goals, method.params);
-    struct Sums {
+    // One scored trajectory's results per fraction; a checkpoint never reached (the person never
+    // became an agent) keeps the uniform posterior and no top-1.
+    struct TrackScores {
       std::vector<double> top1, p_true;
     };
-    std::unordered_map<std::uint64_t, Sums> per_track;
+    const double uniform = 1.0 / static_cast<double>(goals.size());
+    std::unordered_map<std::uint64_t, TrackScores> per_track;
+    for (const auto& [id, s] : scored)
+      per_track[id] = {std::vector<double>(fractions, 0.0), std::vector<double>(fractions, uniform)};
     std::vector<inference::ObservedAgent> agents;
     for (const auto& [b, e] : frame_ranges) {
       agents.clear();
@@ -164,38 +169,31 @@ SceneResult evaluateGoals(const std::vector<TrajectorySample>& samples,
       for (std::size_t i = b; i < e; ++i) {
         const auto it = scored.find(samples[i].id);
         if (it == scored.end()) continue;
+        const inference::AgentBelief* belief = inference.belief(samples[i].id);
+        if (belief == nullptr) continue;
+        const std::size_t g_true = it->second.true_goal;
         for (std::size_t f = 0; f < fractions; ++f) {
           if (it->second.checkpoints[f] != rank[i]) continue;
-          const inference::AgentBelief* belief = inference.belief(samples[i].id);
-          const std::size_t g_true = it->second.true_goal;
-          double p = 1.0 / static_cast<double>(goals.size());
-          bool top = false;  // a uniform posterior names no goal
-          if (belief != nullptr) {
-            p = belief->posterior[g_true];
-            top = true;
-            for (std::size_t g = 0; g < goals.size(); ++g)
-              if (g != g_true && belief->posterior[g] >= p) top = false;
-          }
-          Sums& sums = per_track[samples[i].id];
-          sums.top1.resize(fractions, 0.0);
-          sums.p_true.resize(fractions, 1.0 / static_cast<double>(goals.size()));
-          sums.top1[f] = top ? 1.0 : 0.0;
-          sums.p_true[f] = p;
+          const double p = belief->posterior[g_true];
+          bool top = true;  // strictly most likely
+          for (std::size_t g = 0; g < goals.size(); ++g)
+            if (g != g_true && belief->posterior[g] >= p) top = false;
+          TrackScores& scores = per_track[samples[i].id];
+          scores.top1[f] = top ? 1.0 : 0.0;
+          scores.p_true[f] = p;
         }
       }
     }
     Scores all{0, std::vector<double>(fractions, 0.0), std::vector<double>(fractions, 0.0)};
     Scores inter = all;
     for (const auto& [id, s] : scored) {
-      Sums sums = per_track[id];
-      sums.top1.resize(fractions, 0.0);
-      sums.p_true.resize(fractions, 1.0 / static_cast<double>(goals.size()));
-      for (Scores* target : {&all, s.interacting ? &inter : nullptr}) {
-        if (target == nullptr) continue;
+      const TrackScores& scores = per_track[id];
+      for (Scores* target : {&all, &inter}) {
+        if (target == &inter && !s.interacting) continue;
         ++target->trajectories;
         for (std::size_t f = 0; f < fractions; ++f) {
-          target->top1[f] += sums.top1[f];
-          target->p_true[f] += sums.p_true[f];
+          target->top1[f] += scores.top1[f];
+          target->p_true[f] += scores.p_true[f];
         }
       }
     }
