@@ -63,15 +63,11 @@ void HrvoSimulator::step(ParallelFor& executor) {
 
 std::vector<Decision> HrvoSimulator::counterfactualVelocities(std::size_t agent,
                                                               std::span<const Vec2> goals) const {
-  std::vector<Vec2> preferred, positions;
-  preferredVelocitiesTowardGoals(agents_, params_.time_step_s, preferred);
-  positionsOf(agents_, positions);
-  const KdTree index(positions);
-  const WorldView world{agents_, preferred, walls_, &index, params_.time_step_s};
+  (void)agents_.at(agent);  // throws std::out_of_range on a bad index
+  const GoalDirectedWorld world(agents_, walls_, params_.time_step_s);
   std::vector<Decision> out(goals.size());
   DecisionScratch scratch;
-  (void)agents_.at(agent);  // throws std::out_of_range on a bad index
-  decideForGoals(world, agent, goals, out, scratch, params_.selection);
+  decideForGoals(world.view(), agent, goals, out, scratch, params_.selection);
   return out;
 }
 

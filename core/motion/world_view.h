@@ -37,4 +37,27 @@ inline void positionsOf(std::span<const AgentState> agents, std::vector<Vec2>& o
   for (std::size_t i = 0; i < agents.size(); ++i) out[i] = agents[i].position;
 }
 
+// A WorldView together with what it points into, for agents that head to their goals: their
+// preferred velocities and the index over their positions. Not copyable or movable, since the
+// view points into it. The simulator's step keeps its own reused buffers instead.
+class GoalDirectedWorld {
+ public:
+  GoalDirectedWorld(std::span<const AgentState> agents, std::span<const WallSegment> walls, double dt_s) {
+    preferredVelocitiesTowardGoals(agents, dt_s, preferred_);
+    std::vector<Vec2> positions;
+    positionsOf(agents, positions);
+    index_ = KdTree(positions);
+    view_ = {agents, preferred_, walls, &index_, dt_s};
+  }
+  GoalDirectedWorld(const GoalDirectedWorld&) = delete;
+  GoalDirectedWorld& operator=(const GoalDirectedWorld&) = delete;
+
+  const WorldView& view() const { return view_; }
+
+ private:
+  std::vector<Vec2> preferred_;
+  KdTree index_;
+  WorldView view_;
+};
+
 }  // namespace intent::motion

@@ -70,11 +70,8 @@ void BM_CounterfactualGoals(benchmark::State& state) {
   const auto goal_count = static_cast<std::size_t>(state.range(0));
   HrvoSimulator sim = intent::sim::makeCircle(1000);
   for (int s = 0; s < 150; ++s) sim.step();
-  std::vector<intent::Vec2> preferred, positions;
-  intent::motion::preferredVelocitiesTowardGoals(sim.agents(), sim.timeStep(), preferred);
-  intent::motion::positionsOf(sim.agents(), positions);
-  const intent::motion::KdTree index(positions);
-  const intent::motion::WorldView world{sim.agents(), preferred, sim.walls(), &index, sim.timeStep()};
+  const intent::motion::GoalDirectedWorld owned(sim.agents(), sim.walls(), sim.timeStep());
+  const intent::motion::WorldView& world = owned.view();
   std::vector<intent::Vec2> goals;
   for (std::size_t g = 0; g < goal_count; ++g)
     goals.push_back({-50.0 + static_cast<double>(g % 10) * 10.0, -25.0 + static_cast<double>(g / 10) * 5.0});

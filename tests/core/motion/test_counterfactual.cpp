@@ -47,11 +47,8 @@ TEST(Counterfactual, EqualsAFullStepOfACopiedSimulationForEveryGoal) {
 
 TEST(Counterfactual, GoalsSharingObstaclesGetBitwiseTheAnswersOfDecidingEachAlone) {
   const HrvoSimulator sim = crowdInMotion();
-  std::vector<Vec2> preferred, positions;
-  preferredVelocitiesTowardGoals(sim.agents(), sim.timeStep(), preferred);
-  positionsOf(sim.agents(), positions);
-  const KdTree index(positions);
-  const WorldView world{sim.agents(), preferred, sim.walls(), &index, sim.timeStep()};
+  const GoalDirectedWorld owned(sim.agents(), sim.walls(), sim.timeStep());
+  const WorldView& world = owned.view();
   std::vector<Vec2> goals;
   for (int i = 0; i < 400; ++i) goals.push_back({30.0 * std::cos(0.05 * i), 30.0 * std::sin(0.05 * i) + 0.01 * i});
   DecisionScratch together, alone;
