@@ -16,7 +16,9 @@ add_library(intent_core
   vision/camera.cpp
   vision/tsai_camera.cpp
   vision/pinhole_camera.cpp
+  vision/foot_uncertainty.cpp
   tracking/kalman_tracker.cpp
+  tracking/cv_kalman.cpp
   tracking/kclusterize.cpp
   tracking/local_tracker.cpp
   tracking/track_book.cpp

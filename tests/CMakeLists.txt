@@ -19,6 +19,7 @@ add_executable(intent_core_tests
   core/tracking/test_kclusterize.cpp
   core/tracking/test_local_tracker.cpp
   core/tracking/test_global_fusion.cpp
+  core/vision/test_foot_uncertainty.cpp
 )
 target_link_libraries(intent_core_tests PRIVATE intent_core GTest::gtest_main intent_warnings)
 gtest_discover_tests(intent_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)

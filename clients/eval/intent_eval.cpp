@@ -22,6 +22,7 @@
 #include "tracking/kalman_tracker.h"
 #include "tracking/global_fusion.h"
 #include "tracking/local_tracker.h"
+#include "geometry/polygon.h"
 #include "metrics/clear_mot.h"
 #include "data/trajectories.h"
 #include "eval/goal_evaluation.h"
@@ -49,9 +50,11 @@ constexpr const char* kUsage =
     "  --pets DIR (../shared/data/pets09_s2l1) runs a tracker over PETS09-S2L1 and scores it:\n"
     "  mono = view 1, public ACF detections (score > 50); multi = views 1, 3, 8, keypoint-RCNN\n"
     "  detections (score > 0.5) handed to the tracker together. Only hypotheses inside the ground\n"
-    "  truth's area (its bounding rectangle plus 1 m) count. --tracker kalman: the\n"
-    "  constant-velocity Kalman baseline; ptracking: a particle filter per view, their\n"
-    "  Gaussian mixtures fused into global tracks.\n";
+    "  truth's area (its bounding rectangle plus 1 m) count; in_view1 also leaves out what view 1,\n"
+    "  where the ground truth was annotated, cannot see. --tracker kalman: the constant-velocity\n"
+    "  Kalman baseline; ptracking: a particle filter per view, their Gaussian mixtures fused into\n"
+    "  global tracks (one view: the filter's own tracks); ptracking-fusion: global fusion even for\n"
+    "  one view.\n";
 
 [[noreturn]] void usageError(const std::string& problem) {
   std::fprintf(stderr, "intent-eval: %s\n%s", problem.c_str(), kUsage);
@@ -224,6 +227,10 @@ int runGoals(int argc, char** argv) {
 
 struct PetsRun {
   std::vector<intent::metrics::Frame> frames;
+  // The same, without the hypotheses view 1 cannot see: the ground truth was annotated in view 1
+  // (every ground-truth point lies in its field of view), so a person that views 3 and 8 track
+  // beyond it is unannotated, not false.
+  std::vector<intent::metrics::Frame> frames_in_view1;
   std::string area;          // the area of interest used, for the report
   double tracker_fps = 0.0;  // frames per second of tracking alone
 };
@@ -271,14 +278,20 @@ PetsRun runPets(const std::filesystem::path& dir, const std::string& setup, cons
   std::int64_t frame_index = 0;
   const auto track = [&](double stamp, std::span<const intent::tracking::Detection> dets) {
     if (tracker_name == "kalman") return kalman.update(stamp, dets);
-    if (sources.size() == 1) return local[0].update(stamp, dets);
+    if (sources.size() == 1 && tracker_name != "ptracking-fusion") return local[0].update(stamp, dets);
     for (std::size_t c = 0; c < sources.size(); ++c) {
       local[c].update(stamp, sources[c][static_cast<std::size_t>(frame_index)].detections);
       fusion.receive(static_cast<int>(c), stamp, local[c].belief());
     }
-    return fusion.update(stamp);
+    std::vector<intent::tracking::TrackEstimate> estimates;
+    for (const auto& t : fusion.update(stamp))
+      estimates.push_back({t.id, t.position_m, t.velocity_mps, t.covariance_m2.xx, t.covariance_m2.xy,
+                           t.covariance_m2.yy, t.age_s});
+    return estimates;
   };
-  std::vector<d::MotRow> hypotheses;
+  for (std::size_t c = 0; c < cameras.size(); ++c) fusion.setFieldOfView(static_cast<int>(c), cameras[c]->groundFootprint());
+  const std::vector<intent::Vec2> view1 = cameras.front()->groundFootprint();
+  std::vector<d::MotRow> hypotheses, hypotheses_in_view1;
   const auto started = std::chrono::steady_clock::now();
   std::vector<intent::tracking::Detection> all;
   for (std::int64_t f = 1; f <= frames; ++f) {
@@ -292,6 +305,7 @@ PetsRun runPets(const std::filesystem::path& dir, const std::string& setup, cons
     for (const auto& t : track(stamp, all)) {
       if (t.position_m.x < min_x || t.position_m.x > max_x || t.position_m.y < min_y || t.position_m.y > max_y) continue;
       hypotheses.push_back({f, static_cast<std::int64_t>(t.id), -1, -1, -1, -1, 1.0, t.position_m.x, t.position_m.y, 0.0, 0});
+      if (intent::insidePolygon(view1, t.position_m)) hypotheses_in_view1.push_back(hypotheses.back());
     }
   }
   PetsRun run;
@@ -306,8 +320,9 @@ PetsRun runPets(const std::filesystem::path& dir, const std::string& setup, cons
     for (const auto& h : hypotheses)
       out << h.frame << ',' << h.id << ",-1,-1,-1,-1,1," << h.x << ',' << h.y << ",0\n";
   }
-  if (hypotheses.empty()) return {{}, run.area, run.tracker_fps};
+  if (hypotheses.empty()) return run;
   run.frames = d::alignFrames(truth, gt_path, hypotheses, "tracker output");
+  if (!hypotheses_in_view1.empty()) run.frames_in_view1 = d::alignFrames(truth, gt_path, hypotheses_in_view1, "tracker output");
   return run;
 }
 
@@ -347,16 +362,17 @@ int runTracking(int argc, char** argv) {
     if (!setup) usageError("--pets needs --setup mono|multi");
     if (*setup == "frames") usageError("setup 'frames' (detection from raw frames) is not built yet");
     if (*setup != "mono" && *setup != "multi") usageError("unknown setup '" + *setup + "' (mono or multi)");
-    if (tracker != "kalman" && tracker != "ptracking")
-      usageError("unknown tracker '" + tracker + "' (kalman or ptracking)");
+    if (tracker != "kalman" && tracker != "ptracking" && tracker != "ptracking-fusion")
+      usageError("unknown tracker '" + tracker + "' (kalman, ptracking or ptracking-fusion)");
     if (!std::filesystem::is_directory(*pets)) usageError("no such folder: " + *pets);
   }
-  intent::metrics::ClearMotResult r;
+  intent::metrics::ClearMotResult r, r_view1;
   PetsRun run;
   try {
     if (pets) {
       run = runPets(*pets, *setup, tracker, out_path);
       r = intent::metrics::evaluateClearMot(run.frames, params);
+      r_view1 = intent::metrics::evaluateClearMot(run.frames_in_view1, params);
     } else {
       const auto truth = intent::data::readMot3d(*gt);
       const auto hypotheses = intent::data::readMot3d(*hyp);
@@ -366,13 +382,16 @@ int runTracking(int argc, char** argv) {
     std::fprintf(stderr, "intent-eval: %s\n", e.what());
     return 1;
   }
-  if (as_json) {
-    const json j{{"mota", 100.0 * r.mota}, {"motp", r.motp}, {"fp", r.false_positives}, {"fn", r.false_negatives},
+  const auto summary = [&](const intent::metrics::ClearMotResult& r) {
+    return json{{"mota", 100.0 * r.mota}, {"motp", r.motp}, {"fp", r.false_positives}, {"fn", r.false_negatives},
                  {"idsw", r.id_switches}, {"idf1", 100.0 * r.idf1}, {"mt", r.mostly_tracked},
                  {"ml", r.mostly_lost}, {"pt", r.partially_tracked}, {"frames", r.frames},
                  {"gt", r.ground_truth}, {"matches", r.matches}, {"threshold_m", params.threshold_m}};
-    json out = j;
+  };
+  if (as_json) {
+    json out = summary(r);
     if (pets) {
+      out["in_view1"] = summary(r_view1);
       out["setup"] = *setup;
       out["tracker"] = tracker;
       out["area"] = run.area;
@@ -389,6 +408,9 @@ int runTracking(int argc, char** argv) {
   std::printf("  MOTA %.1f %%  MOTP %.1f %%  IDF1 %.1f %%\n", 100.0 * r.mota, r.motp, 100.0 * r.idf1);
   std::printf("  FP %zu  FN %zu  ID switches %zu  MT %zu  PT %zu  ML %zu\n", r.false_positives, r.false_negatives,
               r.id_switches, r.mostly_tracked, r.partially_tracked, r.mostly_lost);
+  if (pets)
+    std::printf("  within view 1's field of view too (where the ground truth was annotated): MOTA %.1f %%  MOTP %.1f %%  FP %zu  FN %zu  ID switches %zu\n",
+                100.0 * r_view1.mota, r_view1.motp, r_view1.false_positives, r_view1.false_negatives, r_view1.id_switches);
   return 0;
 }
 

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <deque>
 
+#include "geometry/covariance2.h"
 #include "geometry/vec2.h"
 
 namespace intent::inference {
@@ -21,12 +22,7 @@ struct MotionFitParams {
   double velocity_sigma_floor_mps = 0.1;    // no axis of the covariance below this
 };
 
-// Symmetric 2x2 covariance, (m/s)^2.
-struct Covariance2 {
-  double xx = 0.0;
-  double xy = 0.0;
-  double yy = 0.0;
-};
+using intent::Covariance2;  // velocity noise, (m/s)^2
 
 struct FittedMotion {
   double preferred_speed_mps;

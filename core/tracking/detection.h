@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "geometry/covariance2.h"
 #include "geometry/vec2.h"
 
 namespace intent::tracking {
@@ -19,6 +20,9 @@ struct Detection {
   double score = 0.0;                // the detector's own scale
   BoxPx box;
   std::optional<Vec2> file_ground_m; // world point the source file itself gives (a check only)
+  // How far off ground_m may be (m^2): long along the camera's viewing ray. Zero when the source
+  // does not know; trackers then use their own isotropic noise.
+  Covariance2 ground_covariance_m2;
 };
 
 struct DetectionFrame {

@@ -1,44 +1,166 @@
 #include "tracking/global_fusion.h"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "geometry/polygon.h"
+#include "metrics/hungarian.h"
 
 namespace intent::tracking {
 
-GlobalFusion::GlobalFusion(const GlobalFusionParams& params)
-    : params_(params), rng_(params.seed), book_(params.tracks) {}
-
-void GlobalFusion::receive(int camera, double stamp_s, std::span<const BeliefComponent> belief) {
-  latest_[camera] = {stamp_s, std::vector<BeliefComponent>(belief.begin(), belief.end())};
+GlobalFusion::GlobalFusion(const GlobalFusionParams& params) : params_(params) {
+  if (!(params_.freshness_s >= 0) || !(params_.gate_sigma > 0) || !(params_.acceleration_noise_mps2 >= 0) ||
+      !(params_.initial_speed_std_mps > 0) || params_.hits_to_confirm < 1 || !(params_.max_coast_s >= 0))
+    throw std::invalid_argument("GlobalFusionParams: gate and speed std must be > 0, times and noise >= 0, "
+                                "hits_to_confirm >= 1");
 }
 
-std::vector<TrackEstimate> GlobalFusion::update(double stamp_s) {
-  std::normal_distribution<double> unit(0.0, 1.0);
-  std::vector<WeightedPoint> points;
-  std::vector<Vec2> velocities;
-  last_cameras_.clear();
-  for (const auto& [camera, received] : latest_) {
-    if (stamp_s - received.stamp_s > params_.freshness_s || received.stamp_s > stamp_s) continue;
-    last_cameras_.push_back(camera);
-    for (const BeliefComponent& c : received.belief) {
-      // Draw from N(mean, covariance) through its Cholesky factor.
-      const auto& cov = c.gaussian.covariance;
-      const double l11 = std::sqrt(cov.xx);
-      const double l21 = l11 > 0 ? cov.xy / l11 : 0.0;
-      const double l22 = std::sqrt(std::max(0.0, cov.yy - l21 * l21));
-      for (std::size_t k = 0; k < params_.particles_per_component; ++k) {
-        const double a = unit(rng_), b = unit(rng_);
-        points.push_back({c.gaussian.mean + Vec2{l11 * a, l21 * a + l22 * b}, 1.0});
-        velocities.push_back(c.velocity_mps);
-      }
+void GlobalFusion::receive(const Belief& belief) {
+  if (belief.version != kBeliefVersion)
+    throw std::invalid_argument("GlobalFusion: belief version " + std::to_string(belief.version) +
+                                ", this build understands " + std::to_string(kBeliefVersion));
+  if (!std::isfinite(belief.stamp_s)) throw std::invalid_argument("GlobalFusion: belief stamp is not finite");
+  latest_[belief.camera] = belief;
+}
+
+void GlobalFusion::receive(int camera, double stamp_s, std::span<const BeliefComponent> components) {
+  receive(Belief{kBeliefVersion, camera, stamp_s, {components.begin(), components.end()}});
+}
+
+void GlobalFusion::setFieldOfView(int camera, std::vector<Vec2> ground_polygon) {
+  field_of_view_[camera] = std::move(ground_polygon);
+}
+
+bool GlobalFusion::confirmable(const GlobalTrack& t) const {
+  if (t.hits < params_.hits_to_confirm) return false;
+  if (!params_.confirm_across_views || t.seen_by.size() >= 2) return true;
+  // Seen by one camera only: fine if no other live camera could have seen it.
+  for (const int camera : last_cameras_) {
+    if (std::find(t.seen_by.begin(), t.seen_by.end(), camera) != t.seen_by.end()) continue;
+    const auto fov = field_of_view_.find(camera);
+    if (fov != field_of_view_.end() && insidePolygon(fov->second, t.filter.position()))
+      return false;
+  }
+  return true;
+}
+
+void GlobalFusion::associate(int camera, std::span<const BeliefComponent> components, double stamp_s,
+                             std::vector<Unexplained>& unexplained) {
+  const std::size_t nt = tracks_.size(), nc = components.size();
+  std::vector<double> distance(nt * nc);
+  for (std::size_t i = 0; i < nt; ++i)
+    for (std::size_t j = 0; j < nc; ++j)
+      distance[i * nc + j] =
+          std::sqrt(tracks_[i].filter.mahalanobisSq(components[j].gaussian.mean, components[j].gaussian.covariance));
+  // Confirmed tracks choose first, so a candidate born a moment ago cannot take the component
+  // of a person it happens to stand next to.
+  std::vector<bool> taken(nc, false), updated(nt, false);
+  for (const bool confirmed : {true, false}) {
+    std::vector<std::size_t> rows, cols;
+    for (std::size_t i = 0; i < nt; ++i)
+      if (tracks_[i].confirmed == confirmed) rows.push_back(i);
+    for (std::size_t j = 0; j < nc; ++j)
+      if (!taken[j]) cols.push_back(j);
+    std::vector<double> sub(rows.size() * cols.size());
+    for (std::size_t a = 0; a < rows.size(); ++a)
+      for (std::size_t b = 0; b < cols.size(); ++b) sub[a * cols.size() + b] = distance[rows[a] * nc + cols[b]];
+    const auto assign = metrics::gatedAssignment(sub, rows.size(), cols.size(), params_.gate_sigma);
+    for (std::size_t a = 0; a < rows.size(); ++a) {
+      if (assign[a] < 0) continue;
+      const std::size_t j = cols[static_cast<std::size_t>(assign[a])];
+      GlobalTrack& t = tracks_[rows[a]];
+      t.filter.correct(components[j].gaussian.mean, components[j].gaussian.covariance);
+      t.cameras.push_back(camera);
+      if (std::find(t.seen_by.begin(), t.seen_by.end(), camera) == t.seen_by.end()) t.seen_by.push_back(camera);
+      t.last_seen_s = stamp_s;
+      taken[j] = true;
+      updated[rows[a]] = true;
     }
   }
-  const auto comps = kclusterize(points, params_.clusters);
-  const std::vector<Vec2> velocity = componentMeans(points, velocities, comps, params_.clusters.q_m);
-  std::vector<TrackObservation> observations;
-  for (std::size_t c = 0; c < comps.size(); ++c)
-    observations.push_back({comps[c].mean, velocity[c], comps[c].covariance.xx, comps[c].covariance.xy,
-                            comps[c].covariance.yy});
-  return book_.update(stamp_s, observations);
+  // A component left over inside a track's gate is a second piece of a person this camera
+  // already reported (a split cloud), not somebody new.
+  for (std::size_t j = 0; j < nc; ++j) {
+    if (taken[j]) continue;
+    bool explained = false;
+    for (std::size_t i = 0; i < nt && !explained; ++i) explained = updated[i] && distance[i * nc + j] <= params_.gate_sigma;
+    if (!explained) unexplained.push_back({camera, components[j]});
+  }
+}
+
+void GlobalFusion::birth(std::span<const Unexplained> unexplained, double stamp_s) {
+  // Greedy, in camera order: each component joins the first new group within the gate that has
+  // nothing from its camera yet, else starts one. A group is the information-weighted fusion of
+  // its members.
+  struct Group {
+    CvKalman filter;
+    std::vector<int> cameras;
+    Vec2 velocity_sum;
+  };
+  std::vector<Group> groups;
+  const double gate_sq = params_.gate_sigma * params_.gate_sigma;
+  for (const Unexplained& u : unexplained) {
+    const GaussianComponent& g = u.component.gaussian;
+    Group* best = nullptr;
+    double best_d2 = gate_sq;
+    for (Group& group : groups) {
+      if (std::find(group.cameras.begin(), group.cameras.end(), u.camera) != group.cameras.end()) continue;
+      const double d2 = group.filter.mahalanobisSq(g.mean, g.covariance);
+      if (d2 <= best_d2) best_d2 = d2, best = &group;
+    }
+    if (best) {
+      best->filter.correct(g.mean, g.covariance);
+      best->cameras.push_back(u.camera);
+      best->velocity_sum += u.component.velocity_mps;
+    } else {
+      groups.push_back({CvKalman::start(g.mean, g.covariance, {}, params_.initial_speed_std_mps), {u.camera},
+                        u.component.velocity_mps});
+    }
+  }
+  for (Group& group : groups) {
+    // The cameras' own velocity estimates start the track's.
+    const Vec2 v = group.velocity_sum * (1.0 / static_cast<double>(group.cameras.size()));
+    group.filter.x[2] = v.x, group.filter.x[3] = v.y;
+    std::vector<int> seen_by = group.cameras;
+    tracks_.push_back({next_id_++, group.filter, 1, stamp_s, stamp_s, std::move(group.cameras), std::move(seen_by)});
+  }
+}
+
+std::vector<Track> GlobalFusion::update(double stamp_s) {
+  if (!std::isfinite(stamp_s) || (started_ && !(stamp_s > last_stamp_)))
+    throw std::invalid_argument("GlobalFusion::update: stamp " + std::to_string(stamp_s) + " does not advance");
+  const double dt = started_ ? stamp_s - last_stamp_ : 0.0;
+  last_stamp_ = stamp_s;
+  started_ = true;
+  for (GlobalTrack& t : tracks_) {
+    t.filter.predict(dt, params_.acceleration_noise_mps2);
+    t.cameras.clear();
+  }
+  last_cameras_.clear();
+  std::vector<Unexplained> unexplained;
+  for (const auto& [camera, belief] : latest_) {
+    if (stamp_s - belief.stamp_s > params_.freshness_s || belief.stamp_s > stamp_s) continue;
+    last_cameras_.push_back(camera);
+    // A measurement counts once: a belief already fused (fusion running faster than this
+    // camera) leaves the tracks coasting on their prediction.
+    auto [fused, first_time] = fused_stamp_.try_emplace(camera, belief.stamp_s);
+    if (!first_time && belief.stamp_s <= fused->second) continue;
+    fused->second = belief.stamp_s;
+    associate(camera, belief.components, stamp_s, unexplained);
+  }
+  std::vector<Track> out;
+  for (GlobalTrack& t : tracks_) {
+    const bool seen_now = t.last_seen_s == stamp_s;
+    if (seen_now) ++t.hits;
+    if (!t.confirmed && seen_now) t.confirmed = confirmable(t);
+    if (t.confirmed && stamp_s - t.last_seen_s <= params_.report_coasting_s)
+      out.push_back({kTrackVersion, t.id, t.filter.position(), t.filter.velocity(), t.filter.positionCovariance(),
+                     stamp_s - t.born_s, t.cameras});
+  }
+  birth(unexplained, stamp_s);
+  std::erase_if(tracks_, [&](const GlobalTrack& t) { return stamp_s - t.last_seen_s > params_.max_coast_s; });
+  return out;
 }
 
 }  // namespace intent::tracking

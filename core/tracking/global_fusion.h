@@ -1,58 +1,94 @@
 #pragma once
-// PTracking's global estimation: fuse the Gaussian mixtures that any subset of cameras sent
-// recently into tracks with stable global identities. Particles are drawn from every fresh
-// component, KClusterize merges the components that describe the same person from different
-// views, and a TrackBook keeps the identities. A camera that is late or dead is simply not in
-// the mixture: fusion never waits.
+// PTracking's global estimation: the beliefs that any subset of cameras sent within the last
+// freshness_s become tracks with stable global identities. A camera that is late or dead is
+// simply not in the fusion: it never waits.
+//
+// Each global track is a constant-velocity Kalman filter. At every update, camera by camera,
+// that camera's components are matched to the tracks (Hungarian on Mahalanobis distance, with
+// the track's and the component's covariances, gated; a camera gives a track at most one
+// component) and fused into them. Components that no track explains are grouped across cameras
+// (at most one per camera, Mahalanobis-gated) into new tentative tracks, which are confirmed
+// after hits_to_confirm updates and deleted after max_coast_s unseen.
+//
+// Why not the paper's "sample the mixture, KClusterize" (SampledFusion): views disagree by up
+// to 1.5 m along their viewing rays (PETS09-S2L1, views 3 and 8), which one isotropic cluster
+// scale cannot absorb without merging neighbours. The covariances say which way each view is
+// unsure, so two views seen from different directions pin a person down between them.
 
+#include <cstdint>
 #include <map>
-#include <random>
 #include <span>
 #include <vector>
 
-#include "tracking/kclusterize.h"
-#include "tracking/local_tracker.h"
-#include "tracking/track_book.h"
+#include "tracking/cv_kalman.h"
+#include "tracking/messages.h"
 
 namespace intent::tracking {
 
 struct GlobalFusionParams {
-  std::size_t particles_per_component = 40;  // drawn from each camera's component
-  double freshness_s = 0.3;                  // a belief older than this is not fused
-  // One person's views must fall in one cluster. Foot points from different cameras disagree
-  // by up to about 1.5 m (PETS09-S2L1: 90th percentile 1.45 m in view 3, 0.39 m in view 1), so
-  // q is 1.5 m here; people closer than q/2 to each other merge in the fused view. Measured
-  // (multi MOTA): q 0.8 m 33.2, 1.2 m 61.0, 1.5 m 64.7, 2.0 m 64.3.
-  KClusterizeParams clusters = [] {
-    KClusterizeParams c;
-    c.q_m = 1.5;
-    return c;
-  }();
-  TrackBookParams tracks{};
-  std::uint64_t seed = 1;
+  double freshness_s = 0.3;              // a belief older than this is not fused
+  double gate_sigma = 3.0;               // Mahalanobis gate for component-to-track and component-to-component
+  double acceleration_noise_mps2 = 1.5;  // a walking person's manoeuvres
+  double initial_speed_std_mps = 1.5;    // velocity uncertainty of a new track
+  int hits_to_confirm = 2;               // delayed birth: updates before a track is reported
+  double max_coast_s = 1.0;              // deleted after this long unseen
+  // A confirmed track missed for up to this long is still reported, at its prediction: a
+  // detector's one-frame miss is not a person leaving.
+  double report_coasting_s = 0.0;
+  // Where two or more cameras see the floor, a new track must be seen by two of them before it
+  // is confirmed: one camera's ghost (a reflection, a false detection) is not a person. Only
+  // applies to cameras whose field of view is known (setFieldOfView).
+  bool confirm_across_views = true;
 };
 
 class GlobalFusion {
  public:
   explicit GlobalFusion(const GlobalFusionParams& params = {});
 
-  // The latest belief of a camera (older ones from it are replaced).
-  void receive(int camera, double stamp_s, std::span<const BeliefComponent> belief);
-  // Fuses what is fresh at stamp_s (increasing). Returns the confirmed global tracks updated.
-  std::vector<TrackEstimate> update(double stamp_s);
-  // Cameras whose beliefs went into the last update.
+  // The latest belief of a camera (older ones from it are replaced). Throws
+  // std::invalid_argument for a version this code does not understand or a non-finite stamp.
+  void receive(const Belief& belief);
+  void receive(int camera, double stamp_s, std::span<const BeliefComponent> components);
+  // The floor a camera sees (its image border traced onto the ground), for confirm_across_views.
+  void setFieldOfView(int camera, std::vector<Vec2> ground_polygon);
+  // Fuses what is fresh at stamp_s (increasing). Returns the confirmed tracks updated.
+  std::vector<Track> update(double stamp_s);
+  // Cameras whose beliefs were fresh at the last update (each belief is fused only once).
   const std::vector<int>& lastCameras() const { return last_cameras_; }
 
  private:
-  struct Received {
-    double stamp_s;
-    std::vector<BeliefComponent> belief;
+  struct GlobalTrack {
+    std::uint64_t id;
+    CvKalman filter;
+    int hits;
+    double born_s, last_seen_s;
+    std::vector<int> cameras;  // that updated it at the current stamp
+    std::vector<int> seen_by;  // every camera that ever updated it
+    bool confirmed = false;
   };
+  bool confirmable(const GlobalTrack& t) const;
+  struct Unexplained {
+    int camera;
+    BeliefComponent component;
+  };
+  // Matches one camera's components to the tracks and fuses them in; appends what no track explains.
+  void associate(int camera, std::span<const BeliefComponent> components, double stamp_s,
+                 std::vector<Unexplained>& unexplained);
+  // New tentative tracks from what no track explained, one component per camera each.
+  void birth(std::span<const Unexplained> unexplained, double stamp_s);
+
   GlobalFusionParams params_;
-  std::mt19937_64 rng_;
-  std::map<int, Received> latest_;
-  TrackBook book_;
+  std::map<int, Belief> latest_;
+  std::map<int, double> fused_stamp_;
+  std::map<int, std::vector<Vec2>> field_of_view_;
+  std::map<int, double> calibration_variance_;  // learned, m^2 per axis
+  std::map<int, double> calibration_excess_;    // its running mean before the clamp at 0
+  std::map<int, std::vector<BeliefComponent>> widened_;  // scratch, per camera  // per camera, the stamp of the belief last fused
+  std::vector<GlobalTrack> tracks_;
+  std::uint64_t next_id_ = 1;
   std::vector<int> last_cameras_;
+  double last_stamp_ = 0.0;
+  bool started_ = false;
 };
 
 }  // namespace intent::tracking

@@ -7,6 +7,7 @@
 #include <span>
 #include <vector>
 
+#include "tracking/cv_kalman.h"
 #include "tracking/detection.h"
 #include "tracking/track_estimate.h"
 
@@ -32,14 +33,10 @@ class KalmanTracker {
  private:
   struct Track {
     std::uint64_t id;
-    double x[4];   // px, py, vx, vy
-    double p[16];  // covariance, row-major
+    CvKalman filter;
     int hits;
     double born_s, last_seen_s;
   };
-  void predict(Track& t, double dt) const;
-  void correct(Track& t, Vec2 z) const;
-
   KalmanTrackerParams params_;
   std::vector<Track> tracks_;
   std::uint64_t next_id_ = 1;

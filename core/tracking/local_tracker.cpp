@@ -76,7 +76,7 @@ void LocalTracker::resample() {
   particles_.swap(scratch_);
 }
 
-void LocalTracker::clusterize(std::size_t detections) {
+void LocalTracker::clusterize(std::span<const Detection> detections) {
   std::vector<WeightedPoint> points;
   points.reserve(particles_.size());
   for (const Particle& p : particles_) points.push_back({p.position, p.weight});
@@ -86,10 +86,18 @@ void LocalTracker::clusterize(std::size_t detections) {
   velocities.reserve(particles_.size());
   for (const Particle& p : particles_) velocities.push_back(p.velocity);
   const std::vector<Vec2> component_velocity = componentMeans(points, velocities, comps, params_.clusters.q_m);
-  const double min_weight = params_.min_component_share / static_cast<double>(std::max<std::size_t>(1, detections));
+  const double min_weight = params_.min_component_share / static_cast<double>(std::max<std::size_t>(1, detections.size()));
   for (std::size_t c = 0; c < comps.size(); ++c) {
     if (comps[c].weight < min_weight) continue;
     belief_.push_back({comps[c], component_velocity[c]});
+    // What the camera shares includes its own error at that place: the foot-point covariance
+    // of the detection that supports the component (long along the viewing ray). The cloud
+    // alone says how well the filter averaged this camera's view, not how wrong the view is.
+    const Detection* nearest = nullptr;
+    double nearest_m = params_.tracks.gate_m;
+    for (const Detection& d : detections)
+      if (const double dist = norm(d.ground_m - comps[c].mean); dist < nearest_m) nearest_m = dist, nearest = &d;
+    if (nearest) belief_.back().gaussian.covariance = belief_.back().gaussian.covariance + nearest->ground_covariance_m2;
   }
 }
 
@@ -109,7 +117,7 @@ std::vector<TrackEstimate> LocalTracker::update(double stamp_s, std::span<const 
   }
   weigh(detections);
   resample();
-  clusterize(detections.size());
+  clusterize(detections);
   std::vector<TrackObservation> observations;
   for (const BeliefComponent& c : belief_)
     observations.push_back({c.gaussian.mean, c.velocity_mps, c.gaussian.covariance.xx, c.gaussian.covariance.xy,

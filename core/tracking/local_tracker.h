@@ -18,6 +18,7 @@
 
 #include "tracking/detection.h"
 #include "tracking/kclusterize.h"
+#include "tracking/messages.h"
 #include "tracking/track_book.h"
 
 namespace intent::tracking {
@@ -50,11 +51,6 @@ struct Particle {
   double weight;
 };
 
-struct BeliefComponent {
-  GaussianComponent gaussian;
-  Vec2 velocity_mps;
-};
-
 class LocalTracker {
  public:
   explicit LocalTracker(const LocalTrackerParams& params = {});
@@ -72,7 +68,7 @@ class LocalTracker {
   void propose(std::span<const Detection> detections, double fraction);
   void weigh(std::span<const Detection> detections);
   void resample();
-  void clusterize(std::size_t detections);
+  void clusterize(std::span<const Detection> detections);
 
   LocalTrackerParams params_;
   std::mt19937_64 rng_;

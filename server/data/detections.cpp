@@ -24,11 +24,13 @@ std::vector<tracking::DetectionFrame> emptyFrames(std::int64_t count, double sec
 
 // Adds a detection whose box foot lands on the ground; a box whose foot ray misses the ground
 // (above the horizon) is not a person standing on it and is dropped.
-void addIfOnGround(tracking::DetectionFrame& frame, const vision::Camera& camera, int camera_index,
+void addIfOnGround(tracking::DetectionFrame& frame, const vision::Camera& camera, const DetectionSourceParams& params,
                    const tracking::BoxPx& box, double score, std::optional<Vec2> file_ground) {
-  const auto foot = camera.imageToGround({box.left + 0.5 * box.width, box.top + box.height});
-  if (!foot) return;
-  frame.detections.push_back({camera_index, *foot, score, box, file_ground});
+  const Vec2 foot_px{box.left + 0.5 * box.width, box.top + box.height};
+  const auto foot = camera.imageToGround(foot_px);
+  const auto covariance = vision::footCovariance(camera, foot_px, box.height, params.foot);
+  if (!foot || !covariance) return;
+  frame.detections.push_back({params.camera, *foot, score, box, file_ground, *covariance});
 }
 
 }  // namespace
@@ -42,7 +44,7 @@ std::vector<tracking::DetectionFrame> readMotDetections(const std::string& path,
   for (const MotRow& r : rows) {
     if (r.frame > last) throw DataFileError(path, r.line, "frame " + std::to_string(r.frame) + " beyond the sequence");
     if (r.confidence <= params.min_score) continue;
-    addIfOnGround(frames[static_cast<std::size_t>(r.frame - 1)], camera, params.camera,
+    addIfOnGround(frames[static_cast<std::size_t>(r.frame - 1)], camera, params,
                   {r.box_left, r.box_top, r.box_width, r.box_height}, r.confidence, Vec2{r.x, r.y});
   }
   return frames;
@@ -75,7 +77,7 @@ std::vector<tracking::DetectionFrame> readKeypointDetections(const std::string& 
       if (score <= params.min_score) continue;
       const double x1 = b[0].get<double>(), y1 = b[1].get<double>(), x2 = b[2].get<double>(), y2 = b[3].get<double>();
       // PETS frame f (from 0) is MOT frame f + 1.
-      addIfOnGround(frames[f], camera, params.camera, {x1, y1, x2 - x1, y2 - y1}, score, std::nullopt);
+      addIfOnGround(frames[f], camera, params, {x1, y1, x2 - x1, y2 - y1}, score, std::nullopt);
     }
   }
   return frames;

@@ -8,6 +8,7 @@
 
 #include "tracking/detection.h"
 #include "vision/camera.h"
+#include "vision/foot_uncertainty.h"
 
 namespace intent::data {
 
@@ -16,6 +17,7 @@ struct DetectionSourceParams {
   double min_score = 0.0;            // detections scoring at or below this are dropped
   double seconds_per_frame = 1.0 / 7.0;  // PETS09-S2L1: 7 fps
   std::int64_t frames = 0;           // frames 1..frames are returned, empty or not (0: as in the file)
+  vision::FootUncertaintyParams foot{};  // each foot point's covariance
 };
 
 // MOTChallenge detections "frame,-1,left,top,width,height,score,x,y,z" (frames from 1).

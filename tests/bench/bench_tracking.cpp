@@ -30,7 +30,7 @@ std::vector<std::vector<Detection>> walkers(std::size_t people, int frames) {
   for (auto& frame : out) {
     for (std::size_t i = 0; i < people; ++i) {
       p[i] += v[i] / 7.0;
-      frame.push_back({0, {p[i].x + noise(rng), p[i].y + noise(rng)}, 1.0, {}, {}});
+      frame.push_back({0, {p[i].x + noise(rng), p[i].y + noise(rng)}, 1.0, {}, {}, {}});
     }
   }
   return out;

@@ -62,6 +62,14 @@ r = json.load(sys.stdin)
 assert r["tracker"] == "ptracking" and r["mota"] > 70, r
 print("ptracking mono:", round(r["mota"], 1), round(r["motp"], 1))
 '
+  # Views 1, 3 and 8 fused: far better than any one of them, and (where the ground truth was
+  # annotated) better than the paper's PTracking multi row, 87.4.
+  "$eval_bin" tracking --pets "$pets" --setup multi --tracker ptracking --json | python3 -c '
+import json, sys
+r = json.load(sys.stdin)
+assert r["mota"] > 80 and r["in_view1"]["mota"] > 87.4 and r["idsw"] < 30, r
+print("ptracking multi:", round(r["mota"], 1), round(r["motp"], 1), "in view 1:", round(r["in_view1"]["mota"], 1))
+'
   if "$eval_bin" tracking --pets "$pets" --setup stereo 2>/dev/null; then echo "unknown setup accepted"; exit 1; fi
 else
   echo "PETS data not found under '$data': skipped the real-data check"

@@ -7,8 +7,8 @@
 namespace intent::tracking {
 namespace {
 
-BeliefComponent person(Vec2 at, Vec2 velocity) {
-  return {{0.5, at, {0.01, 0.0, 0.01}}, velocity};
+BeliefComponent person(Vec2 at, Vec2 velocity, Covariance2 covariance = {0.04, 0.0, 0.04}) {
+  return {{0.5, at, covariance}, velocity};
 }
 
 TEST(GlobalFusion, TwoViewsOfTheSamePeopleGiveOneTrackEach) {
@@ -26,11 +26,29 @@ TEST(GlobalFusion, TwoViewsOfTheSamePeopleGiveOneTrackEach) {
     EXPECT_EQ(fusion.lastCameras().size(), 2u);
     if (f == 0) continue;
     ASSERT_EQ(tracks.size(), 2u) << "frame " << f;
+    for (const Track& track : tracks) EXPECT_EQ(track.cameras, (std::vector<int>{0, 1}));
     std::vector<std::uint64_t> ids{tracks[0].id, tracks[1].id};
     std::sort(ids.begin(), ids.end());
     if (first_ids.empty()) first_ids = ids;
     EXPECT_EQ(ids, first_ids) << "identities changed at frame " << f;
   }
+}
+
+TEST(GlobalFusion, ViewsUnsureAlongDifferentRaysMeetWhereBothAgree) {
+  // Camera 0 looks along x and is unsure along x; camera 1 along y. The person stands at the
+  // origin; each view is 0.6 m off along its own ray. Fused, the track sits near the origin,
+  // closer than either view.
+  GlobalFusionParams params;
+  params.hits_to_confirm = 1;
+  GlobalFusion fusion(params);
+  fusion.receive(0, 0.0, std::vector<BeliefComponent>{person({0.6, 0.0}, {}, {0.5, 0.0, 0.01})});
+  fusion.receive(1, 0.0, std::vector<BeliefComponent>{person({0.0, 0.6}, {}, {0.01, 0.0, 0.5})});
+  fusion.update(0.0);
+  fusion.receive(0, 0.1, std::vector<BeliefComponent>{person({0.6, 0.0}, {}, {0.5, 0.0, 0.01})});
+  fusion.receive(1, 0.1, std::vector<BeliefComponent>{person({0.0, 0.6}, {}, {0.01, 0.0, 0.5})});
+  const auto tracks = fusion.update(0.1);
+  ASSERT_EQ(tracks.size(), 1u);
+  EXPECT_LT(norm(tracks[0].position_m), 0.1);
 }
 
 TEST(GlobalFusion, ALateOrDeadCameraIsLeftOutNotWaitedFor) {
@@ -43,6 +61,75 @@ TEST(GlobalFusion, ALateOrDeadCameraIsLeftOutNotWaitedFor) {
   fusion.update(1.0);
   ASSERT_EQ(fusion.lastCameras().size(), 1u);
   EXPECT_EQ(fusion.lastCameras().front(), 0);
+}
+
+TEST(GlobalFusion, AGhostOnlyOneOfTwoOverlappingCamerasSeesIsNotConfirmed) {
+  GlobalFusion fusion;
+  const std::vector<Vec2> square{{-10, -10}, {10, -10}, {10, 10}, {-10, 10}};
+  fusion.setFieldOfView(0, square);
+  fusion.setFieldOfView(1, square);
+  for (int f = 0; f < 10; ++f) {
+    const double t = f * 0.1;
+    fusion.receive(0, t, std::vector<BeliefComponent>{person({0, 0}, {}), person({5, 5}, {})});
+    fusion.receive(1, t, std::vector<BeliefComponent>{person({0.1, 0}, {})});  // no one at (5, 5)
+    const auto tracks = fusion.update(t);
+    if (f == 0) continue;
+    ASSERT_EQ(tracks.size(), 1u) << "frame " << f;
+    EXPECT_LT(norm(tracks[0].position_m), 0.2);
+  }
+  // Outside camera 1's view, camera 0 alone is enough.
+  fusion.setFieldOfView(1, {{-10, -10}, {2, -10}, {2, 2}, {-10, 2}});
+  for (int f = 10; f < 13; ++f) {
+    const double t = f * 0.1;
+    fusion.receive(0, t, std::vector<BeliefComponent>{person({0, 0}, {}), person({5, 5}, {})});
+    fusion.receive(1, t, std::vector<BeliefComponent>{person({0.1, 0}, {})});
+    fusion.update(t);
+  }
+  fusion.receive(0, 1.3, std::vector<BeliefComponent>{person({0, 0}, {}), person({5, 5}, {})});
+  fusion.receive(1, 1.3, std::vector<BeliefComponent>{person({0.1, 0}, {})});
+  EXPECT_EQ(fusion.update(1.3).size(), 2u);
+}
+
+TEST(GlobalFusion, ABeliefIsFusedOnceEvenWhenFusionRunsFasterThanTheCamera) {
+  GlobalFusionParams params;
+  params.hits_to_confirm = 3;
+  GlobalFusion fusion(params);
+  fusion.receive(0, 0.0, std::vector<BeliefComponent>{person({0, 0}, {})});
+  // Three fusion ticks on one belief are one observation, not three: nothing is confirmed.
+  EXPECT_TRUE(fusion.update(0.0).empty());
+  EXPECT_TRUE(fusion.update(0.05).empty());
+  EXPECT_TRUE(fusion.update(0.1).empty());
+}
+
+TEST(GlobalFusion, RefusesABeliefOfAnotherVersion) {
+  GlobalFusion fusion;
+  Belief belief;
+  belief.version = kBeliefVersion + 1;
+  EXPECT_THROW(fusion.receive(belief), std::invalid_argument);
+  belief.version = kBeliefVersion;
+  belief.stamp_s = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(fusion.receive(belief), std::invalid_argument);
+}
+
+TEST(GlobalFusion, IsAPureFunctionOfItsInputs) {
+  const auto run = [] {
+    GlobalFusion fusion;
+    std::vector<Track> all;
+    for (int f = 0; f < 30; ++f) {
+      const double t = f / 7.0;
+      fusion.receive(0, t, std::vector<BeliefComponent>{person({1.3 * t, 0}, {1.3, 0}), person({3, 1.0 * t}, {0, 1})});
+      fusion.receive(2, t, std::vector<BeliefComponent>{person({1.3 * t + 0.2, 0.1}, {1.3, 0})});
+      for (const Track& track : fusion.update(t)) all.push_back(track);
+    }
+    return all;
+  };
+  const auto a = run(), b = run();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].id, b[i].id);
+    EXPECT_EQ(a[i].position_m.x, b[i].position_m.x);
+    EXPECT_EQ(a[i].position_m.y, b[i].position_m.y);
+  }
 }
 
 }  // namespace

@@ -14,8 +14,8 @@ TEST(KalmanTracker, FollowsTwoWalkersWithStableIdsAfterADelayedBirth) {
   std::vector<std::uint64_t> ids_a, ids_b;
   for (int f = 0; f < 70; ++f) {
     const double t = f / 7.0;
-    std::vector<Detection> dets{{0, {1.3 * t + noise(rng), noise(rng)}, 1.0, {}, {}},
-                                {0, {10.0 - 1.3 * t + noise(rng), 2.0 + noise(rng)}, 1.0, {}, {}}};
+    std::vector<Detection> dets{{0, {1.3 * t + noise(rng), noise(rng)}, 1.0, {}, {}, {}},
+                                {0, {10.0 - 1.3 * t + noise(rng), 2.0 + noise(rng)}, 1.0, {}, {}, {}}};
     const auto tracks = tracker.update(t, dets);
     if (f == 0) {
       EXPECT_TRUE(tracks.empty()) << "reported before being seen twice";
@@ -36,7 +36,7 @@ TEST(KalmanTracker, ForgetsATrackUnseenForLongerThanTheLimit) {
   KalmanTrackerParams p;
   p.max_unseen_s = 0.5;
   KalmanTracker tracker(p);
-  const std::vector<Detection> one{{0, {0, 0}, 1.0, {}, {}}};
+  const std::vector<Detection> one{{0, {0, 0}, 1.0, {}, {}, {}}};
   tracker.update(0.0, one);
   const auto first = tracker.update(0.1, one);
   ASSERT_EQ(first.size(), 1u);

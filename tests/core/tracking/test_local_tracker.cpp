@@ -13,8 +13,8 @@ std::vector<std::vector<Detection>> twoWalkers(int frames) {
   std::vector<std::vector<Detection>> out;
   for (int f = 0; f < frames; ++f) {
     const double t = f / 7.0;
-    out.push_back({{0, {1.3 * t + noise(rng), noise(rng)}, 1.0, {}, {}},
-                   {0, {12.0 - 1.3 * t + noise(rng), 3.0 + noise(rng)}, 1.0, {}, {}}});
+    out.push_back({{0, {1.3 * t + noise(rng), noise(rng)}, 1.0, {}, {}, {}},
+                   {0, {12.0 - 1.3 * t + noise(rng), 3.0 + noise(rng)}, 1.0, {}, {}, {}}});
   }
   return out;
 }
