@@ -16,6 +16,7 @@ add_library(intent_core
   vision/camera.cpp
   vision/tsai_camera.cpp
   vision/pinhole_camera.cpp
+  vision/background_detector.cpp
   tracking/kalman_tracker.cpp
   tracking/kclusterize.cpp
   tracking/local_tracker.cpp
@@ -25,4 +26,7 @@ add_library(intent_core
   sim/run_summary.cpp
 )
 target_include_directories(intent_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(intent_core PRIVATE intent_warnings)
+# OpenCV for image algorithms (MOG2, morphology, components, colour): no imgcodecs here, core
+# reads no files. Its headers are SYSTEM (imported targets), so our -Werror does not apply.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc video)
+target_link_libraries(intent_core PUBLIC opencv_core PRIVATE opencv_imgproc opencv_video intent_warnings)

@@ -1,0 +1,106 @@
+#pragma once
+// People from a fixed camera by background subtraction: OpenCV's MOG2 (Zivkovic 2004) gives a
+// foreground mask, morphology cleans it, connected components become boxes, and each box is
+// kept only if it is about as tall in the image as a person standing at its foot point would be.
+// The expected height comes from the calibration: the foot pixel goes to the ground, a head
+// point person_height_m above it comes back into the image, and their vertical distance is the
+// height a person there would have. So the size gate needs no per-camera pixel numbers.
+//
+// Two repairs before the gate, each optional and measured in docs/tracking.md:
+//   merge  pieces of one person stacked on top of each other (a torso and legs split by a
+//          background of the same colour) join when together they make one person's height;
+//   split  a blob as tall as a person but several persons wide (people walking side by side)
+//          is cut into k boxes of about one person's width.
+//
+// The detector owns the background model, so frames must come in order; it does no I/O.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "tracking/detection.h"
+#include "vision/camera.h"
+
+namespace cv {
+class BackgroundSubtractorMOG2;
+}
+
+namespace intent::vision {
+
+struct BackgroundDetectorParams {
+  int camera = 0;  // index reported in each Detection
+
+  // MOG2. history 500 frames (OpenCV's default): at PETS's 7 fps about 70 s, long enough that
+  // a person standing still for a few seconds does not become background.
+  int history_frames = 500;
+  // Squared Mahalanobis distance beyond which a pixel is foreground (OpenCV's default, 16).
+  double var_threshold = 16.0;
+  // Shadows are marked by MOG2 and dropped: a shadow's box would put the feet off the person.
+  bool detect_shadows = true;
+  // The first frames only teach the background: MOG2 starts from one image, in which everyone
+  // present is "background" until enough frames have passed. No detections in these frames.
+  int warmup_frames = 0;
+
+  // Cleaning, in pixels at the image's own resolution. Opening removes speckle smaller than
+  // the kernel; closing fills gaps inside a body (a pixel-wide gap between arm and torso).
+  int open_kernel_px = 3;
+  int close_kernel_px = 7;
+  // Components smaller than this are noise, whatever their place (a person 40 px tall and
+  // 12 px wide covers far more).
+  int min_component_area_px = 60;
+
+  // The gate: a person is person_height_m tall; a box passes when its height is within
+  // height_tolerance (a fraction) of the height expected at its foot point. The tolerance
+  // covers real heights (children to tall adults, about +-20 %), feet lost to shadow removal
+  // and the calibration's own error.
+  double person_height_m = 1.75;
+  double height_tolerance = 0.35;
+  // A person's box is about this wide for its height (shoulders about 0.45 m, walking legs).
+  double person_width_ratio = 0.4;
+  // Boxes wider than max_width_ratio x their expected height are not one person, nor k people
+  // once splitting is off (a car, a crowd blob).
+  double max_width_ratio = 1.0;
+
+  // Merge pieces stacked vertically: they must overlap horizontally by at least this share of
+  // the narrower one, and the joined box must still pass the height gate.
+  bool merge_fragments = true;
+  double merge_min_overlap = 0.5;
+
+  // Split a box k = round(width / expected width) ways when it is at least split_min_people
+  // expected widths wide (1.6: two people side by side touching, with some slack for arms).
+  bool split_wide = true;
+  double split_min_people = 1.6;
+};
+
+class BackgroundDetector {
+ public:
+  // Keeps a reference to the camera, which must outlive the detector.
+  BackgroundDetector(const Camera& camera, const BackgroundDetectorParams& params = {});
+  ~BackgroundDetector();
+  BackgroundDetector(BackgroundDetector&&) noexcept;
+  BackgroundDetector& operator=(BackgroundDetector&&) noexcept;
+
+  // One frame (8-bit, 1 or 3 channels, the camera's size; std::invalid_argument otherwise):
+  // updates the background model and returns the people found, ordered left to right.
+  std::vector<tracking::Detection> detect(const cv::Mat& image);
+
+  // The cleaned foreground mask of the last frame (255 foreground), for inspection.
+  const cv::Mat& foreground() const { return foreground_; }
+  // Height in pixels a person would have with their feet at this pixel; nullopt where the
+  // pixel's ray misses the ground or the head does not project.
+  std::optional<double> expectedHeightPx(Vec2 foot_px) const;
+
+  const BackgroundDetectorParams& params() const { return params_; }
+
+ private:
+  const Camera* camera_;
+  BackgroundDetectorParams params_;
+  cv::Ptr<cv::BackgroundSubtractorMOG2> model_;
+  cv::Mat raw_, foreground_, labels_, stats_, centroids_;
+  cv::Mat open_kernel_, close_kernel_;
+  std::int64_t frames_seen_ = 0;
+};
+
+}  // namespace intent::vision
