@@ -17,6 +17,7 @@ add_library(intent_core
   vision/tsai_camera.cpp
   vision/pinhole_camera.cpp
   vision/background_detector.cpp
+  vision/colour_histogram.cpp
   tracking/kalman_tracker.cpp
   tracking/kclusterize.cpp
   tracking/local_tracker.cpp
