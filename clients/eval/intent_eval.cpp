@@ -19,6 +19,7 @@
 #include "data/data_file_error.h"
 #include "data/detections.h"
 #include "data/mot_files.h"
+#include "pets_sources.h"
 #include "tracking/kalman_tracker.h"
 #include "tracking/global_fusion.h"
 #include "tracking/local_tracker.h"
@@ -34,7 +35,8 @@ using nlohmann::json;
 
 constexpr const char* kUsage =
     "usage: intent-eval tracking --gt GT.txt --hyp HYP.txt [--threshold M] [--json]\n"
-    "       intent-eval tracking --pets DIR --setup mono|multi [--tracker kalman|ptracking] [--json] [--out HYP.txt]\n"
+    "       intent-eval tracking --pets DIR --setup mono|multi|frames [--tracker kalman|ptracking] [--json] [--out HYP.txt]\n"
+    "                            [--no-merge] [--no-split]\n"
     "       intent-eval goals --data DIR [--json] [--max-goal-distance M]\n"
     "       intent-eval goals --trajectories FILE.csv (--goals FILE.csv | --discover-goals) [--json]\n"
     "  --data DIR           the ETH/UCY folder (../shared/data/eth_ucy): scenes eth, hotel,\n"
@@ -48,7 +50,10 @@ constexpr const char* kUsage =
     "  bb_height,conf,x,y,z; x y in metres), ground-plane distance gate --threshold (default 1 m)\n"
     "  --pets DIR (../shared/data/pets09_s2l1) runs a tracker over PETS09-S2L1 and scores it:\n"
     "  mono = view 1, public ACF detections (score > 50); multi = views 1, 3, 8, keypoint-RCNN\n"
-    "  detections (score > 0.5) handed to the tracker together. Only hypotheses inside the ground\n"
+    "  detections (score > 0.5) handed to the tracker together; frames = view 1, people found in\n"
+    "  the raw frames img1/ by MOG2 background subtraction, blobs gated by a 1.75 m person's height\n"
+    "  at their foot point (--no-merge: keep stacked fragments apart; --no-split: keep blobs several\n"
+    "  people wide whole; missing frames are gaps). Only hypotheses inside the ground\n"
     "  truth's area (its bounding rectangle plus 1 m) count. --tracker kalman: the\n"
     "  constant-velocity Kalman baseline; ptracking: a particle filter per view, their\n"
     "  Gaussian mixtures fused into global tracks.\n";
@@ -226,11 +231,14 @@ struct PetsRun {
   std::vector<intent::metrics::Frame> frames;
   std::string area;          // the area of interest used, for the report
   double tracker_fps = 0.0;  // frames per second of tracking alone
+  double detector_fps = 0.0;  // frames per second of reading frames and detecting (setup frames)
+  std::vector<std::int64_t> missing_frames;  // frames with no image (setup frames)
 };
 
-// Runs the tracker over PETS09-S2L1 and lines its output up with the ground truth.
+// Runs the tracker over PETS09-S2L1 on one setup's detections and lines its output up with the
+// ground truth. Only where the detections come from depends on the setup.
 PetsRun runPets(const std::filesystem::path& dir, const std::string& setup, const std::string& tracker_name,
-               const std::optional<std::string>& out_path) {
+               const std::optional<std::string>& out_path, const intent::vision::BackgroundDetectorParams& detector) {
   namespace d = intent::data;
   const std::string gt_path = (dir / "motchallenge_3dmot2015/gt/gt.txt").string();
   const auto truth = d::readMot3d(gt_path);
@@ -244,25 +252,8 @@ PetsRun runPets(const std::filesystem::path& dir, const std::string& setup, cons
   const double margin = 1.0;
   min_x -= margin, max_x += margin, min_y -= margin, max_y += margin;
 
-  std::vector<std::unique_ptr<intent::vision::TsaiCamera>> cameras;
-  std::vector<std::vector<intent::tracking::DetectionFrame>> sources;
-  d::DetectionSourceParams source;
-  source.frames = frames;
-  if (setup == "mono") {
-    cameras.push_back(d::readTsaiCamera((dir / "calibration_tsai/View_001.xml").string()));
-    source.min_score = 50.0;
-    sources.push_back(d::readMotDetections((dir / "motchallenge_3dmot2015/det/det.txt").string(), *cameras.back(), source));
-  } else {
-    source.min_score = 0.5;
-    int index = 0;
-    for (const char* view : {"001", "003", "008"}) {
-      cameras.push_back(d::readTsaiCamera((dir / ("calibration_tsai/View_" + std::string(view) + ".xml")).string()));
-      source.camera = index++;
-      sources.push_back(d::readKeypointDetections(
-          (dir / ("detections_mot3d_keypointrcnn/keypointsrcnn_resnet50_fpn_View_" + std::string(view) + "_finetuned_2.json")).string(),
-          *cameras.back(), source));
-    }
-  }
+  const intent::eval_cli::PetsDetections detections = intent::eval_cli::petsDetections(dir, setup, frames, detector);
+  const auto& sources = detections.per_camera;
   intent::tracking::KalmanTracker kalman;
   // PTracking: one local filter per camera, their mixtures fused (with one camera, the local
   // filter's own tracks).
@@ -295,6 +286,8 @@ PetsRun runPets(const std::filesystem::path& dir, const std::string& setup, cons
     }
   }
   PetsRun run;
+  run.detector_fps = detections.detector_fps;
+  run.missing_frames = detections.missing_frames;
   run.tracker_fps = static_cast<double>(frames) / std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   char area[160];
   std::snprintf(area, sizeof area, "x %.2f..%.2f m, y %.2f..%.2f m (ground truth's extent plus %.0f m)", min_x, max_x,
@@ -306,7 +299,7 @@ PetsRun runPets(const std::filesystem::path& dir, const std::string& setup, cons
     for (const auto& h : hypotheses)
       out << h.frame << ',' << h.id << ",-1,-1,-1,-1,1," << h.x << ',' << h.y << ",0\n";
   }
-  if (hypotheses.empty()) return {{}, run.area, run.tracker_fps};
+  if (hypotheses.empty()) return run;
   run.frames = d::alignFrames(truth, gt_path, hypotheses, "tracker output");
   return run;
 }
@@ -316,6 +309,7 @@ int runTracking(int argc, char** argv) {
   std::string tracker = "kalman";
   bool as_json = false;
   intent::metrics::ClearMotParams params;
+  intent::vision::BackgroundDetectorParams detector;
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
     const auto value = [&]() -> std::string {
@@ -329,6 +323,8 @@ int runTracking(int argc, char** argv) {
     else if (arg == "--out") out_path = value();
     else if (arg == "--tracker") tracker = value();
     else if (arg == "--json") as_json = true;
+    else if (arg == "--no-merge") detector.merge_fragments = false;
+    else if (arg == "--no-split") detector.split_wide = false;
     else if (arg == "--threshold") {
       const std::string v = value();
       char* end = nullptr;
@@ -344,9 +340,9 @@ int runTracking(int argc, char** argv) {
     usageError("tracking needs either --gt and --hyp, or --pets and --setup");
   if (!pets && (!gt || !hyp)) usageError("tracking needs --gt and --hyp");
   if (pets) {
-    if (!setup) usageError("--pets needs --setup mono|multi");
-    if (*setup == "frames") usageError("setup 'frames' (detection from raw frames) is not built yet");
-    if (*setup != "mono" && *setup != "multi") usageError("unknown setup '" + *setup + "' (mono or multi)");
+    if (!setup) usageError("--pets needs --setup mono|multi|frames");
+    if (*setup != "mono" && *setup != "multi" && *setup != "frames")
+      usageError("unknown setup '" + *setup + "' (mono, multi or frames)");
     if (tracker != "kalman" && tracker != "ptracking")
       usageError("unknown tracker '" + tracker + "' (kalman or ptracking)");
     if (!std::filesystem::is_directory(*pets)) usageError("no such folder: " + *pets);
@@ -355,7 +351,7 @@ int runTracking(int argc, char** argv) {
   PetsRun run;
   try {
     if (pets) {
-      run = runPets(*pets, *setup, tracker, out_path);
+      run = runPets(*pets, *setup, tracker, out_path, detector);
       r = intent::metrics::evaluateClearMot(run.frames, params);
     } else {
       const auto truth = intent::data::readMot3d(*gt);
@@ -377,6 +373,10 @@ int runTracking(int argc, char** argv) {
       out["tracker"] = tracker;
       out["area"] = run.area;
       out["tracker_fps"] = run.tracker_fps;
+      if (*setup == "frames") {
+        out["detector_fps"] = run.detector_fps;
+        out["missing_frames"] = run.missing_frames;
+      }
     }
     std::cout << out.dump() << "\n";
     return 0;
@@ -384,6 +384,12 @@ int runTracking(int argc, char** argv) {
   if (pets)
     std::printf("PETS09-S2L1, setup %s, tracker %s: %.0f frames per second; counted area %s\n", setup->c_str(),
                 tracker.c_str(), run.tracker_fps, run.area.c_str());
+  if (pets && *setup == "frames") {
+    std::string missing;
+    for (auto f : run.missing_frames) missing += " " + std::to_string(f);
+    std::printf("detection from frames: %.1f frames per second (reading and MOG2); missing frames (no detections):%s\n",
+                run.detector_fps, missing.empty() ? " none" : missing.c_str());
+  }
   std::printf("%zu frames, %zu ground-truth objects, %zu trajectories, gate %.2f m\n", r.frames, r.ground_truth,
               r.truth_trajectories, params.threshold_m);
   std::printf("  MOTA %.1f %%  MOTP %.1f %%  IDF1 %.1f %%\n", 100.0 * r.mota, r.motp, 100.0 * r.idf1);

@@ -1,0 +1,82 @@
+#include "pets_sources.h"
+
+#include <chrono>
+#include <stdexcept>
+
+#include "data/calibration.h"
+#include "data/data_file_error.h"
+#include "data/detections.h"
+#include "data/frame_folder.h"
+
+namespace intent::eval_cli {
+
+namespace {
+
+constexpr double kSecondsPerFrame = 1.0 / 7.0;  // PETS09-S2L1 runs at 7 fps
+
+// View 1's raw frames through the background detector. A frame with no file is a gap: no
+// detections, and the background model does not see it either.
+std::vector<tracking::DetectionFrame> detectInFrames(const data::FrameFolder& folder, const vision::Camera& camera,
+                                                     std::int64_t frames,
+                                                     const vision::BackgroundDetectorParams& params,
+                                                     PetsDetections& out) {
+  vision::BackgroundDetector detector(camera, params);
+  std::vector<tracking::DetectionFrame> result(static_cast<std::size_t>(frames));
+  const auto started = std::chrono::steady_clock::now();
+  for (std::int64_t f = 1; f <= frames; ++f) {
+    auto& frame = result[static_cast<std::size_t>(f - 1)];
+    frame.frame = f;
+    frame.stamp_s = static_cast<double>(f - 1) * kSecondsPerFrame;
+    const auto image = folder.read(f);
+    if (!image) {
+      out.missing_frames.push_back(f);
+      continue;
+    }
+    if (image->cols != camera.width() || image->rows != camera.height())
+      throw data::DataFileError(folder.path(f), 0,
+                                "image is " + std::to_string(image->cols) + "x" + std::to_string(image->rows) + ", camera " +
+                                    camera.name() + " is " + std::to_string(camera.width()) + "x" +
+                                    std::to_string(camera.height()));
+    frame.detections = detector.detect(*image);
+  }
+  out.detector_fps = static_cast<double>(frames) /
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return result;
+}
+
+}  // namespace
+
+PetsDetections petsDetections(const std::filesystem::path& dir, const std::string& setup, std::int64_t frames,
+                              const vision::BackgroundDetectorParams& detector) {
+  PetsDetections out;
+  const auto camera = [&](const std::string& view) {
+    out.cameras.push_back(data::readTsaiCamera((dir / ("calibration_tsai/View_" + view + ".xml")).string()));
+    return out.cameras.back().get();
+  };
+  data::DetectionSourceParams source;
+  source.frames = frames;
+  source.seconds_per_frame = kSecondsPerFrame;
+  if (setup == "mono") {
+    source.min_score = 50.0;
+    out.per_camera.push_back(
+        data::readMotDetections((dir / "motchallenge_3dmot2015/det/det.txt").string(), *camera("001"), source));
+  } else if (setup == "multi") {
+    source.min_score = 0.5;
+    int index = 0;
+    for (const char* view : {"001", "003", "008"}) {
+      source.camera = index++;
+      out.per_camera.push_back(data::readKeypointDetections(
+          (dir / ("detections_mot3d_keypointrcnn/keypointsrcnn_resnet50_fpn_View_" + std::string(view) + "_finetuned_2.json"))
+              .string(),
+          *camera(view), source));
+    }
+  } else if (setup == "frames") {
+    const data::FrameFolder folder((dir / "img1").string());
+    out.per_camera.push_back(detectInFrames(folder, *camera("001"), frames, detector, out));
+  } else {
+    throw std::invalid_argument("unknown setup '" + setup + "'");
+  }
+  return out;
+}
+
+}  // namespace intent::eval_cli
