@@ -19,8 +19,11 @@ add_executable(intent_core_tests
   core/tracking/test_kclusterize.cpp
   core/tracking/test_local_tracker.cpp
   core/tracking/test_global_fusion.cpp
+  core/vision/test_background_detector.cpp
+  core/vision/test_colour_histogram.cpp
 )
-target_link_libraries(intent_core_tests PRIVATE intent_core GTest::gtest_main intent_warnings)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+target_link_libraries(intent_core_tests PRIVATE intent_core opencv_imgproc GTest::gtest_main intent_warnings)
 gtest_discover_tests(intent_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
 if(NOT INTENT_CORE_TESTS_ONLY)

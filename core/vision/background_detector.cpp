@@ -81,7 +81,7 @@ std::vector<tracking::Detection> BackgroundDetector::detect(const cv::Mat& image
     throw std::invalid_argument("BackgroundDetector::detect: expected an 8-bit grey or BGR image of " +
                                 std::to_string(camera_->width()) + "x" + std::to_string(camera_->height()));
   ++frames_seen_;
-  model_->apply(image, raw_);
+  model_->apply(image, raw_, params_.learning_rate);
   // MOG2 marks shadows 127 and foreground 255: keep the foreground only.
   cv::threshold(raw_, foreground_, 200, 255, cv::THRESH_BINARY);
   cv::morphologyEx(foreground_, foreground_, cv::MORPH_OPEN, open_kernel_);

@@ -39,6 +39,10 @@ struct BackgroundDetectorParams {
   double var_threshold = 16.0;
   // Shadows are marked by MOG2 and dropped: a shadow's box would put the feet off the person.
   bool detect_shadows = true;
+  // Share of the model each frame replaces; negative: OpenCV's own schedule, 1 / min(2 x frames
+  // seen, history), fast at the start so that the people in the first frame fade out of the
+  // background within a few seconds.
+  double learning_rate = -1.0;
   // The first frames only teach the background: MOG2 starts from one image, in which everyone
   // present is "background" until enough frames have passed. No detections in these frames.
   int warmup_frames = 0;
