@@ -48,8 +48,9 @@ if(NOT INTENT_CORE_TESTS_ONLY)
   # Tests on the real third-party data read it in place and skip, saying so, where it is not there.
   set(INTENT_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Third-party data sets (shared/data)")
 
-  add_executable(intent_data_tests data/test_trajectories.cpp data/test_cameras.cpp)
-  target_link_libraries(intent_data_tests PRIVATE intent_data GTest::gtest_main intent_warnings)
+  add_executable(intent_data_tests data/test_trajectories.cpp data/test_cameras.cpp data/test_frame_folder.cpp)
+  find_package(OpenCV REQUIRED COMPONENTS imgcodecs)
+  target_link_libraries(intent_data_tests PRIVATE intent_data opencv_imgcodecs GTest::gtest_main intent_warnings)
   gtest_discover_tests(intent_data_tests DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS data ENVIRONMENT "INTENT_DATA_DIR=${INTENT_DATA_DIR}")
 
@@ -62,6 +63,9 @@ if(NOT INTENT_CORE_TESTS_ONLY)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/eval_bad_file.sh $<TARGET_FILE:intent-eval>)
   add_test(NAME cli.eval_tracking
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/eval_tracking.sh $<TARGET_FILE:intent-eval> ${INTENT_DATA_DIR})
+  add_test(NAME eval.tracking_frames
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/eval_frames.sh $<TARGET_FILE:intent-eval> ${INTENT_DATA_DIR})
+  set_tests_properties(eval.tracking_frames PROPERTIES LABELS "eval;data" SKIP_RETURN_CODE 77 TIMEOUT 120)
   add_test(NAME cli.eval_csv_trajectories_with_goals
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/eval_goals_csv.sh $<TARGET_FILE:intent-eval>)
   set_tests_properties(cli.eval_tracking cli.eval_bad_arguments_exit_2 cli.eval_bad_file_names_file_and_line
