@@ -80,13 +80,11 @@ std::vector<tracking::Detection> BackgroundDetector::detect(const cv::Mat& image
       image.cols != camera_->width() || image.rows != camera_->height())
     throw std::invalid_argument("BackgroundDetector::detect: expected an 8-bit grey or BGR image of " +
                                 std::to_string(camera_->width()) + "x" + std::to_string(camera_->height()));
-  ++frames_seen_;
   model_->apply(image, raw_, params_.learning_rate);
   // MOG2 marks shadows 127 and foreground 255: keep the foreground only.
   cv::threshold(raw_, foreground_, 200, 255, cv::THRESH_BINARY);
   cv::morphologyEx(foreground_, foreground_, cv::MORPH_OPEN, open_kernel_);
   cv::morphologyEx(foreground_, foreground_, cv::MORPH_CLOSE, close_kernel_);
-  if (frames_seen_ <= params_.warmup_frames) return {};
   const int count = cv::connectedComponentsWithStats(foreground_, labels_, stats_, centroids_, 8, CV_32S);
 
   // Labels are numbered in scan order by OpenCV; sorting by box keeps the output independent of

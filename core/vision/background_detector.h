@@ -37,15 +37,13 @@ struct BackgroundDetectorParams {
   int history_frames = 500;
   // Squared Mahalanobis distance beyond which a pixel is foreground (OpenCV's default, 16).
   double var_threshold = 16.0;
-  // Shadows are marked by MOG2 and dropped: a shadow's box would put the feet off the person.
+  // Shadows are marked by MOG2 and dropped: a shadow's box would put the feet off the person
+  // (on PETS view 1, keeping them costs 23 MOTA points: docs/tracking.md).
   bool detect_shadows = true;
   // Share of the model each frame replaces; negative: OpenCV's own schedule, 1 / min(2 x frames
   // seen, history), fast at the start so that the people in the first frame fade out of the
   // background within a few seconds.
   double learning_rate = -1.0;
-  // The first frames only teach the background: MOG2 starts from one image, in which everyone
-  // present is "background" until enough frames have passed. No detections in these frames.
-  int warmup_frames = 0;
 
   // Cleaning, in pixels at the image's own resolution. Opening removes speckle smaller than
   // the kernel; closing fills gaps inside a body (a pixel-wide gap between arm and torso).
@@ -63,8 +61,8 @@ struct BackgroundDetectorParams {
   double height_tolerance = 0.35;
   // A person's box is about this wide for its height (shoulders about 0.45 m, walking legs).
   double person_width_ratio = 0.4;
-  // Boxes wider than max_width_ratio x their expected height are not one person, nor k people
-  // once splitting is off (a car, a crowd blob).
+  // Boxes wider than max_width_ratio x their expected height are not one person (a car, a
+  // crowd blob too short to split); 1.0 is two and a half person widths.
   double max_width_ratio = 1.0;
 
   // Merge pieces stacked vertically: they must overlap horizontally by at least this share of
@@ -73,7 +71,8 @@ struct BackgroundDetectorParams {
   double merge_min_overlap = 0.5;
 
   // Split a box k = round(width / expected width) ways when it is at least split_min_people
-  // expected widths wide (1.6: two people side by side touching, with some slack for arms).
+  // expected widths wide. 1.6 rather than 2: two people walking side by side overlap a little
+  // in the image, and one person's box rarely exceeds 1.3 widths (a stride, a swinging arm).
   bool split_wide = true;
   double split_min_people = 1.6;
 };
@@ -104,7 +103,6 @@ class BackgroundDetector {
   cv::Ptr<cv::BackgroundSubtractorMOG2> model_;
   cv::Mat raw_, foreground_, labels_, stats_, centroids_;
   cv::Mat open_kernel_, close_kernel_;
-  std::int64_t frames_seen_ = 0;
 };
 
 }  // namespace intent::vision
