@@ -343,6 +343,8 @@ int runTracking(int argc, char** argv) {
     if (!setup) usageError("--pets needs --setup mono|multi|frames");
     if (*setup != "mono" && *setup != "multi" && *setup != "frames")
       usageError("unknown setup '" + *setup + "' (mono, multi or frames)");
+    if (*setup != "frames" && (!detector.merge_fragments || !detector.split_wide))
+      usageError("--no-merge and --no-split go with --setup frames");
     if (tracker != "kalman" && tracker != "ptracking")
       usageError("unknown tracker '" + tracker + "' (kalman or ptracking)");
     if (!std::filesystem::is_directory(*pets)) usageError("no such folder: " + *pets);

@@ -142,8 +142,8 @@ TEST(PetsFrames, TheDetectorFindsMostPeopleOfTheFirst60Frames) {
     truths += people.size();
     detections += dets.size();
   }
-  // Measured 152 of 219 people found (0.69; people standing together in a group are one blob
-  // too wide for one and too short for a split), 142 of 144 detections near a person.
+  // Measured: 152 of 219 people found (0.69), 142 of 144 detections near a person. The bound
+  // leaves room for a different OpenCV build; it catches a broken gate or foot point.
   std::printf("found %zu of %zu people, %zu of %zu detections near one\n", found, truths, explained, detections);
   EXPECT_GT(static_cast<double>(found) / static_cast<double>(truths), 0.6) << found << " of " << truths;
   EXPECT_GT(static_cast<double>(explained) / static_cast<double>(detections), 0.8) << explained << " of " << detections;
