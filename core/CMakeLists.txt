@@ -17,6 +17,8 @@ add_library(intent_core
   vision/tsai_camera.cpp
   vision/pinhole_camera.cpp
   vision/foot_uncertainty.cpp
+  vision/background_detector.cpp
+  vision/colour_histogram.cpp
   tracking/kalman_tracker.cpp
   tracking/cv_kalman.cpp
   tracking/kclusterize.cpp
@@ -27,4 +29,7 @@ add_library(intent_core
   sim/run_summary.cpp
 )
 target_include_directories(intent_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(intent_core PRIVATE intent_warnings)
+# OpenCV for image algorithms (MOG2, morphology, components, colour): no imgcodecs here, core
+# reads no files. Its headers are SYSTEM (imported targets), so our -Werror does not apply.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc video)
+target_link_libraries(intent_core PUBLIC opencv_core PRIVATE opencv_imgproc opencv_video intent_warnings)

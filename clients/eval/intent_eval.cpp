@@ -19,6 +19,7 @@
 #include "data/data_file_error.h"
 #include "data/detections.h"
 #include "data/mot_files.h"
+#include "pets_sources.h"
 #include "tracking/kalman_tracker.h"
 #include "tracking/global_fusion.h"
 #include "tracking/local_tracker.h"
@@ -35,7 +36,8 @@ using nlohmann::json;
 
 constexpr const char* kUsage =
     "usage: intent-eval tracking --gt GT.txt --hyp HYP.txt [--threshold M] [--json]\n"
-    "       intent-eval tracking --pets DIR --setup mono|multi [--tracker kalman|ptracking] [--json] [--out HYP.txt]\n"
+    "       intent-eval tracking --pets DIR --setup mono|multi|frames [--tracker kalman|ptracking] [--json] [--out HYP.txt]\n"
+    "                            [--no-merge] [--no-split]\n"
     "       intent-eval goals --data DIR [--json] [--max-goal-distance M]\n"
     "       intent-eval goals --trajectories FILE.csv (--goals FILE.csv | --discover-goals) [--json]\n"
     "  --data DIR           the ETH/UCY folder (../shared/data/eth_ucy): scenes eth, hotel,\n"
@@ -49,12 +51,14 @@ constexpr const char* kUsage =
     "  bb_height,conf,x,y,z; x y in metres), ground-plane distance gate --threshold (default 1 m)\n"
     "  --pets DIR (../shared/data/pets09_s2l1) runs a tracker over PETS09-S2L1 and scores it:\n"
     "  mono = view 1, public ACF detections (score > 50); multi = views 1, 3, 8, keypoint-RCNN\n"
-    "  detections (score > 0.5) handed to the tracker together. Only hypotheses inside the ground\n"
-    "  truth's area (its bounding rectangle plus 1 m) count; in_view1 also leaves out what view 1,\n"
-    "  where the ground truth was annotated, cannot see. --tracker kalman: the constant-velocity\n"
-    "  Kalman baseline; ptracking: a particle filter per view, their Gaussian mixtures fused into\n"
-    "  global tracks (one view: the filter's own tracks); ptracking-fusion: global fusion even for\n"
-    "  one view.\n";
+    "  detections (score > 0.5) handed to the tracker together; frames = view 1, people found in\n"
+    "  the raw frames img1/ by MOG2 background subtraction, blobs gated by a 1.75 m person's height\n"
+    "  at their foot point (--no-merge: keep stacked fragments apart; --no-split: keep blobs several\n"
+    "  people wide whole; missing frames are gaps). Only hypotheses inside the ground truth's area\n"
+    "  (its bounding rectangle plus 1 m) count; in_view1 also leaves out what view 1, where the\n"
+    "  ground truth was annotated, cannot see. --tracker kalman: the constant-velocity Kalman\n"
+    "  baseline; ptracking: a particle filter per view, their Gaussian mixtures fused into global\n"
+    "  tracks (one view: the filter's own tracks); ptracking-fusion: global fusion even for one view.\n";
 
 [[noreturn]] void usageError(const std::string& problem) {
   std::fprintf(stderr, "intent-eval: %s\n%s", problem.c_str(), kUsage);
@@ -233,11 +237,14 @@ struct PetsRun {
   std::vector<intent::metrics::Frame> frames_in_view1;
   std::string area;          // the area of interest used, for the report
   double tracker_fps = 0.0;  // frames per second of tracking alone
+  double detector_fps = 0.0;  // frames per second of reading frames and detecting (setup frames)
+  std::vector<std::int64_t> missing_frames;  // frames with no image (setup frames)
 };
 
-// Runs the tracker over PETS09-S2L1 and lines its output up with the ground truth.
+// Runs the tracker over PETS09-S2L1 on one setup's detections and lines its output up with the
+// ground truth. Only where the detections come from depends on the setup.
 PetsRun runPets(const std::filesystem::path& dir, const std::string& setup, const std::string& tracker_name,
-               const std::optional<std::string>& out_path) {
+               const std::optional<std::string>& out_path, const intent::vision::BackgroundDetectorParams& detector) {
   namespace d = intent::data;
   const std::string gt_path = (dir / "motchallenge_3dmot2015/gt/gt.txt").string();
   const auto truth = d::readMot3d(gt_path);
@@ -251,25 +258,8 @@ PetsRun runPets(const std::filesystem::path& dir, const std::string& setup, cons
   const double margin = 1.0;
   min_x -= margin, max_x += margin, min_y -= margin, max_y += margin;
 
-  std::vector<std::unique_ptr<intent::vision::TsaiCamera>> cameras;
-  std::vector<std::vector<intent::tracking::DetectionFrame>> sources;
-  d::DetectionSourceParams source;
-  source.frames = frames;
-  if (setup == "mono") {
-    cameras.push_back(d::readTsaiCamera((dir / "calibration_tsai/View_001.xml").string()));
-    source.min_score = 50.0;
-    sources.push_back(d::readMotDetections((dir / "motchallenge_3dmot2015/det/det.txt").string(), *cameras.back(), source));
-  } else {
-    source.min_score = 0.5;
-    int index = 0;
-    for (const char* view : {"001", "003", "008"}) {
-      cameras.push_back(d::readTsaiCamera((dir / ("calibration_tsai/View_" + std::string(view) + ".xml")).string()));
-      source.camera = index++;
-      sources.push_back(d::readKeypointDetections(
-          (dir / ("detections_mot3d_keypointrcnn/keypointsrcnn_resnet50_fpn_View_" + std::string(view) + "_finetuned_2.json")).string(),
-          *cameras.back(), source));
-    }
-  }
+  const intent::eval_cli::PetsDetections detections = intent::eval_cli::petsDetections(dir, setup, frames, detector);
+  const auto& sources = detections.per_camera;
   intent::tracking::KalmanTracker kalman;
   // PTracking: one local filter per camera, their mixtures fused (with one camera, the local
   // filter's own tracks).
@@ -289,8 +279,9 @@ PetsRun runPets(const std::filesystem::path& dir, const std::string& setup, cons
                            t.covariance_m2.yy, t.age_s});
     return estimates;
   };
-  for (std::size_t c = 0; c < cameras.size(); ++c) fusion.setFieldOfView(static_cast<int>(c), cameras[c]->groundFootprint());
-  const std::vector<intent::Vec2> view1 = cameras.front()->groundFootprint();
+  for (std::size_t c = 0; c < detections.cameras.size(); ++c)
+    fusion.setFieldOfView(static_cast<int>(c), detections.cameras[c]->groundFootprint());
+  const std::vector<intent::Vec2> view1 = detections.cameras.front()->groundFootprint();
   std::vector<d::MotRow> hypotheses, hypotheses_in_view1;
   const auto started = std::chrono::steady_clock::now();
   std::vector<intent::tracking::Detection> all;
@@ -309,6 +300,8 @@ PetsRun runPets(const std::filesystem::path& dir, const std::string& setup, cons
     }
   }
   PetsRun run;
+  run.detector_fps = detections.detector_fps;
+  run.missing_frames = detections.missing_frames;
   run.tracker_fps = static_cast<double>(frames) / std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   char area[160];
   std::snprintf(area, sizeof area, "x %.2f..%.2f m, y %.2f..%.2f m (ground truth's extent plus %.0f m)", min_x, max_x,
@@ -331,6 +324,7 @@ int runTracking(int argc, char** argv) {
   std::string tracker = "kalman";
   bool as_json = false;
   intent::metrics::ClearMotParams params;
+  intent::vision::BackgroundDetectorParams detector;
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
     const auto value = [&]() -> std::string {
@@ -344,6 +338,8 @@ int runTracking(int argc, char** argv) {
     else if (arg == "--out") out_path = value();
     else if (arg == "--tracker") tracker = value();
     else if (arg == "--json") as_json = true;
+    else if (arg == "--no-merge") detector.merge_fragments = false;
+    else if (arg == "--no-split") detector.split_wide = false;
     else if (arg == "--threshold") {
       const std::string v = value();
       char* end = nullptr;
@@ -359,9 +355,11 @@ int runTracking(int argc, char** argv) {
     usageError("tracking needs either --gt and --hyp, or --pets and --setup");
   if (!pets && (!gt || !hyp)) usageError("tracking needs --gt and --hyp");
   if (pets) {
-    if (!setup) usageError("--pets needs --setup mono|multi");
-    if (*setup == "frames") usageError("setup 'frames' (detection from raw frames) is not built yet");
-    if (*setup != "mono" && *setup != "multi") usageError("unknown setup '" + *setup + "' (mono or multi)");
+    if (!setup) usageError("--pets needs --setup mono|multi|frames");
+    if (*setup != "mono" && *setup != "multi" && *setup != "frames")
+      usageError("unknown setup '" + *setup + "' (mono, multi or frames)");
+    if (*setup != "frames" && (!detector.merge_fragments || !detector.split_wide))
+      usageError("--no-merge and --no-split go with --setup frames");
     if (tracker != "kalman" && tracker != "ptracking" && tracker != "ptracking-fusion")
       usageError("unknown tracker '" + tracker + "' (kalman, ptracking or ptracking-fusion)");
     if (!std::filesystem::is_directory(*pets)) usageError("no such folder: " + *pets);
@@ -370,7 +368,7 @@ int runTracking(int argc, char** argv) {
   PetsRun run;
   try {
     if (pets) {
-      run = runPets(*pets, *setup, tracker, out_path);
+      run = runPets(*pets, *setup, tracker, out_path, detector);
       r = intent::metrics::evaluateClearMot(run.frames, params);
       r_view1 = intent::metrics::evaluateClearMot(run.frames_in_view1, params);
     } else {
@@ -396,6 +394,10 @@ int runTracking(int argc, char** argv) {
       out["tracker"] = tracker;
       out["area"] = run.area;
       out["tracker_fps"] = run.tracker_fps;
+      if (*setup == "frames") {
+        out["detector_fps"] = run.detector_fps;
+        out["missing_frames"] = run.missing_frames;
+      }
     }
     std::cout << out.dump() << "\n";
     return 0;
@@ -403,6 +405,12 @@ int runTracking(int argc, char** argv) {
   if (pets)
     std::printf("PETS09-S2L1, setup %s, tracker %s: %.0f frames per second; counted area %s\n", setup->c_str(),
                 tracker.c_str(), run.tracker_fps, run.area.c_str());
+  if (pets && *setup == "frames") {
+    std::string missing;
+    for (auto f : run.missing_frames) missing += " " + std::to_string(f);
+    std::printf("detection from frames: %.1f frames per second (reading and MOG2); missing frames (no detections):%s\n",
+                run.detector_fps, missing.empty() ? " none" : missing.c_str());
+  }
   std::printf("%zu frames, %zu ground-truth objects, %zu trajectories, gate %.2f m\n", r.frames, r.ground_truth,
               r.truth_trajectories, params.threshold_m);
   std::printf("  MOTA %.1f %%  MOTP %.1f %%  IDF1 %.1f %%\n", 100.0 * r.mota, r.motp, 100.0 * r.idf1);
