@@ -58,7 +58,7 @@ constexpr const char* kUsage =
     "  (its bounding rectangle plus 1 m) count; in_view1 also leaves out what view 1, where the\n"
     "  ground truth was annotated, cannot see. --tracker kalman: the constant-velocity Kalman\n"
     "  baseline; ptracking: a particle filter per view, their Gaussian mixtures fused into global\n"
-    "  tracks (one view: the filter's own tracks); ptracking-fusion: global fusion even for one view.\n";
+    "  tracks (also for one view); ptracking-local: one view's filter's own tracks, unfused.\n";
 
 [[noreturn]] void usageError(const std::string& problem) {
   std::fprintf(stderr, "intent-eval: %s\n%s", problem.c_str(), kUsage);
@@ -261,14 +261,14 @@ PetsRun runPets(const std::filesystem::path& dir, const std::string& setup, cons
   const intent::eval_cli::PetsDetections detections = intent::eval_cli::petsDetections(dir, setup, frames, detector);
   const auto& sources = detections.per_camera;
   intent::tracking::KalmanTracker kalman;
-  // PTracking: one local filter per camera, their mixtures fused (with one camera, the local
-  // filter's own tracks).
+  // PTracking: one local filter per camera, their beliefs fused (with one camera too, as a
+  // site with one camera runs).
   std::vector<intent::tracking::LocalTracker> local(sources.size());
   intent::tracking::GlobalFusion fusion;
   std::int64_t frame_index = 0;
   const auto track = [&](double stamp, std::span<const intent::tracking::Detection> dets) {
     if (tracker_name == "kalman") return kalman.update(stamp, dets);
-    if (sources.size() == 1 && tracker_name != "ptracking-fusion") return local[0].update(stamp, dets);
+    if (tracker_name == "ptracking-local") return local[0].update(stamp, dets);
     for (std::size_t c = 0; c < sources.size(); ++c) {
       local[c].update(stamp, sources[c][static_cast<std::size_t>(frame_index)].detections);
       fusion.receive(static_cast<int>(c), stamp, local[c].belief());
@@ -360,8 +360,9 @@ int runTracking(int argc, char** argv) {
       usageError("unknown setup '" + *setup + "' (mono, multi or frames)");
     if (*setup != "frames" && (!detector.merge_fragments || !detector.split_wide))
       usageError("--no-merge and --no-split go with --setup frames");
-    if (tracker != "kalman" && tracker != "ptracking" && tracker != "ptracking-fusion")
-      usageError("unknown tracker '" + tracker + "' (kalman, ptracking or ptracking-fusion)");
+    if (tracker != "kalman" && tracker != "ptracking" && tracker != "ptracking-local")
+      usageError("unknown tracker '" + tracker + "' (kalman, ptracking or ptracking-local)");
+    if (tracker == "ptracking-local" && *setup == "multi") usageError("ptracking-local is one view's own tracks: not with --setup multi");
     if (!std::filesystem::is_directory(*pets)) usageError("no such folder: " + *pets);
   }
   intent::metrics::ClearMotResult r, r_view1;

@@ -11,10 +11,13 @@
 namespace intent::tracking {
 
 GlobalFusion::GlobalFusion(const GlobalFusionParams& params) : params_(params) {
+  const auto probability = [](double p) { return p > 0.0 && p < 1.0; };
   if (!(params_.freshness_s >= 0) || !(params_.gate_sigma > 0) || !(params_.acceleration_noise_mps2 >= 0) ||
-      !(params_.initial_speed_std_mps > 0) || params_.hits_to_confirm < 1 || !(params_.max_coast_s >= 0))
+      !(params_.initial_speed_std_mps > 0) || params_.hits_to_confirm < 1 || !(params_.max_coast_s >= 0) ||
+      !probability(params_.detection_probability) || !probability(params_.existence_on_update) ||
+      !probability(params_.report_existence))
     throw std::invalid_argument("GlobalFusionParams: gate and speed std must be > 0, times and noise >= 0, "
-                                "hits_to_confirm >= 1");
+                                "hits_to_confirm >= 1, probabilities strictly between 0 and 1");
 }
 
 void GlobalFusion::receive(const Belief& belief) {
@@ -31,6 +34,15 @@ void GlobalFusion::receive(int camera, double stamp_s, std::span<const BeliefCom
 
 void GlobalFusion::setFieldOfView(int camera, std::vector<Vec2> ground_polygon) {
   field_of_view_[camera] = std::move(ground_polygon);
+}
+
+int GlobalFusion::camerasSeeing(Vec2 where) const {
+  int count = 0;
+  for (const int camera : fused_cameras_) {
+    const auto fov = field_of_view_.find(camera);
+    count += fov == field_of_view_.end() || insidePolygon(fov->second, where);
+  }
+  return count;
 }
 
 bool GlobalFusion::confirmable(const GlobalTrack& t) const {
@@ -138,6 +150,7 @@ std::vector<Track> GlobalFusion::update(double stamp_s) {
     t.cameras.clear();
   }
   last_cameras_.clear();
+  fused_cameras_.clear();
   std::vector<Unexplained> unexplained;
   for (const auto& [camera, belief] : latest_) {
     if (stamp_s - belief.stamp_s > params_.freshness_s || belief.stamp_s > stamp_s) continue;
@@ -147,16 +160,23 @@ std::vector<Track> GlobalFusion::update(double stamp_s) {
     auto [fused, first_time] = fused_stamp_.try_emplace(camera, belief.stamp_s);
     if (!first_time && belief.stamp_s <= fused->second) continue;
     fused->second = belief.stamp_s;
+    fused_cameras_.push_back(camera);
     associate(camera, belief.components, stamp_s, unexplained);
   }
   std::vector<Track> out;
   for (GlobalTrack& t : tracks_) {
     const bool seen_now = t.last_seen_s == stamp_s;
-    if (seen_now) ++t.hits;
-    if (!t.confirmed && seen_now) t.confirmed = confirmable(t);
-    if (t.confirmed && stamp_s - t.last_seen_s <= params_.report_coasting_s)
+    if (seen_now) {
+      ++t.hits;
+      t.existence = params_.existence_on_update;
+      if (!t.confirmed) t.confirmed = confirmable(t);
+    } else if (const int k = camerasSeeing(t.filter.position()); k > 0) {
+      const double missed_anyway = std::pow(1.0 - params_.detection_probability, k);
+      t.existence = t.existence * missed_anyway / (t.existence * missed_anyway + 1.0 - t.existence);
+    }
+    if (t.confirmed && t.existence >= params_.report_existence)
       out.push_back({kTrackVersion, t.id, t.filter.position(), t.filter.velocity(), t.filter.positionCovariance(),
-                     stamp_s - t.born_s, t.cameras});
+                     stamp_s - t.born_s, t.cameras, t.existence});
   }
   birth(unexplained, stamp_s);
   std::erase_if(tracks_, [&](const GlobalTrack& t) { return stamp_s - t.last_seen_s > params_.max_coast_s; });

@@ -32,9 +32,15 @@ struct GlobalFusionParams {
   double initial_speed_std_mps = 1.5;    // velocity uncertainty of a new track
   int hits_to_confirm = 2;               // delayed birth: updates before a track is reported
   double max_coast_s = 1.0;              // deleted after this long unseen
-  // A confirmed track missed for up to this long is still reported, at its prediction: a
-  // detector's one-frame miss is not a person leaving.
-  double report_coasting_s = 0.0;
+  // Whether a missed track is still there: each camera that sees its place and sent a belief
+  // without it is evidence of absence, weighed by how often a camera misses a person it sees
+  // (occlusion, the detector). The existence probability drops by a factor (1 - p)^k for k such
+  // cameras; an update sets it back to existence_on_update. A confirmed track is reported (at
+  // its prediction when missed) while its existence is at least report_existence. With one
+  // camera a person survives four missed frames; with three overlapping views, one.
+  double detection_probability = 0.5;
+  double existence_on_update = 0.95;
+  double report_existence = 0.5;
   // Where two or more cameras see the floor, a new track must be seen by two of them before it
   // is confirmed: one camera's ghost (a reflection, a false detection) is not a person. Only
   // applies to cameras whose field of view is known (setFieldOfView).
@@ -51,7 +57,8 @@ class GlobalFusion {
   void receive(int camera, double stamp_s, std::span<const BeliefComponent> components);
   // The floor a camera sees (its image border traced onto the ground), for confirm_across_views.
   void setFieldOfView(int camera, std::vector<Vec2> ground_polygon);
-  // Fuses what is fresh at stamp_s (increasing). Returns the confirmed tracks updated.
+  // Fuses what is fresh at stamp_s (increasing). Returns the confirmed tracks that are likely
+  // still there: the ones updated, and missed ones at their prediction (with no cameras).
   std::vector<Track> update(double stamp_s);
   // Cameras whose beliefs were fresh at the last update (each belief is fused only once).
   const std::vector<int>& lastCameras() const { return last_cameras_; }
@@ -65,7 +72,11 @@ class GlobalFusion {
     std::vector<int> cameras;  // that updated it at the current stamp
     std::vector<int> seen_by;  // every camera that ever updated it
     bool confirmed = false;
+    double existence = 0.0;    // probability that the person is still there
   };
+  // How many of the cameras fused at this stamp see `where` (all of them when a camera's field
+  // of view is unknown).
+  int camerasSeeing(Vec2 where) const;
   bool confirmable(const GlobalTrack& t) const;
   struct Unexplained {
     int camera;
@@ -87,6 +98,7 @@ class GlobalFusion {
   std::vector<GlobalTrack> tracks_;
   std::uint64_t next_id_ = 1;
   std::vector<int> last_cameras_;
+  std::vector<int> fused_cameras_;  // the cameras whose beliefs were new at the last update
   double last_stamp_ = 0.0;
   bool started_ = false;
 };

@@ -38,7 +38,8 @@ struct Track {
   Vec2 velocity_mps;
   Covariance2 covariance_m2;  // position
   double age_s = 0.0;         // since birth
-  std::vector<int> cameras;   // the cameras whose beliefs updated it at this stamp
+  std::vector<int> cameras;   // the cameras whose beliefs updated it at this stamp (none: predicted)
+  double existence = 1.0;     // probability that the person is still there
 };
 
 }  // namespace intent::tracking

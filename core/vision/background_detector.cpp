@@ -1,5 +1,7 @@
 #include "vision/background_detector.h"
 
+#include "vision/foot_uncertainty.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -7,6 +9,8 @@
 
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/background_segm.hpp>
+
+#include "vision/foot_uncertainty.h"
 
 namespace intent::vision {
 
@@ -163,10 +167,12 @@ std::vector<tracking::Detection> BackgroundDetector::detect(const cv::Mat& image
     const double error = b.height() / *expected - 1.0;
     if (std::abs(error) > tol || b.width() > params_.max_width_ratio * *expected) continue;
     const auto ground = camera_->imageToGround(b.foot());
-    if (!ground) continue;
+    const auto covariance = footCovariance(*camera_, b.foot(), b.height(), params_.foot);
+    if (!ground || !covariance) continue;
     tracking::Detection d;
     d.camera = params_.camera;
     d.ground_m = *ground;
+    d.ground_covariance_m2 = *covariance;
     d.score = 1.0 - std::abs(error);  // 1 for exactly a person's height, 1 - tolerance at the gate
     d.box = {static_cast<double>(b.left), static_cast<double>(b.top), static_cast<double>(b.width()),
              static_cast<double>(b.height())};

@@ -23,6 +23,7 @@
 
 #include "tracking/detection.h"
 #include "vision/camera.h"
+#include "vision/foot_uncertainty.h"
 
 namespace cv {
 class BackgroundSubtractorMOG2;
@@ -32,6 +33,7 @@ namespace intent::vision {
 
 struct BackgroundDetectorParams {
   int camera = 0;  // index reported in each Detection
+  FootUncertaintyParams foot{};  // each foot point's covariance
 
   // MOG2. history 500 frames (OpenCV's default): at PETS's 7 fps about 70 s, long enough that
   // a person standing still for a few seconds does not become background.
