@@ -46,7 +46,7 @@ if(NOT INTENT_CORE_TESTS_ONLY)
   # Tests on the real third-party data read it in place and skip, saying so, where it is not there.
   set(INTENT_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Third-party data sets (shared/data)")
 
-  add_executable(intent_data_tests data/test_trajectories.cpp data/test_cameras.cpp)
+  add_executable(intent_data_tests data/test_trajectories.cpp data/test_cameras.cpp data/test_wildtrack.cpp)
   target_link_libraries(intent_data_tests PRIVATE intent_data GTest::gtest_main intent_warnings)
   gtest_discover_tests(intent_data_tests DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS data ENVIRONMENT "INTENT_DATA_DIR=${INTENT_DATA_DIR}")
