@@ -27,6 +27,7 @@
 #include "data/trajectories.h"
 #include "eval/goal_evaluation.h"
 #include "inference/goal_discovery.h"
+#include "wildtrack_eval.h"
 
 namespace {
 
@@ -36,6 +37,7 @@ using nlohmann::json;
 constexpr const char* kUsage =
     "usage: intent-eval tracking --gt GT.txt --hyp HYP.txt [--threshold M] [--json]\n"
     "       intent-eval tracking --pets DIR --setup mono|multi [--tracker kalman|ptracking] [--json] [--out HYP.txt]\n"
+    "       intent-eval tracking --wildtrack DIR [--drop P] [--seed N] [--json]\n"
     "       intent-eval goals --data DIR [--json] [--max-goal-distance M]\n"
     "       intent-eval goals --trajectories FILE.csv (--goals FILE.csv | --discover-goals) [--json]\n"
     "  --data DIR           the ETH/UCY folder (../shared/data/eth_ucy): scenes eth, hotel,\n"
@@ -54,7 +56,10 @@ constexpr const char* kUsage =
     "  where the ground truth was annotated, cannot see. --tracker kalman: the constant-velocity\n"
     "  Kalman baseline; ptracking: a particle filter per view, their Gaussian mixtures fused into\n"
     "  global tracks (one view: the filter's own tracks); ptracking-fusion: global fusion even for\n"
-    "  one view.\n";
+    "  one view.\n"
+    "  --wildtrack DIR (../shared/data/wildtrack): 7 views' annotated boxes, a filter per view and\n"
+    "  global fusion against all views in one Kalman tracker; --drop P drops each box with\n"
+    "  probability P (seeded by --seed, default 1).\n";
 
 [[noreturn]] void usageError(const std::string& problem) {
   std::fprintf(stderr, "intent-eval: %s\n%s", problem.c_str(), kUsage);
@@ -327,7 +332,7 @@ PetsRun runPets(const std::filesystem::path& dir, const std::string& setup, cons
 }
 
 int runTracking(int argc, char** argv) {
-  std::optional<std::string> gt, hyp, pets, setup, out_path;
+  std::optional<std::string> gt, hyp, pets, setup, out_path, wildtrack, drop, seed;
   std::string tracker = "kalman";
   bool as_json = false;
   intent::metrics::ClearMotParams params;
@@ -340,6 +345,9 @@ int runTracking(int argc, char** argv) {
     if (arg == "--gt") gt = value();
     else if (arg == "--hyp") hyp = value();
     else if (arg == "--pets") pets = value();
+    else if (arg == "--wildtrack") wildtrack = value();
+    else if (arg == "--drop") drop = value();
+    else if (arg == "--seed") seed = value();
     else if (arg == "--setup") setup = value();
     else if (arg == "--out") out_path = value();
     else if (arg == "--tracker") tracker = value();
@@ -355,6 +363,16 @@ int runTracking(int argc, char** argv) {
       return 0;
     } else usageError("unknown argument '" + arg + "'");
   }
+  if (wildtrack) {
+    if (pets || gt || hyp) usageError("--wildtrack goes alone, without --pets, --gt or --hyp");
+    if (!std::filesystem::is_directory(*wildtrack)) usageError("no such folder: " + *wildtrack);
+    try {
+      return intent::eval_cli::reportWildtrack(*wildtrack, intent::eval_cli::wildtrackParams(drop, seed, params.threshold_m), as_json);
+    } catch (const std::invalid_argument& e) {
+      usageError(e.what());
+    }
+  }
+  if (drop || seed) usageError("--drop and --seed go with --wildtrack");
   if (pets.has_value() == (gt.has_value() || hyp.has_value()))
     usageError("tracking needs either --gt and --hyp, or --pets and --setup");
   if (!pets && (!gt || !hyp)) usageError("tracking needs --gt and --hyp");
