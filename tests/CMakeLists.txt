@@ -54,6 +54,9 @@ if(NOT INTENT_CORE_TESTS_ONLY)
   add_test(NAME eval.goals_eth_ucy
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/eval_goals_eth_ucy.sh $<TARGET_FILE:intent-eval> ${INTENT_DATA_DIR})
   set_tests_properties(eval.goals_eth_ucy PROPERTIES LABELS "eval;data" SKIP_RETURN_CODE 77 TIMEOUT 120)
+  add_test(NAME eval.tracking_wildtrack
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/eval_wildtrack.sh $<TARGET_FILE:intent-eval> ${INTENT_DATA_DIR})
+  set_tests_properties(eval.tracking_wildtrack PROPERTIES LABELS "eval;data" SKIP_RETURN_CODE 77 TIMEOUT 60)
   add_test(NAME cli.eval_bad_arguments_exit_2
            COMMAND sh -c "$<TARGET_FILE:intent-eval> goals --data /nonexistent --discover-goals; test $? -eq 2")
   add_test(NAME cli.eval_bad_file_names_file_and_line

@@ -1,0 +1,36 @@
+#!/bin/sh
+# intent-eval tracking --wildtrack on the real WILDTRACK annotations: fusion of a filter per view
+# beats all views in one Kalman tracker, stays above the measured floor, and --drop is
+# deterministic for a seed.
+set -eu
+eval_bin=$1
+data=$2/wildtrack
+if [ ! -d "$data/annotations_positions" ]; then
+  echo "SKIP: WILDTRACK data not found at $data (set INTENT_DATA_DIR)"
+  exit 77
+fi
+# Measured 2026-12-12 with the PETS defaults: fusion MOTA 77.9, naive -204.7. The floor leaves
+# 5 points for harmless changes elsewhere in the tracker.
+"$eval_bin" tracking --wildtrack "$data" --json | python3 -c '
+import json, sys
+r = json.load(sys.stdin)
+assert r["dataset"] == "wildtrack" and r["frames"] == 200 and r["drop"] == 0, r
+assert r["mota"] > r["naive"]["mota"], (r["mota"], r["naive"]["mota"])
+assert r["mota"] > 72.9, r
+print("wildtrack p 0: fusion", round(r["mota"], 1), "naive", round(r["naive"]["mota"], 1))
+'
+a=$("$eval_bin" tracking --wildtrack "$data" --drop 0.3 --seed 7 --json)
+b=$("$eval_bin" tracking --wildtrack "$data" --drop 0.3 --seed 7 --json)
+echo "$a" | python3 -c '
+import json, sys
+a, b = (json.loads(line) for line in sys.stdin)
+for k in ("mota", "fp", "fn", "idsw", "boxes_dropped"):
+    assert a[k] == b[k], (k, a[k], b[k])
+assert 0.25 < a["boxes_dropped"] / (a["boxes_dropped"] + a["boxes_kept"]) < 0.35, a
+print("wildtrack p 0.3 seed 7: fusion", round(a["mota"], 1), "naive", round(a["naive"]["mota"], 1))
+' <<JSON
+$a
+$b
+JSON
+if "$eval_bin" tracking --wildtrack "$data" --drop 1.5 2>/dev/null; then echo "--drop 1.5 accepted"; exit 1; fi
+echo ok
