@@ -14,10 +14,10 @@ GlobalFusion::GlobalFusion(const GlobalFusionParams& params) : params_(params) {
   const auto probability = [](double p) { return p > 0.0 && p < 1.0; };
   if (!(params_.freshness_s >= 0) || !(params_.gate_sigma > 0) || !(params_.acceleration_noise_mps2 >= 0) ||
       !(params_.initial_speed_std_mps > 0) || params_.hits_to_confirm < 1 || !(params_.max_coast_s >= 0) ||
-      !probability(params_.detection_probability) || !probability(params_.existence_on_update) ||
+      !(params_.miss_halving_s > 0) || !probability(params_.existence_on_update) ||
       !probability(params_.report_existence))
     throw std::invalid_argument("GlobalFusionParams: gate and speed std must be > 0, times and noise >= 0, "
-                                "hits_to_confirm >= 1, probabilities strictly between 0 and 1");
+                                "hits_to_confirm >= 1, miss_halving_s > 0, probabilities strictly between 0 and 1");
 }
 
 void GlobalFusion::receive(const Belief& belief) {
@@ -171,8 +171,8 @@ std::vector<Track> GlobalFusion::update(double stamp_s) {
       t.existence = params_.existence_on_update;
       if (!t.confirmed) t.confirmed = confirmable(t);
     } else if (const int k = camerasSeeing(t.filter.position()); k > 0) {
-      const double missed_anyway = std::pow(1.0 - params_.detection_probability, k);
-      t.existence = t.existence * missed_anyway / (t.existence * missed_anyway + 1.0 - t.existence);
+      const double odds = t.existence / (1.0 - t.existence) * std::exp2(-k * dt / params_.miss_halving_s);
+      t.existence = odds / (1.0 + odds);
     }
     if (t.confirmed && t.existence >= params_.report_existence)
       out.push_back({kTrackVersion, t.id, t.filter.position(), t.filter.velocity(), t.filter.positionCovariance(),

@@ -32,13 +32,15 @@ struct GlobalFusionParams {
   double initial_speed_std_mps = 1.5;    // velocity uncertainty of a new track
   int hits_to_confirm = 2;               // delayed birth: updates before a track is reported
   double max_coast_s = 1.0;              // deleted after this long unseen
-  // Whether a missed track is still there: each camera that sees its place and sent a belief
-  // without it is evidence of absence, weighed by how often a camera misses a person it sees
-  // (occlusion, the detector). The existence probability drops by a factor (1 - p)^k for k such
-  // cameras; an update sets it back to existence_on_update. A confirmed track is reported (at
-  // its prediction when missed) while its existence is at least report_existence. With one
-  // camera a person survives four missed frames; with three overlapping views, one.
-  double detection_probability = 0.5;
+  // Whether a missed track is still there: every camera that watches its place without
+  // reporting the person is evidence of absence, and the evidence grows with the time watched,
+  // not with the number of frames, so a camera at 2 Hz and one at 30 Hz count alike. Each such
+  // camera halves the odds that the person is there every miss_halving_s (detectors miss a
+  // visible person for a frame or two; PETS at 7 fps: about one frame in two while occluded).
+  // An update sets the existence back to existence_on_update. A confirmed track is reported (at
+  // its prediction when missed) while its existence is at least report_existence: with one
+  // camera about 0.6 s, with three overlapping views about one frame.
+  double miss_halving_s = 0.15;
   double existence_on_update = 0.95;
   double report_existence = 0.5;
   // Where two or more cameras see the floor, a new track must be seen by two of them before it

@@ -56,18 +56,22 @@ assert r["mota"] > 70 and r["motp"] > 60, r
 print("kalman mono:", round(r["mota"], 1), round(r["motp"], 1))
 '
   "$eval_bin" tracking --gt "$gt" --hyp "$dir/kalman.txt" --json | python3 -c 'import json,sys; assert json.load(sys.stdin)["mota"] > 70'
+  # PTracking has to earn its keep: better than the Kalman baseline on the same detections, and
+  # than the paper's PTracking mono row (76.0 / 63.0).
+  "$eval_bin" tracking --pets "$pets" --setup mono --tracker kalman --json > "$dir/kalman.json"
   "$eval_bin" tracking --pets "$pets" --setup mono --tracker ptracking --json | python3 -c '
 import json, sys
 r = json.load(sys.stdin)
-assert r["tracker"] == "ptracking" and r["mota"] > 70, r
-print("ptracking mono:", round(r["mota"], 1), round(r["motp"], 1))
-'
+k = json.load(open(sys.argv[1]))
+assert r["tracker"] == "ptracking" and r["mota"] > k["mota"] and r["mota"] > 76.0 and r["motp"] > 63.0, (r, k["mota"])
+print("ptracking mono:", round(r["mota"], 1), round(r["motp"], 1), "kalman:", round(k["mota"], 1))
+' "$dir/kalman.json"
   # Views 1, 3 and 8 fused: far better than any one of them, and (where the ground truth was
   # annotated) better than the paper's PTracking multi row, 87.4.
   "$eval_bin" tracking --pets "$pets" --setup multi --tracker ptracking --json | python3 -c '
 import json, sys
 r = json.load(sys.stdin)
-assert r["mota"] > 80 and r["in_view1"]["mota"] > 87.4 and r["idsw"] < 30, r
+assert r["mota"] > 80 and r["in_view1"]["mota"] > 87.4 and r["idsw"] < 20, r
 print("ptracking multi:", round(r["mota"], 1), round(r["motp"], 1), "in view 1:", round(r["in_view1"]["mota"], 1))
 '
   if "$eval_bin" tracking --pets "$pets" --setup stereo 2>/dev/null; then echo "unknown setup accepted"; exit 1; fi

@@ -2,6 +2,7 @@
 // where the data is not there).
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -118,7 +119,7 @@ TEST(Detections, BoxFeetThroughTheCalibrationAgreeWithTheFilesOwnWorldPoints) {
 }
 
 TEST(Calibration, AMissingValueNamesFileLineAndField) {
-  const std::string path = (std::filesystem::temp_directory_path() / "intent_bad_tsai.xml").string();
+  const std::string path = (std::filesystem::temp_directory_path() / ("intent_bad_tsai_" + std::to_string(::getpid()) + ".xml")).string();
   std::ofstream(path) << "<Camera name=\"x\">\n<Geometry width=\"768\" height=\"576\" dpx=\"0.005\" dpy=\"0.005\"/>\n"
                          "<Intrinsic kappa1=\"0\" cx=\"1\" cy=\"1\" sx=\"1\"/>\n<Extrinsic tx=\"0\"/>\n</Camera>\n";
   try {

@@ -1,7 +1,9 @@
 #include "data/trajectories.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 
@@ -13,16 +15,17 @@ namespace {
 class TempFile {
  public:
   explicit TempFile(const std::string& text) {
+    // Unique across the test processes ctest runs in parallel (pid) and the files one test
+    // holds at once (this object's address).
     path_ = (std::filesystem::temp_directory_path() /
-             ("intent_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-              std::to_string(counter_++) + ".txt")).string();
+             ("intent_test_" + std::to_string(::getpid()) + "_" +
+              std::to_string(reinterpret_cast<std::uintptr_t>(this)) + ".txt")).string();
     std::ofstream(path_) << text;
   }
   ~TempFile() { std::filesystem::remove(path_); }
   const std::string& path() const { return path_; }
 
  private:
-  static inline int counter_ = 0;
   std::string path_;
 };
 

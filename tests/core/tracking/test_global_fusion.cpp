@@ -101,6 +101,41 @@ TEST(GlobalFusion, ABeliefIsFusedOnceEvenWhenFusionRunsFasterThanTheCamera) {
   EXPECT_TRUE(fusion.update(0.1).empty());
 }
 
+// Frames at 7 Hz in which a person at the origin is seen (true) or missed (false) by `cameras`
+// cameras that all see the place; returns, per frame, whether the person was reported.
+std::vector<bool> reportedWhenMissed(int cameras, const std::vector<bool>& seen) {
+  GlobalFusion fusion;
+  const std::vector<Vec2> square{{-10, -10}, {10, -10}, {10, 10}, {-10, 10}};
+  for (int c = 0; c < cameras; ++c) fusion.setFieldOfView(c, square);
+  std::vector<bool> reported;
+  for (std::size_t f = 0; f < seen.size(); ++f) {
+    const double t = static_cast<double>(f) / 7.0;
+    for (int c = 0; c < cameras; ++c)
+      fusion.receive(c, t, seen[f] ? std::vector<BeliefComponent>{person({0, 0}, {})} : std::vector<BeliefComponent>{});
+    const auto tracks = fusion.update(t);
+    reported.push_back(!tracks.empty());
+    if (!tracks.empty()) {
+      EXPECT_EQ(tracks[0].cameras.empty(), !seen[f]) << "frame " << f;
+    }
+  }
+  return reported;
+}
+
+TEST(GlobalFusion, AMissedPersonIsReportedWhileLikelyThereAndLessLongTheMoreCamerasMissThem) {
+  const std::vector<bool> seen{true, true, true, false, false, false, false, false, false, false};
+  // One camera: a detector's miss of a frame or two is not a person leaving, a second is.
+  const auto one = reportedWhenMissed(1, seen);
+  EXPECT_TRUE(one[3] && one[4]) << "dropped at the first misses";
+  EXPECT_FALSE(one[9]) << "still reported after a second unseen";
+  // Three cameras that all see the place and all miss: gone after the first miss.
+  const auto three = reportedWhenMissed(3, seen);
+  EXPECT_TRUE(three[2]);
+  EXPECT_FALSE(three[4]);
+  std::size_t count_one = 0, count_three = 0;
+  for (std::size_t f = 3; f < seen.size(); ++f) count_one += one[f], count_three += three[f];
+  EXPECT_GT(count_one, count_three);
+}
+
 TEST(GlobalFusion, RefusesABeliefOfAnotherVersion) {
   GlobalFusion fusion;
   Belief belief;
