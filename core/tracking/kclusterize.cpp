@@ -5,11 +5,8 @@
 
 namespace intent::tracking {
 
-namespace {
-
-using Members = std::vector<std::size_t>;
-
-GaussianComponent summarise(std::span<const WeightedPoint> points, const Members& members, double floor_m) {
+GaussianComponent summarise(std::span<const WeightedPoint> points, std::span<const std::size_t> members,
+                            double floor_m) {
   double w = 0.0;
   Vec2 sum;
   for (std::size_t i : members) {
@@ -38,6 +35,10 @@ GaussianComponent summarise(std::span<const WeightedPoint> points, const Members
   c = {c.xx / norm_w, c.xy / norm_w, c.yy / norm_w};
   return {w, mean, inference::flooredCovariance(c, floor_m)};
 }
+
+namespace {
+
+using Members = std::vector<std::size_t>;
 
 // Splits a cluster around its two farthest members when they are more than q apart.
 void splitWide(std::span<const WeightedPoint> points, std::vector<Members>& clusters, double q) {

@@ -43,6 +43,10 @@ struct KClusterizeParams {
 std::vector<GaussianComponent> kclusterize(std::span<const WeightedPoint> points,
                                            const KClusterizeParams& params = {});
 
+// (weight, mean, covariance floored at floor_m std) of the points listed in `members`.
+GaussianComponent summarise(std::span<const WeightedPoint> points, std::span<const std::size_t> members,
+                            double floor_m);
+
 // Each component's weighted mean of a per-point quantity (e.g. particle velocities): every
 // point counts toward the nearest component mean within q; a component nobody reaches gets 0.
 std::vector<Vec2> componentMeans(std::span<const WeightedPoint> points, std::span<const Vec2> values,

@@ -38,6 +38,9 @@ struct LocalTrackerParams {
     c.q_m = 0.8;
     return c;
   }();
+  // Clusters start at this step's detections (the detector has told people apart, even two
+  // closer than q); KClusterize clusters only the particles no detection is near.
+  bool seed_with_detections = false;
   // A component carrying less than this share of one detection's mass (1 / detections) is
   // the tail of some cloud, not a person.
   double min_component_share = 0.2;

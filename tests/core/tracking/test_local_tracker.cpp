@@ -37,6 +37,26 @@ TEST(LocalTracker, FollowsTwoWalkersWithOneComponentAndOneIdEach) {
   for (auto id : ids_b) EXPECT_EQ(id, ids_b.front());
 }
 
+TEST(LocalTracker, SeededWithDetectionsItKeepsApartTwoPeopleCloserThanTheClusterScale) {
+  // Two people walking side by side 0.35 m apart, less than q (0.8 m): KClusterize alone sees one
+  // cloud; seeded with the detections, the filter keeps two components.
+  const auto count = [](bool seeded) {
+    LocalTrackerParams params;
+    params.seed_with_detections = seeded;
+    LocalTracker tracker(params);
+    std::size_t components = 0;
+    for (int f = 0; f < 20; ++f) {
+      const double t = f / 7.0;
+      const std::vector<Detection> dets{{0, {1.3 * t, 0.0}, 1.0, {}, {}, {}}, {0, {1.3 * t, 0.35}, 1.0, {}, {}, {}}};
+      tracker.update(t, dets);
+      components = tracker.belief().size();
+    }
+    return components;
+  };
+  EXPECT_EQ(count(true), 2u);
+  EXPECT_EQ(count(false), 1u);
+}
+
 TEST(LocalTracker, IsAPureFunctionOfItsInputsAndSeed) {
   const auto frames = twoWalkers(20);
   LocalTracker a, b;
