@@ -21,6 +21,7 @@ add_library(intent_core
   vision/colour_histogram.cpp
   tracking/kalman_tracker.cpp
   tracking/cv_kalman.cpp
+  tracking/appearance.cpp
   tracking/kclusterize.cpp
   tracking/local_tracker.cpp
   tracking/track_book.cpp

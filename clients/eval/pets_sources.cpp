@@ -11,6 +11,7 @@
 #include "data/data_file_error.h"
 #include "data/detections.h"
 #include "data/frame_folder.h"
+#include "vision/colour_histogram.h"
 
 namespace intent::eval_cli {
 
@@ -61,6 +62,9 @@ std::vector<tracking::DetectionFrame> detectInFrames(const data::FrameFolder& fo
                                     camera.name() + " is " + std::to_string(camera.width()) + "x" +
                                     std::to_string(camera.height()));
     frame.detections = detector.detect(*image);
+    // Each person's colours, inside the foreground only (the floor around them is not them).
+    for (tracking::Detection& d : frame.detections)
+      d.appearance = vision::colourHistogram(*image, d.box, detector.foreground()).mass;
   }
   out.detector_fps = static_cast<double>(frames) /
                      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

@@ -7,6 +7,7 @@
 
 #include "geometry/covariance2.h"
 #include "geometry/vec2.h"
+#include "tracking/appearance.h"
 
 namespace intent::tracking {
 
@@ -23,6 +24,7 @@ struct Detection {
   // How far off ground_m may be (m^2): long along the camera's viewing ray. Zero when the source
   // does not know; trackers then use their own isotropic noise.
   Covariance2 ground_covariance_m2;
+  Appearance appearance{};  // the box's colour histogram, when the source has the image
 };
 
 struct DetectionFrame {

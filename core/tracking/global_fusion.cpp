@@ -14,7 +14,8 @@ GlobalFusion::GlobalFusion(const GlobalFusionParams& params) : params_(params) {
   const auto probability = [](double p) { return p > 0.0 && p < 1.0; };
   if (!(params_.freshness_s >= 0) || !(params_.gate_sigma > 0) || !(params_.acceleration_noise_mps2 >= 0) ||
       !(params_.initial_speed_std_mps > 0) || params_.hits_to_confirm < 1 || !(params_.max_coast_s >= 0) ||
-      !(params_.miss_halving_s > 0) || !probability(params_.existence_on_update) ||
+      !(params_.miss_halving_s > 0) || !(params_.occlusion_distance_m >= 0) || !(params_.max_occluded_s >= 0) ||
+      !(params_.appearance_std > 0) || !(params_.appearance_learning_rate >= 0 && params_.appearance_learning_rate <= 1) || !probability(params_.existence_on_update) ||
       !probability(params_.report_existence))
     throw std::invalid_argument("GlobalFusionParams: gate and speed std must be > 0, times and noise >= 0, "
                                 "hits_to_confirm >= 1, miss_halving_s > 0, probabilities strictly between 0 and 1");
@@ -61,11 +62,26 @@ bool GlobalFusion::confirmable(const GlobalTrack& t) const {
 void GlobalFusion::associate(int camera, std::span<const BeliefComponent> components, double stamp_s,
                              std::vector<Unexplained>& unexplained) {
   const std::size_t nt = tracks_.size(), nc = components.size();
-  std::vector<double> distance(nt * nc);
+  // Position decides what may match (the gate); position and appearance together decide what
+  // does. A pair without two histograms gets the appearance term of a typical match (1), so that
+  // it neither wins nor loses by the missing colours.
+  const double inv_app = 1.0 / params_.appearance_std;
+  const double gate = std::sqrt(params_.gate_sigma * params_.gate_sigma + inv_app * inv_app);
+  std::vector<double> distance(nt * nc), cost(nt * nc);
   for (std::size_t i = 0; i < nt; ++i)
-    for (std::size_t j = 0; j < nc; ++j)
-      distance[i * nc + j] =
-          std::sqrt(tracks_[i].filter.mahalanobisSq(components[j].gaussian.mean, components[j].gaussian.covariance));
+    for (std::size_t j = 0; j < nc; ++j) {
+      const double d2 = tracks_[i].filter.mahalanobisSq(components[j].gaussian.mean, components[j].gaussian.covariance);
+      distance[i * nc + j] = std::sqrt(d2);
+      const bool both = !tracks_[i].appearance.empty() && !components[j].appearance.empty();
+      const double a = both ? bhattacharyyaDistance(tracks_[i].appearance, components[j].appearance) * inv_app : 1.0;
+      cost[i * nc + j] = distance[i * nc + j] <= params_.gate_sigma ? std::sqrt(d2 + a * a) : 2.0 * gate;
+    }
+  // Nobody else close by: this track's observation is its own, and may teach it its colours.
+  std::vector<bool> alone(nt, true);
+  for (std::size_t i = 0; i < nt; ++i)
+    for (std::size_t k = 0; k < nt; ++k)
+      if (k != i && norm(tracks_[i].filter.position() - tracks_[k].filter.position()) < params_.occlusion_distance_m)
+        alone[i] = false;
   // Confirmed tracks choose first, so a candidate born a moment ago cannot take the component
   // of a person it happens to stand next to.
   std::vector<bool> taken(nc, false), updated(nt, false);
@@ -77,13 +93,14 @@ void GlobalFusion::associate(int camera, std::span<const BeliefComponent> compon
       if (!taken[j]) cols.push_back(j);
     std::vector<double> sub(rows.size() * cols.size());
     for (std::size_t a = 0; a < rows.size(); ++a)
-      for (std::size_t b = 0; b < cols.size(); ++b) sub[a * cols.size() + b] = distance[rows[a] * nc + cols[b]];
-    const auto assign = metrics::gatedAssignment(sub, rows.size(), cols.size(), params_.gate_sigma);
+      for (std::size_t b = 0; b < cols.size(); ++b) sub[a * cols.size() + b] = cost[rows[a] * nc + cols[b]];
+    const auto assign = metrics::gatedAssignment(sub, rows.size(), cols.size(), gate);
     for (std::size_t a = 0; a < rows.size(); ++a) {
       if (assign[a] < 0) continue;
       const std::size_t j = cols[static_cast<std::size_t>(assign[a])];
       GlobalTrack& t = tracks_[rows[a]];
       t.filter.correct(components[j].gaussian.mean, components[j].gaussian.covariance);
+      if (alone[rows[a]]) blendAppearance(t.appearance, components[j].appearance, params_.appearance_learning_rate);
       t.cameras.push_back(camera);
       if (std::find(t.seen_by.begin(), t.seen_by.end(), camera) == t.seen_by.end()) t.seen_by.push_back(camera);
       t.last_seen_s = stamp_s;
@@ -109,6 +126,7 @@ void GlobalFusion::birth(std::span<const Unexplained> unexplained, double stamp_
     CvKalman filter;
     std::vector<int> cameras;
     Vec2 velocity_sum;
+    Appearance appearance;
   };
   std::vector<Group> groups;
   const double gate_sq = params_.gate_sigma * params_.gate_sigma;
@@ -123,11 +141,12 @@ void GlobalFusion::birth(std::span<const Unexplained> unexplained, double stamp_
     }
     if (best) {
       best->filter.correct(g.mean, g.covariance);
+      if (best->appearance.empty()) best->appearance = u.component.appearance;
       best->cameras.push_back(u.camera);
       best->velocity_sum += u.component.velocity_mps;
     } else {
       groups.push_back({CvKalman::start(g.mean, g.covariance, {}, params_.initial_speed_std_mps), {u.camera},
-                        u.component.velocity_mps});
+                        u.component.velocity_mps, u.component.appearance});
     }
   }
   for (Group& group : groups) {
@@ -135,7 +154,8 @@ void GlobalFusion::birth(std::span<const Unexplained> unexplained, double stamp_
     const Vec2 v = group.velocity_sum * (1.0 / static_cast<double>(group.cameras.size()));
     group.filter.x[2] = v.x, group.filter.x[3] = v.y;
     std::vector<int> seen_by = group.cameras;
-    tracks_.push_back({next_id_++, group.filter, 1, stamp_s, stamp_s, std::move(group.cameras), std::move(seen_by)});
+    tracks_.push_back({next_id_++, group.filter, 1, stamp_s, stamp_s, std::move(group.cameras), std::move(seen_by), false,
+                       0.0, false, std::move(group.appearance)});
   }
 }
 
@@ -166,20 +186,41 @@ std::vector<Track> GlobalFusion::update(double stamp_s) {
   std::vector<Track> out;
   for (GlobalTrack& t : tracks_) {
     const bool seen_now = t.last_seen_s == stamp_s;
+    // Hidden behind the nearest person seen now, if any is that close (an occlusion group).
+    const GlobalTrack* occluder = nullptr;
+    double nearest_m = params_.occlusion_distance_m;
+    // Only a track whose colours are known can be given its identity back when the group
+    // splits; without images, a missed track next to another is as likely a duplicate of it.
+    if (!seen_now && !t.appearance.empty())
+      for (const GlobalTrack& other : tracks_)
+        if (const double d = norm(other.filter.position() - t.filter.position());
+            other.last_seen_s == stamp_s && d < nearest_m)
+          nearest_m = d, occluder = &other;
+    t.occluded = occluder != nullptr;
+    // A hidden person stays with the group, not on their own last heading: the occluder's
+    // position is a pseudo-measurement as uncertain as the group is wide.
+    if (occluder) {
+      const double r = params_.occlusion_distance_m * params_.occlusion_distance_m;
+      t.filter.correct(occluder->filter.position(), {r, 0.0, r});
+    }
     if (seen_now) {
       ++t.hits;
       t.existence = params_.existence_on_update;
       if (!t.confirmed) t.confirmed = confirmable(t);
-    } else if (const int k = camerasSeeing(t.filter.position()); k > 0) {
+    } else if (const int k = t.occluded ? 0 : camerasSeeing(t.filter.position()); k > 0) {
       const double odds = t.existence / (1.0 - t.existence) * std::exp2(-k * dt / params_.miss_halving_s);
       t.existence = odds / (1.0 + odds);
     }
-    if (t.confirmed && t.existence >= params_.report_existence)
+    // A hidden person is kept, not reported: next to someone seen, a duplicate of that person
+    // (a view's calibration error) looks just the same, and reporting both would count twice.
+    if (t.confirmed && !t.occluded && t.existence >= params_.report_existence)
       out.push_back({kTrackVersion, t.id, t.filter.position(), t.filter.velocity(), t.filter.positionCovariance(),
                      stamp_s - t.born_s, t.cameras, t.existence});
   }
   birth(unexplained, stamp_s);
-  std::erase_if(tracks_, [&](const GlobalTrack& t) { return stamp_s - t.last_seen_s > params_.max_coast_s; });
+  std::erase_if(tracks_, [&](const GlobalTrack& t) {
+    return stamp_s - t.last_seen_s > (t.occluded ? params_.max_occluded_s : params_.max_coast_s);
+  });
   return out;
 }
 

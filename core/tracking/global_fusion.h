@@ -43,6 +43,22 @@ struct GlobalFusionParams {
   double miss_halving_s = 0.15;
   double existence_on_update = 0.95;
   double report_existence = 0.5;
+  // Occlusion groups, when frames are available (the track has learned its colours). A missed
+  // track within occlusion_distance_m of a track that was updated is hidden behind that person,
+  // not gone: the cameras' misses are no evidence of absence, it follows the group (the
+  // occluder's position as a pseudo-measurement that uncertain), it is not reported (next to
+  // someone seen it could as well be their duplicate) and it is kept for up to max_occluded_s
+  // unseen. Without colours a missed track next to another is as likely a duplicate of it, so
+  // no groups are formed.
+  double occlusion_distance_m = 1.0;
+  double max_occluded_s = 3.0;
+  // Appearance, when beliefs carry colour histograms (frames available): association adds
+  // (Bhattacharyya distance / appearance_std)^2 to the squared Mahalanobis distance, so that when a
+  // group splits the identities go back to the people whose colours they carry. A track learns its
+  // appearance at appearance_learning_rate per update, only while nobody is within
+  // occlusion_distance_m (a group's blob is not anyone's colours).
+  double appearance_std = 0.2;
+  double appearance_learning_rate = 0.1;
   // Where two or more cameras see the floor, a new track must be seen by two of them before it
   // is confirmed: one camera's ghost (a reflection, a false detection) is not a person. Only
   // applies to cameras whose field of view is known (setFieldOfView).
@@ -75,6 +91,8 @@ class GlobalFusion {
     std::vector<int> seen_by;  // every camera that ever updated it
     bool confirmed = false;
     double existence = 0.0;    // probability that the person is still there
+    bool occluded = false;     // missed while next to someone who was seen
+    Appearance appearance;     // learned colour histogram; empty until seen with one
   };
   // How many of the cameras fused at this stamp see `where` (all of them when a camera's field
   // of view is unknown).

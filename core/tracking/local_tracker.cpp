@@ -133,7 +133,10 @@ void LocalTracker::clusterize(std::span<const Detection> detections) {
     double nearest_m = params_.tracks.gate_m;
     for (const Detection& d : detections)
       if (const double dist = norm(d.ground_m - comps[c].mean); dist < nearest_m) nearest_m = dist, nearest = &d;
-    if (nearest) belief_.back().gaussian.covariance = belief_.back().gaussian.covariance + nearest->ground_covariance_m2;
+    if (nearest) {
+      belief_.back().gaussian.covariance = belief_.back().gaussian.covariance + nearest->ground_covariance_m2;
+      belief_.back().appearance = nearest->appearance;
+    }
   }
 }
 

@@ -1,5 +1,7 @@
 #include "vision/colour_histogram.h"
 
+#include "tracking/appearance.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -54,10 +56,7 @@ double bhattacharyyaDistance(const ColourHistogram& a, const ColourHistogram& b)
   if (a.hue_bins != b.hue_bins || a.saturation_bins != b.saturation_bins || a.grey_value_bins != b.grey_value_bins ||
       a.mass.size() != b.mass.size())
     throw std::invalid_argument("bhattacharyyaDistance: histograms with different bins");
-  double coefficient = 0.0;
-  for (std::size_t i = 0; i < a.mass.size(); ++i) coefficient += std::sqrt(a.mass[i] * b.mass[i]);
-  // Rounding can push the coefficient of identical histograms a hair above 1.
-  return std::sqrt(std::max(0.0, 1.0 - coefficient));
+  return tracking::bhattacharyyaDistance(a.mass, b.mass);
 }
 
 }  // namespace intent::vision

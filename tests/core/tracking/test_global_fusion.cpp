@@ -136,6 +136,54 @@ TEST(GlobalFusion, AMissedPersonIsReportedWhileLikelyThereAndLessLongTheMoreCame
   EXPECT_GT(count_one, count_three);
 }
 
+// Two people walk toward each other, meet, stand together for a moment (one camera sees one blob
+// with the front person's colours) and walk back the way they came. Returns whether each kept
+// their identity.
+bool identitiesSurviveAMeetingAndTurnBack(const GlobalFusionParams& params) {
+  GlobalFusion fusion(params);
+  const Appearance red{0.9, 0.05, 0.05}, blue{0.05, 0.05, 0.9};
+  const auto seen = [](Vec2 at, Vec2 v, const Appearance& colours) {
+    BeliefComponent c = person(at, v);
+    c.appearance = colours;
+    return c;
+  };
+  std::uint64_t red_id = 0, blue_id = 0;
+  bool kept = true;
+  for (int f = 0; f < 40; ++f) {
+    const double t = f / 7.0;
+    // Red walks right from x 0, blue left from x 6, both at 1.4 m/s, until they meet at 3 m
+    // (f 15); they stand together until f 20, then each walks back.
+    const double walked = std::min(f, 15) * 0.2 - std::max(0, f - 20) * 0.2;
+    const Vec2 r{walked, 0.0}, b{6.0 - walked, 0.3};
+    const double vr = f < 15 ? 1.4 : (f < 20 ? 0.0 : -1.4);
+    std::vector<BeliefComponent> components;
+    if (norm(r - b) < 0.8) {
+      components.push_back(seen((r + b) * 0.5, {}, red));  // one blob, red in front
+    } else {
+      components.push_back(seen(r, {vr, 0}, red));
+      components.push_back(seen(b, {-vr, 0}, blue));
+    }
+    fusion.receive(0, t, components);
+    for (const Track& track : fusion.update(t)) {
+      if (track.cameras.empty() || norm(r - b) < 0.8) continue;
+      const bool is_red = norm(track.position_m - r) < norm(track.position_m - b);
+      std::uint64_t& id = is_red ? red_id : blue_id;
+      if (id == 0) id = track.id;
+      kept = kept && id == track.id;
+    }
+  }
+  return kept && red_id != 0 && blue_id != 0;
+}
+
+TEST(GlobalFusion, ColoursGiveIdentitiesBackWhenAGroupSplits) {
+  GlobalFusionParams with;
+  EXPECT_TRUE(identitiesSurviveAMeetingAndTurnBack(with));
+  // Without the colours the same scene swaps them: the test can fail.
+  GlobalFusionParams without;
+  without.appearance_std = 1e9;
+  EXPECT_FALSE(identitiesSurviveAMeetingAndTurnBack(without));
+}
+
 TEST(GlobalFusion, RefusesABeliefOfAnotherVersion) {
   GlobalFusion fusion;
   Belief belief;
