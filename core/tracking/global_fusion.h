@@ -110,11 +110,8 @@ class GlobalFusion {
 
   GlobalFusionParams params_;
   std::map<int, Belief> latest_;
-  std::map<int, double> fused_stamp_;
+  std::map<int, double> fused_stamp_;  // per camera, the stamp of the belief last fused
   std::map<int, std::vector<Vec2>> field_of_view_;
-  std::map<int, double> calibration_variance_;  // learned, m^2 per axis
-  std::map<int, double> calibration_excess_;    // its running mean before the clamp at 0
-  std::map<int, std::vector<BeliefComponent>> widened_;  // scratch, per camera  // per camera, the stamp of the belief last fused
   std::vector<GlobalTrack> tracks_;
   std::uint64_t next_id_ = 1;
   std::vector<int> last_cameras_;
