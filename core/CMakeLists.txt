@@ -23,6 +23,8 @@ add_library(intent_core
   tracking/global_fusion.cpp
   sim/scenarios.cpp
   sim/run_summary.cpp
+  sim/demo_world.cpp
+  sim/simulated_camera.cpp
 )
 target_include_directories(intent_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(intent_core PRIVATE intent_warnings)

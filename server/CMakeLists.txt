@@ -9,3 +9,18 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(intent_data data/trajectories.cpp data/goals_json.cpp data/mot_files.cpp data/calibration.cpp data/detections.cpp data/json_file.cpp data/parse_number.cpp)
 target_include_directories(intent_data PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(intent_data PUBLIC intent_core PRIVATE nlohmann_json::nlohmann_json intent_warnings)
+
+# The service: site configuration, the pipeline, the HTTP/WebSocket API. Boost.Beast and Asio
+# are header-only (Boost 1.74); they come in as SYSTEM headers so -Werror applies to our code only.
+find_package(Boost 1.74 REQUIRED)
+add_library(intent_server
+  json/json_check.cpp
+  site/site_config.cpp
+  site/demo_site.cpp
+  pipeline/pipeline.cpp
+  pipeline/snapshot_json.cpp
+)
+target_include_directories(intent_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(intent_server SYSTEM PUBLIC ${Boost_INCLUDE_DIRS})
+target_link_libraries(intent_server PUBLIC intent_core intent_data nlohmann_json::nlohmann_json Threads::Threads
+                      PRIVATE intent_warnings)

@@ -1,0 +1,307 @@
+#include "pipeline/pipeline.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "pipeline/snapshot_json.h"
+
+namespace intent::server {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// Robots share the inference id space with fused tracks (which count up from 1).
+constexpr std::uint64_t kRobotIdBase = std::uint64_t{1} << 62;
+
+inference::InferenceParams inferenceParams(const SiteConfig& site) {
+  inference::InferenceParams p;
+  p.goal_switch_rate_per_s = site.params.goal_switch_rate_per_s;
+  return p;
+}
+
+}  // namespace
+
+Pipeline::Pipeline(SiteConfig site) : site_(std::move(site)) {
+  const double ratio = site_.rates.tracking_hz / site_.rates.inference_hz;
+  ticks_per_inference_ = static_cast<std::uint64_t>(std::max(1.0, std::round(ratio)));
+
+  std::uint64_t seed = site_.simulation.seed;
+  for (const auto& c : site_.cameras) {
+    CameraState state;
+    tracking::LocalTrackerParams lp;
+    lp.seed = ++seed;
+    state.tracker = tracking::LocalTracker(lp);
+    if (c.source == "simulated") {
+      auto params = c.simulated;
+      params.seed = ++seed;
+      state.simulated.emplace(params);
+    }
+    cameras_.push_back(std::move(state));
+  }
+  tracking::GlobalFusionParams fp;
+  fp.seed = ++seed;
+  fusion_ = tracking::GlobalFusion(fp);
+
+  if (site_.simulation.enabled) {
+    sim::DemoWorldParams wp;
+    wp.people = site_.simulation.people;
+    wp.robots = site_.robots.size();
+    if (!site_.robots.empty()) {
+      wp.robot_radius_m = site_.robots.front().radius_m;
+      wp.robot_speed_mps = site_.robots.front().speed_mps;
+    }
+    wp.time_step_s = 1.0 / site_.rates.tracking_hz;
+    wp.seed = site_.simulation.seed;
+    world_.emplace(site_.floor, site_.goals, site_.walls, wp);
+  }
+  inference_ = std::make_unique<inference::GoalInference>(site_.goals, inferenceParams(site_));
+}
+
+bool Pipeline::post(PostedDetections d) {
+  if (d.camera >= cameras_.size()) throw std::invalid_argument("no such camera");
+  CameraState& cam = cameras_[d.camera];
+  if (cam.pending.size() + d.points_m.size() > kMaxPendingPoints) return false;
+  for (const Vec2& p : d.points_m) {
+    tracking::Detection det;
+    det.camera = static_cast<int>(d.camera);
+    det.ground_m = p;
+    det.score = 1.0;
+    cam.pending.push_back(det);
+  }
+  cam.posted = true;
+  cam.last_source_stamp_s = d.stamp_s;
+  cam.frames_s.push_back(time());
+  cam.last_data_s = time();
+  cam.last_detections = d.points_m.size();
+  return true;
+}
+
+void Pipeline::setGoals(std::vector<inference::Goal> goals) {
+  // Construct first: a bad set throws here and the running inference is untouched.
+  auto fresh = std::make_unique<inference::GoalInference>(goals, inferenceParams(site_));
+  inference_ = std::move(fresh);
+  site_.goals = std::move(goals);
+  history_.clear();
+  paths_.clear();
+}
+
+SnapshotPtr Pipeline::tick() {
+  ++ticks_;
+  const double stamp = time();
+
+  auto t0 = Clock::now();
+  std::vector<Vec2> people;
+  if (world_) {
+    world_->step();
+    for (const auto& b : world_->bodies())
+      if (!b.robot) people.push_back(b.position);
+  }
+  std::vector<std::vector<tracking::Detection>> frames(cameras_.size());
+  std::vector<bool> has_frame(cameras_.size(), false);
+  for (std::size_t c = 0; c < cameras_.size(); ++c) {
+    CameraState& cam = cameras_[c];
+    if (cam.simulated) {
+      frames[c] = cam.simulated->observe(people);
+      has_frame[c] = true;
+      cam.last_source_stamp_s = stamp;
+      cam.last_data_s = stamp;
+      cam.frames_s.push_back(stamp);
+      cam.last_detections = frames[c].size();
+    }
+    if (cam.posted) {
+      frames[c].insert(frames[c].end(), cam.pending.begin(), cam.pending.end());
+      cam.pending.clear();
+      cam.posted = false;
+      has_frame[c] = true;
+    }
+    while (!cam.frames_s.empty() && cam.frames_s.front() <= stamp - 2.0) cam.frames_s.pop_front();
+  }
+  detections_ms_.add(msSince(t0));
+
+  t0 = Clock::now();
+  for (std::size_t c = 0; c < cameras_.size(); ++c) {
+    if (!has_frame[c]) continue;
+    cameras_[c].tracker.update(stamp, frames[c]);
+    fusion_.receive(static_cast<int>(c), stamp, cameras_[c].tracker.belief());
+  }
+  local_ms_.add(msSince(t0));
+
+  t0 = Clock::now();
+  tracks_ = fusion_.update(stamp);
+  fusion_ms_.add(msSince(t0));
+
+  if (ticks_ % ticks_per_inference_ != 0) return nullptr;
+  runInference(stamp);
+  t0 = Clock::now();
+  auto snapshot = buildSnapshot(stamp);
+  snapshot_ms_.add(msSince(t0));
+  return snapshot;
+}
+
+std::string Pipeline::robotId(std::size_t body) const {
+  const std::size_t r = body - site_.simulation.people;
+  if (r < site_.robots.size()) return site_.robots[r].id;
+  std::string id = "robot-";  // appended, not concatenated: g++ 12 misreports -Wrestrict on the latter
+  id += std::to_string(r);
+  return id;
+}
+
+void Pipeline::runInference(double stamp) {
+  auto t0 = Clock::now();
+  std::vector<inference::ObservedAgent> observed;
+  agent_ids_.clear();
+  for (const auto& t : tracks_) {
+    observed.push_back({t.id, t.position_m, t.velocity_mps});
+    std::string id = "p";  // appended, not concatenated: g++ 12 misreports -Wrestrict on the latter
+    id += std::to_string(t.id);
+    agent_ids_[t.id] = std::move(id);
+  }
+  if (world_) {
+    for (const auto& b : world_->bodies()) {
+      if (!b.robot) continue;
+      const std::uint64_t id = kRobotIdBase + b.index;
+      observed.push_back({id, b.position, b.velocity});
+      agent_ids_[id] = robotId(b.index);
+    }
+  }
+  // Inputs come from our own tracker, so a refusal would be a bug upstream; it must still not
+  // take the service down: this tick then has no new beliefs.
+  try {
+    inference_->update(stamp, observed);
+  } catch (const std::invalid_argument&) {
+  }
+  inference_ms_.add(msSince(t0));
+
+  t0 = Clock::now();
+  paths_.clear();
+  if (site_.params.prediction_horizon_s > 0.0 && !inference_->beliefs().empty()) {
+    inference::PredictionParams pp{site_.params.prediction_horizon_s, site_.params.prediction_step_s};
+    try {
+      paths_ = inference::predictPaths(*inference_, pp);
+    } catch (const std::invalid_argument&) {
+    }
+  }
+  prediction_ms_.add(msSince(t0));
+}
+
+SnapshotPtr Pipeline::buildSnapshot(double stamp) {
+  auto s = std::make_shared<Snapshot>();
+  s->tick = ++inference_ticks_;
+  s->stamp_s = stamp;
+  s->goals = site_.goals;
+
+  std::map<std::uint64_t, const tracking::TrackEstimate*> track_of;
+  for (const auto& t : tracks_) track_of[t.id] = &t;
+  std::map<std::uint64_t, const inference::PredictedPath*> path_of;
+  for (const auto& p : paths_) path_of[p.id] = &p;
+  std::map<std::uint64_t, const sim::WorldBody*> robot_of;
+  if (world_)
+    for (const auto& b : world_->bodies())
+      if (b.robot) robot_of[kRobotIdBase + b.index] = &b;
+
+  std::map<std::string, std::deque<HistoryEntry>> history;
+  for (const auto& b : inference_->beliefs()) {
+    const auto id = agent_ids_.find(b.id);
+    if (id == agent_ids_.end()) continue;
+    AgentView a;
+    a.id = id->second;
+    a.robot = b.id >= kRobotIdBase;
+    if (const auto t = track_of.find(b.id); t != track_of.end()) {
+      a.position = t->second->position_m;
+      a.velocity = t->second->velocity_mps;
+      a.covariance = {t->second->covariance_xx, t->second->covariance_xy, t->second->covariance_yy};
+    } else if (const auto r = robot_of.find(b.id); r != robot_of.end()) {
+      a.position = r->second->position;
+      a.velocity = r->second->velocity;
+      a.covariance = {1e-4, 0.0, 1e-4};  // a robot's own localisation, about a centimetre
+    }
+    a.posterior = b.posterior;
+    a.most_likely_goal = site_.goals[b.most_likely].id;
+    a.expected_time_to_goal_s = b.expected_time_to_goal_s;
+    if (const auto p = path_of.find(b.id); p != path_of.end()) a.predicted_path = p->second->positions;
+    s->agents.push_back(a);
+
+    auto& h = history_[a.id];
+    h.push_back({stamp, b.posterior});
+    while (h.size() > site_.params.history_length) h.pop_front();
+    history[a.id] = h;
+  }
+  history_ = std::move(history);  // agents gone from inference lose their history
+  for (const auto& [id, h] : history_) s->history[id] = {h.begin(), h.end()};
+
+  for (const auto& t : tracks_)
+    s->tracks.push_back({t.id, t.position_m, t.velocity_mps, {t.covariance_xx, t.covariance_xy, t.covariance_yy}, t.age_s});
+
+  for (std::size_t c = 0; c < cameras_.size(); ++c) {
+    const CameraState& cam = cameras_[c];
+    CameraView v;
+    v.id = site_.cameras[c].id;
+    v.source = site_.cameras[c].source;
+    v.live = cam.last_data_s && stamp - *cam.last_data_s <= site_.params.camera_stale_after_s;
+    const double window = std::min(2.0, stamp);
+    v.rate_hz = window > 0.0 ? static_cast<double>(cam.frames_s.size()) / window : 0.0;
+    v.last_stamp_s = cam.last_source_stamp_s;
+    v.last_detections = cam.last_detections;
+    s->cameras.push_back(v);
+  }
+
+  s->latencies = {detections_ms_.summary("detections"), local_ms_.summary("local_tracking"),
+                  fusion_ms_.summary("fusion"),         inference_ms_.summary("inference"),
+                  prediction_ms_.summary("prediction"), snapshot_ms_.summary("snapshot")};
+  measureAccuracy(*s);
+  serialise(*s);
+  return s;
+}
+
+void Pipeline::measureAccuracy(Snapshot& s) {
+  if (!world_) return;
+  Accuracy& acc = s.accuracy;
+  acc.available = true;
+  // Greedy nearest pairs within 0.75 m, closest first: a person is "tracked" by at most one
+  // agent and vice versa.
+  struct Pair {
+    double d2;
+    std::size_t truth, agent;
+  };
+  std::vector<Pair> pairs;
+  std::vector<const sim::WorldBody*> truth;
+  for (const auto& b : world_->bodies())
+    if (!b.robot) truth.push_back(&b);
+  acc.truth_people = truth.size();
+  for (std::size_t t = 0; t < truth.size(); ++t)
+    for (std::size_t a = 0; a < s.agents.size(); ++a) {
+      if (s.agents[a].robot) continue;
+      const double d2 = normSq(s.agents[a].position - truth[t]->position);
+      if (d2 <= 0.75 * 0.75) pairs.push_back({d2, t, a});
+    }
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) {
+    return x.d2 != y.d2 ? x.d2 < y.d2 : (x.truth != y.truth ? x.truth < y.truth : x.agent < y.agent);
+  });
+  std::vector<bool> truth_used(truth.size(), false), agent_used(s.agents.size(), false);
+  double error_sum = 0.0;
+  std::size_t hits = 0;
+  for (const auto& p : pairs) {
+    if (truth_used[p.truth] || agent_used[p.agent]) continue;
+    truth_used[p.truth] = agent_used[p.agent] = true;
+    ++acc.matched_people;
+    error_sum += std::sqrt(p.d2);
+    if (s.agents[p.agent].most_likely_goal == world_->goals()[truth[p.truth]->goal].id) ++hits;
+  }
+  if (acc.matched_people) {
+    acc.mean_position_error_m = error_sum / static_cast<double>(acc.matched_people);
+    acc.goal_accuracy = static_cast<double>(hits) / static_cast<double>(acc.matched_people);
+  }
+  goal_samples_ += acc.matched_people;
+  goal_hits_ += hits;
+  acc.goal_samples = goal_samples_;
+  acc.goal_accuracy_cumulative = goal_samples_ ? static_cast<double>(goal_hits_) / static_cast<double>(goal_samples_) : 0.0;
+}
+
+}  // namespace intent::server

@@ -1,0 +1,93 @@
+#pragma once
+// The site's processing chain, one call per tracking tick, no threads and no clock of its own
+// (site time advances by 1 / tracking_hz per tick; wall-clock pacing is the runner's job):
+//
+//   sources      simulated cameras observe the demo world; posted detections are merged in
+//   local        one PTracking LocalTracker per camera -> its belief (Gaussian mixture)
+//   fusion       GlobalFusion of the fresh beliefs -> person tracks with global ids
+//   agents       tracks + robots (robots' poses are known, not tracked)
+//   inference    counterfactual HRVO goal inference, every tracking_hz / inference_hz ticks
+//   prediction   one joint HRVO rollout toward everyone's most likely goal
+//   snapshot     immutable, serialised once
+//
+// Deterministic for a given site (seeded) and sequence of posted detections.
+
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "inference/goal_inference.h"
+#include "inference/prediction.h"
+#include "pipeline/latency_window.h"
+#include "pipeline/snapshot.h"
+#include "sim/demo_world.h"
+#include "sim/simulated_camera.h"
+#include "site/site_config.h"
+#include "tracking/global_fusion.h"
+#include "tracking/local_tracker.h"
+
+namespace intent::server {
+
+struct PostedDetections {
+  std::size_t camera = 0;       // index into the site's cameras
+  double stamp_s = 0.0;         // as the source gave it (reported, not used for ordering)
+  std::vector<Vec2> points_m;   // ground points
+};
+
+class Pipeline {
+ public:
+  static constexpr std::size_t kMaxPendingPoints = 4096;  // per camera, between two ticks
+
+  explicit Pipeline(SiteConfig site);  // throws std::invalid_argument on an unusable site
+
+  // One tracking tick. Returns the new snapshot on inference ticks, nullptr otherwise.
+  SnapshotPtr tick();
+
+  // Queued for the next tick. Returns false (and drops them) when the camera's queue is full.
+  bool post(PostedDetections detections);
+  // Replaces the goal set; inference starts over (posteriors are over the old goals).
+  void setGoals(std::vector<inference::Goal> goals);
+
+  const SiteConfig& site() const { return site_; }
+  double time() const { return static_cast<double>(ticks_) / site_.rates.tracking_hz; }
+  std::uint64_t ticks() const { return ticks_; }
+
+ private:
+  struct CameraState {
+    std::optional<sim::SimulatedCamera> simulated;
+    tracking::LocalTracker tracker;
+    std::vector<tracking::Detection> pending;   // posted since the last tick
+    bool posted = false;                        // a post (maybe of no points) since the last tick
+    std::optional<double> last_source_stamp_s;
+    std::optional<double> last_data_s;          // site time of the last frame with data
+    std::deque<double> frames_s;                // site times of recent frames, for the rate
+    std::size_t last_detections = 0;
+  };
+
+  void runInference(double stamp);
+  SnapshotPtr buildSnapshot(double stamp);
+  void measureAccuracy(Snapshot& s);
+  std::string robotId(std::size_t body) const;
+
+  SiteConfig site_;
+  std::optional<sim::DemoWorld> world_;
+  std::vector<CameraState> cameras_;
+  tracking::GlobalFusion fusion_;
+  std::unique_ptr<inference::GoalInference> inference_;
+  std::vector<tracking::TrackEstimate> tracks_;    // the last fusion's output
+  std::vector<inference::PredictedPath> paths_;
+  std::map<std::uint64_t, std::string> agent_ids_;  // inference id -> API id, last inference tick
+  std::map<std::string, std::deque<HistoryEntry>> history_;
+  std::uint64_t ticks_ = 0;
+  std::uint64_t inference_ticks_ = 0;
+  std::uint64_t ticks_per_inference_ = 3;
+  std::uint64_t goal_samples_ = 0, goal_hits_ = 0;
+  LatencyWindow detections_ms_, local_ms_, fusion_ms_, inference_ms_, prediction_ms_, snapshot_ms_;
+};
+
+}  // namespace intent::server

@@ -1,0 +1,93 @@
+#pragma once
+// One inference tick's view of the world, immutable once published. Readers (REST, WebSocket,
+// /metrics) hold a shared_ptr to it for as long as they need and never block the pipeline.
+// The JSON bodies that every client asks for are serialised once, here, when the pipeline
+// builds the snapshot: serving GET /v1/agents is a pointer copy and a socket write.
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "geometry/vec2.h"
+#include "inference/goal_set.h"
+#include "inference/motion_fit.h"
+
+namespace intent::server {
+
+struct AgentView {
+  std::string id;              // "p<track>" for a tracked person, the configured id for a robot
+  bool robot = false;
+  Vec2 position, velocity;     // m, m/s
+  inference::Covariance2 covariance;  // position, m^2
+  std::vector<double> posterior;      // over Snapshot::goals, sums to 1
+  int most_likely_goal = 0;           // goal id
+  double expected_time_to_goal_s = 0.0;
+  std::vector<Vec2> predicted_path;   // m, every prediction step
+};
+
+struct TrackView {
+  std::uint64_t id = 0;
+  Vec2 position, velocity;
+  inference::Covariance2 covariance;
+  double age_s = 0.0;
+};
+
+struct CameraView {
+  std::string id;
+  std::string source;          // "simulated" | "external"
+  bool live = false;
+  double rate_hz = 0.0;        // measured over the last two seconds of site time
+  std::optional<double> last_stamp_s;  // the last frame's stamp (as the source gave it)
+  std::size_t last_detections = 0;
+};
+
+struct StageLatency {
+  std::string stage;           // "detections", "local_tracking", "fusion", "inference", "prediction", "snapshot"
+  double last_ms = 0.0;
+  double mean_ms = 0.0;        // over the last 100 runs
+  double max_ms = 0.0;         // over the last 100 runs
+  std::uint64_t runs = 0;
+};
+
+// How well the pipeline recovers the simulated truth (demo sites only).
+struct Accuracy {
+  bool available = false;
+  std::size_t truth_people = 0;
+  std::size_t matched_people = 0;          // tracked within 0.75 m of a true person now
+  double mean_position_error_m = 0.0;      // over matched people now
+  double goal_accuracy = 0.0;              // matched people whose most likely goal is their true goal, now
+  double goal_accuracy_cumulative = 0.0;   // the same over every inference tick so far
+  std::uint64_t goal_samples = 0;
+};
+
+struct HistoryEntry {
+  double stamp_s;
+  std::vector<double> posterior;
+};
+
+struct Snapshot {
+  std::uint64_t tick = 0;              // inference ticks since start
+  double stamp_s = 0.0;                // site time, s
+  std::vector<inference::Goal> goals;
+  std::vector<AgentView> agents;
+  std::vector<TrackView> tracks;
+  std::vector<CameraView> cameras;
+  std::vector<StageLatency> latencies;
+  Accuracy accuracy;
+  std::map<std::string, std::vector<HistoryEntry>> history;  // per agent id, oldest first
+
+  // Serialised once per tick.
+  std::shared_ptr<const std::string> agents_json;   // GET /v1/agents
+  std::shared_ptr<const std::string> tracks_json;   // GET /v1/tracks
+  std::shared_ptr<const std::string> stream_json;   // one WS /v1/stream message, unfiltered
+  nlohmann::json stream_document;                   // the same, for filtered subscriptions
+};
+
+using SnapshotPtr = std::shared_ptr<const Snapshot>;
+
+}  // namespace intent::server

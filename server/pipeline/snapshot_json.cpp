@@ -1,0 +1,105 @@
+#include "pipeline/snapshot_json.h"
+
+#include <cmath>
+
+namespace intent::server {
+
+namespace {
+
+using nlohmann::json;
+
+// Millimetre and micro-probability resolution: the shortest decimal of a rounded double is
+// short, which keeps every message small without losing anything a client can use.
+double r4(double v) { return std::round(v * 1e4) / 1e4; }
+double r6(double v) { return std::round(v * 1e6) / 1e6; }
+json vec(Vec2 v) { return json::array({r4(v.x), r4(v.y)}); }
+
+}  // namespace
+
+json agentJson(const AgentView& a, const std::vector<inference::Goal>& goals) {
+  json g = json::array();
+  for (std::size_t i = 0; i < goals.size() && i < a.posterior.size(); ++i)
+    g.push_back({{"id", goals[i].id}, {"p", r6(a.posterior[i])}});
+  json path = json::array();
+  for (const auto& p : a.predicted_path) path.push_back(vec(p));
+  return {{"id", a.id},
+          {"kind", a.robot ? "robot" : "person"},
+          {"position", vec(a.position)},
+          {"velocity", vec(a.velocity)},
+          {"covariance", json::array({json::array({r6(a.covariance.xx), r6(a.covariance.xy)}),
+                                      json::array({r6(a.covariance.xy), r6(a.covariance.yy)})})},
+          {"goals", g},
+          {"most_likely_goal", a.most_likely_goal},
+          {"expected_time_to_goal_s", r4(a.expected_time_to_goal_s)},
+          {"predicted_path", path}};
+}
+
+json agentsJson(const Snapshot& s) {
+  json list = json::array();
+  for (const auto& a : s.agents) list.push_back(agentJson(a, s.goals));
+  return {{"stamp", r4(s.stamp_s)}, {"tick", s.tick}, {"agents", list}};
+}
+
+json tracksJson(const Snapshot& s) {
+  json list = json::array();
+  for (const auto& t : s.tracks)
+    list.push_back({{"id", t.id},
+                    {"position", vec(t.position)},
+                    {"velocity", vec(t.velocity)},
+                    {"covariance", json::array({json::array({r6(t.covariance.xx), r6(t.covariance.xy)}),
+                                                json::array({r6(t.covariance.xy), r6(t.covariance.yy)})})},
+                    {"age_s", r4(t.age_s)}});
+  return {{"stamp", r4(s.stamp_s)}, {"tracks", list}};
+}
+
+json camerasJson(const Snapshot& s) {
+  json list = json::array();
+  for (const auto& c : s.cameras) {
+    json cam = {{"id", c.id},
+                {"source", c.source},
+                {"status", c.live ? "live" : "stale"},
+                {"rate_hz", r4(c.rate_hz)},
+                {"last_stamp", c.last_stamp_s ? json(r4(*c.last_stamp_s)) : json(nullptr)},
+                {"last_detections", c.last_detections}};
+    list.push_back(cam);
+  }
+  return {{"stamp", r4(s.stamp_s)}, {"cameras", list}};
+}
+
+json streamJson(const Snapshot& s) {
+  json msg = agentsJson(s);
+  msg["type"] = "tick";
+  msg["tracks"] = tracksJson(s)["tracks"];
+  return msg;
+}
+
+json agentDetailJson(const Snapshot& s, const std::string& id) {
+  for (const auto& a : s.agents) {
+    if (a.id != id) continue;
+    json out = agentJson(a, s.goals);
+    json history = json::array();
+    const auto it = s.history.find(id);
+    if (it != s.history.end()) {
+      for (const auto& h : it->second) {
+        json p = json::array();
+        for (double v : h.posterior) p.push_back(r6(v));
+        history.push_back({{"stamp", r4(h.stamp_s)}, {"p", p}});
+      }
+    }
+    json goal_ids = json::array();
+    for (const auto& g : s.goals) goal_ids.push_back(g.id);
+    out["history"] = {{"goal_ids", goal_ids}, {"entries", history}};
+    out["stamp"] = r4(s.stamp_s);
+    return out;
+  }
+  return nullptr;
+}
+
+void serialise(Snapshot& s) {
+  s.agents_json = std::make_shared<const std::string>(agentsJson(s).dump());
+  s.tracks_json = std::make_shared<const std::string>(tracksJson(s).dump());
+  s.stream_document = streamJson(s);
+  s.stream_json = std::make_shared<const std::string>(s.stream_document.dump());
+}
+
+}  // namespace intent::server

@@ -1,0 +1,169 @@
+#include "site/site_config.h"
+
+#include <set>
+
+#include "json/json_check.h"
+
+namespace intent::server {
+
+namespace {
+
+using nlohmann::json;
+
+inference::Region region(const json& j, const std::string& path) {
+  onlyMembers(j, {"min", "max"}, path);
+  const Point2 lo = point(member(j, "min", path), childPath(path, "min"));
+  const Point2 hi = point(member(j, "max", path), childPath(path, "max"));
+  if (!(hi.x > lo.x && hi.y > lo.y)) throw JsonError(path, "max must exceed min on both axes");
+  return {{lo.x, lo.y}, {hi.x, hi.y}};
+}
+
+bool inside(const inference::Region& r, Vec2 p) {
+  return p.x >= r.min.x && p.x <= r.max.x && p.y >= r.min.y && p.y <= r.max.y;
+}
+
+CameraConfig camera(const json& j, const std::string& path, std::size_t index, const inference::Region& floor) {
+  onlyMembers(j, {"id", "source", "rate_hz", "simulated"}, path);
+  CameraConfig c;
+  c.id = string(member(j, "id", path), childPath(path, "id"), 64);
+  c.source = string(member(j, "source", path), childPath(path, "source"));
+  if (c.source != "simulated" && c.source != "external")
+    throw JsonError(childPath(path, "source"), "must be \"simulated\" or \"external\"");
+  c.expected_rate_hz = numberOr(j, "rate_hz", path, 30.0, 0.1, 1000.0);
+  if (c.source == "simulated") {
+    const std::string sp = childPath(path, "simulated");
+    const json& s = member(j, "simulated", path);
+    onlyMembers(s, {"foot", "height_m", "field_of_view", "noise_std_m", "miss_probability",
+                    "false_positives_per_frame", "occlusion_width_m"}, sp);
+    auto& p = c.simulated;
+    p.camera = static_cast<int>(index);
+    const Point2 foot = point(member(s, "foot", sp), childPath(sp, "foot"));
+    p.foot_m = {foot.x, foot.y};
+    p.height_m = numberOr(s, "height_m", sp, 3.0, 1.8, 50.0);
+    p.field_of_view = region(member(s, "field_of_view", sp), childPath(sp, "field_of_view"));
+    p.noise_std_m = numberOr(s, "noise_std_m", sp, 0.08, 0.0, 2.0);
+    p.miss_probability = numberOr(s, "miss_probability", sp, 0.05, 0.0, 1.0);
+    p.false_positives_per_frame = numberOr(s, "false_positives_per_frame", sp, 0.05, 0.0, 20.0);
+    p.occlusion_width_m = numberOr(s, "occlusion_width_m", sp, 0.3, 0.0, 2.0);
+    if (!inside(floor, p.foot_m)) throw JsonError(childPath(sp, "foot"), "must be on the floor");
+  } else if (j.contains("simulated")) {
+    throw JsonError(childPath(path, "simulated"), "only a simulated camera has simulation parameters");
+  }
+  return c;
+}
+
+}  // namespace
+
+std::vector<inference::Goal> parseGoals(const json& goals, const std::string& path, const inference::Region& floor) {
+  requireArray(goals, path, 1, 1000);
+  std::vector<inference::Goal> out;
+  std::set<long long> ids;
+  for (std::size_t i = 0; i < goals.size(); ++i) {
+    const std::string gp = childPath(path, i);
+    const json& g = goals[i];
+    onlyMembers(g, {"id", "name", "position", "radius"}, gp);
+    inference::Goal goal;
+    const long long id = integer(member(g, "id", gp), childPath(gp, "id"), 0, 1'000'000'000);
+    if (!ids.insert(id).second) throw JsonError(childPath(gp, "id"), "duplicate goal id " + std::to_string(id));
+    goal.id = static_cast<int>(id);
+    goal.name = g.contains("name") ? string(g["name"], childPath(gp, "name"), 64) : "goal " + std::to_string(id);
+    const Point2 p = point(member(g, "position", gp), childPath(gp, "position"));
+    goal.position = {p.x, p.y};
+    if (!inside(floor, goal.position)) throw JsonError(childPath(gp, "position"), "must be on the floor");
+    goal.radius_m = numberOr(g, "radius", gp, 0.5, 0.05, 10.0);
+    out.push_back(goal);
+  }
+  return out;
+}
+
+json goalsJson(const std::vector<inference::Goal>& goals) {
+  json list = json::array();
+  for (const auto& g : goals)
+    list.push_back({{"id", g.id}, {"name", g.name}, {"position", {g.position.x, g.position.y}}, {"radius", g.radius_m}});
+  return {{"goals", list}};
+}
+
+SiteConfig parseSite(const json& doc) {
+  onlyMembers(doc, {"$schema", "name", "floor", "walls", "goals", "cameras", "robots", "simulation", "rates", "params"}, "");
+  SiteConfig site;
+  site.document = doc;
+  site.name = string(member(doc, "name", ""), "/name", 64);
+  site.floor = region(member(doc, "floor", ""), "/floor");
+
+  if (doc.contains("walls")) {
+    const json& walls = requireArray(doc["walls"], "/walls", 0, 1000);
+    for (std::size_t i = 0; i < walls.size(); ++i) {
+      const std::string wp = childPath("/walls", i);
+      onlyMembers(walls[i], {"a", "b"}, wp);
+      const Point2 a = point(member(walls[i], "a", wp), childPath(wp, "a"));
+      const Point2 b = point(member(walls[i], "b", wp), childPath(wp, "b"));
+      site.walls.push_back({{a.x, a.y}, {b.x, b.y}});
+    }
+  }
+  const auto& f = site.floor;
+  site.walls.push_back({{f.min.x, f.min.y}, {f.max.x, f.min.y}});
+  site.walls.push_back({{f.max.x, f.min.y}, {f.max.x, f.max.y}});
+  site.walls.push_back({{f.max.x, f.max.y}, {f.min.x, f.max.y}});
+  site.walls.push_back({{f.min.x, f.max.y}, {f.min.x, f.min.y}});
+
+  site.goals = parseGoals(member(doc, "goals", ""), "/goals", site.floor);
+
+  const json& cameras = requireArray(member(doc, "cameras", ""), "/cameras", 1, 64);
+  std::set<std::string> camera_ids;
+  for (std::size_t i = 0; i < cameras.size(); ++i) {
+    site.cameras.push_back(camera(cameras[i], childPath("/cameras", i), i, site.floor));
+    if (!camera_ids.insert(site.cameras.back().id).second)
+      throw JsonError(childPath(childPath("/cameras", i), "id"), "duplicate camera id");
+    if (site.cameras.back().source == "simulated") site.simulation.enabled = true;
+  }
+
+  if (doc.contains("robots")) {
+    const json& robots = requireArray(doc["robots"], "/robots", 0, 32);
+    std::set<std::string> robot_ids;
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      const std::string rp = childPath("/robots", i);
+      onlyMembers(robots[i], {"id", "radius_m", "speed_mps"}, rp);
+      RobotConfig r;
+      r.id = string(member(robots[i], "id", rp), childPath(rp, "id"), 64);
+      if (!robot_ids.insert(r.id).second) throw JsonError(childPath(rp, "id"), "duplicate robot id");
+      r.radius_m = numberOr(robots[i], "radius_m", rp, 0.3, 0.05, 2.0);
+      r.speed_mps = numberOr(robots[i], "speed_mps", rp, 0.6, 0.05, 3.0);
+      site.robots.push_back(r);
+    }
+  }
+
+  if (doc.contains("simulation")) {
+    const json& s = doc["simulation"];
+    onlyMembers(s, {"people", "seed"}, "/simulation");
+    if (s.contains("people")) site.simulation.people = static_cast<std::size_t>(integer(s["people"], "/simulation/people", 0, 200));
+    if (s.contains("seed")) site.simulation.seed = static_cast<std::uint64_t>(integer(s["seed"], "/simulation/seed", 0, 1LL << 62));
+  }
+  if (!site.simulation.enabled && !site.robots.empty())
+    throw JsonError("/robots", "robots are simulated: a site with robots needs a simulated camera");
+  if (site.simulation.enabled && site.goals.size() < 2)
+    throw JsonError("/goals", "a simulated site needs at least two goals to walk between");
+
+  if (doc.contains("rates")) {
+    const json& r = doc["rates"];
+    onlyMembers(r, {"tracking_hz", "inference_hz"}, "/rates");
+    site.rates.tracking_hz = numberOr(r, "tracking_hz", "/rates", 30.0, 1.0, 120.0);
+    site.rates.inference_hz = numberOr(r, "inference_hz", "/rates", 10.0, 0.5, 60.0);
+    if (site.rates.inference_hz > site.rates.tracking_hz)
+      throw JsonError("/rates/inference_hz", "must not exceed tracking_hz");
+  }
+  if (doc.contains("params")) {
+    const json& p = doc["params"];
+    onlyMembers(p, {"goal_switch_rate_per_s", "prediction_horizon_s", "prediction_step_s", "camera_stale_after_s",
+                    "history_length"}, "/params");
+    auto& a = site.params;
+    a.goal_switch_rate_per_s = numberOr(p, "goal_switch_rate_per_s", "/params", 0.1, 0.0, 100.0);
+    a.prediction_horizon_s = numberOr(p, "prediction_horizon_s", "/params", 4.0, 0.0, 30.0);
+    a.prediction_step_s = numberOr(p, "prediction_step_s", "/params", 0.2, 0.02, 5.0);
+    a.camera_stale_after_s = numberOr(p, "camera_stale_after_s", "/params", 1.0, 0.05, 60.0);
+    if (p.contains("history_length"))
+      a.history_length = static_cast<std::size_t>(integer(p["history_length"], "/params/history_length", 1, 1000));
+  }
+  return site;
+}
+
+}  // namespace intent::server

@@ -1,0 +1,78 @@
+#pragma once
+// A site as intentd runs it: the floor, walls, goals, cameras and robots, the pipeline's rates
+// and the algorithms' parameters. Read from a JSON file (schemas/site.schema.json) or the
+// built-in demo; every refusal names the JSON path and the reason (JsonError).
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "inference/goal_set.h"
+#include "motion/agent.h"
+#include "sim/simulated_camera.h"
+
+namespace intent::server {
+
+struct CameraConfig {
+  std::string id;
+  // "simulated": the demo's overhead camera model; "external": fed only by POST /v1/detections.
+  std::string source = "external";
+  sim::SimulatedCameraParams simulated{};  // used when source == "simulated"
+  double expected_rate_hz = 30.0;          // what the camera should deliver
+};
+
+struct RobotConfig {
+  std::string id;
+  double radius_m = 0.3;
+  double speed_mps = 0.6;
+};
+
+struct SimulationConfig {
+  bool enabled = false;     // true when any camera is simulated: the site has simulated people
+  std::size_t people = 6;
+  std::uint64_t seed = 1;
+};
+
+struct RatesConfig {
+  double tracking_hz = 30.0;   // camera frames through local trackers and fusion
+  double inference_hz = 10.0;  // goal inference, predictions and one snapshot
+};
+
+struct AlgorithmConfig {
+  double goal_switch_rate_per_s = 0.1;
+  double prediction_horizon_s = 4.0;
+  double prediction_step_s = 0.2;
+  double camera_stale_after_s = 1.0;  // a camera with no data for this long is "stale"
+  std::size_t history_length = 50;    // posterior history kept per agent (inference ticks)
+};
+
+struct SiteConfig {
+  std::string name;
+  inference::Region floor;
+  std::vector<motion::WallSegment> walls;  // the floor's boundary is always a wall too
+  std::vector<inference::Goal> goals;
+  std::vector<CameraConfig> cameras;
+  std::vector<RobotConfig> robots;
+  SimulationConfig simulation;
+  RatesConfig rates;
+  AlgorithmConfig params;
+  nlohmann::json document;  // the file as given, for GET /v1/site
+};
+
+// Throws JsonError (path and reason) for anything the schema refuses or that makes no sense
+// (a goal off the floor, duplicate ids, inference faster than tracking, ...).
+SiteConfig parseSite(const nlohmann::json& document);
+// Goals in their API form: {"goals": [{"id", "name", "position", "radius"}]}; throws JsonError.
+std::vector<inference::Goal> parseGoals(const nlohmann::json& goals, const std::string& path,
+                                        const inference::Region& floor);
+nlohmann::json goalsJson(const std::vector<inference::Goal>& goals);
+
+// The built-in demo site (also shipped as server/sites/demo.json).
+nlohmann::json demoSiteDocument();
+std::string_view demoSiteText();
+
+}  // namespace intent::server
