@@ -19,8 +19,22 @@ add_library(intent_server
   site/demo_site.cpp
   pipeline/pipeline.cpp
   pipeline/snapshot_json.cpp
+  pipeline/pipeline_runner.cpp
+  app/log.cpp
+  app/metrics.cpp
+  app/service.cpp
+  http/api.cpp
+  http/openapi.cpp
+  http/stream_hub.cpp
+  http/subscription.cpp
+  http/ws_session.cpp
+  http/http_session.cpp
+  http/listener.cpp
 )
 target_include_directories(intent_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(intent_server SYSTEM PUBLIC ${Boost_INCLUDE_DIRS})
 target_link_libraries(intent_server PUBLIC intent_core intent_data nlohmann_json::nlohmann_json Threads::Threads
                       PRIVATE intent_warnings)
+
+add_executable(intentd intentd/main.cpp)
+target_link_libraries(intentd PRIVATE intent_server intent_warnings)

@@ -1,0 +1,96 @@
+#include "app/service.h"
+
+#include <boost/asio/ip/address.hpp>
+#include <boost/asio/post.hpp>
+
+#include "data/json_file.h"
+#include "json/json_check.h"
+
+namespace intent::server {
+
+SiteConfig loadSite(const ServiceOptions& options) {
+  if (!options.site_file) return parseSite(demoSiteDocument());
+  return parseSite(data::readJsonFile(*options.site_file));
+}
+
+Service::Service(ServiceOptions options, Log& log)
+    : options_(std::move(options)),
+      log_(log),
+      hub_(options_.max_stream_clients),
+      signals_(io_),
+      duration_timer_(io_) {
+  SiteConfig site = loadSite(options_);
+  log_.info("site '" + site.name + "': " + std::to_string(site.cameras.size()) + " cameras, " +
+            std::to_string(site.goals.size()) + " goals, " + std::to_string(site.robots.size()) + " robots" +
+            (site.simulation.enabled ? ", " + std::to_string(site.simulation.people) + " simulated people" : ""));
+  runner_ = std::make_unique<PipelineRunner>(std::make_unique<Pipeline>(std::move(site)), log_);
+  runner_->setListener([this](const SnapshotPtr& s) { hub_.broadcast(s); });
+  if (options_.token.empty()) log_.warn("no INTENT_TOKEN: PUT /v1/goals and POST /v1/detections answer 401");
+  api_ = std::make_unique<Api>(*runner_, metrics_, options_.token);
+  context_ = std::make_unique<HttpContext>(HttpContext{*api_, hub_, metrics_, log_, *runner_, HttpLimits{}});
+
+  const auto address = boost::asio::ip::make_address(options_.bind);
+  listener_ = std::make_shared<Listener>(io_, boost::asio::ip::tcp::endpoint(address, options_.port), *context_);
+}
+
+Service::~Service() {
+  stop();
+  for (auto& t : threads_)
+    if (t.joinable()) t.join();
+  if (runner_) runner_->stop();
+}
+
+std::string Service::url() const {
+  const auto ep = listener_->endpoint();
+  const std::string host = ep.address().is_v6() ? "[" + ep.address().to_string() + "]" : ep.address().to_string();
+  return "http://" + host + ":" + std::to_string(ep.port());
+}
+
+void Service::run() {
+  runner_->start();
+  listener_->start();
+  if (options_.handle_signals) {
+    signals_.add(SIGINT);
+    signals_.add(SIGTERM);
+    signals_.async_wait([this](const boost::system::error_code& ec, int signal) {
+      if (ec) return;
+      log_.info("signal " + std::to_string(signal) + ": shutting down");
+      stop();
+    });
+  }
+  if (options_.duration_s) {
+    duration_timer_.expires_after(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(*options_.duration_s)));
+    duration_timer_.async_wait([this](const boost::system::error_code& ec) {
+      if (ec) return;
+      log_.info("duration reached: shutting down");
+      stop();
+    });
+  }
+  const unsigned n = std::max(1u, options_.http_threads);
+  for (unsigned i = 1; i < n; ++i) threads_.emplace_back([this] { io_.run(); });
+  io_.run();
+  for (auto& t : threads_)
+    if (t.joinable()) t.join();
+  threads_.clear();
+  runner_->stop();
+  log_.info("stopped");
+}
+
+void Service::stop() {
+  // Order: stop taking connections and snapshots, say goodbye to stream clients, then stop the
+  // I/O threads (pending writes to dead peers must not hold shutdown up).
+  boost::asio::post(io_, [this] {
+    listener_->stop();
+    boost::system::error_code ignored;
+    signals_.cancel(ignored);
+    duration_timer_.cancel();
+    runner_->stop();  // joins the pipeline thread: no snapshot is broadcast after this
+    hub_.closeAll();
+    // Give close frames a moment, then stop whatever is left.
+    auto grace = std::make_shared<boost::asio::steady_timer>(io_, std::chrono::milliseconds(200));
+    grace->async_wait([this, grace](const boost::system::error_code&) { io_.stop(); });
+  });
+}
+
+}  // namespace intent::server

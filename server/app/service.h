@@ -1,0 +1,68 @@
+#pragma once
+// intentd as an object: loads the site, runs the pipeline thread and the HTTP threads, serves
+// until stop() (a signal, --duration, or a test). No exit() anywhere: errors are exceptions.
+
+#include <utility>  // before Asio (Boost 1.74 + g++ 12, C++20)
+
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/signal_set.hpp>
+#include <boost/asio/steady_timer.hpp>
+
+#include "app/log.h"
+#include "app/metrics.h"
+#include "http/api.h"
+#include "http/http_session.h"
+#include "http/listener.h"
+#include "http/stream_hub.h"
+#include "pipeline/pipeline_runner.h"
+
+namespace intent::server {
+
+struct ServiceOptions {
+  std::optional<std::string> site_file;   // nullopt: the built-in demo site
+  std::string data_dir = "../shared/data";
+  std::string bind = "127.0.0.1";         // loopback unless asked otherwise
+  unsigned short port = 8080;              // 0: an ephemeral port
+  std::optional<double> duration_s;        // run this long, then stop cleanly
+  std::string token;                       // bearer token for state changes; empty: none allowed
+  unsigned http_threads = 2;
+  std::size_t max_stream_clients = 256;
+  bool handle_signals = true;              // SIGINT/SIGTERM stop the service
+};
+
+// Loads and checks a site file; throws JsonError (with the JSON path) or DataFileError.
+SiteConfig loadSite(const ServiceOptions& options);
+
+class Service {
+ public:
+  Service(ServiceOptions options, Log& log);  // loads the site, binds; throws on failure
+  ~Service();
+
+  std::string url() const;  // http://ADDR:PORT as bound
+  // Serves until stop(), a signal or the duration; returns then, everything joined.
+  void run();
+  void stop();  // thread-safe
+
+ private:
+  ServiceOptions options_;
+  Log& log_;
+  ServerMetrics metrics_;
+  std::unique_ptr<PipelineRunner> runner_;
+  StreamHub hub_;
+  std::unique_ptr<Api> api_;
+  std::unique_ptr<HttpContext> context_;
+  boost::asio::io_context io_;
+  std::shared_ptr<Listener> listener_;
+  boost::asio::signal_set signals_;
+  boost::asio::steady_timer duration_timer_;
+  std::vector<std::thread> threads_;
+};
+
+}  // namespace intent::server

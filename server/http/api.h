@@ -1,0 +1,51 @@
+#pragma once
+// REST API v1: maps a request (method, target, headers, body) to a Reply. No sockets here, so
+// the whole surface is plain function calls; the HTTP session does the I/O.
+
+#include <chrono>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "app/metrics.h"
+#include "http/reply.h"
+#include "pipeline/pipeline_runner.h"
+
+namespace intent::server {
+
+struct ApiRequest {
+  std::string_view method;         // "GET", "PUT", ...
+  std::string_view target;         // path and query
+  std::string_view authorization;  // the Authorization header, "" if absent
+  std::string_view content_type;
+  std::string_view body;
+};
+
+class Api {
+ public:
+  // token: what "Authorization: Bearer <token>" must carry; empty refuses every state change.
+  Api(PipelineRunner& runner, ServerMetrics& metrics, std::string token);
+
+  Reply handle(const ApiRequest& request) const;
+
+ private:
+  bool authorised(std::string_view header) const;
+  Reply health() const;
+  Reply cameras() const;
+  Reply agent(const std::string& id) const;
+  Reply goals() const;
+  Reply putGoals(const ApiRequest& request) const;
+  Reply postDetections(const ApiRequest& request) const;
+
+  PipelineRunner& runner_;
+  ServerMetrics& metrics_;
+  std::string token_;
+  std::shared_ptr<const std::string> site_json_;
+  std::shared_ptr<const std::string> openapi_json_;
+  std::chrono::steady_clock::time_point started_;
+};
+
+// The OpenAPI 3.0 description of everything Api serves (and WS /v1/stream).
+std::string openApiDocument();
+
+}  // namespace intent::server

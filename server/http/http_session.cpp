@@ -1,0 +1,118 @@
+#include "http/http_session.h"
+
+#include <boost/beast/http/span_body.hpp>
+#include <boost/beast/websocket/rfc6455.hpp>
+
+#include "http/ws_session.h"
+
+namespace intent::server {
+
+namespace beast = boost::beast;
+namespace http = beast::http;
+
+HttpSession::HttpSession(boost::asio::ip::tcp::socket&& socket, HttpContext& context)
+    : stream_(std::move(socket)), context_(context) {
+  context_.metrics.http_connections.fetch_add(1);
+}
+
+HttpSession::~HttpSession() { context_.metrics.http_connections.fetch_sub(1); }
+
+void HttpSession::run() {
+  boost::asio::dispatch(stream_.get_executor(), [self = shared_from_this()] { self->doRead(); });
+}
+
+void HttpSession::doRead() {
+  parser_.emplace();
+  parser_->body_limit(context_.limits.body_bytes);
+  parser_->header_limit(static_cast<std::uint32_t>(context_.limits.header_bytes));
+  stream_.expires_after(context_.limits.idle_timeout);
+  http::async_read(stream_, buffer_, *parser_,
+                   [self = shared_from_this()](const beast::error_code& ec, std::size_t) { self->onRead(ec); });
+}
+
+void HttpSession::onRead(const beast::error_code& ec) {
+  if (ec == http::error::end_of_stream || ec == boost::asio::error::operation_aborted ||
+      ec == beast::error::timeout || ec == boost::asio::error::connection_reset || ec == boost::asio::error::eof) {
+    beast::error_code ignored;
+    stream_.socket().shutdown(boost::asio::ip::tcp::socket::shutdown_send, ignored);
+    return;
+  }
+  if (ec == http::error::body_limit) {
+    send(errorReply(413, "request body over " + std::to_string(context_.limits.body_bytes) + " bytes"), false, false);
+    return;
+  }
+  if (ec == http::error::header_limit) {
+    send(errorReply(431, "request headers too large"), false, false);
+    return;
+  }
+  if (ec) {
+    // Anything else is a request we cannot even parse: say so and close.
+    send(errorReply(400, std::string("malformed HTTP request: ") + ec.message()), false, false);
+    return;
+  }
+
+  auto request = parser_->release();
+  version_ = request.version();
+  if (beast::websocket::is_upgrade(request)) {
+    if (request.target() != "/v1/stream") {
+      send(errorReply(404, "WebSocket upgrades are served on /v1/stream only"), false, false);
+      return;
+    }
+    stream_.expires_never();
+    auto ws = std::make_shared<WsSession>(stream_.release_socket(), context_.hub, context_.metrics, context_.log);
+    ws->start(std::move(request), context_.runner.latest());
+    return;
+  }
+
+  const auto header = [&](http::field f) {
+    const auto it = request.find(f);
+    return it == request.end() ? std::string_view{} : std::string_view(it->value().data(), it->value().size());
+  };
+  ApiRequest api_request{std::string_view(request.method_string().data(), request.method_string().size()),
+                         std::string_view(request.target().data(), request.target().size()),
+                         header(http::field::authorization), header(http::field::content_type),
+                         request.body()};
+  Reply reply;
+  try {
+    reply = context_.api.handle(api_request);
+  } catch (const std::exception& e) {
+    context_.log.error(std::string("request failed: ") + e.what());
+    reply = errorReply(500, "internal error");
+  }
+  send(std::move(reply), request.keep_alive(), request.method() == http::verb::head);
+}
+
+void HttpSession::send(Reply reply, bool keep_alive, bool head) {
+  context_.metrics.countResponse(reply.status);
+  reply_ = std::move(reply);
+  if (!reply_.body) reply_.body = std::make_shared<const std::string>();
+  auto res = std::make_shared<http::response<http::span_body<const char>>>(
+      static_cast<http::status>(reply_.status), version_);
+  res->set(http::field::server, "intentd");
+  res->set(http::field::content_type, reply_.content_type);
+  res->set(http::field::cache_control, "no-store");
+  for (const auto& [name, value] : reply_.headers) res->set(name, value);
+  res->keep_alive(keep_alive);
+  res->body() = beast::span<const char>(reply_.body->data(), reply_.body->size());
+  res->prepare_payload();
+  if (head) res->body() = beast::span<const char>(reply_.body->data(), 0);  // Content-Length stays
+  response_ = res;
+  const bool close = !keep_alive;
+  http::async_write(stream_, *res, [self = shared_from_this(), close](const beast::error_code& ec, std::size_t) {
+    self->onWrite(ec, close);
+  });
+}
+
+void HttpSession::onWrite(const beast::error_code& ec, bool close) {
+  response_.reset();
+  reply_ = {};
+  if (ec) return;
+  if (close) {
+    beast::error_code ignored;
+    stream_.socket().shutdown(boost::asio::ip::tcp::socket::shutdown_send, ignored);
+    return;
+  }
+  doRead();
+}
+
+}  // namespace intent::server

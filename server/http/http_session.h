@@ -1,0 +1,58 @@
+#pragma once
+// One HTTP/1.1 connection: reads requests (bounded header and body), answers through Api,
+// keeps the connection alive as the client asks, and hands a WS /v1/stream upgrade over to a
+// WsSession. Bad input is answered (400/413/...), never thrown out of the session.
+
+#include <utility>  // before Asio (Boost 1.74 + g++ 12, C++20)
+
+#include <memory>
+#include <optional>
+
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+
+#include "app/log.h"
+#include "app/metrics.h"
+#include "http/api.h"
+#include "http/stream_hub.h"
+
+namespace intent::server {
+
+struct HttpLimits {
+  std::size_t body_bytes = 64 * 1024;     // larger bodies get 413
+  std::size_t header_bytes = 8 * 1024;
+  std::chrono::seconds idle_timeout{30};  // a connection with no request for this long is closed
+};
+
+struct HttpContext {
+  const Api& api;
+  StreamHub& hub;
+  ServerMetrics& metrics;
+  Log& log;
+  const PipelineRunner& runner;
+  HttpLimits limits;
+};
+
+class HttpSession : public std::enable_shared_from_this<HttpSession> {
+ public:
+  HttpSession(boost::asio::ip::tcp::socket&& socket, HttpContext& context);
+  ~HttpSession();
+  void run();
+
+ private:
+  void doRead();
+  void onRead(const boost::beast::error_code& ec);
+  void send(Reply reply, bool keep_alive, bool head);
+  void onWrite(const boost::beast::error_code& ec, bool close);
+
+  boost::beast::tcp_stream stream_;
+  HttpContext& context_;
+  boost::beast::flat_buffer buffer_;
+  std::optional<boost::beast::http::request_parser<boost::beast::http::string_body>> parser_;
+  unsigned version_ = 11;
+  Reply reply_;  // alive until its write completes (the body may be a snapshot's string)
+  std::shared_ptr<void> response_;
+};
+
+}  // namespace intent::server

@@ -1,0 +1,75 @@
+#include <nlohmann/json.hpp>
+
+#include "http/api.h"
+
+namespace intent::server {
+
+namespace {
+
+using nlohmann::json;
+
+json schemaRef(const char* file) { return {{"$ref", std::string("https://intent.invalid/schemas/") + file}}; }
+
+json jsonResponse(const char* description, const char* schema_file) {
+  return {{"description", description}, {"content", {{"application/json", {{"schema", schemaRef(schema_file)}}}}}};
+}
+
+json errorResponse(const char* description) { return jsonResponse(description, "error.schema.json"); }
+
+}  // namespace
+
+std::string openApiDocument() {
+  const json bearer = json::array({{{"bearer", json::array()}}});
+  json paths = {
+      {"/v1/health", {{"get", {{"summary", "Liveness, pipeline progress and the demo's live accuracy"},
+                               {"responses", {{"200", jsonResponse("ok", "health.schema.json")}}}}}}},
+      {"/v1/site", {{"get", {{"summary", "The site configuration as loaded"},
+                             {"responses", {{"200", jsonResponse("the site file", "site.schema.json")}}}}}}},
+      {"/v1/cameras", {{"get", {{"summary", "Each camera with status live|stale, measured rate and last stamp"},
+                                {"responses", {{"200", jsonResponse("cameras", "cameras.schema.json")}}}}}}},
+      {"/v1/agents", {{"get", {{"summary", "Every agent of the latest inference tick with its goal posterior"},
+                               {"responses", {{"200", jsonResponse("agents", "agents.schema.json")}}}}}}},
+      {"/v1/agents/{id}",
+       {{"get", {{"summary", "One agent with its recent posterior history"},
+                 {"parameters", json::array({{{"name", "id"}, {"in", "path"}, {"required", true}, {"schema", {{"type", "string"}}}}})},
+                 {"responses", {{"200", jsonResponse("the agent", "agent.schema.json")}, {"404", errorResponse("unknown agent")}}}}}}},
+      {"/v1/tracks", {{"get", {{"summary", "Fused person tracks (global ids)"},
+                               {"responses", {{"200", jsonResponse("tracks", "tracks.schema.json")}}}}}}},
+      {"/v1/goals",
+       {{"get", {{"summary", "The goal set"}, {"responses", {{"200", jsonResponse("goals", "goals.schema.json")}}}}},
+        {"put", {{"summary", "Replace the goal set (inference starts over)"},
+                 {"security", bearer},
+                 {"requestBody", {{"required", true}, {"content", {{"application/json", {{"schema", schemaRef("goals.schema.json")}}}}}}},
+                 {"responses", {{"200", jsonResponse("the accepted goals", "goals.schema.json")},
+                                {"400", errorResponse("malformed JSON or a schema violation (path names it)")},
+                                {"401", errorResponse("missing or wrong token")},
+                                {"413", errorResponse("body over 64 KiB")}}}}}}},
+      {"/v1/detections",
+       {{"post", {{"summary", "Detections of an external detector: camera id, stamp, ground points (m)"},
+                  {"security", bearer},
+                  {"requestBody", {{"required", true}, {"content", {{"application/json", {{"schema", schemaRef("detections.schema.json")}}}}}}},
+                  {"responses", {{"202", jsonResponse("queued for the next tracking tick", "detections_accepted.schema.json")},
+                                 {"400", errorResponse("malformed JSON, a schema violation or an unknown camera")},
+                                 {"401", errorResponse("missing or wrong token")},
+                                 {"413", errorResponse("body over 64 KiB")},
+                                 {"503", errorResponse("the pipeline's queue is full")}}}}}}},
+      {"/metrics", {{"get", {{"summary", "Prometheus text: stage latencies, agents, cameras, clients, requests"},
+                             {"responses", {{"200", {{"description", "text/plain; version=0.0.4"}}}}}}}}},
+      {"/openapi.json", {{"get", {{"summary", "This document"}, {"responses", {{"200", {{"description", "OpenAPI 3.0"}}}}}}}}},
+      {"/v1/stream",
+       {{"get", {{"summary", "WebSocket: one message per inference tick (stream.schema.json). The client may send "
+                             "a subscription (subscription.schema.json): {\"agents\": [ids], \"fields\": [names], "
+                             "\"rate_hz\": r}. A slow client gets only the newest snapshot."},
+                 {"responses", {{"101", {{"description", "switching to WebSocket"}}},
+                                {"426", errorResponse("not a WebSocket upgrade")}}}}}}},
+  };
+  json doc = {{"openapi", "3.0.3"},
+              {"info", {{"title", "intent API"}, {"version", "1"},
+                        {"description", "People tracked across cameras, where each is heading, live. Errors are "
+                                        "{\"error\": message, \"path\": JSON Pointer or null}. 405 for a wrong method."}}},
+              {"paths", paths},
+              {"components", {{"securitySchemes", {{"bearer", {{"type", "http"}, {"scheme", "bearer"}}}}}}}};
+  return doc.dump(1);
+}
+
+}  // namespace intent::server

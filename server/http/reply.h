@@ -1,0 +1,26 @@
+#pragma once
+// What a route answers: status, content type and a body that may be shared with a snapshot
+// (GET /v1/agents hands out the snapshot's own serialised string, no copy).
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace intent::server {
+
+struct Reply {
+  int status = 200;
+  std::string content_type = "application/json";
+  std::shared_ptr<const std::string> body;
+  std::vector<std::pair<std::string, std::string>> headers;  // extra: Allow, WWW-Authenticate
+
+  static Reply json(int status, std::string body) {
+    return {status, "application/json", std::make_shared<const std::string>(std::move(body)), {}};
+  }
+};
+
+// {"error": message, "path": JSON Pointer or null}
+Reply errorReply(int status, const std::string& message, const std::string* path = nullptr);
+
+}  // namespace intent::server

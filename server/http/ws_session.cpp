@@ -1,0 +1,139 @@
+#include "http/ws_session.h"
+
+#include <boost/asio/post.hpp>
+
+#include "json/json_check.h"
+
+namespace intent::server {
+
+namespace beast = boost::beast;
+namespace websocket = beast::websocket;
+
+namespace {
+constexpr std::size_t kMaxControlMessages = 4;
+constexpr std::size_t kMaxIncomingBytes = 4096;
+}  // namespace
+
+WsSession::WsSession(boost::asio::ip::tcp::socket&& socket, StreamHub& hub, ServerMetrics& metrics, Log& log)
+    : ws_(std::move(socket)), hub_(hub), metrics_(metrics), log_(log) {}
+
+WsSession::~WsSession() {
+  if (counted_) metrics_.stream_clients.fetch_sub(1);
+}
+
+void WsSession::start(beast::http::request<beast::http::string_body> request, SnapshotPtr first) {
+  pending_ = std::move(first);  // a new client gets the current state at once
+  ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
+  ws_.read_message_max(kMaxIncomingBytes);
+  beast::get_lowest_layer(ws_).expires_never();
+  ws_.async_accept(request, [self = shared_from_this()](const beast::error_code& ec) { self->onAccept(ec); });
+}
+
+void WsSession::onAccept(const beast::error_code& ec) {
+  if (ec) return;
+  if (!hub_.add(shared_from_this())) {
+    ws_.async_close(websocket::close_reason(websocket::close_code::try_again_later, "too many stream clients"),
+                    [self = shared_from_this()](const beast::error_code&) {});
+    return;
+  }
+  open_ = true;
+  counted_ = true;
+  metrics_.stream_clients.fetch_add(1);
+  metrics_.countResponse(101);
+  doRead();
+  writeNext();
+}
+
+void WsSession::offer(const SnapshotPtr& snapshot) {
+  boost::asio::post(ws_.get_executor(), [self = shared_from_this(), snapshot] { self->take(snapshot); });
+}
+
+void WsSession::close() {
+  boost::asio::post(ws_.get_executor(), [self = shared_from_this()] {
+    if (!self->open_) return;
+    self->open_ = false;
+    self->ws_.async_close(websocket::close_code::going_away, [self](const beast::error_code&) {});
+  });
+}
+
+void WsSession::take(const SnapshotPtr& snapshot) {
+  if (!open_) return;
+  if (pending_) metrics_.stream_messages_replaced.fetch_add(1);
+  pending_ = snapshot;
+  writeNext();
+}
+
+void WsSession::doRead() {
+  ws_.async_read(in_, [self = shared_from_this()](const beast::error_code& ec, std::size_t) { self->onRead(ec); });
+}
+
+void WsSession::onRead(const beast::error_code& ec) {
+  if (ec) {
+    open_ = false;  // closed by the peer, too big a message, or shutdown
+    return;
+  }
+  const std::string text = beast::buffers_to_string(in_.data());
+  in_.consume(in_.size());
+  nlohmann::json reply;
+  const nlohmann::json doc = nlohmann::json::parse(text, nullptr, false);
+  if (doc.is_discarded()) {
+    reply = {{"type", "error"}, {"error", "malformed JSON"}, {"path", nullptr}};
+  } else {
+    try {
+      subscription_ = parseSubscription(doc);
+      reply = {{"type", "subscribed"},
+               {"agents", subscription_.agents},
+               {"fields", subscription_.fields},
+               {"rate_hz", subscription_.rate_hz}};
+      last_sent_ = {};
+    } catch (const JsonError& e) {
+      reply = {{"type", "error"}, {"error", e.reason()}, {"path", e.path()}};
+    }
+  }
+  if (control_.size() >= kMaxControlMessages) control_.pop_front();
+  control_.push_back(std::make_shared<const std::string>(reply.dump()));
+  writeNext();
+  doRead();
+}
+
+void WsSession::writeNext() {
+  if (writing_ || !open_) return;
+  if (!control_.empty()) {
+    in_flight_ = control_.front();
+    control_.pop_front();
+  } else if (pending_) {
+    SnapshotPtr s = std::move(pending_);
+    pending_.reset();
+    const auto now = std::chrono::steady_clock::now();
+    // A client's rate: skip ticks until 1/rate has (almost) passed; 5 % slack keeps a 5 Hz
+    // subscriber on every second tick of a 10 Hz pipeline instead of every third.
+    if (subscription_.rate_hz > 0.0 &&
+        now - last_sent_ < std::chrono::duration<double>(0.95 / subscription_.rate_hz))
+      return;
+    if (s->tick == last_tick_) return;
+    last_tick_ = s->tick;
+    last_sent_ = now;
+    in_flight_ = subscription_.filters()
+                     ? std::make_shared<const std::string>(filtered(s->stream_document, subscription_).dump())
+                     : s->stream_json;
+  } else {
+    return;
+  }
+  writing_ = true;
+  ws_.text(true);
+  ws_.async_write(boost::asio::buffer(*in_flight_),
+                  [self = shared_from_this()](const beast::error_code& ec, std::size_t) { self->onWrite(ec); });
+}
+
+void WsSession::onWrite(const beast::error_code& ec) {
+  writing_ = false;
+  in_flight_.reset();
+  if (ec) {
+    open_ = false;
+    return;
+  }
+  metrics_.stream_messages_sent.fetch_add(1);
+  writeNext();
+}
+
+}  // namespace intent::server

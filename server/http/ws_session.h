@@ -1,0 +1,60 @@
+#pragma once
+// One WS /v1/stream client. Outgoing messages use a single pending slot: a snapshot that
+// arrives while a write is in flight replaces any snapshot still waiting, so a slow reader
+// gets the newest state when it catches up, never a growing queue. Incoming text messages are
+// subscriptions (at most 4 KiB each).
+
+#include <utility>  // before Asio (Boost 1.74 + g++ 12, C++20)
+
+#include <chrono>
+#include <deque>
+#include <memory>
+#include <string>
+
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/strand.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+#include <boost/beast/websocket.hpp>
+
+#include "app/log.h"
+#include "app/metrics.h"
+#include "http/stream_hub.h"
+#include "http/subscription.h"
+
+namespace intent::server {
+
+class WsSession final : public StreamClient, public std::enable_shared_from_this<WsSession> {
+ public:
+  WsSession(boost::asio::ip::tcp::socket&& socket, StreamHub& hub, ServerMetrics& metrics, Log& log);
+  ~WsSession() override;
+
+  void start(boost::beast::http::request<boost::beast::http::string_body> request, SnapshotPtr first);
+  void offer(const SnapshotPtr& snapshot) override;
+  void close() override;
+
+ private:
+  void onAccept(const boost::beast::error_code& ec);
+  void doRead();
+  void onRead(const boost::beast::error_code& ec);
+  void take(const SnapshotPtr& snapshot);
+  void writeNext();
+  void onWrite(const boost::beast::error_code& ec);
+
+  boost::beast::websocket::stream<boost::beast::tcp_stream> ws_;
+  StreamHub& hub_;
+  ServerMetrics& metrics_;
+  Log& log_;
+  boost::beast::flat_buffer in_;
+  SnapshotPtr pending_;                                 // the one waiting snapshot
+  std::deque<std::shared_ptr<const std::string>> control_;  // replies to subscriptions, bounded
+  std::shared_ptr<const std::string> in_flight_;
+  bool writing_ = false;
+  bool open_ = false;
+  bool counted_ = false;
+  Subscription subscription_;
+  std::chrono::steady_clock::time_point last_sent_{};
+  std::uint64_t last_tick_ = 0;
+};
+
+}  // namespace intent::server

@@ -1,0 +1,103 @@
+// intentd: the service. Prints "intentd: listening on URL" on stdout once bound (one line, so
+// scripts and tests can read the port of --port 0), logs to stderr, exits 0 after a clean
+// shutdown, 1 when the site or the address is refused, 2 on bad arguments.
+
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+
+#include "app/service.h"
+#include "data/data_file_error.h"
+#include "json/json_check.h"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: intentd [--demo | --site FILE] [--port P] [--bind ADDR] [--data DIR] [--duration S]\n"
+    "               [--threads N] [--log-level debug|info|warn|error]\n"
+    "  --demo        the built-in demo site (default)\n"
+    "  --site FILE   a site file (schemas/site.schema.json)\n"
+    "  --port P      TCP port, 0 for an ephemeral one (default 8080)\n"
+    "  --bind ADDR   address to listen on (default 127.0.0.1)\n"
+    "  --data DIR    data root that site files' data paths are relative to (default ../shared/data)\n"
+    "  --duration S  stop cleanly after S seconds\n"
+    "  --threads N   HTTP I/O threads (default 2)\n"
+    "  INTENT_TOKEN  bearer token that PUT /v1/goals and POST /v1/detections require\n";
+
+int usage(const std::string& problem) {
+  std::cerr << "intentd: " << problem << "\n" << kUsage;
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  intent::server::ServiceOptions options;
+  intent::server::LogLevel level = intent::server::LogLevel::kInfo;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
+    if (arg == "--help" || arg == "-h") {
+      std::cout << kUsage;
+      return 0;
+    } else if (arg == "--demo") {
+      options.site_file.reset();
+    } else if (arg == "--site") {
+      const char* v = value();
+      if (!v) return usage("--site needs a file");
+      options.site_file = v;
+    } else if (arg == "--data") {
+      const char* v = value();
+      if (!v) return usage("--data needs a directory");
+      options.data_dir = v;
+    } else if (arg == "--bind") {
+      const char* v = value();
+      if (!v) return usage("--bind needs an address");
+      options.bind = v;
+    } else if (arg == "--port" || arg == "--duration" || arg == "--threads") {
+      const char* v = value();
+      if (!v) return usage(arg + " needs a number");
+      char* end = nullptr;
+      const double n = std::strtod(v, &end);
+      if (end == v || *end != '\0' || !(n >= 0.0)) return usage(arg + " needs a non-negative number, got '" + v + "'");
+      if (arg == "--port") {
+        if (n > 65535 || n != static_cast<double>(static_cast<int>(n))) return usage("--port must be an integer 0..65535");
+        options.port = static_cast<unsigned short>(n);
+      } else if (arg == "--threads") {
+        if (n < 1 || n > 64) return usage("--threads must be 1..64");
+        options.http_threads = static_cast<unsigned>(n);
+      } else {
+        options.duration_s = n;
+      }
+    } else if (arg == "--log-level") {
+      const char* v = value();
+      const std::string l = v ? v : "";
+      if (l == "debug") level = intent::server::LogLevel::kDebug;
+      else if (l == "info") level = intent::server::LogLevel::kInfo;
+      else if (l == "warn") level = intent::server::LogLevel::kWarn;
+      else if (l == "error") level = intent::server::LogLevel::kError;
+      else return usage("--log-level must be debug, info, warn or error");
+    } else {
+      return usage("unknown argument '" + arg + "'");
+    }
+  }
+  if (const char* token = std::getenv("INTENT_TOKEN")) options.token = token;
+
+  intent::server::Log log(level);
+  try {
+    intent::server::Service service(options, log);
+    std::cout << "intentd: listening on " << service.url() << std::endl;
+    log.info("listening on " + service.url());
+    service.run();
+  } catch (const intent::server::JsonError& e) {
+    log.error("site refused: " + std::string(e.what()));
+    std::cerr << "intentd: site " << (options.site_file ? *options.site_file : "demo") << " refused at "
+              << (e.path().empty() ? "/" : e.path()) << ": " << e.reason() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    log.error(std::string("cannot start: ") + e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,62 @@
+#pragma once
+// Runs a Pipeline on its own thread, paced to wall-clock rate by an Asio timer, and publishes
+// each snapshot with an atomic pointer swap. Everything that touches the pipeline (ticks,
+// posted detections, goal changes) runs on that thread, so the pipeline needs no locks; other
+// threads only read snapshots or post bounded work to it.
+
+#include <utility>  // before Asio: Boost 1.74 + g++ 12 in C++20 mode need it first
+
+#include <atomic>
+#include <chrono>
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <thread>
+#include <vector>
+
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/steady_timer.hpp>
+
+#include "app/log.h"
+#include "pipeline/pipeline.h"
+
+namespace intent::server {
+
+class PipelineRunner {
+ public:
+  using Listener = std::function<void(const SnapshotPtr&)>;
+  static constexpr std::size_t kMaxQueuedPosts = 256;  // POST /v1/detections waiting for the pipeline
+
+  PipelineRunner(std::unique_ptr<Pipeline> pipeline, Log& log);
+  ~PipelineRunner();
+
+  // Called on the pipeline thread with every new snapshot; must not block (post elsewhere).
+  void setListener(Listener listener) { listener_ = std::move(listener); }
+  void start();
+  void stop();  // idempotent; joins the thread
+
+  SnapshotPtr latest() const { return latest_.load(std::memory_order_acquire); }
+  // false when too many posts are already waiting (the caller answers 503).
+  bool post(PostedDetections detections);
+  void setGoals(std::vector<inference::Goal> goals);
+  const SiteConfig& site() const { return site_; }  // the configuration as loaded (immutable)
+
+ private:
+  void schedule();
+  void onTick();
+
+  std::unique_ptr<Pipeline> pipeline_;
+  const SiteConfig site_;
+  Log& log_;
+  Listener listener_;
+  boost::asio::io_context io_;
+  boost::asio::steady_timer timer_;
+  std::chrono::steady_clock::time_point next_tick_;
+  std::chrono::nanoseconds period_;
+  std::atomic<SnapshotPtr> latest_;
+  std::atomic<std::size_t> queued_posts_{0};
+  std::thread thread_;
+  bool started_ = false;
+};
+
+}  // namespace intent::server
