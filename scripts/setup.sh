@@ -12,7 +12,7 @@ packages=(
   libprotobuf-dev protobuf-compiler libzstd-dev zstd
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
-  curl wrk chromium chromium-driver python3
+  curl wrk chromium chromium-driver python3 python3-jsonschema
 )
 
 missing=()

@@ -38,3 +38,9 @@ target_link_libraries(intent_server PUBLIC intent_core intent_data nlohmann_json
 
 add_executable(intentd intentd/main.cpp)
 target_link_libraries(intentd PRIVATE intent_server intent_warnings)
+
+# Blocking HTTP/WebSocket client for intentctl and the integration tests.
+add_library(intent_client client/http_client.cpp)
+target_include_directories(intent_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(intent_client SYSTEM PUBLIC ${Boost_INCLUDE_DIRS})
+target_link_libraries(intent_client PUBLIC Threads::Threads PRIVATE intent_warnings)

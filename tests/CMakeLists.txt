@@ -66,3 +66,17 @@ if(NOT INTENT_CORE_TESTS_ONLY)
 
   add_subdirectory(bench)
 endif()
+
+if(NOT INTENT_CORE_TESTS_ONLY)
+  find_package(nlohmann_json 3 REQUIRED)
+  # Integration tests: the real intentd as a child process on an ephemeral loopback port, real
+  # HTTP and WebSocket clients.
+  add_executable(intent_server_tests server/server_process.cpp server/test_api.cpp server/test_stream.cpp
+                 server/test_lifecycle.cpp)
+  target_link_libraries(intent_server_tests PRIVATE intent_client nlohmann_json::nlohmann_json GTest::gtest_main
+                        intent_warnings)
+  target_compile_definitions(intent_server_tests PRIVATE INTENTD_PATH="$<TARGET_FILE:intentd>"
+                             INTENT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_dependencies(intent_server_tests intentd)
+  gtest_discover_tests(intent_server_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS server TIMEOUT 60)
+endif()

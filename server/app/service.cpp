@@ -31,6 +31,12 @@ Service::Service(ServiceOptions options, Log& log)
 
   const auto address = boost::asio::ip::make_address(options_.bind);
   listener_ = std::make_shared<Listener>(io_, boost::asio::ip::tcp::endpoint(address, options_.port), *context_);
+  // Installed before anyone can learn the URL: a signal sent right after it is printed is
+  // queued for run(), not the default (killing) action.
+  if (options_.handle_signals) {
+    signals_.add(SIGINT);
+    signals_.add(SIGTERM);
+  }
 }
 
 Service::~Service() {
@@ -50,8 +56,6 @@ void Service::run() {
   runner_->start();
   listener_->start();
   if (options_.handle_signals) {
-    signals_.add(SIGINT);
-    signals_.add(SIGTERM);
     signals_.async_wait([this](const boost::system::error_code& ec, int signal) {
       if (ec) return;
       log_.info("signal " + std::to_string(signal) + ": shutting down");

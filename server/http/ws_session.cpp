@@ -12,6 +12,9 @@ namespace websocket = beast::websocket;
 namespace {
 constexpr std::size_t kMaxControlMessages = 4;
 constexpr std::size_t kMaxIncomingBytes = 4096;
+// Kernel send buffer per stream client: bounds what a stalled reader can pin in the kernel
+// (the pending slot bounds the rest), and lets the slot take over after a few messages.
+constexpr int kSendBufferBytes = 64 * 1024;
 }  // namespace
 
 WsSession::WsSession(boost::asio::ip::tcp::socket&& socket, StreamHub& hub, ServerMetrics& metrics, Log& log)
@@ -26,6 +29,8 @@ void WsSession::start(beast::http::request<beast::http::string_body> request, Sn
   ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
   ws_.read_message_max(kMaxIncomingBytes);
   beast::get_lowest_layer(ws_).expires_never();
+  beast::error_code ignored;
+  beast::get_lowest_layer(ws_).socket().set_option(boost::asio::socket_base::send_buffer_size(kSendBufferBytes), ignored);
   ws_.async_accept(request, [self = shared_from_this()](const beast::error_code& ec) { self->onAccept(ec); });
 }
 

@@ -1,0 +1,107 @@
+// Starting, refusing and stopping the real intentd.
+
+#include <signal.h>
+
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "test_support.h"
+
+namespace intent::test {
+namespace {
+
+using nlohmann::json;
+using std::chrono::milliseconds;
+
+TEST(Lifecycle, DurationEndsCleanly) {
+  ServerProcess server({"--port", "0", "--duration", "1"});
+  EXPECT_EQ(get(server, "/v1/health").status, 200);
+  EXPECT_EQ(server.wait(milliseconds(5000)), 0);
+}
+
+TEST(Lifecycle, SigtermEndsCleanlyWithClientsConnected) {
+  ServerProcess server({"--port", "0"});
+  client::WsClient ws(endpointOf(server));
+  ASSERT_TRUE(ws.read(milliseconds(2000)));
+  client::HttpConnection idle(endpointOf(server));  // a keep-alive connection doing nothing
+  EXPECT_EQ(server.stop(SIGTERM, milliseconds(3000)), 0);
+  // The stream client is told goodbye (or sees the connection end), not left hanging.
+  bool ended = false;
+  for (int i = 0; i < 50 && !ended; ++i) ended = !ws.read(milliseconds(1000));
+  EXPECT_TRUE(ended);
+}
+
+TEST(Lifecycle, SigintEndsCleanly) {
+  ServerProcess server({"--port", "0"});
+  EXPECT_EQ(server.stop(SIGINT, milliseconds(3000)), 0);
+  EXPECT_NE(server.stderrText().find("INFO  signal 2: shutting down"), std::string::npos) << server.stderrText();
+}
+
+TEST(Lifecycle, BindsLoopbackByDefault) {
+  ServerProcess server({"--port", "0"});
+  EXPECT_EQ(server.url().rfind("http://127.0.0.1:", 0), 0u) << server.url();
+}
+
+std::string writeTemp(const std::string& text) {
+  char path[] = "/tmp/intent-site-XXXXXX";
+  const int fd = mkstemp(path);
+  close(fd);
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(Lifecycle, InvalidSiteIsRefusedNamingThePath) {
+  std::ifstream in(sourceDir() + "/server/sites/demo.json");
+  json site = json::parse(in);
+  site["goals"][1]["radius"] = -1;
+  const std::string path = writeTemp(site.dump());
+  std::string out, err;
+  EXPECT_EQ(runToCompletion({"--site", path, "--port", "0"}, out, err), 1);
+  EXPECT_NE(err.find("/goals/1/radius"), std::string::npos) << err;
+  EXPECT_NE(err.find("must be in"), std::string::npos) << err;
+
+  site = json::parse(std::ifstream(sourceDir() + "/server/sites/demo.json"));
+  site["cameras"][0]["sorce"] = "x";
+  std::ofstream(path) << site.dump();
+  EXPECT_EQ(runToCompletion({"--site", path, "--port", "0"}, out, err), 1);
+  EXPECT_NE(err.find("/cameras/0/sorce"), std::string::npos) << err;
+
+  std::ofstream(path) << "{\"name\": ";
+  EXPECT_EQ(runToCompletion({"--site", path, "--port", "0"}, out, err), 1);
+  unlink(path.c_str());
+}
+
+TEST(Lifecycle, BadArgumentsExit2) {
+  std::string out, err;
+  EXPECT_EQ(runToCompletion({"--port", "70000"}, out, err), 2);
+  EXPECT_NE(err.find("usage"), std::string::npos);
+  EXPECT_EQ(runToCompletion({"--frobnicate"}, out, err), 2);
+}
+
+TEST(Lifecycle, ShippedSitesStart) {
+  for (const char* site : {"/server/sites/demo.json", "/tests/server/sites/crowd.json"}) {
+    ServerProcess server({"--site", sourceDir() + site, "--port", "0", "--duration", "5"});
+    EXPECT_EQ(json::parse(get(server, "/v1/health").body)["status"], "ok") << site;
+  }
+}
+
+TEST(Lifecycle, ExternalCameraGoesLiveWhenFedAndStaleWhenNot) {
+  ServerProcess server({"--site", sourceDir() + "/tests/server/sites/crowd.json", "--port", "0"},
+                       {{"INTENT_TOKEN", kToken}});
+  const auto door = [&] {
+    const json cameras = json::parse(get(server, "/v1/cameras").body);  // kept: the loop refers into it
+    for (const auto& c : cameras["cameras"])
+      if (c["id"] == "door") return c;
+    return json();
+  };
+  ASSERT_TRUE(waitUntil([&] { return door()["status"] == "stale"; }, std::chrono::seconds(3)));
+  EXPECT_TRUE(door()["last_stamp"].is_null());
+  const auto r = send(server, "POST", "/v1/detections", R"({"camera":"door","stamp":100.25,"points":[[6,4]]})", kToken);
+  ASSERT_EQ(r.status, 202) << r.body;
+  ASSERT_TRUE(waitUntil([&] { return door()["status"] == "live"; }, std::chrono::seconds(3)));
+  EXPECT_EQ(door()["last_stamp"], 100.25);
+}
+
+}  // namespace
+}  // namespace intent::test
