@@ -80,3 +80,13 @@ if(NOT INTENT_CORE_TESTS_ONLY)
   add_dependencies(intent_server_tests intentd)
   gtest_discover_tests(intent_server_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS server TIMEOUT 60)
 endif()
+
+if(NOT INTENT_CORE_TESTS_ONLY)
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_FOUND)
+    add_test(NAME server.contract_schemas
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/server/contract_test.py
+                     $<TARGET_FILE:intentd> ${CMAKE_SOURCE_DIR})
+    set_tests_properties(server.contract_schemas PROPERTIES LABELS "server;contract" SKIP_RETURN_CODE 77 TIMEOUT 60)
+  endif()
+endif()

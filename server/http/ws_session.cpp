@@ -28,6 +28,7 @@ void WsSession::start(beast::http::request<beast::http::string_body> request, Sn
   pending_ = std::move(first);  // a new client gets the current state at once
   ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
   ws_.read_message_max(kMaxIncomingBytes);
+  ws_.auto_fragment(false);  // one frame per message: clients reassemble nothing
   beast::get_lowest_layer(ws_).expires_never();
   beast::error_code ignored;
   beast::get_lowest_layer(ws_).socket().set_option(boost::asio::socket_base::send_buffer_size(kSendBufferBytes), ignored);

@@ -1,0 +1,160 @@
+#!/usr/bin/env python3
+"""Contract test: real intentd responses validated against schemas/*.schema.json.
+
+usage: contract_test.py INTENTD SOURCE_DIR
+Exits 77 (CTest's skip) when python3-jsonschema is not installed.
+"""
+import base64
+import json
+import os
+import socket
+import struct
+import subprocess
+import sys
+import time
+import urllib.error
+import urllib.request
+
+try:
+    import jsonschema
+except ImportError:
+    print("SKIP: python3-jsonschema is not installed (scripts/setup.sh installs it)")
+    sys.exit(77)
+
+intentd, source = sys.argv[1], sys.argv[2]
+schema_dir = os.path.join(source, "schemas")
+store = {}
+for name in os.listdir(schema_dir):
+    if name.endswith(".schema.json"):
+        with open(os.path.join(schema_dir, name)) as f:
+            doc = json.load(f)
+        store[doc["$id"]] = doc
+BASE = "https://intent.invalid/schemas/"
+failures = []
+
+
+def check(instance, schema_name, what):
+    schema = store[BASE + schema_name]
+    resolver = jsonschema.RefResolver(base_uri=schema["$id"], referrer=schema, store=store)
+    validator = jsonschema.Draft7Validator(schema, resolver=resolver)
+    errors = sorted(validator.iter_errors(instance), key=lambda e: list(e.path))
+    for e in errors[:3]:
+        failures.append(f"{what}: {'/'.join(map(str, e.path))}: {e.message[:200]}")
+    print(("ok   " if not errors else "FAIL ") + what)
+
+
+for schema in store.values():
+    jsonschema.Draft7Validator.check_schema(schema)
+
+for site in ("server/sites/demo.json", "tests/server/sites/crowd.json"):
+    with open(os.path.join(source, site)) as f:
+        check(json.load(f), "site.schema.json", site)
+
+TOKEN = "contract-token"
+env = dict(os.environ, INTENT_TOKEN=TOKEN)
+proc = subprocess.Popen([intentd, "--site", os.path.join(source, "tests/server/sites/crowd.json"), "--port", "0"],
+                        stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, env=env, text=True)
+try:
+    line = proc.stdout.readline()
+    url = line.strip().split("listening on ")[1]
+    host, port = url[len("http://"):].split(":")
+
+    def call(method, path, body=None, token=None):
+        req = urllib.request.Request(url + path, method=method,
+                                     data=None if body is None else json.dumps(body).encode())
+        if token:
+            req.add_header("Authorization", "Bearer " + token)
+        try:
+            with urllib.request.urlopen(req, timeout=5) as r:
+                return r.status, json.loads(r.read())
+        except urllib.error.HTTPError as e:
+            return e.code, json.loads(e.read())
+
+    deadline = time.time() + 5
+    while time.time() < deadline and not call("GET", "/v1/agents")[1]["agents"]:
+        time.sleep(0.1)
+
+    check(call("GET", "/v1/health")[1], "health.schema.json", "GET /v1/health")
+    check(call("GET", "/v1/site")[1], "site.schema.json", "GET /v1/site")
+    check(call("GET", "/v1/cameras")[1], "cameras.schema.json", "GET /v1/cameras")
+    agents = call("GET", "/v1/agents")[1]
+    check(agents, "agents.schema.json", "GET /v1/agents")
+    for a in agents["agents"][:3]:
+        check(call("GET", "/v1/agents/" + a["id"])[1], "agent.schema.json", "GET /v1/agents/" + a["id"])
+    check(call("GET", "/v1/tracks")[1], "tracks.schema.json", "GET /v1/tracks")
+    goals = call("GET", "/v1/goals")[1]
+    check(goals, "goals.schema.json", "GET /v1/goals")
+    detections = {"camera": "door", "stamp": 1.5, "points": [[6.0, 4.0]]}
+    check(detections, "detections.schema.json", "POST /v1/detections body")
+    status, accepted = call("POST", "/v1/detections", detections, TOKEN)
+    assert status == 202, status
+    check(accepted, "detections_accepted.schema.json", "POST /v1/detections answer")
+    status, put = call("PUT", "/v1/goals", goals, TOKEN)
+    assert status == 200, status
+    check(put, "goals.schema.json", "PUT /v1/goals answer")
+    for method, path, body, token, code in [("GET", "/v1/agents/nobody", None, None, 404),
+                                            ("PUT", "/v1/goals", goals, None, 401),
+                                            ("PUT", "/v1/goals", {"goals": [{"id": "x"}]}, TOKEN, 400),
+                                            ("DELETE", "/v1/goals", None, None, 405)]:
+        status, err = call(method, path, body, token)
+        assert status == code, (path, status)
+        check(err, "error.schema.json", f"{method} {path} -> {code}")
+
+    # WS /v1/stream with a minimal client (the standard library has none).
+    s = socket.create_connection((host, int(port)), timeout=5)
+    key = base64.b64encode(os.urandom(16)).decode()
+    s.sendall(f"GET /v1/stream HTTP/1.1\r\nHost: {host}:{port}\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
+              f"Sec-WebSocket-Key: {key}\r\nSec-WebSocket-Version: 13\r\n\r\n".encode())
+    buf = b""
+    while b"\r\n\r\n" not in buf:
+        buf += s.recv(4096)
+    assert b" 101 " in buf.split(b"\r\n")[0], buf[:100]
+    buf = buf.split(b"\r\n\r\n", 1)[1]
+
+    def recv_exact(n):
+        global buf
+        while len(buf) < n:
+            buf += s.recv(65536)
+        out, buf = buf[:n], buf[n:]
+        return out
+
+    def read_message():
+        payload = b""
+        while True:  # a message may come in several frames (continuations until FIN)
+            head = recv_exact(2)
+            length = head[1] & 0x7F
+            if length == 126:
+                length = struct.unpack(">H", recv_exact(2))[0]
+            elif length == 127:
+                length = struct.unpack(">Q", recv_exact(8))[0]
+            payload += recv_exact(length)
+            if head[0] & 0x80:
+                return json.loads(payload)
+
+    def send_message(obj):
+        data = json.dumps(obj).encode()
+        mask = os.urandom(4)
+        header = bytes([0x81, 0x80 | len(data)]) if len(data) < 126 else bytes([0x81, 0xFE]) + struct.pack(">H", len(data))
+        s.sendall(header + mask + bytes(b ^ mask[i % 4] for i, b in enumerate(data)))
+
+    check(read_message(), "stream.schema.json", "WS /v1/stream tick")
+    subscription = {"agents": [agents["agents"][0]["id"]], "fields": ["position"], "rate_hz": 5}
+    check(subscription, "subscription.schema.json", "WS /v1/stream subscription")
+    send_message(subscription)
+    send_message({"fields": ["nope"]})
+    seen = set()
+    for _ in range(40):
+        m = read_message()
+        check(m, "stream.schema.json", "WS /v1/stream " + m["type"])
+        seen.add(m["type"])
+        if {"subscribed", "error", "tick"} <= seen:
+            break
+    s.close()
+finally:
+    proc.terminate()
+    proc.wait(timeout=5)
+
+if failures:
+    print("\n".join(failures))
+    sys.exit(1)
+print("all responses match their schemas")
