@@ -4,3 +4,6 @@ target_link_libraries(intent-sim PRIVATE intent_core intent_runtime intent_warni
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(intent-eval eval/intent_eval.cpp)
 target_link_libraries(intent-eval PRIVATE intent_core intent_data nlohmann_json::nlohmann_json intent_warnings)
+
+add_executable(intentctl ctl/intentctl.cpp)
+target_link_libraries(intentctl PRIVATE intent_client nlohmann_json::nlohmann_json intent_warnings)

@@ -90,3 +90,8 @@ if(NOT INTENT_CORE_TESTS_ONLY)
     set_tests_properties(server.contract_schemas PROPERTIES LABELS "server;contract" SKIP_RETURN_CODE 77 TIMEOUT 60)
   endif()
 endif()
+
+if(NOT INTENT_CORE_TESTS_ONLY)
+  add_test(NAME cli.intentctl COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/intentctl.sh $<TARGET_FILE:intentd> $<TARGET_FILE:intentctl>)
+  set_tests_properties(cli.intentctl PROPERTIES LABELS "cli;server" TIMEOUT 60)
+endif()
