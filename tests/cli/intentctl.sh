@@ -17,8 +17,11 @@ sleep 1  # a few inference ticks
 "$intentctl" --url "$url" agent youbot-1 | grep -q 'most likely goal'
 "$intentctl" --url "$url" goals | grep -q 'coffee'
 "$intentctl" --url "$url" cameras | grep -q 'cam-west *simulated *live'
-"$intentctl" --url "$url" watch --duration 1.5 | grep -q 'appeared, heading to goal'
-"$intentctl" --url "$url" watch --json --duration 1 | head -1 | python3 -c 'import json,sys; assert json.loads(sys.stdin.readline())["event"] == "appeared"'
+# Captured first: grep -q closing the pipe early would fail the writer under pipefail.
+lines=$("$intentctl" --url "$url" watch --duration 1.5)
+grep -q 'appeared, heading to goal' <<<"$lines"
+lines=$("$intentctl" --url "$url" watch --json --duration 1)
+head -1 <<<"$lines" | python3 -c 'import json,sys; assert json.loads(sys.stdin.readline())["event"] == "appeared"'
 set +e
 "$intentctl" --url "$url" agent nobody 2>/dev/null; [[ $? -eq 1 ]] || { echo "unknown agent should exit 1"; exit 1; }
 "$intentctl" --url "$url" frobnicate 2>/dev/null; [[ $? -eq 2 ]] || { echo "bad command should exit 2"; exit 1; }
