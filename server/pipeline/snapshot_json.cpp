@@ -70,6 +70,8 @@ json streamJson(const Snapshot& s) {
   json msg = agentsJson(s);
   msg["type"] = "tick";
   msg["tracks"] = tracksJson(s)["tracks"];
+  // Each camera's last stamp lets a client match a frame it sent to the tick that used it.
+  msg["cameras"] = camerasJson(s)["cameras"];
   return msg;
 }
 

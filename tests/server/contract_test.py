@@ -4,16 +4,16 @@
 usage: contract_test.py INTENTD SOURCE_DIR
 Exits 77 (CTest's skip) when python3-jsonschema is not installed.
 """
-import base64
 import json
 import os
-import socket
-import struct
 import subprocess
 import sys
 import time
 import urllib.error
 import urllib.request
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from mini_ws import MiniWs  # noqa: E402
 
 try:
     import jsonschema
@@ -101,42 +101,8 @@ try:
         check(err, "error.schema.json", f"{method} {path} -> {code}")
 
     # WS /v1/stream with a minimal client (the standard library has none).
-    s = socket.create_connection((host, int(port)), timeout=5)
-    key = base64.b64encode(os.urandom(16)).decode()
-    s.sendall(f"GET /v1/stream HTTP/1.1\r\nHost: {host}:{port}\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
-              f"Sec-WebSocket-Key: {key}\r\nSec-WebSocket-Version: 13\r\n\r\n".encode())
-    buf = b""
-    while b"\r\n\r\n" not in buf:
-        buf += s.recv(4096)
-    assert b" 101 " in buf.split(b"\r\n")[0], buf[:100]
-    buf = buf.split(b"\r\n\r\n", 1)[1]
-
-    def recv_exact(n):
-        global buf
-        while len(buf) < n:
-            buf += s.recv(65536)
-        out, buf = buf[:n], buf[n:]
-        return out
-
-    def read_message():
-        payload = b""
-        while True:  # a message may come in several frames (continuations until FIN)
-            head = recv_exact(2)
-            length = head[1] & 0x7F
-            if length == 126:
-                length = struct.unpack(">H", recv_exact(2))[0]
-            elif length == 127:
-                length = struct.unpack(">Q", recv_exact(8))[0]
-            payload += recv_exact(length)
-            if head[0] & 0x80:
-                return json.loads(payload)
-
-    def send_message(obj):
-        data = json.dumps(obj).encode()
-        mask = os.urandom(4)
-        header = bytes([0x81, 0x80 | len(data)]) if len(data) < 126 else bytes([0x81, 0xFE]) + struct.pack(">H", len(data))
-        s.sendall(header + mask + bytes(b ^ mask[i % 4] for i, b in enumerate(data)))
-
+    ws = MiniWs(host, port)
+    read_message, send_message = ws.read, ws.send
     check(read_message(), "stream.schema.json", "WS /v1/stream tick")
     subscription = {"agents": [agents["agents"][0]["id"]], "fields": ["position"], "rate_hz": 5}
     check(subscription, "subscription.schema.json", "WS /v1/stream subscription")
@@ -149,7 +115,7 @@ try:
         seen.add(m["type"])
         if {"subscribed", "error", "tick"} <= seen:
             break
-    s.close()
+    ws.close()
 finally:
     proc.terminate()
     proc.wait(timeout=5)

@@ -1,0 +1,54 @@
+#!/usr/bin/env python3
+"""Latency from a detection entering intentd (POST /v1/detections answered) to the first
+WS /v1/stream message whose cameras[] shows that frame's stamp: HTTP parsing, the hop to the
+pipeline thread, the wait for the next tracking and inference ticks, snapshot, WebSocket write.
+
+usage: detection_latency.py [INTENTD] [SAMPLES]   (run from the repository root)
+"""
+import json
+import os
+import random
+import subprocess
+import sys
+import time
+import urllib.request
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "server"))
+from mini_ws import MiniWs  # noqa: E402
+
+intentd = sys.argv[1] if len(sys.argv) > 1 else "build/bin/intentd"
+samples = int(sys.argv[2]) if len(sys.argv) > 2 else 200
+token = "bench"
+proc = subprocess.Popen([intentd, "--site", "tests/server/sites/crowd.json", "--port", "0"], stdout=subprocess.PIPE,
+                        stderr=subprocess.DEVNULL, env=dict(os.environ, INTENT_TOKEN=token), text=True)
+try:
+    url = proc.stdout.readline().strip().split("listening on ")[1]
+    host, port = url[len("http://"):].split(":")
+    ws = MiniWs(host, port)
+    ws.send({"agents": ["none"], "fields": ["id"]})  # small messages: cameras only
+    latencies = []
+    for i in range(samples):
+        stamp = 1000.0 + i
+        body = json.dumps({"camera": "door", "stamp": stamp, "points": [[6.0, 4.0]]}).encode()
+        req = urllib.request.Request(url + "/v1/detections", data=body, method="POST",
+                                     headers={"Authorization": "Bearer " + token})
+        # Post at a random phase of the tick cycle, as a real detector would.
+        time.sleep(random.uniform(0.0, 0.1))
+        t0 = time.perf_counter()
+        with urllib.request.urlopen(req, timeout=5) as r:
+            assert r.status == 202
+        while True:
+            m = ws.read()
+            if m.get("type") != "tick":
+                continue
+            door = [c for c in m["cameras"] if c["id"] == "door"][0]
+            if door["last_stamp"] == stamp:
+                latencies.append((time.perf_counter() - t0) * 1000.0)
+                break
+    latencies.sort()
+    pick = lambda q: latencies[min(len(latencies) - 1, int(q * len(latencies)))]
+    print(f"detection -> WebSocket, {samples} samples: p50 {pick(0.5):.1f} ms, p90 {pick(0.9):.1f} ms, "
+          f"p99 {pick(0.99):.1f} ms, max {latencies[-1]:.1f} ms")
+finally:
+    proc.terminate()
+    proc.wait(timeout=5)
