@@ -10,6 +10,7 @@ add_executable(intent_core_tests
   core/motion/test_counterfactual.cpp
   core/motion/test_walls.cpp
   core/sim/test_scenarios.cpp
+  core/sim/test_demo_world.cpp
   core/inference/test_goal_set.cpp
   core/inference/test_motion_fit.cpp
   core/inference/test_goal_inference.cpp
@@ -79,6 +80,11 @@ if(NOT INTENT_CORE_TESTS_ONLY)
                              INTENT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_dependencies(intent_server_tests intentd)
   gtest_discover_tests(intent_server_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS server TIMEOUT 60)
+
+  # The server's pieces in-process (site files, checks, pipeline determinism).
+  add_executable(intent_server_unit_tests server/test_pipeline.cpp)
+  target_link_libraries(intent_server_unit_tests PRIVATE intent_server GTest::gtest_main intent_warnings)
+  gtest_discover_tests(intent_server_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS server)
 endif()
 
 if(NOT INTENT_CORE_TESTS_ONLY)

@@ -1,0 +1,126 @@
+// The server's pieces in-process: site files, request checks, the pipeline's determinism.
+
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "http/subscription.h"
+#include "json/json_check.h"
+#include "pipeline/pipeline.h"
+#include "pipeline/snapshot_json.h"
+#include "site/site_config.h"
+
+namespace intent::server {
+namespace {
+
+using nlohmann::json;
+
+std::string refusal(const json& site) {
+  try {
+    parseSite(site);
+  } catch (const JsonError& e) {
+    return e.path() + ": " + e.reason();
+  }
+  return "accepted";
+}
+
+TEST(Site, DemoParsesWithDefaults) {
+  const SiteConfig s = parseSite(demoSiteDocument());
+  EXPECT_EQ(s.name, "demo-lab");
+  EXPECT_EQ(s.goals.size(), 3u);
+  EXPECT_EQ(s.cameras.size(), 2u);
+  EXPECT_TRUE(s.simulation.enabled);
+  EXPECT_EQ(s.walls.size(), 4u);  // the floor's boundary
+  EXPECT_EQ(s.cameras[1].simulated.camera, 1);
+}
+
+TEST(Site, RefusalsNameThePathAndTheReason) {
+  json s = demoSiteDocument();
+  s["goals"][0]["id"] = 2;
+  EXPECT_EQ(refusal(s), "/goals/1/id: duplicate goal id 2");
+  s = demoSiteDocument();
+  s["floor"]["max"] = json::array({0, 6});
+  EXPECT_EQ(refusal(s), "/floor: max must exceed min on both axes");
+  s = demoSiteDocument();
+  s["cameras"][0]["source"] = "usb";
+  EXPECT_EQ(refusal(s), "/cameras/0/source: must be \"simulated\" or \"external\"");
+  s = demoSiteDocument();
+  s["cameras"][1]["simulated"]["foot"] = json::array({1, nullptr});
+  EXPECT_EQ(refusal(s), "/cameras/1/simulated/foot/1: must be a number");
+  s = demoSiteDocument();
+  s["rates"]["inference_hz"] = 60;
+  EXPECT_EQ(refusal(s), "/rates/inference_hz: must not exceed tracking_hz");
+  s = demoSiteDocument();
+  s.erase("cameras");
+  EXPECT_EQ(refusal(s), "/cameras: is required");
+  s = demoSiteDocument();
+  s["simulation"]["people"] = -1;
+  EXPECT_EQ(refusal(s), "/simulation/people: must be in [0, 200], got -1");
+  EXPECT_EQ(refusal(json::array()), ": must be an object");
+}
+
+TEST(JsonCheck, PointerEscapes) {
+  EXPECT_EQ(childPath("/a", "b/c~d"), "/a/b~1c~0d");
+  EXPECT_EQ(childPath("", std::size_t{3}), "/3");
+}
+
+TEST(Subscription, ParsesAndFilters) {
+  const Subscription s = parseSubscription(json::parse(R"({"agents":["p1"],"fields":["position"],"rate_hz":2})"));
+  const json message = {{"type", "tick"},
+                        {"tracks", json::array()},
+                        {"agents", {{{"id", "p1"}, {"position", {1, 2}}, {"goals", json::array()}},
+                                    {{"id", "p2"}, {"position", {3, 4}}}}}};
+  const json f = filtered(message, s);
+  ASSERT_EQ(f["agents"].size(), 1u);
+  EXPECT_EQ(f["agents"][0], json({{"id", "p1"}, {"position", {1, 2}}}));
+  EXPECT_FALSE(f.contains("tracks"));
+  EXPECT_THROW(parseSubscription(json::parse(R"({"rate_hz":-1})")), JsonError);
+  EXPECT_THROW(parseSubscription(json::parse(R"({"agents":[3]})")), JsonError);
+}
+
+TEST(Pipeline, SameSiteSameSnapshotsAndPosteriorsSumToOne) {
+  Pipeline a(parseSite(demoSiteDocument())), b(parseSite(demoSiteDocument()));
+  SnapshotPtr sa, sb;
+  for (int i = 0; i < 150; ++i) {
+    if (auto s = a.tick()) sa = s;
+    if (auto s = b.tick()) sb = s;
+  }
+  ASSERT_TRUE(sa && sb);
+  EXPECT_EQ(sa->tick, 50u);
+  EXPECT_DOUBLE_EQ(sa->stamp_s, 5.0);
+  EXPECT_EQ(*sa->agents_json, *sb->agents_json);
+  EXPECT_FALSE(sa->agents.empty());
+  for (const auto& agent : sa->agents) {
+    double sum = 0.0;
+    for (double p : agent.posterior) sum += p;
+    EXPECT_NEAR(sum, 1.0, 1e-9);
+  }
+  EXPECT_TRUE(sa->accuracy.available);
+  EXPECT_EQ(sa->accuracy.truth_people, 6u);
+  EXPECT_GE(sa->accuracy.matched_people, 3u);
+}
+
+TEST(Pipeline, PostedDetectionsAreBoundedAndNewGoalsRestartInference) {
+  Pipeline p(parseSite(demoSiteDocument()));
+  PostedDetections d;
+  d.camera = 0;
+  d.points_m.assign(Pipeline::kMaxPendingPoints, Vec2{2, 2});
+  EXPECT_TRUE(p.post(d));
+  d.points_m.assign(1, Vec2{2, 2});
+  EXPECT_FALSE(p.post(d));  // the camera's queue is full until the next tick
+  p.tick();
+  EXPECT_TRUE(p.post(d));
+  p.setGoals({{5, "a", {1, 1}, 0.5}, {6, "b", {7, 5}, 0.5}});
+  SnapshotPtr s;
+  for (int i = 0; i < 30; ++i)
+    if (auto n = p.tick()) s = n;
+  ASSERT_TRUE(s);
+  ASSERT_EQ(s->goals.size(), 2u);
+  for (const auto& a : s->agents) {
+    EXPECT_EQ(a.posterior.size(), 2u);
+    EXPECT_TRUE(a.most_likely_goal == 5 || a.most_likely_goal == 6);
+  }
+}
+
+}  // namespace
+}  // namespace intent::server
