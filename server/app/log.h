@@ -14,6 +14,8 @@ class Log {
  public:
   explicit Log(LogLevel threshold = LogLevel::kInfo) : threshold_(threshold) {}
   void write(LogLevel level, std::string_view message);
+  // Lets callers skip building a message nobody will see (per-request debug lines).
+  bool enabled(LogLevel level) const { return level >= threshold_; }
   void debug(std::string_view m) { write(LogLevel::kDebug, m); }
   void info(std::string_view m) { write(LogLevel::kInfo, m); }
   void warn(std::string_view m) { write(LogLevel::kWarn, m); }

@@ -79,6 +79,9 @@ void HttpSession::onRead(const beast::error_code& ec) {
     context_.log.error(std::string("request failed: ") + e.what());
     reply = errorReply(500, "internal error");
   }
+  if (reply.status >= 500) context_.log.error("answered " + std::to_string(reply.status) + " to " + std::string(api_request.method) + " " + std::string(api_request.target));
+  else if (context_.log.enabled(LogLevel::kDebug))
+    context_.log.debug(std::string(api_request.method) + " " + std::string(api_request.target) + " -> " + std::to_string(reply.status));
   send(std::move(reply), request.keep_alive(), request.method() == http::verb::head);
 }
 

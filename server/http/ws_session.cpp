@@ -44,6 +44,7 @@ void WsSession::onAccept(const beast::error_code& ec) {
   }
   open_ = true;
   counted_ = true;
+  if (log_.enabled(LogLevel::kDebug)) log_.debug("stream client connected");
   metrics_.stream_clients.fetch_add(1);
   metrics_.countResponse(101);
   doRead();
