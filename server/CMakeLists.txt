@@ -17,6 +17,7 @@ add_library(intent_server
   json/json_check.cpp
   site/site_config.cpp
   site/demo_site.cpp
+  site/replay_loader.cpp
   pipeline/pipeline.cpp
   pipeline/snapshot_json.cpp
   pipeline/pipeline_runner.cpp

@@ -79,7 +79,8 @@ if(NOT INTENT_CORE_TESTS_ONLY)
   target_compile_definitions(intent_server_tests PRIVATE INTENTD_PATH="$<TARGET_FILE:intentd>"
                              INTENT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_dependencies(intent_server_tests intentd)
-  gtest_discover_tests(intent_server_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS server TIMEOUT 60)
+  gtest_discover_tests(intent_server_tests DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS server TIMEOUT 60 ENVIRONMENT "INTENT_DATA_DIR=${INTENT_DATA_DIR}")
 
   # The server's pieces in-process (site files, checks, pipeline determinism).
   add_executable(intent_server_unit_tests server/test_pipeline.cpp)

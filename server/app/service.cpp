@@ -10,7 +10,9 @@ namespace intent::server {
 
 SiteConfig loadSite(const ServiceOptions& options) {
   if (!options.site_file) return parseSite(demoSiteDocument());
-  return parseSite(data::readJsonFile(*options.site_file));
+  SiteConfig site = parseSite(data::readJsonFile(*options.site_file));
+  loadReplays(site, options.data_dir);
+  return site;
 }
 
 Service::Service(ServiceOptions options, Log& log)

@@ -45,6 +45,9 @@ Pipeline::Pipeline(SiteConfig site) : site_(std::move(site)) {
     }
     cameras_.push_back(std::move(state));
   }
+  for (std::size_t c = 0; c < cameras_.size(); ++c)
+    if (site_.cameras[c].source == "replay" && !site_.cameras[c].replay.frames.empty())
+      cameras_[c].replay = &site_.cameras[c].replay.frames;
   tracking::GlobalFusionParams fp;
   fp.seed = ++seed;
   fusion_ = tracking::GlobalFusion(fp);
@@ -114,6 +117,22 @@ SnapshotPtr Pipeline::tick() {
       cam.last_data_s = stamp;
       cam.frames_s.push_back(stamp);
       cam.last_detections = frames[c].size();
+    }
+    if (cam.replay) {
+      // The recording loops; a frame is fed once, when site time reaches it.
+      const double fps = site_.cameras[c].replay.fps;
+      const std::size_t n = cam.replay->size();
+      const auto index = static_cast<std::size_t>(std::floor(stamp * fps + 1e-9)) % n;  // k / fps * fps may round to just below k
+      if (cam.replay_frame != index) {
+        cam.replay_frame = index;
+        const auto& frame = (*cam.replay)[index];
+        frames[c] = frame.detections;
+        has_frame[c] = true;
+        cam.last_source_stamp_s = frame.stamp_s;
+        cam.last_data_s = stamp;
+        cam.frames_s.push_back(stamp);
+        cam.last_detections = frame.detections.size();
+      }
     }
     if (cam.posted) {
       frames[c].insert(frames[c].end(), cam.pending.begin(), cam.pending.end());

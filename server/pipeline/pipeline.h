@@ -60,6 +60,8 @@ class Pipeline {
  private:
   struct CameraState {
     std::optional<sim::SimulatedCamera> simulated;
+    const std::vector<tracking::DetectionFrame>* replay = nullptr;  // into site_, when replaying
+    std::optional<std::size_t> replay_frame;                         // the last frame fed
     tracking::LocalTracker tracker;
     std::vector<tracking::Detection> pending;   // posted since the last tick
     bool posted = false;                        // a post (maybe of no points) since the last tick

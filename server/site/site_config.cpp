@@ -23,12 +23,26 @@ bool inside(const inference::Region& r, Vec2 p) {
 }
 
 CameraConfig camera(const json& j, const std::string& path, std::size_t index, const inference::Region& floor) {
-  onlyMembers(j, {"id", "source", "rate_hz", "simulated"}, path);
+  onlyMembers(j, {"id", "source", "rate_hz", "simulated", "replay"}, path);
   CameraConfig c;
   c.id = string(member(j, "id", path), childPath(path, "id"), 64);
   c.source = string(member(j, "source", path), childPath(path, "source"));
-  if (c.source != "simulated" && c.source != "external")
-    throw JsonError(childPath(path, "source"), "must be \"simulated\" or \"external\"");
+  if (c.source != "simulated" && c.source != "external" && c.source != "replay")
+    throw JsonError(childPath(path, "source"), "must be \"simulated\", \"external\" or \"replay\"");
+  if (c.source == "replay") {
+    const std::string rp = childPath(path, "replay");
+    const json& r = member(j, "replay", path);
+    onlyMembers(r, {"calibration", "detections", "format", "min_score", "fps"}, rp);
+    c.replay.calibration = string(member(r, "calibration", rp), childPath(rp, "calibration"), 1024);
+    c.replay.detections = string(member(r, "detections", rp), childPath(rp, "detections"), 1024);
+    if (r.contains("format")) c.replay.format = string(r["format"], childPath(rp, "format"));
+    if (c.replay.format != "keypoint_rcnn" && c.replay.format != "motchallenge")
+      throw JsonError(childPath(rp, "format"), "must be \"keypoint_rcnn\" or \"motchallenge\"");
+    c.replay.min_score = numberOr(r, "min_score", rp, 0.5, -1e9, 1e9);
+    c.replay.fps = numberOr(r, "fps", rp, 7.0, 0.1, 1000.0);
+  } else if (j.contains("replay")) {
+    throw JsonError(childPath(path, "replay"), "only a replay camera has replay parameters");
+  }
   c.expected_rate_hz = numberOr(j, "rate_hz", path, 30.0, 0.1, 1000.0);
   if (c.source == "simulated") {
     const std::string sp = childPath(path, "simulated");

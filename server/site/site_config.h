@@ -14,14 +14,28 @@
 #include "inference/goal_set.h"
 #include "motion/agent.h"
 #include "sim/simulated_camera.h"
+#include "tracking/detection.h"
 
 namespace intent::server {
 
+// A camera replaying a recorded detection file through its calibration (PETS 2009 views).
+// Paths are relative to --data; the frames are filled by loadReplays(), not by parseSite().
+struct ReplayConfig {
+  std::string calibration;   // Tsai XML
+  std::string detections;    // detection file
+  std::string format = "keypoint_rcnn";  // "keypoint_rcnn" (mot3d JSON) | "motchallenge" (det.txt)
+  double min_score = 0.5;    // detections at or below are dropped
+  double fps = 7.0;          // the recording's frame rate; the replay loops
+  std::vector<tracking::DetectionFrame> frames;
+};
+
 struct CameraConfig {
   std::string id;
-  // "simulated": the demo's overhead camera model; "external": fed only by POST /v1/detections.
+  // "simulated": the demo's overhead camera model; "external": fed only by POST /v1/detections;
+  // "replay": a recorded detection file, looped.
   std::string source = "external";
   sim::SimulatedCameraParams simulated{};  // used when source == "simulated"
+  ReplayConfig replay{};                   // used when source == "replay"
   double expected_rate_hz = 30.0;          // what the camera should deliver
 };
 
@@ -66,6 +80,10 @@ struct SiteConfig {
 // Throws JsonError (path and reason) for anything the schema refuses or that makes no sense
 // (a goal off the floor, duplicate ids, inference faster than tracking, ...).
 SiteConfig parseSite(const nlohmann::json& document);
+// Reads every replay camera's calibration and detections (paths relative to data_dir) into
+// its frames. Throws data::DataFileError naming the file (and line) on a bad or missing file.
+void loadReplays(SiteConfig& site, const std::string& data_dir);
+
 // Goals in their API form: {"goals": [{"id", "name", "position", "radius"}]}; throws JsonError.
 std::vector<inference::Goal> parseGoals(const nlohmann::json& goals, const std::string& path,
                                         const inference::Region& floor);

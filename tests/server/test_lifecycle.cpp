@@ -2,6 +2,7 @@
 
 #include <signal.h>
 
+#include <cstdlib>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -101,6 +102,36 @@ TEST(Lifecycle, ExternalCameraGoesLiveWhenFedAndStaleWhenNot) {
   ASSERT_EQ(r.status, 202) << r.body;
   ASSERT_TRUE(waitUntil([&] { return door()["status"] == "live"; }, std::chrono::seconds(3)));
   EXPECT_EQ(door()["last_stamp"], 100.25);
+}
+
+}  // namespace
+}  // namespace intent::test
+
+namespace intent::test {
+namespace {
+
+TEST(Lifecycle, PetsSiteReplaysThreeViews) {
+  const char* data = std::getenv("INTENT_DATA_DIR");
+  if (!data || !std::ifstream(std::string(data) + "/pets09_s2l1/calibration_tsai/View_001.xml"))
+    GTEST_SKIP() << "PETS09-S2L1 is not in INTENT_DATA_DIR";
+  ServerProcess server({"--site", sourceDir() + "/server/sites/pets09_s2l1.json", "--data", data, "--port", "0"});
+  ASSERT_TRUE(waitUntil([&] { return !json::parse(get(server, "/v1/agents").body)["agents"].empty(); },
+                        std::chrono::seconds(6)));
+  const json cameras = json::parse(get(server, "/v1/cameras").body);
+  ASSERT_EQ(cameras["cameras"].size(), 3u);
+  for (const auto& c : cameras["cameras"]) {
+    EXPECT_EQ(c["source"], "replay");
+    EXPECT_EQ(c["status"], "live");
+  }
+}
+
+TEST(Lifecycle, MissingReplayFileIsRefused) {
+  std::string out, err;
+  EXPECT_EQ(runToCompletion({"--site", sourceDir() + "/server/sites/pets09_s2l1.json", "--data", "/nonexistent",
+                             "--port", "0"},
+                            out, err),
+            1);
+  EXPECT_NE(err.find("/nonexistent/pets09_s2l1/calibration_tsai/View_001.xml"), std::string::npos) << err;
 }
 
 }  // namespace
