@@ -11,6 +11,7 @@ import sys
 import time
 import urllib.error
 import urllib.request
+import warnings
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from mini_ws import MiniWs  # noqa: E402
@@ -21,6 +22,8 @@ except ImportError:
     print("SKIP: python3-jsonschema is not installed (scripts/setup.sh installs it)")
     sys.exit(77)
 
+# RefResolver is deprecated in newer jsonschema releases but is what Debian 12's 4.10 offers.
+warnings.filterwarnings("ignore", category=DeprecationWarning)
 intentd, source = sys.argv[1], sys.argv[2]
 schema_dir = os.path.join(source, "schemas")
 store = {}
