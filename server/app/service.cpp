@@ -3,6 +3,8 @@
 #include <boost/asio/ip/address.hpp>
 #include <boost/asio/post.hpp>
 
+#include <stdexcept>
+
 #include "data/json_file.h"
 #include "json/json_check.h"
 
@@ -31,8 +33,13 @@ Service::Service(ServiceOptions options, Log& log)
   api_ = std::make_unique<Api>(*runner_, metrics_, options_.token);
   context_ = std::make_unique<HttpContext>(HttpContext{*api_, hub_, metrics_, log_, *runner_, HttpLimits{}});
 
-  const auto address = boost::asio::ip::make_address(options_.bind);
-  listener_ = std::make_shared<Listener>(io_, boost::asio::ip::tcp::endpoint(address, options_.port), *context_);
+  try {
+    const auto address = boost::asio::ip::make_address(options_.bind);
+    listener_ = std::make_shared<Listener>(io_, boost::asio::ip::tcp::endpoint(address, options_.port), *context_);
+  } catch (const boost::system::system_error& e) {
+    throw std::runtime_error("cannot listen on " + options_.bind + ":" + std::to_string(options_.port) + ": " +
+                             e.code().message());
+  }
   // Installed before anyone can learn the URL: a signal sent right after it is printed is
   // queued for run(), not the default (killing) action.
   if (options_.handle_signals) {

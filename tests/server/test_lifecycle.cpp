@@ -136,3 +136,18 @@ TEST(Lifecycle, MissingReplayFileIsRefused) {
 
 }  // namespace
 }  // namespace intent::test
+
+namespace intent::test {
+namespace {
+
+TEST(Lifecycle, UnusableAddressIsRefusedNamingIt) {
+  std::string out, err;
+  EXPECT_EQ(runToCompletion({"--bind", "999.1.1.1", "--port", "0"}, out, err), 1);
+  EXPECT_NE(err.find("cannot listen on 999.1.1.1:0"), std::string::npos) << err;
+  ServerProcess first({"--port", "0"});
+  EXPECT_EQ(runToCompletion({"--port", std::to_string(first.port())}, out, err), 1);
+  EXPECT_NE(err.find("cannot listen on 127.0.0.1:" + std::to_string(first.port())), std::string::npos) << err;
+}
+
+}  // namespace
+}  // namespace intent::test
