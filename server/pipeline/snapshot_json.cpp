@@ -67,6 +67,7 @@ json camerasJson(const Snapshot& s) {
 }
 
 json streamJson(const Snapshot& s) {
+  // Keep in step with serialise(), which builds the same message without rebuilding its parts.
   json msg = agentsJson(s);
   msg["type"] = "tick";
   msg["tracks"] = tracksJson(s)["tracks"];
@@ -98,9 +99,15 @@ json agentDetailJson(const Snapshot& s, const std::string& id) {
 }
 
 void serialise(Snapshot& s) {
-  s.agents_json = std::make_shared<const std::string>(agentsJson(s).dump());
-  s.tracks_json = std::make_shared<const std::string>(tracksJson(s).dump());
-  s.stream_document = streamJson(s);
+  // Each document is built once: the stream message reuses the agents and tracks trees.
+  json agents = agentsJson(s);
+  json tracks = tracksJson(s);
+  s.agents_json = std::make_shared<const std::string>(agents.dump());
+  s.tracks_json = std::make_shared<const std::string>(tracks.dump());
+  agents["type"] = "tick";
+  agents["tracks"] = std::move(tracks["tracks"]);
+  agents["cameras"] = camerasJson(s)["cameras"];
+  s.stream_document = std::move(agents);
   s.stream_json = std::make_shared<const std::string>(s.stream_document.dump());
 }
 

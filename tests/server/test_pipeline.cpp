@@ -124,3 +124,21 @@ TEST(Pipeline, PostedDetectionsAreBoundedAndNewGoalsRestartInference) {
 
 }  // namespace
 }  // namespace intent::server
+
+namespace intent::server {
+namespace {
+
+TEST(Snapshot, SerialisedOnceMatchesTheDocuments) {
+  Pipeline p(parseSite(demoSiteDocument()));
+  SnapshotPtr s;
+  for (int i = 0; i < 60; ++i)
+    if (auto n = p.tick()) s = n;
+  ASSERT_TRUE(s);
+  EXPECT_EQ(nlohmann::json::parse(*s->agents_json), agentsJson(*s));
+  EXPECT_EQ(nlohmann::json::parse(*s->tracks_json), tracksJson(*s));
+  EXPECT_EQ(nlohmann::json::parse(*s->stream_json), streamJson(*s));
+  EXPECT_EQ(s->stream_document, streamJson(*s));
+}
+
+}  // namespace
+}  // namespace intent::server
