@@ -13,7 +13,7 @@ namespace intent::server {
 SiteConfig loadSite(const ServiceOptions& options) {
   if (!options.site_file) return parseSite(demoSiteDocument());
   SiteConfig site = parseSite(data::readJsonFile(*options.site_file));
-  loadReplays(site, options.data_dir);
+  loadSiteData(site, options.data_dir);
   return site;
 }
 

@@ -180,7 +180,7 @@ Reply Api::postDetections(const ApiRequest& req) const {
   const auto doc = parseBody(req.body, error);
   if (!doc) return error;
   try {
-    onlyMembers(*doc, {"camera", "stamp", "points"}, "");
+    onlyMembers(*doc, {"camera", "stamp", "points", "boxes"}, "");
     const std::string camera = string(member(*doc, "camera", ""), "/camera", 64);
     const auto& cams = runner_.site().cameras;
     std::size_t index = cams.size();
@@ -190,14 +190,36 @@ Reply Api::postDetections(const ApiRequest& req) const {
     PostedDetections d;
     d.camera = index;
     d.stamp_s = finiteNumber(member(*doc, "stamp", ""), "/stamp", 0.0, 1e12);
-    const json& points = requireArray(member(*doc, "points", ""), "/points", 0, kMaxPointsPerPost);
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      const Point2 p = point(points[i], childPath("/points", i));
-      // Bounded so that nothing downstream can overflow: no site is 10 km across.
-      if (std::abs(p.x) > 1e4 || std::abs(p.y) > 1e4)
-        throw JsonError(childPath("/points", i), "coordinates must be within 10 km of the origin");
-      d.points_m.push_back({p.x, p.y});
+    if (!doc->contains("points") && !doc->contains("boxes")) throw JsonError("/points", "is required (or boxes)");
+    if (doc->contains("points")) {
+      const json& points = requireArray((*doc)["points"], "/points", 0, kMaxPointsPerPost);
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        const Point2 p = point(points[i], childPath("/points", i));
+        // Bounded so that nothing downstream can overflow: no site is 10 km across.
+        if (std::abs(p.x) > 1e4 || std::abs(p.y) > 1e4)
+          throw JsonError(childPath("/points", i), "coordinates must be within 10 km of the origin");
+        d.points_m.push_back({p.x, p.y});
+      }
     }
+    if (doc->contains("boxes")) {
+      // Image boxes [left, top, width, height] (pixels): the bottom centre is the foot point,
+      // taken to the ground through the camera's calibration.
+      const auto& model = cams[index].model;
+      if (!model) throw JsonError("/boxes", "camera '" + camera + "' has no calibration: send ground points");
+      const json& boxes = requireArray((*doc)["boxes"], "/boxes", 0, kMaxPointsPerPost);
+      for (std::size_t i = 0; i < boxes.size(); ++i) {
+        const std::string bp = childPath("/boxes", i);
+        if (!boxes[i].is_array() || boxes[i].size() != 4) throw JsonError(bp, "must be [left, top, width, height]");
+        double v[4];
+        for (std::size_t k = 0; k < 4; ++k) v[k] = finiteNumber(boxes[i][k], childPath(bp, k), -1e5, 1e5);
+        if (!(v[2] > 0.0 && v[3] > 0.0)) throw JsonError(bp, "width and height must be positive");
+        const auto foot = model->imageToGround({v[0] + 0.5 * v[2], v[1] + v[3]});
+        if (!foot || std::abs(foot->x) > 1e4 || std::abs(foot->y) > 1e4)
+          throw JsonError(bp, "the box's foot point does not meet the ground within 10 km");
+        d.points_m.push_back(*foot);
+      }
+    }
+    if (d.points_m.size() > kMaxPointsPerPost) throw JsonError("", "at most " + std::to_string(kMaxPointsPerPost) + " detections per post");
     const std::size_t n = d.points_m.size();
     if (!runner_.post(std::move(d))) {
       metrics_.detections_rejected.fetch_add(1);

@@ -6,12 +6,15 @@
 
 namespace intent::server {
 
-void loadReplays(SiteConfig& site, const std::string& data_dir) {
+void loadSiteData(SiteConfig& site, const std::string& data_dir) {
   const std::filesystem::path root(data_dir);
   for (std::size_t i = 0; i < site.cameras.size(); ++i) {
-    ReplayConfig& r = site.cameras[i].replay;
-    if (site.cameras[i].source != "replay") continue;
-    const auto camera = data::readTsaiCamera((root / r.calibration).string());
+    CameraConfig& c = site.cameras[i];
+    if (!c.calibration.empty()) c.model = data::readTsaiCamera((root / c.calibration).string());
+    ReplayConfig& r = c.replay;
+    if (c.source != "replay") continue;
+    std::shared_ptr<const vision::Camera> camera = data::readTsaiCamera((root / r.calibration).string());
+    c.model = camera;
     data::DetectionSourceParams params;
     params.camera = static_cast<int>(i);
     params.min_score = r.min_score;

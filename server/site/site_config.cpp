@@ -23,7 +23,7 @@ bool inside(const inference::Region& r, Vec2 p) {
 }
 
 CameraConfig camera(const json& j, const std::string& path, std::size_t index, const inference::Region& floor) {
-  onlyMembers(j, {"id", "source", "rate_hz", "simulated", "replay"}, path);
+  onlyMembers(j, {"id", "source", "rate_hz", "simulated", "replay", "calibration"}, path);
   CameraConfig c;
   c.id = string(member(j, "id", path), childPath(path, "id"), 64);
   c.source = string(member(j, "source", path), childPath(path, "source"));
@@ -42,6 +42,11 @@ CameraConfig camera(const json& j, const std::string& path, std::size_t index, c
     c.replay.fps = numberOr(r, "fps", rp, 7.0, 0.1, 1000.0);
   } else if (j.contains("replay")) {
     throw JsonError(childPath(path, "replay"), "only a replay camera has replay parameters");
+  }
+  if (j.contains("calibration")) {
+    if (c.source != "external")
+      throw JsonError(childPath(path, "calibration"), "only an external camera has a calibration here (a replay camera's is in replay)");
+    c.calibration = string(j["calibration"], childPath(path, "calibration"), 1024);
   }
   c.expected_rate_hz = numberOr(j, "rate_hz", path, 30.0, 0.1, 1000.0);
   if (c.source == "simulated") {

@@ -4,6 +4,7 @@
 // built-in demo; every refusal names the JSON path and the reason (JsonError).
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -15,11 +16,12 @@
 #include "motion/agent.h"
 #include "sim/simulated_camera.h"
 #include "tracking/detection.h"
+#include "vision/camera.h"
 
 namespace intent::server {
 
 // A camera replaying a recorded detection file through its calibration (PETS 2009 views).
-// Paths are relative to --data; the frames are filled by loadReplays(), not by parseSite().
+// Paths are relative to --data; the frames are filled by loadSiteData(), not by parseSite().
 struct ReplayConfig {
   std::string calibration;   // Tsai XML
   std::string detections;    // detection file
@@ -36,6 +38,11 @@ struct CameraConfig {
   std::string source = "external";
   sim::SimulatedCameraParams simulated{};  // used when source == "simulated"
   ReplayConfig replay{};                   // used when source == "replay"
+  // Optional for an external camera: a Tsai calibration (path relative to --data) that lets
+  // POST /v1/detections send image boxes instead of ground points. A replay camera's own
+  // calibration serves the same purpose. Loaded by loadSiteData().
+  std::string calibration;
+  std::shared_ptr<const vision::Camera> model;  // immutable once loaded: safe to share between threads
   double expected_rate_hz = 30.0;          // what the camera should deliver
 };
 
@@ -80,9 +87,9 @@ struct SiteConfig {
 // Throws JsonError (path and reason) for anything the schema refuses or that makes no sense
 // (a goal off the floor, duplicate ids, inference faster than tracking, ...).
 SiteConfig parseSite(const nlohmann::json& document);
-// Reads every replay camera's calibration and detections (paths relative to data_dir) into
-// its frames. Throws data::DataFileError naming the file (and line) on a bad or missing file.
-void loadReplays(SiteConfig& site, const std::string& data_dir);
+// Reads every camera's calibration and every replay camera's detections (paths relative to
+// data_dir). Throws data::DataFileError naming the file (and line) on a bad or missing file.
+void loadSiteData(SiteConfig& site, const std::string& data_dir);
 
 // Goals in their API form: {"goals": [{"id", "name", "position", "radius"}]}; throws JsonError.
 std::vector<inference::Goal> parseGoals(const nlohmann::json& goals, const std::string& path,

@@ -150,6 +150,11 @@ TEST_F(Api, EveryErrorCodeHasAJsonBody) {
   const auto huge = send(*server_, "POST", "/v1/detections",
                          R"({"camera":"cam-west","stamp":1,"points":[[1e300,0]]})", kToken);
   EXPECT_EQ(json::parse(huge.body)["path"], "/points/0");
+  const auto boxes = send(*server_, "POST", "/v1/detections",
+                          R"({"camera":"cam-west","stamp":1,"boxes":[[10,10,20,40]]})", kToken);
+  EXPECT_EQ(json::parse(boxes.body)["path"], "/boxes") << boxes.body;  // no calibration
+  const auto neither = send(*server_, "POST", "/v1/detections", R"({"camera":"cam-west","stamp":1})", kToken);
+  EXPECT_EQ(json::parse(neither.body)["path"], "/points") << neither.body;
   const auto nan = send(*server_, "POST", "/v1/detections", R"({"camera":"cam-west","stamp":NaN,"points":[]})", kToken);
   expectError(nan, 400);
 
