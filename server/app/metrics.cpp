@@ -4,6 +4,18 @@
 
 namespace intent::server {
 
+void LatencyHistogram::write(std::ostream& out, const char* name) const {
+  std::uint64_t cumulative = 0;
+  for (std::size_t i = 0; i < kBucketsMs.size(); ++i) {
+    cumulative += counts_[i].load();
+    out << name << "_bucket{le=\"" << kBucketsMs[i] << "\"} " << cumulative << '\n';
+  }
+  cumulative += counts_[kBucketsMs.size()].load();
+  out << name << "_bucket{le=\"+Inf\"} " << cumulative << '\n'
+      << name << "_sum " << static_cast<double>(sum_us_.load()) / 1000.0 << '\n'
+      << name << "_count " << cumulative << '\n';
+}
+
 std::string prometheusText(const ServerMetrics& m, const Snapshot* s) {
   std::ostringstream out;
   out << "# HELP intent_http_responses_total HTTP responses by status code (code 0: any other).\n"
@@ -24,7 +36,10 @@ std::string prometheusText(const ServerMetrics& m, const Snapshot* s) {
       << "intent_detections_posted_total " << m.detections_posted.load() << '\n'
       << "# HELP intent_detections_rejected_total Detection frames refused because the queue was full.\n"
          "# TYPE intent_detections_rejected_total counter\n"
-      << "intent_detections_rejected_total " << m.detections_rejected.load() << '\n';
+      << "intent_detections_rejected_total " << m.detections_rejected.load() << '\n'
+      << "# HELP intent_stream_latency_ms From a tick taking its camera frames to its stream message written, per client.\n"
+         "# TYPE intent_stream_latency_ms histogram\n";
+  m.stream_latency.write(out, "intent_stream_latency_ms");
   if (!s) return out.str();
   out << "# HELP intent_pipeline_tick Inference ticks since start.\n# TYPE intent_pipeline_tick counter\n"
       << "intent_pipeline_tick " << s->tick << '\n'

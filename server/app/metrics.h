@@ -5,11 +5,31 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <ostream>
 #include <string>
 
 #include "pipeline/snapshot.h"
 
 namespace intent::server {
+
+// A Prometheus histogram of durations in milliseconds, lock-free.
+class LatencyHistogram {
+ public:
+  static constexpr std::array<double, 11> kBucketsMs = {0.5, 1, 2, 5, 10, 20, 50, 100, 250, 500, 1000};
+
+  void add(double ms) {
+    std::size_t i = 0;
+    while (i < kBucketsMs.size() && ms > kBucketsMs[i]) ++i;
+    counts_[i].fetch_add(1, std::memory_order_relaxed);  // i == size: only +Inf
+    // Microseconds as an integer: atomic<double> has no fetch_add before C++20's library support.
+    sum_us_.fetch_add(static_cast<std::uint64_t>(ms * 1000.0), std::memory_order_relaxed);
+  }
+  void write(std::ostream& out, const char* name) const;
+
+ private:
+  std::array<std::atomic<std::uint64_t>, kBucketsMs.size() + 1> counts_{};
+  std::atomic<std::uint64_t> sum_us_{0};
+};
 
 struct ServerMetrics {
   // Responses by status code; codes outside this table count as "other".
@@ -21,6 +41,8 @@ struct ServerMetrics {
   std::atomic<std::uint64_t> stream_messages_replaced{0};  // a newer snapshot took the pending slot
   std::atomic<std::uint64_t> detections_posted{0};
   std::atomic<std::uint64_t> detections_rejected{0};
+  // From the tick taking its camera frames to a stream message's write completing.
+  LatencyHistogram stream_latency;
 
   void countResponse(int code) {
     std::size_t i = 0;

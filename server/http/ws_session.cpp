@@ -107,6 +107,7 @@ void WsSession::writeNext() {
   if (writing_ || !open_) return;
   if (!control_.empty()) {
     in_flight_ = control_.front();
+    in_flight_inputs_.reset();
     control_.pop_front();
   } else if (pending_) {
     SnapshotPtr s = std::move(pending_);
@@ -120,6 +121,7 @@ void WsSession::writeNext() {
     if (s->tick == last_tick_) return;
     last_tick_ = s->tick;
     last_sent_ = now;
+    in_flight_inputs_ = s->inputs_taken;
     in_flight_ = subscription_.filters()
                      ? std::make_shared<const std::string>(filtered(s->stream_document, subscription_).dump())
                      : s->stream_json;
@@ -134,12 +136,15 @@ void WsSession::writeNext() {
 
 void WsSession::onWrite(const beast::error_code& ec) {
   writing_ = false;
-  in_flight_.reset();
+  in_flight_.reset();  // in_flight_inputs_ stays until the next write: read below
   if (ec) {
     open_ = false;
     return;
   }
   metrics_.stream_messages_sent.fetch_add(1);
+  if (in_flight_inputs_)
+    metrics_.stream_latency.add(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - *in_flight_inputs_).count());
   writeNext();
 }
 

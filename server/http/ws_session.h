@@ -9,6 +9,7 @@
 #include <chrono>
 #include <deque>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <boost/asio/ip/tcp.hpp>
@@ -49,6 +50,7 @@ class WsSession final : public StreamClient, public std::enable_shared_from_this
   SnapshotPtr pending_;                                 // the one waiting snapshot
   std::deque<std::shared_ptr<const std::string>> control_;  // replies to subscriptions, bounded
   std::shared_ptr<const std::string> in_flight_;
+  std::optional<std::chrono::steady_clock::time_point> in_flight_inputs_;  // a snapshot's, not a control message's
   bool writing_ = false;
   bool open_ = false;
   bool counted_ = false;

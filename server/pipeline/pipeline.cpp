@@ -100,6 +100,7 @@ SnapshotPtr Pipeline::tick() {
   const double stamp = time();
 
   auto t0 = Clock::now();
+  inputs_taken_ = t0;
   std::vector<Vec2> people;
   if (world_) {
     world_->step();
@@ -213,6 +214,7 @@ void Pipeline::runInference(double stamp) {
 SnapshotPtr Pipeline::buildSnapshot(double stamp) {
   auto s = std::make_shared<Snapshot>();
   s->tick = ++inference_ticks_;
+  s->inputs_taken = inputs_taken_;
   s->stamp_s = stamp;
   s->goals = site_.goals;
 

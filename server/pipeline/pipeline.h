@@ -12,6 +12,7 @@
 //
 // Deterministic for a given site (seeded) and sequence of posted detections.
 
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <deque>
@@ -89,6 +90,7 @@ class Pipeline {
   std::uint64_t inference_ticks_ = 0;
   std::uint64_t ticks_per_inference_ = 3;
   std::uint64_t goal_samples_ = 0, goal_hits_ = 0;
+  std::chrono::steady_clock::time_point inputs_taken_{};  // of the current tick
   LatencyWindow detections_ms_, local_ms_, fusion_ms_, inference_ms_, prediction_ms_, snapshot_ms_;
 };
 

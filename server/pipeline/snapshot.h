@@ -4,6 +4,7 @@
 // The JSON bodies that every client asks for are serialised once, here, when the pipeline
 // builds the snapshot: serving GET /v1/agents is a pointer copy and a socket write.
 
+#include <chrono>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -72,6 +73,9 @@ struct HistoryEntry {
 
 struct Snapshot {
   std::uint64_t tick = 0;              // inference ticks since start
+  // When this tick took its camera frames (server clock): the start of the "detection entered
+  // the pipeline -> stream message written" latency.
+  std::chrono::steady_clock::time_point inputs_taken{};
   double stamp_s = 0.0;                // site time, s
   std::vector<inference::Goal> goals;
   std::vector<AgentView> agents;

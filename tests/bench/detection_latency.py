@@ -3,6 +3,10 @@
 WS /v1/stream message whose cameras[] shows that frame's stamp: HTTP parsing, the hop to the
 pipeline thread, the wait for the next tracking and inference ticks, snapshot, WebSocket write.
 
+Also prints the server's own histogram intent_stream_latency_ms: from the tick taking its
+camera frames to the stream message written (the pipeline's work plus the WebSocket write,
+without the wait for the tick), as bucket bounds.
+
 usage: detection_latency.py [INTENTD] [SAMPLES]   (run from the repository root)
 """
 import json
@@ -45,6 +49,17 @@ try:
             if door["last_stamp"] == stamp:
                 latencies.append((time.perf_counter() - t0) * 1000.0)
                 break
+    with urllib.request.urlopen(url + "/metrics", timeout=5) as r:
+        metrics = r.read().decode()
+    buckets = []
+    for line in metrics.splitlines():
+        if line.startswith("intent_stream_latency_ms_bucket"):
+            le = line.split('le="')[1].split('"')[0]
+            buckets.append((float("inf") if le == "+Inf" else float(le), int(line.split()[-1])))
+    total = buckets[-1][1]
+    bound = lambda q: next(le for le, n in buckets if n >= q * total)
+    print(f"server: tick input -> stream message written, {total} messages: p50 <= {bound(0.5)} ms, "
+          f"p99 <= {bound(0.99)} ms")
     latencies.sort()
     pick = lambda q: latencies[min(len(latencies) - 1, int(q * len(latencies)))]
     print(f"detection -> WebSocket, {samples} samples: p50 {pick(0.5):.1f} ms, p90 {pick(0.9):.1f} ms, "

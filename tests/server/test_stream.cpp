@@ -144,7 +144,10 @@ TEST(Stream, TwentyFourClientsAllReceive) {
     });
   for (auto& t : threads) t.join();
   EXPECT_EQ(complete.load(), 24);
-  EXPECT_NE(get(server, "/metrics").body.find("intent_stream_messages_sent_total"), std::string::npos);
+  const std::string metrics = get(server, "/metrics").body;
+  EXPECT_NE(metrics.find("intent_stream_messages_sent_total"), std::string::npos);
+  EXPECT_NE(metrics.find("intent_stream_latency_ms_bucket{le=\"+Inf\"}"), std::string::npos);
+  EXPECT_EQ(metrics.find("intent_stream_latency_ms_count 0\n"), std::string::npos);
 }
 
 TEST(Stream, UpgradeElsewhereIs404) {
