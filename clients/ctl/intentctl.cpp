@@ -72,7 +72,8 @@ void printAgent(const json& a) {
               a["position"][1].get<double>(), a["velocity"][0].get<double>(), a["velocity"][1].get<double>(),
               a["most_likely_goal"].get<int>(), a.value("expected_time_to_goal_s", 0.0));
   std::printf("%-10s", "stamp");
-  for (const auto& id : a["history"]["goal_ids"]) std::printf(" %8s", ("goal " + std::to_string(id.get<int>())).c_str());
+  for (const auto& id : a["history"]["goal_ids"])
+    std::printf(" %8s", ("goal " + std::to_string(id.get<int>())).c_str());
   std::printf("\n");
   for (const auto& h : a["history"]["entries"]) {
     std::printf("%-10s", fixed(h["stamp"].get<double>(), 1).c_str());
@@ -93,7 +94,8 @@ void printCameras(const json& body) {
   for (const auto& c : body["cameras"])
     std::printf("%-14s %-10s %-6s %8.1f %12s %10d\n", c["id"].get<std::string>().c_str(),
                 c["source"].get<std::string>().c_str(), c["status"].get<std::string>().c_str(),
-                c["rate_hz"].get<double>(), c["last_stamp"].is_null() ? "-" : fixed(c["last_stamp"].get<double>(), 2).c_str(),
+                c["rate_hz"].get<double>(),
+                c["last_stamp"].is_null() ? "-" : fixed(c["last_stamp"].get<double>(), 2).c_str(),
                 c["last_detections"].get<int>());
 }
 
@@ -128,17 +130,22 @@ int watch(const intent::client::Endpoint& endpoint, bool as_json, std::optional<
       const auto before = goal_of.find(id);
       if (before != goal_of.end() && before->second == goal) continue;
       if (as_json) {
-        std::cout << json{{"stamp", m["stamp"]}, {"event", before == goal_of.end() ? "appeared" : "goal"}, {"agent", a}}.dump() << "\n";
+        std::cout << json{{"stamp", m["stamp"]}, {"event", before == goal_of.end() ? "appeared" : "goal"}, {"agent", a}}
+                         .dump()
+                  << "\n";
       } else {
         std::printf("t=%s %s %s %s goal %d (p=%.2f) at (%.2f, %.2f)\n", stamp.c_str(), id.c_str(),
-                    a["kind"].get<std::string>().c_str(), before == goal_of.end() ? "appeared, heading to" : "now heading to",
-                    goal, probabilityOf(a, goal), a["position"][0].get<double>(), a["position"][1].get<double>());
+                    a["kind"].get<std::string>().c_str(),
+                    before == goal_of.end() ? "appeared, heading to" : "now heading to", goal, probabilityOf(a, goal),
+                    a["position"][0].get<double>(), a["position"][1].get<double>());
       }
     }
     for (const auto& [id, goal] : goal_of) {
       if (now.contains(id)) continue;
-      if (as_json) std::cout << json{{"stamp", m["stamp"]}, {"event", "left"}, {"id", id}}.dump() << "\n";
-      else std::printf("t=%s %s left\n", stamp.c_str(), id.c_str());
+      if (as_json)
+        std::cout << json{{"stamp", m["stamp"]}, {"event", "left"}, {"id", id}}.dump() << "\n";
+      else
+        std::printf("t=%s %s left\n", stamp.c_str(), id.c_str());
     }
     std::fflush(stdout);
     std::cout.flush();
@@ -184,11 +191,16 @@ int main(int argc, char** argv) {
     const auto endpoint = intent::client::parseUrl(url);
     if (command == "watch") return watch(endpoint, as_json, duration_s);
     std::string target;
-    if (command == "agents") target = "/v1/agents";
-    else if (command == "agent") target = "/v1/agents/" + id;
-    else if (command == "goals") target = "/v1/goals";
-    else if (command == "cameras") target = "/v1/cameras";
-    else return usage("unknown command '" + command + "'");
+    if (command == "agents")
+      target = "/v1/agents";
+    else if (command == "agent")
+      target = "/v1/agents/" + id;
+    else if (command == "goals")
+      target = "/v1/goals";
+    else if (command == "cameras")
+      target = "/v1/cameras";
+    else
+      return usage("unknown command '" + command + "'");
     intent::client::HttpRequest request;
     request.target = target;
     const auto r = intent::client::fetch(endpoint, request);
@@ -198,10 +210,14 @@ int main(int argc, char** argv) {
       std::cout << body.dump(2) << "\n";
       return 0;
     }
-    if (command == "agents") printAgents(body);
-    else if (command == "agent") printAgent(body);
-    else if (command == "goals") printGoals(body);
-    else printCameras(body);
+    if (command == "agents")
+      printAgents(body);
+    else if (command == "agent")
+      printAgent(body);
+    else if (command == "goals")
+      printGoals(body);
+    else
+      printCameras(body);
   } catch (const std::invalid_argument& e) {
     return usage(e.what());
   } catch (const std::exception& e) {

@@ -18,31 +18,31 @@ namespace intent::sim {
 struct DemoWorldParams {
   std::size_t people = 6;
   std::size_t robots = 1;
-  double time_step_s = 1.0 / 30.0;     // one camera frame
+  double time_step_s = 1.0 / 30.0;  // one camera frame
   double person_radius_m = 0.25;
-  double person_min_speed_mps = 0.9;   // each person's preferred speed is drawn in [min, max]
+  double person_min_speed_mps = 0.9;  // each person's preferred speed is drawn in [min, max]
   double person_max_speed_mps = 1.4;
   double robot_radius_m = 0.3;
   double robot_speed_mps = 0.6;
   // An agent within this share of its goal's radius has arrived and picks its next goal (the
   // goal region is where inference considers a goal reached, so arriving well inside it).
   double arrival_fraction = 0.5;
-  std::uint64_t seed = 1;               // the only source of randomness
+  std::uint64_t seed = 1;  // the only source of randomness
 };
 
 struct WorldBody {
-  std::size_t index = 0;   // stable for the world's lifetime
+  std::size_t index = 0;  // stable for the world's lifetime
   bool robot = false;
-  Vec2 position;           // m
-  Vec2 velocity;           // m/s
-  std::size_t goal = 0;    // index into the world's goals, where it is heading now
+  Vec2 position;         // m
+  Vec2 velocity;         // m/s
+  std::size_t goal = 0;  // index into the world's goals, where it is heading now
 };
 
 class DemoWorld {
  public:
   // Throws std::invalid_argument for fewer than two goals, an empty floor or bad parameters.
-  DemoWorld(inference::Region floor, std::vector<inference::Goal> goals,
-            std::vector<motion::WallSegment> walls, const DemoWorldParams& params = {});
+  DemoWorld(inference::Region floor, std::vector<inference::Goal> goals, std::vector<motion::WallSegment> walls,
+            const DemoWorldParams& params = {});
 
   void step();
   double time() const { return sim_.time(); }

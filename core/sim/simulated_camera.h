@@ -19,13 +19,13 @@
 namespace intent::sim {
 
 struct SimulatedCameraParams {
-  int camera = 0;                          // written into every Detection
-  Vec2 foot_m;                             // the point on the ground below the camera
+  int camera = 0;  // written into every Detection
+  Vec2 foot_m;     // the point on the ground below the camera
   double height_m = 3.0;
-  inference::Region field_of_view;         // the ground the image covers, m
-  double noise_std_m = 0.08;               // foot-point noise per axis
-  double miss_probability = 0.05;          // per visible person and frame
-  double false_positives_per_frame = 0.05; // mean of a Poisson count, uniform over the view
+  inference::Region field_of_view;          // the ground the image covers, m
+  double noise_std_m = 0.08;                // foot-point noise per axis
+  double miss_probability = 0.05;           // per visible person and frame
+  double false_positives_per_frame = 0.05;  // mean of a Poisson count, uniform over the view
   double person_height_m = 1.7;
   double occlusion_width_m = 0.3;
   std::uint64_t seed = 1;

@@ -15,7 +15,10 @@ void Log::write(LogLevel level, std::string_view message) {
   gmtime_r(&seconds, &utc);
   char stamp[32];
   std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%S", &utc);
-  const char* name = level == LogLevel::kDebug ? "DEBUG" : level == LogLevel::kInfo ? "INFO " : level == LogLevel::kWarn ? "WARN " : "ERROR";
+  const char* name = level == LogLevel::kDebug  ? "DEBUG"
+                     : level == LogLevel::kInfo ? "INFO "
+                     : level == LogLevel::kWarn ? "WARN "
+                                                : "ERROR";
   std::lock_guard lock(mutex_);
   std::fprintf(stderr, "%s.%03dZ %s %.*s\n", stamp, static_cast<int>(ms), name, static_cast<int>(message.size()),
                message.data());

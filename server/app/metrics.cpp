@@ -26,7 +26,8 @@ std::string prometheusText(const ServerMetrics& m, const Snapshot* s) {
       << "intent_http_connections " << m.http_connections.load() << '\n'
       << "# HELP intent_stream_clients Connected WebSocket /v1/stream clients.\n# TYPE intent_stream_clients gauge\n"
       << "intent_stream_clients " << m.stream_clients.load() << '\n'
-      << "# HELP intent_stream_messages_sent_total Stream messages written.\n# TYPE intent_stream_messages_sent_total counter\n"
+      << "# HELP intent_stream_messages_sent_total Stream messages written.\n# TYPE intent_stream_messages_sent_total "
+         "counter\n"
       << "intent_stream_messages_sent_total " << m.stream_messages_sent.load() << '\n'
       << "# HELP intent_stream_messages_replaced_total Snapshots a slow client skipped (newer one replaced it).\n"
          "# TYPE intent_stream_messages_replaced_total counter\n"
@@ -37,7 +38,8 @@ std::string prometheusText(const ServerMetrics& m, const Snapshot* s) {
       << "# HELP intent_detections_rejected_total Detection frames refused because the queue was full.\n"
          "# TYPE intent_detections_rejected_total counter\n"
       << "intent_detections_rejected_total " << m.detections_rejected.load() << '\n'
-      << "# HELP intent_stream_latency_ms From a tick taking its camera frames to its stream message written, per client.\n"
+      << "# HELP intent_stream_latency_ms From a tick taking its camera frames to its stream message written, per "
+         "client.\n"
          "# TYPE intent_stream_latency_ms histogram\n";
   m.stream_latency.write(out, "intent_stream_latency_ms");
   if (!s) return out.str();
@@ -61,10 +63,12 @@ std::string prometheusText(const ServerMetrics& m, const Snapshot* s) {
       << "intent_tracks " << s->tracks.size() << '\n'
       << "# HELP intent_camera_live 1 when the camera delivered data recently.\n# TYPE intent_camera_live gauge\n";
   for (const auto& c : s->cameras) out << "intent_camera_live{camera=\"" << c.id << "\"} " << (c.live ? 1 : 0) << '\n';
-  out << "# HELP intent_camera_rate_hz Frames per second over the last two seconds.\n# TYPE intent_camera_rate_hz gauge\n";
+  out << "# HELP intent_camera_rate_hz Frames per second over the last two seconds.\n# TYPE intent_camera_rate_hz "
+         "gauge\n";
   for (const auto& c : s->cameras) out << "intent_camera_rate_hz{camera=\"" << c.id << "\"} " << c.rate_hz << '\n';
   if (s->accuracy.available) {
-    out << "# HELP intent_demo_goal_accuracy Share of tracked simulated people whose most likely goal is their true goal.\n"
+    out << "# HELP intent_demo_goal_accuracy Share of tracked simulated people whose most likely goal is their true "
+           "goal.\n"
            "# TYPE intent_demo_goal_accuracy gauge\n"
         << "intent_demo_goal_accuracy{window=\"now\"} " << s->accuracy.goal_accuracy << '\n'
         << "intent_demo_goal_accuracy{window=\"cumulative\"} " << s->accuracy.goal_accuracy_cumulative << '\n'

@@ -18,11 +18,7 @@ SiteConfig loadSite(const ServiceOptions& options) {
 }
 
 Service::Service(ServiceOptions options, Log& log)
-    : options_(std::move(options)),
-      log_(log),
-      hub_(options_.max_stream_clients),
-      signals_(io_),
-      duration_timer_(io_) {
+    : options_(std::move(options)), log_(log), hub_(options_.max_stream_clients), signals_(io_), duration_timer_(io_) {
   SiteConfig site = loadSite(options_);
   log_.info("site '" + site.name + "': " + std::to_string(site.cameras.size()) + " cameras, " +
             std::to_string(site.goals.size()) + " goals, " + std::to_string(site.robots.size()) + " robots" +

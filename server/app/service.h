@@ -26,15 +26,15 @@
 namespace intent::server {
 
 struct ServiceOptions {
-  std::optional<std::string> site_file;   // nullopt: the built-in demo site
+  std::optional<std::string> site_file;  // nullopt: the built-in demo site
   std::string data_dir = "../shared/data";
-  std::string bind = "127.0.0.1";         // loopback unless asked otherwise
-  unsigned short port = 8080;              // 0: an ephemeral port
-  std::optional<double> duration_s;        // run this long, then stop cleanly
-  std::string token;                       // bearer token for state changes; empty: none allowed
+  std::string bind = "127.0.0.1";    // loopback unless asked otherwise
+  unsigned short port = 8080;        // 0: an ephemeral port
+  std::optional<double> duration_s;  // run this long, then stop cleanly
+  std::string token;                 // bearer token for state changes; empty: none allowed
   unsigned http_threads = 2;
   std::size_t max_stream_clients = 256;
-  bool handle_signals = true;              // SIGINT/SIGTERM stop the service
+  bool handle_signals = true;  // SIGINT/SIGTERM stop the service
 };
 
 // Loads and checks a site file; throws JsonError (with the JSON path) or DataFileError.

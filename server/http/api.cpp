@@ -104,7 +104,8 @@ Reply Api::handle(const ApiRequest& req) const {
   if (path == "/metrics")
     return only_get([&] {
       const auto s = runner_.latest();
-      return Reply{200, "text/plain; version=0.0.4", std::make_shared<const std::string>(prometheusText(metrics_, s.get())), {}};
+      return Reply{
+          200, "text/plain; version=0.0.4", std::make_shared<const std::string>(prometheusText(metrics_, s.get())), {}};
     });
   if (path == "/openapi.json") return only_get([&] { return Reply{200, "application/json", openapi_json_, {}}; });
   if (path == "/v1/stream") return errorReply(426, "WS /v1/stream needs a WebSocket upgrade");
@@ -219,7 +220,8 @@ Reply Api::postDetections(const ApiRequest& req) const {
         d.points_m.push_back(*foot);
       }
     }
-    if (d.points_m.size() > kMaxPointsPerPost) throw JsonError("", "at most " + std::to_string(kMaxPointsPerPost) + " detections per post");
+    if (d.points_m.size() > kMaxPointsPerPost)
+      throw JsonError("", "at most " + std::to_string(kMaxPointsPerPost) + " detections per post");
     const std::size_t n = d.points_m.size();
     if (!runner_.post(std::move(d))) {
       metrics_.detections_rejected.fetch_add(1);

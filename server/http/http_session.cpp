@@ -31,8 +31,8 @@ void HttpSession::doRead() {
 }
 
 void HttpSession::onRead(const beast::error_code& ec) {
-  if (ec == http::error::end_of_stream || ec == boost::asio::error::operation_aborted ||
-      ec == beast::error::timeout || ec == boost::asio::error::connection_reset || ec == boost::asio::error::eof) {
+  if (ec == http::error::end_of_stream || ec == boost::asio::error::operation_aborted || ec == beast::error::timeout ||
+      ec == boost::asio::error::connection_reset || ec == boost::asio::error::eof) {
     beast::error_code ignored;
     stream_.socket().shutdown(boost::asio::ip::tcp::socket::shutdown_send, ignored);
     return;
@@ -70,8 +70,7 @@ void HttpSession::onRead(const beast::error_code& ec) {
   };
   ApiRequest api_request{std::string_view(request.method_string().data(), request.method_string().size()),
                          std::string_view(request.target().data(), request.target().size()),
-                         header(http::field::authorization), header(http::field::content_type),
-                         request.body()};
+                         header(http::field::authorization), header(http::field::content_type), request.body()};
   Reply reply;
   try {
     reply = context_.api.handle(api_request);
@@ -79,9 +78,12 @@ void HttpSession::onRead(const beast::error_code& ec) {
     context_.log.error(std::string("request failed: ") + e.what());
     reply = errorReply(500, "internal error");
   }
-  if (reply.status >= 500) context_.log.error("answered " + std::to_string(reply.status) + " to " + std::string(api_request.method) + " " + std::string(api_request.target));
+  if (reply.status >= 500)
+    context_.log.error("answered " + std::to_string(reply.status) + " to " + std::string(api_request.method) + " " +
+                       std::string(api_request.target));
   else if (context_.log.enabled(LogLevel::kDebug))
-    context_.log.debug(std::string(api_request.method) + " " + std::string(api_request.target) + " -> " + std::to_string(reply.status));
+    context_.log.debug(std::string(api_request.method) + " " + std::string(api_request.target) + " -> " +
+                       std::to_string(reply.status));
   send(std::move(reply), request.keep_alive(), request.method() == http::verb::head);
 }
 
@@ -89,8 +91,8 @@ void HttpSession::send(Reply reply, bool keep_alive, bool head) {
   context_.metrics.countResponse(reply.status);
   reply_ = std::move(reply);
   if (!reply_.body) reply_.body = std::make_shared<const std::string>();
-  auto res = std::make_shared<http::response<http::span_body<const char>>>(
-      static_cast<http::status>(reply_.status), version_);
+  auto res =
+      std::make_shared<http::response<http::span_body<const char>>>(static_cast<http::status>(reply_.status), version_);
   res->set(http::field::server, "intentd");
   res->set(http::field::content_type, reply_.content_type);
   res->set(http::field::cache_control, "no-store");

@@ -20,7 +20,7 @@
 namespace intent::server {
 
 struct HttpLimits {
-  std::size_t body_bytes = 64 * 1024;     // larger bodies get 413
+  std::size_t body_bytes = 64 * 1024;  // larger bodies get 413
   std::size_t header_bytes = 8 * 1024;
   std::chrono::seconds idle_timeout{30};  // a connection with no request for this long is closed
   std::int64_t max_connections = 1024;    // more are closed at once (each costs buffers)

@@ -6,8 +6,9 @@ namespace intent::server {
 
 namespace {
 
-constexpr const char* kAgentFields[] = {"kind", "position", "velocity", "covariance", "goals",
-                                        "most_likely_goal", "expected_time_to_goal_s", "predicted_path"};
+constexpr const char* kAgentFields[] = {
+    "kind",          "position", "velocity", "covariance", "goals", "most_likely_goal", "expected_time_to_goal_s",
+    "predicted_path"};
 
 }  // namespace
 

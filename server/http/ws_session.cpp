@@ -31,7 +31,8 @@ void WsSession::start(beast::http::request<beast::http::string_body> request, Sn
   ws_.auto_fragment(false);  // one frame per message: clients reassemble nothing
   beast::get_lowest_layer(ws_).expires_never();
   beast::error_code ignored;
-  beast::get_lowest_layer(ws_).socket().set_option(boost::asio::socket_base::send_buffer_size(kSendBufferBytes), ignored);
+  beast::get_lowest_layer(ws_).socket().set_option(boost::asio::socket_base::send_buffer_size(kSendBufferBytes),
+                                                   ignored);
   ws_.async_accept(request, [self = shared_from_this()](const beast::error_code& ec) { self->onAccept(ec); });
 }
 
@@ -115,8 +116,7 @@ void WsSession::writeNext() {
     const auto now = std::chrono::steady_clock::now();
     // A client's rate: skip ticks until 1/rate has (almost) passed; 5 % slack keeps a 5 Hz
     // subscriber on every second tick of a 10 Hz pipeline instead of every third.
-    if (subscription_.rate_hz > 0.0 &&
-        now - last_sent_ < std::chrono::duration<double>(0.95 / subscription_.rate_hz))
+    if (subscription_.rate_hz > 0.0 && now - last_sent_ < std::chrono::duration<double>(0.95 / subscription_.rate_hz))
       return;
     if (s->tick == last_tick_) return;
     last_tick_ = s->tick;

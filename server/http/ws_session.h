@@ -47,7 +47,7 @@ class WsSession final : public StreamClient, public std::enable_shared_from_this
   ServerMetrics& metrics_;
   Log& log_;
   boost::beast::flat_buffer in_;
-  SnapshotPtr pending_;                                 // the one waiting snapshot
+  SnapshotPtr pending_;                                     // the one waiting snapshot
   std::deque<std::shared_ptr<const std::string>> control_;  // replies to subscriptions, bounded
   std::shared_ptr<const std::string> in_flight_;
   std::optional<std::chrono::steady_clock::time_point> in_flight_inputs_;  // a snapshot's, not a control message's

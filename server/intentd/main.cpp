@@ -62,7 +62,8 @@ int main(int argc, char** argv) {
       const double n = std::strtod(v, &end);
       if (end == v || *end != '\0' || !(n >= 0.0)) return usage(arg + " needs a non-negative number, got '" + v + "'");
       if (arg == "--port") {
-        if (n > 65535 || n != static_cast<double>(static_cast<int>(n))) return usage("--port must be an integer 0..65535");
+        if (n > 65535 || n != static_cast<double>(static_cast<int>(n)))
+          return usage("--port must be an integer 0..65535");
         options.port = static_cast<unsigned short>(n);
       } else if (arg == "--threads") {
         if (n < 1 || n > 64) return usage("--threads must be 1..64");
@@ -73,11 +74,16 @@ int main(int argc, char** argv) {
     } else if (arg == "--log-level") {
       const char* v = value();
       const std::string l = v ? v : "";
-      if (l == "debug") level = intent::server::LogLevel::kDebug;
-      else if (l == "info") level = intent::server::LogLevel::kInfo;
-      else if (l == "warn") level = intent::server::LogLevel::kWarn;
-      else if (l == "error") level = intent::server::LogLevel::kError;
-      else return usage("--log-level must be debug, info, warn or error");
+      if (l == "debug")
+        level = intent::server::LogLevel::kDebug;
+      else if (l == "info")
+        level = intent::server::LogLevel::kInfo;
+      else if (l == "warn")
+        level = intent::server::LogLevel::kWarn;
+      else if (l == "error")
+        level = intent::server::LogLevel::kError;
+      else
+        return usage("--log-level must be debug, info, warn or error");
     } else {
       return usage("unknown argument '" + arg + "'");
     }

@@ -18,9 +18,12 @@ std::string describe(double v) {
 std::string childPath(const std::string& path, const std::string& key) {
   std::string escaped;
   for (char c : key) {
-    if (c == '~') escaped += "~0";
-    else if (c == '/') escaped += "~1";
-    else escaped += c;
+    if (c == '~')
+      escaped += "~0";
+    else if (c == '/')
+      escaped += "~1";
+    else
+      escaped += c;
   }
   return path + "/" + escaped;
 }
@@ -80,7 +83,8 @@ long long integer(const nlohmann::json& j, const std::string& path, long long mi
     throw JsonError(path, "must be at most " + std::to_string(max));
   const long long v = j.get<long long>();
   if (v < min || v > max)
-    throw JsonError(path, "must be in [" + std::to_string(min) + ", " + std::to_string(max) + "], got " + std::to_string(v));
+    throw JsonError(path,
+                    "must be in [" + std::to_string(min) + ", " + std::to_string(max) + "], got " + std::to_string(v));
   return v;
 }
 

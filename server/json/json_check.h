@@ -14,7 +14,7 @@ class JsonError : public std::runtime_error {
  public:
   JsonError(std::string path, const std::string& reason)
       : std::runtime_error(path.empty() ? reason : path + ": " + reason), path_(std::move(path)), reason_(reason) {}
-  const std::string& path() const { return path_; }      // JSON Pointer, "" for the whole document
+  const std::string& path() const { return path_; }  // JSON Pointer, "" for the whole document
   const std::string& reason() const { return reason_; }
 
  private:

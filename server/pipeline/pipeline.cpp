@@ -123,7 +123,8 @@ SnapshotPtr Pipeline::tick() {
       // The recording loops; a frame is fed once, when site time reaches it.
       const double fps = site_.cameras[c].replay.fps;
       const std::size_t n = cam.replay->size();
-      const auto index = static_cast<std::size_t>(std::floor(stamp * fps + 1e-9)) % n;  // k / fps * fps may round to just below k
+      const auto index =
+          static_cast<std::size_t>(std::floor(stamp * fps + 1e-9)) % n;  // k / fps * fps may round to just below k
       if (cam.replay_frame != index) {
         cam.replay_frame = index;
         const auto& frame = (*cam.replay)[index];
@@ -258,7 +259,8 @@ SnapshotPtr Pipeline::buildSnapshot(double stamp) {
   for (const auto& [id, h] : history_) s->history[id] = {h.begin(), h.end()};
 
   for (const auto& t : tracks_)
-    s->tracks.push_back({t.id, t.position_m, t.velocity_mps, {t.covariance_xx, t.covariance_xy, t.covariance_yy}, t.age_s});
+    s->tracks.push_back(
+        {t.id, t.position_m, t.velocity_mps, {t.covariance_xx, t.covariance_xy, t.covariance_yy}, t.age_s});
 
   for (std::size_t c = 0; c < cameras_.size(); ++c) {
     const CameraState& cam = cameras_[c];
@@ -322,7 +324,8 @@ void Pipeline::measureAccuracy(Snapshot& s) {
   goal_samples_ += acc.matched_people;
   goal_hits_ += hits;
   acc.goal_samples = goal_samples_;
-  acc.goal_accuracy_cumulative = goal_samples_ ? static_cast<double>(goal_hits_) / static_cast<double>(goal_samples_) : 0.0;
+  acc.goal_accuracy_cumulative =
+      goal_samples_ ? static_cast<double>(goal_hits_) / static_cast<double>(goal_samples_) : 0.0;
 }
 
 }  // namespace intent::server

@@ -35,9 +35,9 @@
 namespace intent::server {
 
 struct PostedDetections {
-  std::size_t camera = 0;       // index into the site's cameras
-  double stamp_s = 0.0;         // as the source gave it (reported, not used for ordering)
-  std::vector<Vec2> points_m;   // ground points
+  std::size_t camera = 0;      // index into the site's cameras
+  double stamp_s = 0.0;        // as the source gave it (reported, not used for ordering)
+  std::vector<Vec2> points_m;  // ground points
 };
 
 class Pipeline {
@@ -62,13 +62,13 @@ class Pipeline {
   struct CameraState {
     std::optional<sim::SimulatedCamera> simulated;
     const std::vector<tracking::DetectionFrame>* replay = nullptr;  // into site_, when replaying
-    std::optional<std::size_t> replay_frame;                         // the last frame fed
+    std::optional<std::size_t> replay_frame;                        // the last frame fed
     tracking::LocalTracker tracker;
-    std::vector<tracking::Detection> pending;   // posted since the last tick
-    bool posted = false;                        // a post (maybe of no points) since the last tick
+    std::vector<tracking::Detection> pending;  // posted since the last tick
+    bool posted = false;                       // a post (maybe of no points) since the last tick
     std::optional<double> last_source_stamp_s;
-    std::optional<double> last_data_s;          // site time of the last frame with data
-    std::deque<double> frames_s;                // site times of recent frames, for the rate
+    std::optional<double> last_data_s;  // site time of the last frame with data
+    std::deque<double> frames_s;        // site times of recent frames, for the rate
     std::size_t last_detections = 0;
   };
 
@@ -82,7 +82,7 @@ class Pipeline {
   std::vector<CameraState> cameras_;
   tracking::GlobalFusion fusion_;
   std::unique_ptr<inference::GoalInference> inference_;
-  std::vector<tracking::TrackEstimate> tracks_;    // the last fusion's output
+  std::vector<tracking::TrackEstimate> tracks_;  // the last fusion's output
   std::vector<inference::PredictedPath> paths_;
   std::map<std::uint64_t, std::string> agent_ids_;  // inference id -> API id, last inference tick
   std::map<std::string, std::deque<HistoryEntry>> history_;

@@ -21,14 +21,14 @@
 namespace intent::server {
 
 struct AgentView {
-  std::string id;              // "p<track>" for a tracked person, the configured id for a robot
+  std::string id;  // "p<track>" for a tracked person, the configured id for a robot
   bool robot = false;
-  Vec2 position, velocity;     // m, m/s
+  Vec2 position, velocity;            // m, m/s
   inference::Covariance2 covariance;  // position, m^2
   std::vector<double> posterior;      // over Snapshot::goals, sums to 1
   int most_likely_goal = 0;           // goal id
   double expected_time_to_goal_s = 0.0;
-  std::vector<Vec2> predicted_path;   // m, every prediction step
+  std::vector<Vec2> predicted_path;  // m, every prediction step
 };
 
 struct TrackView {
@@ -40,18 +40,18 @@ struct TrackView {
 
 struct CameraView {
   std::string id;
-  std::string source;          // "simulated" | "external"
+  std::string source;  // "simulated" | "external"
   bool live = false;
-  double rate_hz = 0.0;        // measured over the last two seconds of site time
+  double rate_hz = 0.0;                // measured over the last two seconds of site time
   std::optional<double> last_stamp_s;  // the last frame's stamp (as the source gave it)
   std::size_t last_detections = 0;
 };
 
 struct StageLatency {
-  std::string stage;           // "detections", "local_tracking", "fusion", "inference", "prediction", "snapshot"
+  std::string stage;  // "detections", "local_tracking", "fusion", "inference", "prediction", "snapshot"
   double last_ms = 0.0;
-  double mean_ms = 0.0;        // over the last 100 runs
-  double max_ms = 0.0;         // over the last 100 runs
+  double mean_ms = 0.0;  // over the last 100 runs
+  double max_ms = 0.0;   // over the last 100 runs
   std::uint64_t runs = 0;
 };
 
@@ -59,10 +59,10 @@ struct StageLatency {
 struct Accuracy {
   bool available = false;
   std::size_t truth_people = 0;
-  std::size_t matched_people = 0;          // tracked within 0.75 m of a true person now
-  double mean_position_error_m = 0.0;      // over matched people now
-  double goal_accuracy = 0.0;              // matched people whose most likely goal is their true goal, now
-  double goal_accuracy_cumulative = 0.0;   // the same over every inference tick so far
+  std::size_t matched_people = 0;         // tracked within 0.75 m of a true person now
+  double mean_position_error_m = 0.0;     // over matched people now
+  double goal_accuracy = 0.0;             // matched people whose most likely goal is their true goal, now
+  double goal_accuracy_cumulative = 0.0;  // the same over every inference tick so far
   std::uint64_t goal_samples = 0;
 };
 
@@ -72,11 +72,11 @@ struct HistoryEntry {
 };
 
 struct Snapshot {
-  std::uint64_t tick = 0;              // inference ticks since start
+  std::uint64_t tick = 0;  // inference ticks since start
   // When this tick took its camera frames (server clock): the start of the "detection entered
   // the pipeline -> stream message written" latency.
   std::chrono::steady_clock::time_point inputs_taken{};
-  double stamp_s = 0.0;                // site time, s
+  double stamp_s = 0.0;  // site time, s
   std::vector<inference::Goal> goals;
   std::vector<AgentView> agents;
   std::vector<TrackView> tracks;
@@ -86,10 +86,10 @@ struct Snapshot {
   std::map<std::string, std::vector<HistoryEntry>> history;  // per agent id, oldest first
 
   // Serialised once per tick.
-  std::shared_ptr<const std::string> agents_json;   // GET /v1/agents
-  std::shared_ptr<const std::string> tracks_json;   // GET /v1/tracks
-  std::shared_ptr<const std::string> stream_json;   // one WS /v1/stream message, unfiltered
-  nlohmann::json stream_document;                   // the same, for filtered subscriptions
+  std::shared_ptr<const std::string> agents_json;  // GET /v1/agents
+  std::shared_ptr<const std::string> tracks_json;  // GET /v1/tracks
+  std::shared_ptr<const std::string> stream_json;  // one WS /v1/stream message, unfiltered
+  nlohmann::json stream_document;                  // the same, for filtered subscriptions
 };
 
 using SnapshotPtr = std::shared_ptr<const Snapshot>;

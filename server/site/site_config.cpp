@@ -45,15 +45,18 @@ CameraConfig camera(const json& j, const std::string& path, std::size_t index, c
   }
   if (j.contains("calibration")) {
     if (c.source != "external")
-      throw JsonError(childPath(path, "calibration"), "only an external camera has a calibration here (a replay camera's is in replay)");
+      throw JsonError(childPath(path, "calibration"),
+                      "only an external camera has a calibration here (a replay camera's is in replay)");
     c.calibration = string(j["calibration"], childPath(path, "calibration"), 1024);
   }
   c.expected_rate_hz = numberOr(j, "rate_hz", path, 30.0, 0.1, 1000.0);
   if (c.source == "simulated") {
     const std::string sp = childPath(path, "simulated");
     const json& s = member(j, "simulated", path);
-    onlyMembers(s, {"foot", "height_m", "field_of_view", "noise_std_m", "miss_probability",
-                    "false_positives_per_frame", "occlusion_width_m"}, sp);
+    onlyMembers(s,
+                {"foot", "height_m", "field_of_view", "noise_std_m", "miss_probability", "false_positives_per_frame",
+                 "occlusion_width_m"},
+                sp);
     auto& p = c.simulated;
     p.camera = static_cast<int>(index);
     const Point2 foot = point(member(s, "foot", sp), childPath(sp, "foot"));
@@ -98,12 +101,14 @@ std::vector<inference::Goal> parseGoals(const json& goals, const std::string& pa
 json goalsJson(const std::vector<inference::Goal>& goals) {
   json list = json::array();
   for (const auto& g : goals)
-    list.push_back({{"id", g.id}, {"name", g.name}, {"position", {g.position.x, g.position.y}}, {"radius", g.radius_m}});
+    list.push_back(
+        {{"id", g.id}, {"name", g.name}, {"position", {g.position.x, g.position.y}}, {"radius", g.radius_m}});
   return {{"goals", list}};
 }
 
 SiteConfig parseSite(const json& doc) {
-  onlyMembers(doc, {"$schema", "name", "floor", "walls", "goals", "cameras", "robots", "simulation", "rates", "params"}, "");
+  onlyMembers(doc, {"$schema", "name", "floor", "walls", "goals", "cameras", "robots", "simulation", "rates", "params"},
+              "");
   SiteConfig site;
   site.document = doc;
   site.name = string(member(doc, "name", ""), "/name", 64);
@@ -154,8 +159,10 @@ SiteConfig parseSite(const json& doc) {
   if (doc.contains("simulation")) {
     const json& s = doc["simulation"];
     onlyMembers(s, {"people", "seed"}, "/simulation");
-    if (s.contains("people")) site.simulation.people = static_cast<std::size_t>(integer(s["people"], "/simulation/people", 0, 200));
-    if (s.contains("seed")) site.simulation.seed = static_cast<std::uint64_t>(integer(s["seed"], "/simulation/seed", 0, 1LL << 62));
+    if (s.contains("people"))
+      site.simulation.people = static_cast<std::size_t>(integer(s["people"], "/simulation/people", 0, 200));
+    if (s.contains("seed"))
+      site.simulation.seed = static_cast<std::uint64_t>(integer(s["seed"], "/simulation/seed", 0, 1LL << 62));
   }
   if (!site.simulation.enabled && !site.robots.empty())
     throw JsonError("/robots", "robots are simulated: a site with robots needs a simulated camera");
@@ -172,8 +179,10 @@ SiteConfig parseSite(const json& doc) {
   }
   if (doc.contains("params")) {
     const json& p = doc["params"];
-    onlyMembers(p, {"goal_switch_rate_per_s", "prediction_horizon_s", "prediction_step_s", "camera_stale_after_s",
-                    "history_length"}, "/params");
+    onlyMembers(p,
+                {"goal_switch_rate_per_s", "prediction_horizon_s", "prediction_step_s", "camera_stale_after_s",
+                 "history_length"},
+                "/params");
     auto& a = site.params;
     a.goal_switch_rate_per_s = numberOr(p, "goal_switch_rate_per_s", "/params", 0.1, 0.0, 100.0);
     a.prediction_horizon_s = numberOr(p, "prediction_horizon_s", "/params", 4.0, 0.0, 30.0);

@@ -23,11 +23,11 @@ namespace intent::server {
 // A camera replaying a recorded detection file through its calibration (PETS 2009 views).
 // Paths are relative to --data; the frames are filled by loadSiteData(), not by parseSite().
 struct ReplayConfig {
-  std::string calibration;   // Tsai XML
-  std::string detections;    // detection file
+  std::string calibration;               // Tsai XML
+  std::string detections;                // detection file
   std::string format = "keypoint_rcnn";  // "keypoint_rcnn" (mot3d JSON) | "motchallenge" (det.txt)
-  double min_score = 0.5;    // detections at or below are dropped
-  double fps = 7.0;          // the recording's frame rate; the replay loops
+  double min_score = 0.5;                // detections at or below are dropped
+  double fps = 7.0;                      // the recording's frame rate; the replay loops
   std::vector<tracking::DetectionFrame> frames;
 };
 
@@ -43,7 +43,7 @@ struct CameraConfig {
   // calibration serves the same purpose. Loaded by loadSiteData().
   std::string calibration;
   std::shared_ptr<const vision::Camera> model;  // immutable once loaded: safe to share between threads
-  double expected_rate_hz = 30.0;          // what the camera should deliver
+  double expected_rate_hz = 30.0;               // what the camera should deliver
 };
 
 struct RobotConfig {
@@ -53,7 +53,7 @@ struct RobotConfig {
 };
 
 struct SimulationConfig {
-  bool enabled = false;     // true when any camera is simulated: the site has simulated people
+  bool enabled = false;  // true when any camera is simulated: the site has simulated people
   std::size_t people = 6;
   std::uint64_t seed = 1;
 };

@@ -144,14 +144,15 @@ TEST_F(Api, EveryErrorCodeHasAJsonBody) {
   EXPECT_EQ(json::parse(unknown_member.body)["path"], "/extra");
   const auto not_object = send(*server_, "POST", "/v1/detections", "[1,2]", kToken);
   expectError(not_object, 400);
-  const auto camera = send(*server_, "POST", "/v1/detections", R"({"camera":"cam-nowhere","stamp":1,"points":[]})", kToken);
+  const auto camera =
+      send(*server_, "POST", "/v1/detections", R"({"camera":"cam-nowhere","stamp":1,"points":[]})", kToken);
   expectError(camera, 400);
   EXPECT_EQ(json::parse(camera.body)["path"], "/camera");
-  const auto huge = send(*server_, "POST", "/v1/detections",
-                         R"({"camera":"cam-west","stamp":1,"points":[[1e300,0]]})", kToken);
+  const auto huge =
+      send(*server_, "POST", "/v1/detections", R"({"camera":"cam-west","stamp":1,"points":[[1e300,0]]})", kToken);
   EXPECT_EQ(json::parse(huge.body)["path"], "/points/0");
-  const auto boxes = send(*server_, "POST", "/v1/detections",
-                          R"({"camera":"cam-west","stamp":1,"boxes":[[10,10,20,40]]})", kToken);
+  const auto boxes =
+      send(*server_, "POST", "/v1/detections", R"({"camera":"cam-west","stamp":1,"boxes":[[10,10,20,40]]})", kToken);
   EXPECT_EQ(json::parse(boxes.body)["path"], "/boxes") << boxes.body;  // no calibration
   const auto neither = send(*server_, "POST", "/v1/detections", R"({"camera":"cam-west","stamp":1})", kToken);
   EXPECT_EQ(json::parse(neither.body)["path"], "/points") << neither.body;

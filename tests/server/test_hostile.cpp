@@ -58,7 +58,8 @@ TEST_F(Hostile, GarbageBytesGet400) {
 }
 
 TEST_F(Hostile, HugeHeadersGet431) {
-  const std::string r = raw(*server_, "GET /v1/health HTTP/1.1\r\nHost: x\r\nX-Big: " + std::string(20000, 'a') + "\r\n\r\n");
+  const std::string r =
+      raw(*server_, "GET /v1/health HTTP/1.1\r\nHost: x\r\nX-Big: " + std::string(20000, 'a') + "\r\n\r\n");
   EXPECT_NE(r.find(" 431 "), std::string::npos) << r.substr(0, 200);
 }
 
@@ -79,16 +80,18 @@ TEST_F(Hostile, DeeplyNestedJsonIsRefusedNotFatal) {
 }
 
 TEST_F(Hostile, WrongTypesEverywhere) {
-  for (const char* body : {R"({"camera":3,"stamp":1,"points":[]})", R"({"camera":"cam-west","stamp":"1","points":[]})",
-                           R"({"camera":"cam-west","stamp":1,"points":{}})", R"({"camera":"cam-west","stamp":1,"points":[[1]]})",
-                           R"({"camera":"cam-west","stamp":-1,"points":[]})", R"({"camera":"cam-west","stamp":1e400,"points":[]})",
-                           "\"\xff\xfe\"", "null", "true", "1"}) {
+  for (const char* body :
+       {R"({"camera":3,"stamp":1,"points":[]})", R"({"camera":"cam-west","stamp":"1","points":[]})",
+        R"({"camera":"cam-west","stamp":1,"points":{}})", R"({"camera":"cam-west","stamp":1,"points":[[1]]})",
+        R"({"camera":"cam-west","stamp":-1,"points":[]})", R"({"camera":"cam-west","stamp":1e400,"points":[]})",
+        "\"\xff\xfe\"", "null", "true", "1"}) {
     const auto r = send(*server_, "POST", "/v1/detections", body, kToken);
     EXPECT_EQ(r.status, 400) << body << " -> " << r.body;
   }
-  for (const char* body : {R"({"goals":[]})", R"({"goals":[{"id":-1,"position":[1,1]}]})",
-                           R"({"goals":[{"id":1.5,"position":[1,1]}]})", R"({"goals":[{"id":99999999999999999999,"position":[1,1]}]})",
-                           R"({"goals":[{"id":1,"position":[1,1],"radius":0}]})", R"({"goals":"all"})"}) {
+  for (const char* body :
+       {R"({"goals":[]})", R"({"goals":[{"id":-1,"position":[1,1]}]})", R"({"goals":[{"id":1.5,"position":[1,1]}]})",
+        R"({"goals":[{"id":99999999999999999999,"position":[1,1]}]})",
+        R"({"goals":[{"id":1,"position":[1,1],"radius":0}]})", R"({"goals":"all"})"}) {
     const auto r = send(*server_, "PUT", "/v1/goals", body, kToken);
     EXPECT_EQ(r.status, 400) << body << " -> " << r.body;
   }

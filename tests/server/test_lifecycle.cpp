@@ -130,16 +130,18 @@ TEST(Lifecycle, ImageBoxesGoThroughTheCalibration) {
   if (!data || !std::ifstream(std::string(data) + "/pets09_s2l1/calibration_tsai/View_001.xml"))
     GTEST_SKIP() << "PETS09-S2L1 is not in INTENT_DATA_DIR";
   json site = json::parse(std::ifstream(sourceDir() + "/server/sites/pets09_s2l1.json"));
-  site["cameras"] = json::array({{{"id", "view-001"}, {"source", "external"},
-                                  {"calibration", "pets09_s2l1/calibration_tsai/View_001.xml"}}});
+  site["cameras"] = json::array(
+      {{{"id", "view-001"}, {"source", "external"}, {"calibration", "pets09_s2l1/calibration_tsai/View_001.xml"}}});
   char path[] = "/tmp/intent-site-XXXXXX";
   close(mkstemp(path));
   std::ofstream(path) << site.dump();
   ServerProcess server({"--site", path, "--data", data, "--port", "0"}, {{"INTENT_TOKEN", kToken}});
   // A person's box in the middle of the 768 x 576 image, and one whose foot is above the horizon.
-  const auto ok = send(server, "POST", "/v1/detections", R"({"camera":"view-001","stamp":1,"boxes":[[370,250,30,80]]})", kToken);
+  const auto ok =
+      send(server, "POST", "/v1/detections", R"({"camera":"view-001","stamp":1,"boxes":[[370,250,30,80]]})", kToken);
   EXPECT_EQ(ok.status, 202) << ok.body;
-  const auto sky = send(server, "POST", "/v1/detections", R"({"camera":"view-001","stamp":2,"boxes":[[370,-9000,30,10]]})", kToken);
+  const auto sky =
+      send(server, "POST", "/v1/detections", R"({"camera":"view-001","stamp":2,"boxes":[[370,-9000,30,10]]})", kToken);
   EXPECT_EQ(sky.status, 400) << sky.body;
   EXPECT_EQ(json::parse(sky.body)["path"], "/boxes/0");
   unlink(path);
@@ -147,9 +149,9 @@ TEST(Lifecycle, ImageBoxesGoThroughTheCalibration) {
 
 TEST(Lifecycle, MissingReplayFileIsRefused) {
   std::string out, err;
-  EXPECT_EQ(runToCompletion({"--site", sourceDir() + "/server/sites/pets09_s2l1.json", "--data", "/nonexistent",
-                             "--port", "0"},
-                            out, err),
+  EXPECT_EQ(runToCompletion(
+                {"--site", sourceDir() + "/server/sites/pets09_s2l1.json", "--data", "/nonexistent", "--port", "0"},
+                out, err),
             1);
   EXPECT_NE(err.find("/nonexistent/pets09_s2l1/calibration_tsai/View_001.xml"), std::string::npos) << err;
 }

@@ -66,10 +66,11 @@ TEST(JsonCheck, PointerEscapes) {
 
 TEST(Subscription, ParsesAndFilters) {
   const Subscription s = parseSubscription(json::parse(R"({"agents":["p1"],"fields":["position"],"rate_hz":2})"));
-  const json message = {{"type", "tick"},
-                        {"tracks", json::array()},
-                        {"agents", {{{"id", "p1"}, {"position", {1, 2}}, {"goals", json::array()}},
-                                    {{"id", "p2"}, {"position", {3, 4}}}}}};
+  const json message = {
+      {"type", "tick"},
+      {"tracks", json::array()},
+      {"agents",
+       {{{"id", "p1"}, {"position", {1, 2}}, {"goals", json::array()}}, {{"id", "p2"}, {"position", {3, 4}}}}}};
   const json f = filtered(message, s);
   ASSERT_EQ(f["agents"].size(), 1u);
   EXPECT_EQ(f["agents"][0], json({{"id", "p1"}, {"position", {1, 2}}}));
