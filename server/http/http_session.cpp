@@ -115,9 +115,20 @@ void HttpSession::onWrite(const beast::error_code& ec, bool close) {
   if (close) {
     beast::error_code ignored;
     stream_.socket().shutdown(boost::asio::ip::tcp::socket::shutdown_send, ignored);
+    drain();
     return;
   }
   doRead();
+}
+
+void HttpSession::drain() {
+  // Lingering close: a client still sending a body we refused (413) would get a reset, and could
+  // lose our answer with it, if we closed with its bytes unread. Discard them for up to a second.
+  stream_.expires_after(std::chrono::seconds(1));
+  stream_.async_read_some(boost::asio::buffer(discard_), [self = shared_from_this()](const beast::error_code& ec,
+                                                                                     std::size_t) {
+    if (!ec) self->drain();
+  });
 }
 
 }  // namespace intent::server

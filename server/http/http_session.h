@@ -5,6 +5,7 @@
 
 #include <utility>  // before Asio (Boost 1.74 + g++ 12, C++20)
 
+#include <array>
 #include <memory>
 #include <optional>
 
@@ -46,6 +47,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   void onRead(const boost::beast::error_code& ec);
   void send(Reply reply, bool keep_alive, bool head);
   void onWrite(const boost::beast::error_code& ec, bool close);
+  void drain();
 
   boost::beast::tcp_stream stream_;
   HttpContext& context_;
@@ -54,6 +56,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   unsigned version_ = 11;
   Reply reply_;  // alive until its write completes (the body may be a snapshot's string)
   std::shared_ptr<void> response_;
+  std::array<char, 4096> discard_{};
 };
 
 }  // namespace intent::server
