@@ -50,6 +50,7 @@ Pipeline::Pipeline(SiteConfig site) : site_(std::move(site)) {
       cameras_[c].replay = &site_.cameras[c].replay.frames;
   tracking::GlobalFusionParams fp;
   fp.seed = ++seed;
+  fp.clusters.q_m = site_.params.fusion_cluster_m;
   fusion_ = tracking::GlobalFusion(fp);
 
   if (site_.simulation.enabled) {

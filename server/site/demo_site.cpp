@@ -7,7 +7,11 @@ namespace intent::server {
 namespace {
 
 // The paper's lab: 8 x 6 m, three goals, two overhead cameras whose views overlap in the
-// middle third, six people and one robot. Keep in step with server/sites/demo.json (a test
+// middle third, six people and one robot. Fusion's cluster scale is 0.8 m rather than core's
+// 1.5 m: simulated views agree to within their 8 cm noise, and over 300 s of this site
+// (after the first 10) q 1.5 / 1.0 / 0.8 / 0.6 m hold 3.8 / 4.6 / 4.9 / 5.2 of the 6 people
+// with a cumulative goal accuracy of 0.68 / 0.71 / 0.71 / 0.69 (smaller q splits people into
+// more short-lived tracks). Keep in step with server/sites/demo.json (a test
 // checks that they are the same site).
 constexpr std::string_view kDemoSite = R"json({
   "name": "demo-lab",
@@ -30,7 +34,7 @@ constexpr std::string_view kDemoSite = R"json({
   "simulation": {"people": 6, "seed": 7},
   "rates": {"tracking_hz": 30, "inference_hz": 10},
   "params": {"goal_switch_rate_per_s": 0.1, "prediction_horizon_s": 4.0, "prediction_step_s": 0.2,
-             "camera_stale_after_s": 1.0, "history_length": 50}
+             "camera_stale_after_s": 1.0, "history_length": 50, "fusion_cluster_m": 0.8}
 })json";
 
 }  // namespace

@@ -181,13 +181,14 @@ SiteConfig parseSite(const json& doc) {
     const json& p = doc["params"];
     onlyMembers(p,
                 {"goal_switch_rate_per_s", "prediction_horizon_s", "prediction_step_s", "camera_stale_after_s",
-                 "history_length"},
+                 "history_length", "fusion_cluster_m"},
                 "/params");
     auto& a = site.params;
     a.goal_switch_rate_per_s = numberOr(p, "goal_switch_rate_per_s", "/params", 0.1, 0.0, 100.0);
     a.prediction_horizon_s = numberOr(p, "prediction_horizon_s", "/params", 4.0, 0.0, 30.0);
     a.prediction_step_s = numberOr(p, "prediction_step_s", "/params", 0.2, 0.02, 5.0);
     a.camera_stale_after_s = numberOr(p, "camera_stale_after_s", "/params", 1.0, 0.05, 60.0);
+    a.fusion_cluster_m = numberOr(p, "fusion_cluster_m", "/params", 1.5, 0.1, 10.0);
     if (p.contains("history_length"))
       a.history_length = static_cast<std::size_t>(integer(p["history_length"], "/params/history_length", 1, 1000));
   }

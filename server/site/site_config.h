@@ -69,6 +69,10 @@ struct AlgorithmConfig {
   double prediction_step_s = 0.2;
   double camera_stale_after_s = 1.0;  // a camera with no data for this long is "stale"
   std::size_t history_length = 50;    // posterior history kept per agent (inference ticks)
+  // Global fusion's cluster scale: views of one person from different cameras must fall within
+  // it, and people closer than half of it merge. 1.5 m is core's default, from PETS09's
+  // calibrated views (up to 1.45 m apart); simulated cameras agree to within their noise.
+  double fusion_cluster_m = 1.5;
 };
 
 struct SiteConfig {
