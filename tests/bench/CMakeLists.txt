@@ -5,3 +5,7 @@ target_link_libraries(intent-bench PRIVATE intent_core intent_runtime benchmark:
 # Built, never run as a timed test; a one-pass smoke run only checks it still starts.
 add_test(NAME bench.lists COMMAND $<TARGET_FILE:intent-bench> --benchmark_list_tests)
 set_tests_properties(bench.lists PROPERTIES LABELS bench PASS_REGULAR_EXPRESSION "BM_HrvoStep/")
+
+# Not a benchmark of ours: measures the machine's own preemptions (see docs/benchmarks.md).
+add_executable(intent-stall-probe stall_probe.cpp)
+target_link_libraries(intent-stall-probe PRIVATE Threads::Threads intent_warnings)

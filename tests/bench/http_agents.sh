@@ -19,6 +19,6 @@ agents=$(curl -s "$url/v1/agents" | python3 -c 'import json,sys; print(len(json.
 bytes=$(curl -s "$url/v1/agents" | wc -c)
 echo "site $site: $agents agents, GET /v1/agents is $bytes bytes"
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
-echo "wrk -t2 -c$connections -d${duration}s --latency $url/v1/agents"
-wrk -t2 -c"$connections" -d"${duration}s" --latency "$url/v1/agents"
+echo "wrk -t${WRK_THREADS:-2} -c$connections -d${duration}s --latency $url/v1/agents"
+wrk -t"${WRK_THREADS:-2}" -c"$connections" -d"${duration}s" --latency "$url/v1/agents"
 curl -s "$url/metrics" | grep -E '^intent_stage_latency_ms\{stage="(fusion|inference|snapshot)",stat="mean"\}'
