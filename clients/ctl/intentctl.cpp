@@ -99,7 +99,24 @@ void printCameras(const json& body) {
                 c["last_detections"].get<int>());
 }
 
+// Goal id -> name, for readable lines; a goal added later shows as its id.
+std::map<int, std::string> goalNames(const intent::client::Endpoint& endpoint) {
+  std::map<int, std::string> names;
+  intent::client::HttpRequest request;
+  request.target = "/v1/goals";
+  const auto r = intent::client::fetch(endpoint, request);
+  const json body = json::parse(r.body, nullptr, false);
+  if (r.status == 200 && body.is_object())
+    for (const auto& g : body["goals"]) names[g["id"].get<int>()] = g["name"].get<std::string>();
+  return names;
+}
+
 int watch(const intent::client::Endpoint& endpoint, bool as_json, std::optional<double> duration_s) {
+  const auto names = goalNames(endpoint);
+  const auto goalLabel = [&](int id) {
+    const auto it = names.find(id);
+    return it == names.end() ? "goal " + std::to_string(id) : it->second + " (" + std::to_string(id) + ")";
+  };
   intent::client::WsClient ws(endpoint);
   std::map<std::string, int> goal_of;  // agent -> most likely goal, as last printed
   const auto start = std::chrono::steady_clock::now();
@@ -134,10 +151,10 @@ int watch(const intent::client::Endpoint& endpoint, bool as_json, std::optional<
                          .dump()
                   << "\n";
       } else {
-        std::printf("t=%s %s %s %s goal %d (p=%.2f) at (%.2f, %.2f)\n", stamp.c_str(), id.c_str(),
+        std::printf("t=%s %s %s %s %s p=%.2f at (%.2f, %.2f)\n", stamp.c_str(), id.c_str(),
                     a["kind"].get<std::string>().c_str(),
-                    before == goal_of.end() ? "appeared, heading to" : "now heading to", goal, probabilityOf(a, goal),
-                    a["position"][0].get<double>(), a["position"][1].get<double>());
+                    before == goal_of.end() ? "appeared, heading to" : "now heading to", goalLabel(goal).c_str(),
+                    probabilityOf(a, goal), a["position"][0].get<double>(), a["position"][1].get<double>());
       }
     }
     for (const auto& [id, goal] : goal_of) {

@@ -19,7 +19,7 @@ sleep 1  # a few inference ticks
 "$intentctl" --url "$url" cameras | grep -q 'cam-west *simulated *live'
 # Captured first: grep -q closing the pipe early would fail the writer under pipefail.
 lines=$("$intentctl" --url "$url" watch --duration 1.5)
-grep -q 'appeared, heading to goal' <<<"$lines"
+grep -q 'appeared, heading to coffee (3)\|appeared, heading to door (1)\|appeared, heading to desk (2)' <<<"$lines"
 lines=$("$intentctl" --url "$url" watch --json --duration 1)
 head -1 <<<"$lines" | python3 -c 'import json,sys; assert json.loads(sys.stdin.readline())["event"] == "appeared"'
 set +e
