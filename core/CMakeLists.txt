@@ -28,6 +28,8 @@ add_library(intent_core
   tracking/global_fusion.cpp
   sim/scenarios.cpp
   sim/run_summary.cpp
+  sim/demo_world.cpp
+  sim/simulated_camera.cpp
 )
 target_include_directories(intent_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # OpenCV for image algorithms (MOG2, morphology, components, colour): no imgcodecs here, core

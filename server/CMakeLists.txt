@@ -13,3 +13,39 @@ target_include_directories(intent_data PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # calibrations (Rodrigues).
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs calib3d)
 target_link_libraries(intent_data PUBLIC intent_core opencv_core PRIVATE opencv_imgcodecs opencv_calib3d nlohmann_json::nlohmann_json intent_warnings)
+
+# The service: site configuration, the pipeline, the HTTP/WebSocket API. Boost.Beast and Asio
+# are header-only (Boost 1.74); they come in as SYSTEM headers so -Werror applies to our code only.
+find_package(Boost 1.74 REQUIRED)
+add_library(intent_server
+  json/json_check.cpp
+  site/site_config.cpp
+  site/demo_site.cpp
+  site/replay_loader.cpp
+  pipeline/pipeline.cpp
+  pipeline/snapshot_json.cpp
+  pipeline/pipeline_runner.cpp
+  app/log.cpp
+  app/metrics.cpp
+  app/service.cpp
+  http/api.cpp
+  http/openapi.cpp
+  http/stream_hub.cpp
+  http/subscription.cpp
+  http/ws_session.cpp
+  http/http_session.cpp
+  http/listener.cpp
+)
+target_include_directories(intent_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(intent_server SYSTEM PUBLIC ${Boost_INCLUDE_DIRS})
+target_link_libraries(intent_server PUBLIC intent_core intent_data nlohmann_json::nlohmann_json Threads::Threads
+                      PRIVATE intent_warnings)
+
+add_executable(intentd intentd/main.cpp)
+target_link_libraries(intentd PRIVATE intent_server intent_warnings)
+
+# Blocking HTTP/WebSocket client for intentctl and the integration tests.
+add_library(intent_client client/http_client.cpp)
+target_include_directories(intent_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(intent_client SYSTEM PUBLIC ${Boost_INCLUDE_DIRS})
+target_link_libraries(intent_client PUBLIC Threads::Threads PRIVATE intent_warnings)

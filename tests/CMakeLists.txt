@@ -10,6 +10,7 @@ add_executable(intent_core_tests
   core/motion/test_counterfactual.cpp
   core/motion/test_walls.cpp
   core/sim/test_scenarios.cpp
+  core/sim/test_demo_world.cpp
   core/inference/test_goal_set.cpp
   core/inference/test_motion_fit.cpp
   core/inference/test_goal_inference.cpp
@@ -76,4 +77,39 @@ if(NOT INTENT_CORE_TESTS_ONLY)
                        cli.eval_csv_trajectories_with_goals PROPERTIES LABELS cli)
 
   add_subdirectory(bench)
+endif()
+
+if(NOT INTENT_CORE_TESTS_ONLY)
+  find_package(nlohmann_json 3 REQUIRED)
+  # Integration tests: the real intentd as a child process on an ephemeral loopback port, real
+  # HTTP and WebSocket clients.
+  add_executable(intent_server_tests server/server_process.cpp server/test_api.cpp server/test_stream.cpp
+                 server/test_lifecycle.cpp server/test_hostile.cpp)
+  target_link_libraries(intent_server_tests PRIVATE intent_client nlohmann_json::nlohmann_json GTest::gtest_main
+                        intent_warnings)
+  target_compile_definitions(intent_server_tests PRIVATE INTENTD_PATH="$<TARGET_FILE:intentd>"
+                             INTENT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_dependencies(intent_server_tests intentd)
+  gtest_discover_tests(intent_server_tests DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS server TIMEOUT 60 ENVIRONMENT "INTENT_DATA_DIR=${INTENT_DATA_DIR}")
+
+  # The server's pieces in-process (site files, checks, pipeline determinism).
+  add_executable(intent_server_unit_tests server/test_pipeline.cpp)
+  target_link_libraries(intent_server_unit_tests PRIVATE intent_server GTest::gtest_main intent_warnings)
+  gtest_discover_tests(intent_server_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS server)
+endif()
+
+if(NOT INTENT_CORE_TESTS_ONLY)
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_FOUND)
+    add_test(NAME server.contract_schemas
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/server/contract_test.py
+                     $<TARGET_FILE:intentd> ${CMAKE_SOURCE_DIR})
+    set_tests_properties(server.contract_schemas PROPERTIES LABELS "server;contract" SKIP_RETURN_CODE 77 TIMEOUT 60)
+  endif()
+endif()
+
+if(NOT INTENT_CORE_TESTS_ONLY)
+  add_test(NAME cli.intentctl COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/intentctl.sh $<TARGET_FILE:intentd> $<TARGET_FILE:intentctl>)
+  set_tests_properties(cli.intentctl PROPERTIES LABELS "cli;server" TIMEOUT 60)
 endif()

@@ -1,0 +1,28 @@
+#include <filesystem>
+
+#include "data/calibration.h"
+#include "data/detections.h"
+#include "site/site_config.h"
+
+namespace intent::server {
+
+void loadSiteData(SiteConfig& site, const std::string& data_dir) {
+  const std::filesystem::path root(data_dir);
+  for (std::size_t i = 0; i < site.cameras.size(); ++i) {
+    CameraConfig& c = site.cameras[i];
+    if (!c.calibration.empty()) c.model = data::readTsaiCamera((root / c.calibration).string());
+    ReplayConfig& r = c.replay;
+    if (c.source != "replay") continue;
+    std::shared_ptr<const vision::Camera> camera = data::readTsaiCamera((root / r.calibration).string());
+    c.model = camera;
+    data::DetectionSourceParams params;
+    params.camera = static_cast<int>(i);
+    params.min_score = r.min_score;
+    params.seconds_per_frame = 1.0 / r.fps;
+    const std::string path = (root / r.detections).string();
+    r.frames = r.format == "motchallenge" ? data::readMotDetections(path, *camera, params)
+                                          : data::readKeypointDetections(path, *camera, params);
+  }
+}
+
+}  // namespace intent::server

@@ -1,0 +1,106 @@
+#pragma once
+// A site as intentd runs it: the floor, walls, goals, cameras and robots, the pipeline's rates
+// and the algorithms' parameters. Read from a JSON file (schemas/site.schema.json) or the
+// built-in demo; every refusal names the JSON path and the reason (JsonError).
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "inference/goal_set.h"
+#include "motion/agent.h"
+#include "sim/simulated_camera.h"
+#include "tracking/detection.h"
+#include "vision/camera.h"
+
+namespace intent::server {
+
+// A camera replaying a recorded detection file through its calibration (PETS 2009 views).
+// Paths are relative to --data; the frames are filled by loadSiteData(), not by parseSite().
+struct ReplayConfig {
+  std::string calibration;               // Tsai XML
+  std::string detections;                // detection file
+  std::string format = "keypoint_rcnn";  // "keypoint_rcnn" (mot3d JSON) | "motchallenge" (det.txt)
+  double min_score = 0.5;                // detections at or below are dropped
+  double fps = 7.0;                      // the recording's frame rate; the replay loops
+  std::vector<tracking::DetectionFrame> frames;
+};
+
+struct CameraConfig {
+  std::string id;
+  // "simulated": the demo's overhead camera model; "external": fed only by POST /v1/detections;
+  // "replay": a recorded detection file, looped.
+  std::string source = "external";
+  sim::SimulatedCameraParams simulated{};  // used when source == "simulated"
+  ReplayConfig replay{};                   // used when source == "replay"
+  // Optional for an external camera: a Tsai calibration (path relative to --data) that lets
+  // POST /v1/detections send image boxes instead of ground points. A replay camera's own
+  // calibration serves the same purpose. Loaded by loadSiteData().
+  std::string calibration;
+  std::shared_ptr<const vision::Camera> model;  // immutable once loaded: safe to share between threads
+  double expected_rate_hz = 30.0;               // what the camera should deliver
+};
+
+struct RobotConfig {
+  std::string id;
+  double radius_m = 0.3;
+  double speed_mps = 0.6;
+};
+
+struct SimulationConfig {
+  bool enabled = false;  // true when any camera is simulated: the site has simulated people
+  std::size_t people = 6;
+  std::uint64_t seed = 1;
+};
+
+struct RatesConfig {
+  double tracking_hz = 30.0;   // camera frames through local trackers and fusion
+  double inference_hz = 10.0;  // goal inference, predictions and one snapshot
+};
+
+struct AlgorithmConfig {
+  double goal_switch_rate_per_s = 0.1;
+  double prediction_horizon_s = 4.0;
+  double prediction_step_s = 0.2;
+  double camera_stale_after_s = 1.0;  // a camera with no data for this long is "stale"
+  std::size_t history_length = 50;    // posterior history kept per agent (inference ticks)
+  // Global fusion's gate, in standard deviations of the Mahalanobis distance between a camera's
+  // belief and a track (core's default 3): each view's uncertainty comes with its beliefs.
+  double fusion_gate_sigma = 3.0;
+};
+
+struct SiteConfig {
+  std::string name;
+  inference::Region floor;
+  std::vector<motion::WallSegment> walls;  // the floor's boundary is always a wall too
+  std::vector<inference::Goal> goals;
+  std::vector<CameraConfig> cameras;
+  std::vector<RobotConfig> robots;
+  SimulationConfig simulation;
+  RatesConfig rates;
+  AlgorithmConfig params;
+  nlohmann::json document;  // the file as given, for GET /v1/site
+};
+
+// Throws JsonError (path and reason) for anything the schema refuses or that makes no sense
+// (a goal off the floor, duplicate ids, inference faster than tracking, ...).
+SiteConfig parseSite(const nlohmann::json& document);
+// Reads every camera's calibration and every replay camera's detections (paths relative to
+// data_dir). Throws data::DataFileError naming the file (and line) on a bad or missing file.
+void loadSiteData(SiteConfig& site, const std::string& data_dir);
+
+// Goals in their API form: {"goals": [{"id", "name", "position", "radius"}]}; throws JsonError.
+std::vector<inference::Goal> parseGoals(const nlohmann::json& goals, const std::string& path,
+                                        const inference::Region& floor);
+nlohmann::json goalsJson(const std::vector<inference::Goal>& goals);
+
+// The built-in demo site (also shipped as server/sites/demo.json).
+nlohmann::json demoSiteDocument();
+std::string_view demoSiteText();
+
+}  // namespace intent::server
