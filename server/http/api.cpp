@@ -52,7 +52,9 @@ Reply methodNotAllowed(const char* allow) {
 
 Reply errorReply(int status, const std::string& message, const std::string* path) {
   json body = {{"error", message}, {"path", path ? json(*path) : json(nullptr)}};
-  return Reply::json(status, body.dump());
+  // Messages may quote what the client sent (an agent id from the URL): invalid UTF-8 there is
+  // replaced, not a reason to fail the answer.
+  return Reply::json(status, body.dump(-1, ' ', false, json::error_handler_t::replace));
 }
 
 Api::Api(PipelineRunner& runner, ServerMetrics& metrics, std::string token)

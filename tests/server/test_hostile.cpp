@@ -57,6 +57,11 @@ TEST_F(Hostile, GarbageBytesGet400) {
   raw(*server_, "GET /v1/agents HTTP/1.1\r\nHo");  // truncated, then closed
 }
 
+TEST_F(Hostile, InvalidUtf8InThePathIsA404) {
+  const std::string r = raw(*server_, "GET /v1/agents/\xc3\x28\xff HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n");
+  EXPECT_NE(r.find("HTTP/1.1 404"), std::string::npos) << r;
+}
+
 TEST_F(Hostile, HugeHeadersGet431) {
   const std::string r =
       raw(*server_, "GET /v1/health HTTP/1.1\r\nHost: x\r\nX-Big: " + std::string(20000, 'a') + "\r\n\r\n");
