@@ -102,3 +102,9 @@ if(NOT INTENT_CORE_TESTS_ONLY)
   add_test(NAME cli.intentctl COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/intentctl.sh $<TARGET_FILE:intentd> $<TARGET_FILE:intentctl>)
   set_tests_properties(cli.intentctl PROPERTIES LABELS "cli;server" TIMEOUT 60)
 endif()
+
+if(NOT INTENT_CORE_TESTS_ONLY AND Python3_FOUND)
+  add_test(NAME server.fuzz_requests
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/server/fuzz_requests.py $<TARGET_FILE:intentd> 5)
+  set_tests_properties(server.fuzz_requests PROPERTIES LABELS server TIMEOUT 60)
+endif()
