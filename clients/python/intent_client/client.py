@@ -1,0 +1,138 @@
+"""IntentClient: one method per endpoint of intentd's API v1, standard library HTTP."""
+from __future__ import annotations
+
+import json
+import urllib.error
+import urllib.parse
+import urllib.request
+from typing import Any, Dict, Iterator, List, Optional, Sequence
+
+from .errors import IntentError
+from .stream import stream_messages
+
+Json = Dict[str, Any]
+
+
+class IntentClient:
+    """A site served by intentd at url (e.g. "http://127.0.0.1:8080").
+
+    token: the bearer token intentd was started with (INTENT_TOKEN); needed only by the calls
+    that change state (set_goals, post_detections, send_goal, stop). Every failure raises
+    IntentError with the HTTP status and the server's "error" and "path".
+    """
+
+    def __init__(self, url: str, token: Optional[str] = None, timeout_s: float = 10.0) -> None:
+        parts = urllib.parse.urlsplit(url)
+        if parts.scheme not in ("http", "https") or not parts.netloc:
+            raise ValueError(f"url must be http(s)://host:port, got {url!r}")
+        self.url = url.rstrip("/")
+        self.token = token
+        self.timeout_s = timeout_s
+
+    # --- reading -------------------------------------------------------------------------
+    def health(self) -> Json:
+        """GET /v1/health: status, site, tick, agents, cameras live (health.schema.json)."""
+        return self._call("GET", "/v1/health")
+
+    def site(self) -> Json:
+        """GET /v1/site: the site file as loaded (site.schema.json)."""
+        return self._call("GET", "/v1/site")
+
+    def agents(self) -> List[Json]:
+        """GET /v1/agents: every agent of the latest tick, each with a posterior over goals."""
+        return list(self._call("GET", "/v1/agents")["agents"])
+
+    def agent(self, agent_id: str) -> Json:
+        """GET /v1/agents/{id}: one agent and its posterior history. Unknown id: IntentError 404."""
+        return self._call("GET", "/v1/agents/" + urllib.parse.quote(agent_id, safe=""))
+
+    def tracks(self) -> List[Json]:
+        """GET /v1/tracks: fused person tracks."""
+        return list(self._call("GET", "/v1/tracks")["tracks"])
+
+    def goals(self) -> List[Json]:
+        """GET /v1/goals: [{id, name, position, radius}]."""
+        return list(self._call("GET", "/v1/goals")["goals"])
+
+    def cameras(self) -> List[Json]:
+        """GET /v1/cameras: [{id, source, status live|stale, rate_hz, last_stamp, ...}]."""
+        return list(self._call("GET", "/v1/cameras")["cameras"])
+
+    def robots(self) -> List[Json]:
+        """GET /v1/robots: the site's controlled robots (servers with DDS robot support)."""
+        body = self._call("GET", "/v1/robots")
+        return list(body["robots"]) if isinstance(body, dict) and "robots" in body else body
+
+    def openapi(self) -> Json:
+        """GET /openapi.json."""
+        return self._call("GET", "/openapi.json")
+
+    # --- changing state (token) ----------------------------------------------------------
+    def set_goals(self, goals: Sequence[Json]) -> List[Json]:
+        """PUT /v1/goals: replace the goal set; returns the goals as accepted."""
+        return list(self._call("PUT", "/v1/goals", {"goals": list(goals)})["goals"])
+
+    def post_detections(self, camera: str, stamp: float, points: Sequence[Sequence[float]]) -> Json:
+        """POST /v1/detections: ground points (m) seen by an external camera at stamp (s)."""
+        return self._call("POST", "/v1/detections",
+                          {"camera": camera, "stamp": stamp, "points": [list(p) for p in points]})
+
+    def send_goal(self, robot: str, position: Optional[Sequence[float]] = None, *,
+                  goal: Optional[int] = None, plan: Optional[str] = None) -> Json:
+        """POST /v1/robots/{robot}/goal: drive to position [x, y] (m), or to a site goal id, or
+        follow a plan ("cycle"). Exactly one of the three."""
+        given = [(k, v) for k, v in (("position", position), ("goal", goal), ("plan", plan)) if v is not None]
+        if len(given) != 1:
+            raise ValueError("send_goal needs exactly one of position, goal, plan")
+        key, value = given[0]
+        body = {key: [float(value[0]), float(value[1])] if key == "position" else value}
+        return self._call("POST", f"/v1/robots/{urllib.parse.quote(robot, safe='')}/goal", body)
+
+    def stop(self, robot: str) -> Json:
+        """POST /v1/robots/{robot}/stop: an immediate zero velocity command."""
+        return self._call("POST", f"/v1/robots/{urllib.parse.quote(robot, safe='')}/stop", {})
+
+    # --- live feed -----------------------------------------------------------------------
+    def stream(self, subscription: Optional[Json] = None, timeout_s: float = 10.0) -> Iterator[Json]:
+        """WS /v1/stream: yields each message (a "tick" per inference tick, 10 Hz on the demo).
+
+        subscription, e.g. {"agents": ["p1"], "fields": ["position", "goals"], "rate_hz": 2},
+        narrows the feed. Needs the websockets package (Debian: python3-websockets); without it
+        the first next() raises ImportError saying so.
+        """
+        ws_url = "ws" + self.url[len("http"):] + "/v1/stream"
+        return stream_messages(ws_url, subscription, timeout_s)
+
+    # --- transport -----------------------------------------------------------------------
+    def _call(self, method: str, path: str, body: Optional[Json] = None) -> Any:
+        url = self.url + path
+        data = None if body is None else json.dumps(body).encode()
+        req = urllib.request.Request(url, data=data, method=method)
+        if data is not None:
+            req.add_header("Content-Type", "application/json")
+        if self.token:
+            req.add_header("Authorization", "Bearer " + self.token)
+        try:
+            with urllib.request.urlopen(req, timeout=self.timeout_s) as r:
+                text = r.read()
+        except urllib.error.HTTPError as e:
+            raise _from_http_error(e, method, url) from None
+        except (urllib.error.URLError, OSError) as e:
+            reason = getattr(e, "reason", e)
+            raise IntentError(None, f"cannot reach intentd: {reason}", method=method, url=url) from None
+        try:
+            return json.loads(text)
+        except ValueError:
+            raise IntentError(None, f"the answer is not JSON: {text[:120]!r}", method=method, url=url) from None
+
+
+def _from_http_error(e: urllib.error.HTTPError, method: str, url: str) -> IntentError:
+    raw = e.read()
+    try:
+        doc = json.loads(raw)
+    except ValueError:
+        doc = None
+    if isinstance(doc, dict) and "error" in doc:
+        return IntentError(e.code, str(doc["error"]), doc.get("path"), method, url)
+    text = raw.decode("utf-8", "replace").strip()[:200] or (e.reason or "no body")
+    return IntentError(e.code, str(text), None, method, url)

@@ -1,0 +1,19 @@
+# The Python client (clients/python) against a real intentd. Debian's interpreter is preferred:
+# apt's python3-* packages (python3-websockets) install where only /usr/bin/python3 sees them.
+find_program(INTENT_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_package(Python3 COMPONENTS Interpreter)
+if(INTENT_DEBIAN_PYTHON)
+  set(intent_python ${INTENT_DEBIAN_PYTHON})
+elseif(Python3_FOUND)
+  set(intent_python ${Python3_EXECUTABLE})
+else()
+  message(STATUS "python3 not found: the Python client tests are not registered")
+  return()
+endif()
+
+foreach(part rest stream)
+  add_test(NAME python.client_${part}
+           COMMAND ${intent_python} ${CMAKE_CURRENT_SOURCE_DIR}/test_client.py
+                   $<TARGET_FILE:intentd> ${CMAKE_SOURCE_DIR} ${part})
+  set_tests_properties(python.client_${part} PROPERTIES LABELS "python;server" SKIP_RETURN_CODE 77 TIMEOUT 60)
+endforeach()
