@@ -119,3 +119,10 @@ if(NOT INTENT_CORE_TESTS_ONLY AND Python3_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/server/fuzz_requests.py $<TARGET_FILE:intentd> 5)
   set_tests_properties(server.fuzz_requests PROPERTIES LABELS server TIMEOUT 60)
 endif()
+
+if(NOT INTENT_CORE_TESTS_ONLY)
+  # Python client, deployment files and docs, each checked against the real intentd or tools.
+  add_subdirectory(python)
+  add_subdirectory(docker)
+  add_subdirectory(docs)
+endif()

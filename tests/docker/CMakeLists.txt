@@ -1,0 +1,19 @@
+# docker/: the compose files validated by Debian's docker-compose (no engine needed) and the
+# Dockerfile's build stage checked against what CI runs. Debian's interpreter: PyYAML comes with
+# docker-compose from apt.
+find_program(INTENT_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_package(Python3 COMPONENTS Interpreter)
+set(intent_python ${INTENT_DEBIAN_PYTHON})
+if(NOT intent_python)
+  set(intent_python ${Python3_EXECUTABLE})
+endif()
+if(NOT intent_python)
+  return()
+endif()
+add_test(NAME docker.compose_config COMMAND ${intent_python} ${CMAKE_CURRENT_SOURCE_DIR}/check_compose.py ${CMAKE_SOURCE_DIR})
+add_test(NAME docker.dockerfile_matches_ci COMMAND ${intent_python} ${CMAKE_CURRENT_SOURCE_DIR}/check_dockerfile.py ${CMAKE_SOURCE_DIR})
+# The runtime stage's package list: found for the real intentd, runtime packages only.
+add_test(NAME docker.runtime_packages
+         COMMAND sh -c "out=$(${CMAKE_SOURCE_DIR}/docker/runtime-packages.sh $<TARGET_FILE:intentd>) && echo \"$out\" && echo \"$out\" | grep -qx 'libstdc++6' && ! echo \"$out\" | grep -- '-dev$'")
+set_tests_properties(docker.compose_config docker.dockerfile_matches_ci docker.runtime_packages
+                     PROPERTIES LABELS docker SKIP_RETURN_CODE 77 TIMEOUT 60)

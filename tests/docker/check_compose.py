@@ -1,0 +1,95 @@
+#!/usr/bin/env python3
+"""docker/compose.yaml and compose.demo.yaml, validated by Debian's docker-compose (`config`
+needs no Docker engine) and then checked for what a site needs.
+
+usage: check_compose.py SOURCE_DIR      exits 77 when docker-compose or PyYAML is missing
+"""
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+source = sys.argv[1]
+compose = shutil.which("docker-compose")
+try:
+    import yaml
+except ImportError:
+    yaml = None
+if not compose or yaml is None:
+    print("SKIP: needs docker-compose (Debian package docker-compose, scripts/setup.sh installs it) "
+          f"and PyYAML in {sys.executable}")
+    sys.exit(77)
+
+failures = []
+
+
+def expect(ok, what):
+    print(("ok   " if ok else "FAIL ") + what)
+    if not ok:
+        failures.append(what)
+
+
+def config(path, env=None):
+    env = dict(os.environ, INTENT_ENV_FILE="intent.env.example", INTENT_DATA_DIR="/srv/intent-test-data",
+               **(env or {}))
+    env.pop("INTENT_PORT", None)
+    r = subprocess.run([compose, "-f", path, "config"], capture_output=True, text=True, env=env)
+    return r.returncode, r.stdout, r.stderr
+
+
+docker_dir = os.path.join(source, "docker")
+
+# The validator must be able to say no, or passing means nothing.
+with tempfile.TemporaryDirectory() as tmp:
+    bad = os.path.join(tmp, "bad.yaml")
+    with open(bad, "w") as f:
+        f.write("services:\n  x:\n    image: intent:latest\n    restart_policy_typo: always\n")
+    rc, _, err = config(bad)
+    expect(rc != 0 and "restart_policy_typo" in err, "docker-compose config refuses an unknown key")
+
+rc, out, err = config(os.path.join(docker_dir, "compose.yaml"))
+expect(rc == 0, "docker/compose.yaml validates" + ("" if rc == 0 else ": " + err.strip()[-400:]))
+if rc == 0:
+    doc = yaml.safe_load(out)
+    services = doc["services"]
+    expect(set(services) == {"intentd", "camera-1", "camera-3", "camera-8", "youbot-1", "youbot-2"},
+           f"site services: {sorted(services)}")
+    expect(len(doc.get("networks", {})) == 1 and all(list(s["networks"]) == list(doc["networks"])
+                                                     for s in services.values()), "one network for all")
+    expect(all(s.get("restart") in ("always", "unless-stopped", "on-failure") for s in services.values()),
+           "every service has a restart policy")
+    d = services["intentd"]
+    expect("curl" in " ".join(d["healthcheck"]["test"]) and "/v1/health" in " ".join(d["healthcheck"]["test"]),
+           "intentd health check curls /v1/health")
+    expect(d["command"][:3] == ["intentd", "--site", "server/sites/pets09_s2l1_dds.json"] and
+           "0.0.0.0" in d["command"], "intentd runs the DDS PETS site on all interfaces")
+    expect(d.get("environment", {}).get("INTENT_TOKEN") == "change-me", "intentd's token comes from the env file")
+    views = sorted(services[c]["command"][-1] for c in ("camera-1", "camera-3", "camera-8"))
+    expect(views == ["1", "3", "8"] and all(services[c]["command"][:3] == ["intent-camera", "--pets", "/data/pets09_s2l1"]
+                                            for c in ("camera-1", "camera-3", "camera-8")), "cameras replay views 1, 3, 8")
+    expect([services[r]["command"][:3] for r in ("youbot-1", "youbot-2")] ==
+           [["intent-youbot-sim", "--name", "youbot-1"], ["intent-youbot-sim", "--name", "youbot-2"]],
+           "two youbot simulators named youbot-1 and youbot-2")
+    for name in ("intentd", "camera-1", "camera-3", "camera-8"):
+        mounts = services[name].get("volumes", [])
+        expect(any(m.get("target") == "/data" and m.get("read_only") and m.get("type") == "volume" for m in mounts),
+               f"{name} mounts the data volume read-only at /data")
+    expect(doc["volumes"]["data"]["driver_opts"]["device"] == "/srv/intent-test-data", "INTENT_DATA_DIR sets the data")
+    expect(all(s.get("environment", {}).get("CYCLONEDDS_URI") == "file:///etc/intent/cyclonedds.xml"
+               for s in services.values()), "every service uses the container DDS config")
+
+rc, out, err = config(os.path.join(docker_dir, "compose.demo.yaml"))
+expect(rc == 0, "docker/compose.demo.yaml validates" + ("" if rc == 0 else ": " + err.strip()[-400:]))
+if rc == 0:
+    services = yaml.safe_load(out)["services"]
+    expect(list(services) == ["intentd"] and "--demo" in services["intentd"]["command"], "demo: intentd --demo only")
+    expect("healthcheck" in services["intentd"] and services["intentd"].get("restart"), "demo: health check, restart")
+
+# The DDS configuration the image installs must be well-formed XML for Cyclone's namespace.
+import xml.etree.ElementTree as ET  # noqa: E402
+root = ET.parse(os.path.join(docker_dir, "cyclonedds.xml")).getroot()
+expect(root.tag == "{https://cdds.io/config}CycloneDDS", "cyclonedds.xml is a Cyclone DDS configuration")
+
+if failures:
+    sys.exit(1)
