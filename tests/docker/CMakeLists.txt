@@ -15,5 +15,6 @@ add_test(NAME docker.dockerfile_matches_ci COMMAND ${intent_python} ${CMAKE_CURR
 # The runtime stage's package list: found for the real intentd, runtime packages only.
 add_test(NAME docker.runtime_packages
          COMMAND sh -c "out=$(${CMAKE_SOURCE_DIR}/docker/runtime-packages.sh $<TARGET_FILE:intentd>) && echo \"$out\" && echo \"$out\" | grep -qx 'libstdc++6' && ! echo \"$out\" | grep -- '-dev$'")
-set_tests_properties(docker.compose_config docker.dockerfile_matches_ci docker.runtime_packages
+add_test(NAME docker.cyclonedds_config COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_cyclonedds.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(docker.compose_config docker.dockerfile_matches_ci docker.runtime_packages docker.cyclonedds_config
                      PROPERTIES LABELS docker SKIP_RETURN_CODE 77 TIMEOUT 60)
