@@ -1,15 +1,18 @@
 #!/bin/sh
-# Prints the Debian packages that hold the shared libraries the given executables load, one per
-# line, sorted: the runtime stage of docker/Dockerfile installs exactly these (runtime packages,
-# never -dev). usage: runtime-packages.sh BINARY...
+# Prints the Debian packages holding the shared libraries that the given executables link
+# directly (ELF NEEDED), one per line, sorted: the runtime stage of docker/Dockerfile installs
+# exactly these (runtime packages, never -dev) and apt brings their own dependencies.
+# usage: runtime-packages.sh BINARY...
 set -eu
 [ "$#" -gt 0 ] || { echo "usage: $0 BINARY..." >&2; exit 2; }
-libs=$(for b in "$@"; do
-  ldd "$b" | awk '$2 == "=>" && $3 ~ /^\// { print $3 } $1 ~ /^\// { print $1 }'
-done | sort -u)
-for lib in $libs; do
-  # dpkg knows the file under its real path; merged /usr may show /lib for /usr/lib.
-  real=$(readlink -f "$lib")
-  dpkg -S "$real" 2>/dev/null || dpkg -S "$lib" 2>/dev/null || dpkg -S "${real#/usr}" 2>/dev/null ||
-    { echo "runtime-packages: no package holds $lib" >&2; exit 1; }
-done | cut -d: -f1 | sort -u
+for b in "$@"; do
+  resolved=$(ldd "$b")
+  for name in $(objdump -p "$b" | awk '$1 == "NEEDED" { print $2 }'); do
+    lib=$(echo "$resolved" | awk -v n="$name" '$1 == n && $2 == "=>" { print $3 }')
+    [ -n "$lib" ] || { echo "runtime-packages: $b needs $name, which ldd cannot find" >&2; exit 1; }
+    # dpkg knows a file under the path it installed it to; merged /usr may differ from ldd's.
+    real=$(readlink -f "$lib")
+    dpkg -S "$lib" 2>/dev/null || dpkg -S "$real" 2>/dev/null || dpkg -S "/usr$lib" 2>/dev/null ||
+      dpkg -S "${real#/usr}" 2>/dev/null || { echo "runtime-packages: no package holds $lib" >&2; exit 1; }
+  done
+done | cut -d: -f1 | tr "," "\n" | tr -d " " | sort -u
