@@ -45,7 +45,9 @@ services:
     volumes: [*data]
     depends_on:
       intentd: {condition: service_healthy}
-    # No HTTP port: the process is alive or restarted; intentd's GET /v1/cameras says live|stale.
+    # No HTTP here (the image's health check is intentd's): the process runs or is restarted,
+    # and intentd's GET /v1/cameras says whether its beliefs arrive (live|stale).
+    healthcheck: {disable: true}
   camera-3:
     <<: *camera
     hostname: camera-3
@@ -61,6 +63,7 @@ services:
     command: ["intent-youbot-sim", "--name", "youbot-1", "--x", "-8", "--y", "-5"]
     depends_on:
       intentd: {condition: service_healthy}
+    healthcheck: {disable: true}
   youbot-2:
     <<: *youbot
     hostname: youbot-2

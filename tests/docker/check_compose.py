@@ -65,6 +65,8 @@ if rc == 0:
     expect(d["command"][:3] == ["intentd", "--site", "server/sites/pets09_s2l1_dds.json"] and
            "0.0.0.0" in d["command"], "intentd runs the DDS PETS site on all interfaces")
     expect(d.get("environment", {}).get("INTENT_TOKEN") == "change-me", "intentd's token comes from the env file")
+    expect(all(services[n].get("healthcheck", {}).get("test") == ["NONE"] for n in services if n != "intentd"),
+           "services without HTTP turn the image's intentd health check off")
     views = sorted(services[c]["command"][-1] for c in ("camera-1", "camera-3", "camera-8"))
     expect(views == ["1", "3", "8"] and all(services[c]["command"][:3] == ["intent-camera", "--pets", "/data/pets09_s2l1"]
                                             for c in ("camera-1", "camera-3", "camera-8")), "cameras replay views 1, 3, 8")
