@@ -60,8 +60,7 @@ class IntentClient:
 
     def robots(self) -> List[Json]:
         """GET /v1/robots: the site's controlled robots (servers with DDS robot support)."""
-        body = self._call("GET", "/v1/robots")
-        return list(body["robots"]) if isinstance(body, dict) and "robots" in body else body
+        return list(self._call("GET", "/v1/robots")["robots"])
 
     def openapi(self) -> Json:
         """GET /openapi.json."""
@@ -81,11 +80,17 @@ class IntentClient:
                   goal: Optional[int] = None, plan: Optional[str] = None) -> Json:
         """POST /v1/robots/{robot}/goal: drive to position [x, y] (m), or to a site goal id, or
         follow a plan ("cycle"). Exactly one of the three."""
-        given = [(k, v) for k, v in (("position", position), ("goal", goal), ("plan", plan)) if v is not None]
-        if len(given) != 1:
+        if sum(v is not None for v in (position, goal, plan)) != 1:
             raise ValueError("send_goal needs exactly one of position, goal, plan")
-        key, value = given[0]
-        body = {key: [float(value[0]), float(value[1])] if key == "position" else value}
+        body: Json
+        if position is not None:
+            if len(position) != 2:
+                raise ValueError(f"position must be [x, y] in metres, got {position!r}")
+            body = {"position": [float(position[0]), float(position[1])]}
+        elif goal is not None:
+            body = {"goal": int(goal)}
+        else:
+            body = {"plan": plan}
         return self._call("POST", f"/v1/robots/{urllib.parse.quote(robot, safe='')}/goal", body)
 
     def stop(self, robot: str) -> Json:
@@ -104,7 +109,7 @@ class IntentClient:
         return stream_messages(ws_url, subscription, timeout_s)
 
     # --- transport -----------------------------------------------------------------------
-    def _call(self, method: str, path: str, body: Optional[Json] = None) -> Any:
+    def _call(self, method: str, path: str, body: Optional[Json] = None) -> Json:
         url = self.url + path
         data = None if body is None else json.dumps(body).encode()
         req = urllib.request.Request(url, data=data, method=method)
@@ -121,9 +126,12 @@ class IntentClient:
             reason = getattr(e, "reason", e)
             raise IntentError(None, f"cannot reach intentd: {reason}", method=method, url=url) from None
         try:
-            return json.loads(text)
+            doc = json.loads(text)
         except ValueError:
             raise IntentError(None, f"the answer is not JSON: {text[:120]!r}", method=method, url=url) from None
+        if not isinstance(doc, dict):
+            raise IntentError(None, f"expected a JSON object, got {type(doc).__name__}", method=method, url=url)
+        return doc
 
 
 def _from_http_error(e: urllib.error.HTTPError, method: str, url: str) -> IntentError:

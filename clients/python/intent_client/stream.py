@@ -14,7 +14,7 @@ from .errors import IntentError
 
 def _websockets() -> Any:
     try:
-        import websockets  # type: ignore[import-not-found]
+        import websockets
     except ImportError as e:
         raise ImportError(
             "IntentClient.stream() needs the 'websockets' package: on Debian 12 "
