@@ -80,5 +80,27 @@ expect(all("--from=" in a or "runtime-packages" in a for a in copies) and
 for wanted in ("/out/bin/", "/src/web/", "/src/server/sites/"):
     expect(any(wanted in a for a in copies), f"runtime stage holds {wanted}")
 
+# Every file the Dockerfile copies exists and is not excluded from the build context.
+import fnmatch  # noqa: E402
+import os  # noqa: E402
+with open(f"{source}/.dockerignore") as f:
+    ignored = [l.strip() for l in f if l.strip() and not l.startswith("#")]
+for k, a in docker:
+    if k != "COPY":
+        continue
+    parts = [p for p in a.split() if not p.startswith("--")]
+    sources = parts[:-1]
+    for src in sources:
+        if "--from=build" in a:
+            if not src.startswith("/src/"):
+                continue  # a build output, not a file of the tree
+            src = src[len("/src/"):]
+        rel = src.rstrip("/")
+        if rel in ("", "."):
+            continue
+        expect(os.path.exists(os.path.join(source, rel)), f"COPY source {rel} exists")
+        expect(not any(fnmatch.fnmatch(rel, pat) or rel.startswith(pat.rstrip("/") + "/") for pat in ignored),
+               f"COPY source {rel} is in the build context (.dockerignore)")
+
 if failures:
     sys.exit(1)
