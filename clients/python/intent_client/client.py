@@ -125,6 +125,8 @@ class IntentClient:
         except (urllib.error.URLError, OSError) as e:
             reason = getattr(e, "reason", e)
             raise IntentError(None, f"cannot reach intentd: {reason}", method=method, url=url) from None
+        if not text.strip():
+            return {}  # e.g. a 202 or 204 without a body
         try:
             doc = json.loads(text)
         except ValueError:
