@@ -99,11 +99,20 @@ if(NOT INTENT_CORE_TESTS_ONLY)
   gtest_discover_tests(intent_server_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS server)
 endif()
 
-if(NOT INTENT_CORE_TESTS_ONLY)
+# Python for the tests, chosen once: Debian's own interpreter first, because apt's python3-*
+# packages (jsonschema, websockets, PyYAML) install where only /usr/bin/python3 sees them.
+find_program(INTENT_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT INTENT_PYTHON)
   find_package(Python3 COMPONENTS Interpreter)
   if(Python3_FOUND)
+    set(INTENT_PYTHON ${Python3_EXECUTABLE})
+  endif()
+endif()
+
+if(NOT INTENT_CORE_TESTS_ONLY)
+  if(INTENT_PYTHON)
     add_test(NAME server.contract_schemas
-             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/server/contract_test.py
+             COMMAND ${INTENT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/server/contract_test.py
                      $<TARGET_FILE:intentd> ${CMAKE_SOURCE_DIR})
     set_tests_properties(server.contract_schemas PROPERTIES LABELS "server;contract" SKIP_RETURN_CODE 77 TIMEOUT 60)
   endif()
@@ -114,9 +123,9 @@ if(NOT INTENT_CORE_TESTS_ONLY)
   set_tests_properties(cli.intentctl PROPERTIES LABELS "cli;server" TIMEOUT 60)
 endif()
 
-if(NOT INTENT_CORE_TESTS_ONLY AND Python3_FOUND)
+if(NOT INTENT_CORE_TESTS_ONLY AND INTENT_PYTHON)
   add_test(NAME server.fuzz_requests
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/server/fuzz_requests.py $<TARGET_FILE:intentd> 5)
+           COMMAND ${INTENT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/server/fuzz_requests.py $<TARGET_FILE:intentd> 5)
   set_tests_properties(server.fuzz_requests PROPERTIES LABELS server TIMEOUT 60)
 endif()
 

@@ -1,15 +1,10 @@
 # docker/: the compose files validated by Debian's docker-compose (no engine needed) and the
-# Dockerfile's build stage checked against what CI runs. Debian's interpreter: PyYAML comes with
-# docker-compose from apt.
-find_program(INTENT_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
-find_package(Python3 COMPONENTS Interpreter)
-set(intent_python ${INTENT_DEBIAN_PYTHON})
-if(NOT intent_python)
-  set(intent_python ${Python3_EXECUTABLE})
-endif()
-if(NOT intent_python)
+# Dockerfile's build stage checked against what CI runs. INTENT_PYTHON (tests/): PyYAML comes
+# with docker-compose from apt.
+if(NOT INTENT_PYTHON)
   return()
 endif()
+set(intent_python ${INTENT_PYTHON})
 add_test(NAME docker.compose_config COMMAND ${intent_python} ${CMAKE_CURRENT_SOURCE_DIR}/check_compose.py ${CMAKE_SOURCE_DIR})
 add_test(NAME docker.dockerfile_matches_ci COMMAND ${intent_python} ${CMAKE_CURRENT_SOURCE_DIR}/check_dockerfile.py ${CMAKE_SOURCE_DIR})
 # The runtime stage's package list for the real programs: their libraries' runtime packages

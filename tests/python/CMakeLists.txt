@@ -1,15 +1,9 @@
-# The Python client (clients/python) against a real intentd. Debian's interpreter is preferred:
-# apt's python3-* packages (python3-websockets) install where only /usr/bin/python3 sees them.
-find_program(INTENT_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
-find_package(Python3 COMPONENTS Interpreter)
-if(INTENT_DEBIAN_PYTHON)
-  set(intent_python ${INTENT_DEBIAN_PYTHON})
-elseif(Python3_FOUND)
-  set(intent_python ${Python3_EXECUTABLE})
-else()
+# The Python client (clients/python) against a real intentd, with INTENT_PYTHON (tests/).
+if(NOT INTENT_PYTHON)
   message(STATUS "python3 not found: the Python client tests are not registered")
   return()
 endif()
+set(intent_python ${INTENT_PYTHON})
 
 foreach(part rest stream)
   add_test(NAME python.client_${part}
