@@ -7,3 +7,11 @@ target_link_libraries(intent-eval PRIVATE intent_core intent_data nlohmann_json:
 
 add_executable(intentctl ctl/intentctl.cpp)
 target_link_libraries(intentctl PRIVATE intent_client nlohmann_json::nlohmann_json intent_warnings)
+
+# DDS processes: a simulated YouBot and a camera node (clients/README.md).
+add_executable(intent-youbot-sim youbot_sim/intent_youbot_sim.cpp)
+target_include_directories(intent-youbot-sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(intent-youbot-sim PRIVATE intent_dds intent_core intent_warnings)
+add_executable(intent-camera camera/intent_camera.cpp)
+target_include_directories(intent-camera PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(intent-camera PRIVATE intent_dds intent_data intent_core intent_warnings)

@@ -26,6 +26,9 @@ add_library(intent_core
   tracking/local_tracker.cpp
   tracking/track_book.cpp
   tracking/global_fusion.cpp
+  tracking/belief_check.cpp
+  planning/robot_planner.cpp
+  planning/goal_plan.cpp
   sim/scenarios.cpp
   sim/run_summary.cpp
   sim/demo_world.cpp

@@ -29,6 +29,7 @@ add_library(intent_server
   app/metrics.cpp
   app/service.cpp
   http/api.cpp
+  http/robots_api.cpp
   http/openapi.cpp
   http/stream_hub.cpp
   http/subscription.cpp
@@ -40,6 +41,8 @@ target_include_directories(intent_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(intent_server SYSTEM PUBLIC ${Boost_INCLUDE_DIRS})
 target_link_libraries(intent_server PUBLIC intent_core intent_data nlohmann_json::nlohmann_json Threads::Threads
                       PRIVATE intent_warnings)
+
+add_subdirectory(dds)
 
 add_executable(intentd intentd/main.cpp)
 target_link_libraries(intentd PRIVATE intent_server intent_warnings)

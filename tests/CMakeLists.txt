@@ -23,6 +23,7 @@ add_executable(intent_core_tests
   core/vision/test_foot_uncertainty.cpp
   core/vision/test_background_detector.cpp
   core/vision/test_colour_histogram.cpp
+  core/planning/test_robot_planner.cpp
 )
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 target_link_libraries(intent_core_tests PRIVATE intent_core opencv_imgproc GTest::gtest_main intent_warnings)
@@ -118,4 +119,14 @@ if(NOT INTENT_CORE_TESTS_ONLY AND Python3_FOUND)
   add_test(NAME server.fuzz_requests
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/server/fuzz_requests.py $<TARGET_FILE:intentd> 5)
   set_tests_properties(server.fuzz_requests PROPERTIES LABELS server TIMEOUT 60)
+endif()
+
+if(NOT INTENT_CORE_TESTS_ONLY)
+  # DDS: the wire layout, and the processes talking to each other over loopback (they set
+  # CYCLONEDDS_URI to tests/dds/cyclonedds-loopback.xml themselves).
+  set(INTENT_DDS_URI "file://${CMAKE_CURRENT_SOURCE_DIR}/dds/cyclonedds-loopback.xml")
+  add_executable(intent_dds_tests dds/test_wire.cpp)
+  target_link_libraries(intent_dds_tests PRIVATE intent_dds GTest::gtest_main intent_warnings)
+  gtest_discover_tests(intent_dds_tests DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS dds TIMEOUT 30 ENVIRONMENT "CYCLONEDDS_URI=${INTENT_DDS_URI}")
 endif()

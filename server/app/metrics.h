@@ -33,7 +33,7 @@ class LatencyHistogram {
 
 struct ServerMetrics {
   // Responses by status code; codes outside this table count as "other".
-  static constexpr std::array<int, 12> kCodes = {101, 200, 202, 400, 401, 404, 405, 413, 426, 500, 503, 0};
+  static constexpr std::array<int, 13> kCodes = {101, 200, 202, 400, 401, 404, 405, 409, 413, 426, 500, 503, 0};
   std::array<std::atomic<std::uint64_t>, kCodes.size()> responses{};
   std::atomic<std::int64_t> http_connections{0};
   std::atomic<std::int64_t> stream_clients{0};

@@ -11,9 +11,14 @@
 namespace intent::server {
 
 SiteConfig loadSite(const ServiceOptions& options) {
-  if (!options.site_file) return parseSite(demoSiteDocument());
-  SiteConfig site = parseSite(data::readJsonFile(*options.site_file));
-  loadSiteData(site, options.data_dir);
+  nlohmann::json doc = options.site_file ? data::readJsonFile(*options.site_file) : demoSiteDocument();
+  // --robot NAME: an external DDS robot joins the site, checked like one in the file.
+  for (const auto& name : options.dds_robots) {
+    if (!doc.contains("robots")) doc["robots"] = nlohmann::json::array();
+    if (doc["robots"].is_array()) doc["robots"].push_back({{"id", name}, {"source", "dds"}});
+  }
+  SiteConfig site = parseSite(doc);
+  if (options.site_file) loadSiteData(site, options.data_dir);
   return site;
 }
 
@@ -27,6 +32,11 @@ Service::Service(ServiceOptions options, Log& log)
   runner_->setListener([this](const SnapshotPtr& s) { hub_.broadcast(s); });
   if (options_.token.empty()) log_.warn("no INTENT_TOKEN: PUT /v1/goals and POST /v1/detections answer 401");
   api_ = std::make_unique<Api>(*runner_, metrics_, options_.token);
+  if (siteUsesDds(runner_->site())) {
+    dds_ = std::make_unique<DdsBridge>(*runner_, log_);  // throws when DDS cannot start
+    api_->setRobots(dds_.get());
+    log_.info("DDS: camera beliefs on intent/beliefs, robots on rt/<robot>/cmd_vel and rt/<robot>/amcl_pose");
+  }
   context_ = std::make_unique<HttpContext>(HttpContext{*api_, hub_, metrics_, log_, *runner_, HttpLimits{}});
 
   try {
@@ -48,6 +58,7 @@ Service::~Service() {
   stop();
   for (auto& t : threads_)
     if (t.joinable()) t.join();
+  if (dds_) dds_->stop();
   if (runner_) runner_->stop();
 }
 
@@ -59,6 +70,7 @@ std::string Service::url() const {
 
 void Service::run() {
   runner_->start();
+  if (dds_) dds_->start();
   listener_->start();
   if (options_.handle_signals) {
     signals_.async_wait([this](const boost::system::error_code& ec, int signal) {
@@ -94,6 +106,7 @@ void Service::stop() {
     boost::system::error_code ignored;
     signals_.cancel(ignored);
     duration_timer_.cancel();
+    if (dds_) dds_->stop();  // last zero commands to the robots, before the pipeline goes
     runner_->stop();  // joins the pipeline thread: no snapshot is broadcast after this
     hub_.closeAll();
     // Give close frames a moment, then stop whatever is left.

@@ -17,6 +17,7 @@
 
 #include "app/log.h"
 #include "app/metrics.h"
+#include "dds/dds_bridge.h"
 #include "http/api.h"
 #include "http/http_session.h"
 #include "http/listener.h"
@@ -35,6 +36,8 @@ struct ServiceOptions {
   unsigned http_threads = 2;
   std::size_t max_stream_clients = 256;
   bool handle_signals = true;  // SIGINT/SIGTERM stop the service
+  // External DDS robots added to the site (intentd --robot NAME), commanded on rt/NAME/cmd_vel.
+  std::vector<std::string> dds_robots;
 };
 
 // Loads and checks a site file; throws JsonError (with the JSON path) or DataFileError.
@@ -57,6 +60,7 @@ class Service {
   std::unique_ptr<PipelineRunner> runner_;
   StreamHub hub_;
   std::unique_ptr<Api> api_;
+  std::unique_ptr<DdsBridge> dds_;  // when the site has DDS cameras or robots
   std::unique_ptr<HttpContext> context_;
   boost::asio::io_context io_;
   std::shared_ptr<Listener> listener_;

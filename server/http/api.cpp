@@ -1,6 +1,7 @@
 #include "http/api.h"
 
 #include <cmath>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -103,11 +104,17 @@ Reply Api::handle(const ApiRequest& req) const {
     if (req.method == "POST") return postDetections(req);
     return methodNotAllowed("POST");
   }
+  if (path == "/v1/robots" || path.starts_with("/v1/robots/")) return robotsRequest(req, path);
   if (path == "/metrics")
     return only_get([&] {
       const auto s = runner_.latest();
-      return Reply{
-          200, "text/plain; version=0.0.4", std::make_shared<const std::string>(prometheusText(metrics_, s.get())), {}};
+      std::string text = prometheusText(metrics_, s.get());
+      if (robots_) {
+        std::ostringstream extra;
+        robots_->writeMetrics(extra);
+        text += extra.str();
+      }
+      return Reply{200, "text/plain; version=0.0.4", std::make_shared<const std::string>(std::move(text)), {}};
     });
   if (path == "/openapi.json") return only_get([&] { return Reply{200, "application/json", openapi_json_, {}}; });
   if (path == "/v1/stream") return errorReply(426, "WS /v1/stream needs a WebSocket upgrade");

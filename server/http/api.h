@@ -9,6 +9,7 @@
 
 #include "app/metrics.h"
 #include "http/reply.h"
+#include "http/robot_control.h"
 #include "pipeline/pipeline_runner.h"
 
 namespace intent::server {
@@ -27,6 +28,9 @@ class Api {
   Api(PipelineRunner& runner, ServerMetrics& metrics, std::string token);
 
   Reply handle(const ApiRequest& request) const;
+  // The transport that commands the site's robots (DDS); without one, robots are listed only.
+  // Set before serving starts.
+  void setRobots(RobotControl* robots) { robots_ = robots; }
 
  private:
   bool authorised(std::string_view header) const;
@@ -36,6 +40,8 @@ class Api {
   Reply goals() const;
   Reply putGoals(const ApiRequest& request) const;
   Reply postDetections(const ApiRequest& request) const;
+  Reply robotsRequest(const ApiRequest& request, std::string_view path) const;  // robots_api.cpp
+  std::vector<RobotStatus> robotStatuses() const;
 
   PipelineRunner& runner_;
   ServerMetrics& metrics_;
@@ -43,6 +49,7 @@ class Api {
   std::shared_ptr<const std::string> site_json_;
   std::shared_ptr<const std::string> openapi_json_;
   std::chrono::steady_clock::time_point started_;
+  RobotControl* robots_ = nullptr;
 };
 
 // The OpenAPI 3.0 description of everything Api serves (and WS /v1/stream).

@@ -15,7 +15,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: intentd [--demo | --site FILE] [--port P] [--bind ADDR] [--data DIR] [--duration S]\n"
-    "               [--threads N] [--log-level debug|info|warn|error]\n"
+    "               [--threads N] [--log-level debug|info|warn|error] [--robot NAME]...\n"
     "  --demo        the built-in demo site (default)\n"
     "  --site FILE   a site file (schemas/site.schema.json)\n"
     "  --port P      TCP port, 0 for an ephemeral one (default 8080)\n"
@@ -23,6 +23,7 @@ constexpr const char* kUsage =
     "  --data DIR    data root that site files' data paths are relative to (default ../shared/data)\n"
     "  --duration S  stop cleanly after S seconds\n"
     "  --threads N   HTTP I/O threads (default 2)\n"
+    "  --robot NAME  add an external DDS robot NAME (rt/NAME/cmd_vel, rt/NAME/amcl_pose); repeatable\n"
     "  INTENT_TOKEN  bearer token that PUT /v1/goals and POST /v1/detections require\n";
 
 int usage(const std::string& problem) {
@@ -47,6 +48,10 @@ int main(int argc, char** argv) {
       const char* v = value();
       if (!v) return usage("--site needs a file");
       options.site_file = v;
+    } else if (arg == "--robot") {
+      const char* v = value();
+      if (!v || !*v) return usage("--robot needs a name");
+      options.dds_robots.emplace_back(v);
     } else if (arg == "--data") {
       const char* v = value();
       if (!v) return usage("--data needs a directory");

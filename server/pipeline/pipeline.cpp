@@ -66,7 +66,7 @@ Pipeline::Pipeline(SiteConfig site) : site_(std::move(site)) {
   if (site_.simulation.enabled) {
     sim::DemoWorldParams wp;
     wp.people = site_.simulation.people;
-    wp.robots = site_.robots.size();
+    wp.robots = simulatedRobots(site_);
     if (!site_.robots.empty()) {
       wp.robot_radius_m = site_.robots.front().radius_m;
       wp.robot_speed_mps = site_.robots.front().speed_mps;
@@ -76,6 +76,33 @@ Pipeline::Pipeline(SiteConfig site) : site_(std::move(site)) {
     world_.emplace(site_.floor, site_.goals, site_.walls, wp);
   }
   inference_ = std::make_unique<inference::GoalInference>(site_.goals, inferenceParams(site_));
+  // External robots take ids after the simulated world's bodies, so the two never meet.
+  std::uint64_t next_robot = kRobotIdBase + (std::uint64_t{1} << 32);
+  for (const auto& r : site_.robots)
+    if (r.source == "dds") external_robots_[r.id] = ExternalRobot{next_robot++, {}, {}, r.radius_m, std::nullopt};
+}
+
+void Pipeline::receiveBelief(std::size_t camera, const tracking::Belief& belief) {
+  if (camera >= cameras_.size()) throw std::invalid_argument("no such camera");
+  CameraState& cam = cameras_[camera];
+  fusion_.receive(static_cast<int>(camera), time(), belief.components);
+  cam.last_source_stamp_s = belief.stamp_s;
+  cam.last_data_s = time();
+  cam.frames_s.push_back(time());
+  while (!cam.frames_s.empty() && cam.frames_s.front() <= time() - 2.0) cam.frames_s.pop_front();
+  cam.last_detections = belief.components.size();
+}
+
+void Pipeline::setRobotPose(const std::string& robot, Vec2 position_m, Vec2 velocity_mps) {
+  const auto r = external_robots_.find(robot);
+  if (r == external_robots_.end()) throw std::invalid_argument("no such external robot");
+  r->second.position = position_m;
+  r->second.velocity = velocity_mps;
+  r->second.last_pose_s = time();
+}
+
+bool Pipeline::robotFresh(const ExternalRobot& r) const {
+  return r.last_pose_s && time() - *r.last_pose_s <= site_.params.camera_stale_after_s;
 }
 
 bool Pipeline::post(PostedDetections d) {
@@ -179,7 +206,9 @@ SnapshotPtr Pipeline::tick() {
 
 std::string Pipeline::robotId(std::size_t body) const {
   const std::size_t r = body - site_.simulation.people;
-  if (r < site_.robots.size()) return site_.robots[r].id;
+  std::size_t simulated = 0;
+  for (const auto& robot : site_.robots)
+    if (robot.source == "simulated" && simulated++ == r) return robot.id;
   std::string id = "robot-";  // appended, not concatenated: g++ 12 misreports -Wrestrict on the latter
   id += std::to_string(r);
   return id;
@@ -189,7 +218,20 @@ void Pipeline::runInference(double stamp) {
   auto t0 = Clock::now();
   std::vector<inference::ObservedAgent> observed;
   agent_ids_.clear();
+  for (const auto& [name, r] : external_robots_) {
+    if (!robotFresh(r)) continue;
+    observed.push_back({r.agent_id, r.position, r.velocity});
+    agent_ids_[r.agent_id] = name;
+  }
+  // A camera sees the robot too: the track on it is the robot (whose pose is known better),
+  // not another person.
+  const auto on_robot = [&](const tracking::Track& t) {
+    for (const auto& [name, r] : external_robots_)
+      if (robotFresh(r) && norm(t.position_m - r.position) <= r.radius_m + 0.3) return true;
+    return false;
+  };
   for (const auto& t : tracks_) {
+    if (on_robot(t)) continue;
     observed.push_back({t.id, t.position_m, t.velocity_mps});
     std::string id = "p";  // appended, not concatenated: g++ 12 misreports -Wrestrict on the latter
     id += std::to_string(t.id);
@@ -234,6 +276,8 @@ SnapshotPtr Pipeline::buildSnapshot(double stamp) {
   for (const auto& t : tracks_) track_of[t.id] = &t;
   std::map<std::uint64_t, const inference::PredictedPath*> path_of;
   for (const auto& p : paths_) path_of[p.id] = &p;
+  std::map<std::uint64_t, const ExternalRobot*> external_of;
+  for (const auto& [name, r] : external_robots_) external_of[r.agent_id] = &r;
   std::map<std::uint64_t, const sim::WorldBody*> robot_of;
   if (world_)
     for (const auto& b : world_->bodies())
@@ -254,6 +298,10 @@ SnapshotPtr Pipeline::buildSnapshot(double stamp) {
       a.position = r->second->position;
       a.velocity = r->second->velocity;
       a.covariance = {1e-4, 0.0, 1e-4};  // a robot's own localisation, about a centimetre
+    } else if (const auto e = external_of.find(b.id); e != external_of.end()) {
+      a.position = e->second->position;
+      a.velocity = e->second->velocity;
+      a.covariance = {1e-4, 0.0, 1e-4};
     }
     a.posterior = b.posterior;
     a.most_likely_goal = site_.goals[b.most_likely].id;

@@ -51,6 +51,12 @@ class Pipeline {
 
   // Queued for the next tick. Returns false (and drops them) when the camera's queue is full.
   bool post(PostedDetections detections);
+  // A belief from a camera node (source "dds"), already validated: fused at the next tick as
+  // this camera's latest, stamped with site time on arrival (its own stamp is reported only).
+  void receiveBelief(std::size_t camera, const tracking::Belief& belief);
+  // An external (DDS) robot's pose: it joins the agents as a robot while poses keep coming
+  // (within camera_stale_after_s), and a camera track on it is the robot, not a person.
+  void setRobotPose(const std::string& robot, Vec2 position_m, Vec2 velocity_mps);
   // Replaces the goal set; inference starts over (posteriors are over the old goals).
   void setGoals(std::vector<inference::Goal> goals);
 
@@ -77,7 +83,16 @@ class Pipeline {
   void measureAccuracy(Snapshot& s);
   std::string robotId(std::size_t body) const;
 
+  struct ExternalRobot {
+    std::uint64_t agent_id;  // in inference's id space
+    Vec2 position, velocity;
+    double radius_m = 0.3;
+    std::optional<double> last_pose_s;  // site time
+  };
+  bool robotFresh(const ExternalRobot& r) const;
+
   SiteConfig site_;
+  std::map<std::string, ExternalRobot> external_robots_;
   std::optional<sim::DemoWorld> world_;
   std::vector<CameraState> cameras_;
   tracking::GlobalFusion fusion_;

@@ -77,6 +77,22 @@ bool PipelineRunner::post(PostedDetections detections) {
   return true;
 }
 
+bool PipelineRunner::postWork(std::function<void(Pipeline&)> work) {
+  if (queued_work_.fetch_add(1) >= kMaxQueuedWork) {
+    queued_work_.fetch_sub(1);
+    return false;
+  }
+  boost::asio::post(io_, [this, w = std::move(work)] {
+    queued_work_.fetch_sub(1);
+    try {
+      w(*pipeline_);
+    } catch (const std::exception& e) {
+      log_.warn(std::string("transport input refused by the pipeline: ") + e.what());
+    }
+  });
+  return true;
+}
+
 void PipelineRunner::setGoals(std::vector<inference::Goal> goals) {
   boost::asio::post(io_, [this, g = std::move(goals)]() mutable {
     try {

@@ -39,6 +39,11 @@ class PipelineRunner {
   // false when too many posts are already waiting (the caller answers 503).
   bool post(PostedDetections detections);
   void setGoals(std::vector<inference::Goal> goals);
+  // Runs work on the pipeline thread (transports feeding the pipeline: DDS beliefs, robot
+  // poses). false, and dropped, when kMaxQueuedWork items are already waiting: a flood from the
+  // network must not grow memory without bound.
+  static constexpr std::size_t kMaxQueuedWork = 1024;
+  bool postWork(std::function<void(Pipeline&)> work);
   const SiteConfig& site() const { return site_; }  // the configuration as loaded (immutable)
 
  private:
@@ -55,6 +60,7 @@ class PipelineRunner {
   std::chrono::nanoseconds period_;
   std::atomic<SnapshotPtr> latest_;
   std::atomic<std::size_t> queued_posts_{0};
+  std::atomic<std::size_t> queued_work_{0};
   std::thread thread_;
   bool started_ = false;
 };

@@ -27,8 +27,8 @@ CameraConfig camera(const json& j, const std::string& path, std::size_t index, c
   CameraConfig c;
   c.id = string(member(j, "id", path), childPath(path, "id"), 64);
   c.source = string(member(j, "source", path), childPath(path, "source"));
-  if (c.source != "simulated" && c.source != "external" && c.source != "replay")
-    throw JsonError(childPath(path, "source"), "must be \"simulated\", \"external\" or \"replay\"");
+  if (c.source != "simulated" && c.source != "external" && c.source != "replay" && c.source != "dds")
+    throw JsonError(childPath(path, "source"), "must be \"simulated\", \"external\", \"replay\" or \"dds\"");
   if (c.source == "replay") {
     const std::string rp = childPath(path, "replay");
     const json& r = member(j, "replay", path);
@@ -106,6 +106,12 @@ json goalsJson(const std::vector<inference::Goal>& goals) {
   return {{"goals", list}};
 }
 
+std::size_t simulatedRobots(const SiteConfig& site) {
+  std::size_t n = 0;
+  for (const auto& r : site.robots) n += r.source == "simulated" ? 1 : 0;
+  return n;
+}
+
 SiteConfig parseSite(const json& doc) {
   onlyMembers(doc, {"$schema", "name", "floor", "walls", "goals", "cameras", "robots", "simulation", "rates", "params"},
               "");
@@ -146,12 +152,15 @@ SiteConfig parseSite(const json& doc) {
     std::set<std::string> robot_ids;
     for (std::size_t i = 0; i < robots.size(); ++i) {
       const std::string rp = childPath("/robots", i);
-      onlyMembers(robots[i], {"id", "radius_m", "speed_mps"}, rp);
+      onlyMembers(robots[i], {"id", "radius_m", "speed_mps", "source"}, rp);
       RobotConfig r;
       r.id = string(member(robots[i], "id", rp), childPath(rp, "id"), 64);
       if (!robot_ids.insert(r.id).second) throw JsonError(childPath(rp, "id"), "duplicate robot id");
       r.radius_m = numberOr(robots[i], "radius_m", rp, 0.3, 0.05, 2.0);
       r.speed_mps = numberOr(robots[i], "speed_mps", rp, 0.6, 0.05, 3.0);
+      if (robots[i].contains("source")) r.source = string(robots[i]["source"], childPath(rp, "source"));
+      if (r.source != "simulated" && r.source != "dds")
+        throw JsonError(childPath(rp, "source"), "must be \"simulated\" or \"dds\"");
       site.robots.push_back(r);
     }
   }
@@ -164,7 +173,7 @@ SiteConfig parseSite(const json& doc) {
     if (s.contains("seed"))
       site.simulation.seed = static_cast<std::uint64_t>(integer(s["seed"], "/simulation/seed", 0, 1LL << 62));
   }
-  if (!site.simulation.enabled && !site.robots.empty())
+  if (!site.simulation.enabled && simulatedRobots(site) > 0)
     throw JsonError("/robots", "robots are simulated: a site with robots needs a simulated camera");
   if (site.simulation.enabled && site.goals.size() < 2)
     throw JsonError("/goals", "a simulated site needs at least two goals to walk between");

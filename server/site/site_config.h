@@ -34,7 +34,8 @@ struct ReplayConfig {
 struct CameraConfig {
   std::string id;
   // "simulated": the demo's overhead camera model; "external": fed only by POST /v1/detections;
-  // "replay": a recorded detection file, looped.
+  // "replay": a recorded detection file, looped; "dds": a camera node on DDS (intent-camera),
+  // whose beliefs go straight to fusion.
   std::string source = "external";
   sim::SimulatedCameraParams simulated{};  // used when source == "simulated"
   ReplayConfig replay{};                   // used when source == "replay"
@@ -48,6 +49,9 @@ struct CameraConfig {
 
 struct RobotConfig {
   std::string id;
+  // "simulated": a body of the demo world; "dds": an external robot (ROS 2 naming:
+  // rt/<id>/cmd_vel, rt/<id>/amcl_pose), planned for and commanded by intentd.
+  std::string source = "simulated";
   double radius_m = 0.3;
   double speed_mps = 0.6;
 };
@@ -86,6 +90,9 @@ struct SiteConfig {
   AlgorithmConfig params;
   nlohmann::json document;  // the file as given, for GET /v1/site
 };
+
+// How many of the site's robots are bodies of the simulated world.
+std::size_t simulatedRobots(const SiteConfig& site);
 
 // Throws JsonError (path and reason) for anything the schema refuses or that makes no sense
 // (a goal off the floor, duplicate ids, inference faster than tracking, ...).

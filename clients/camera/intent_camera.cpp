@@ -1,0 +1,158 @@
+// intent-camera: one camera's local estimation (PTracking's LocalTracker) in its own process,
+// publishing its belief on DDS topic "intent/beliefs" every frame (an empty belief is the
+// camera's heartbeat). intentd fuses it like an in-process camera when its site has a camera
+// with the same id and "source": "dds".
+//
+//   --pets DIR --view 1|3|8   replay a PETS09-S2L1 view's keypoint-RCNN detections (DIR is the
+//                             sequence's folder: calibration_tsai/, detections_mot3d_keypointrcnn/)
+//   --speed X                 X times real time (7 fps at 1)
+//   --id ID                   the camera id in the site (default view-00N)
+//   --duration S              stop after S seconds (default: loop the recording for ever)
+//
+// Prints one JSON line per second: {"t","camera","frames","published","components","matched"}.
+// Exit: 0 after SIGINT/SIGTERM or --duration, 1 on a bad file or when DDS cannot start, 2 on
+// bad arguments.
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "belief.h"
+#include "data/calibration.h"
+#include "data/data_file_error.h"
+#include "data/detections.h"
+#include "dds/belief_codec.h"
+#include "dds/dds_entity.h"
+#include "dds_common/stop_signals.h"
+#include "tracking/local_tracker.h"
+
+namespace {
+
+using namespace intent;
+using Clock = std::chrono::steady_clock;
+
+constexpr const char* kUsage =
+    "usage: intent-camera --pets DIR --view 1|3|8 [--speed X] [--id ID] [--duration S]\n"
+    "  publishes the view's beliefs on DDS topic intent/beliefs; CYCLONEDDS_URI configures DDS\n";
+
+int usage(const std::string& problem) {
+  std::cerr << "intent-camera: " << problem << "\n" << kUsage;
+  return 2;
+}
+
+std::optional<double> positive(const char* v) {
+  if (!v) return std::nullopt;
+  char* end = nullptr;
+  const double d = std::strtod(v, &end);
+  if (end == v || *end != '\0' || !std::isfinite(d) || d <= 0.0) return std::nullopt;
+  return d;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string pets, view, id;
+  double speed = 1.0;
+  std::optional<double> duration_s;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const char* v = i + 1 < argc ? argv[i + 1] : nullptr;
+    if (arg == "--help" || arg == "-h") {
+      std::cout << kUsage;
+      return 0;
+    }
+    if (!v) return usage(arg + " needs a value");
+    if (arg == "--pets") {
+      pets = v;
+    } else if (arg == "--view") {
+      view = v;
+      if (view != "1" && view != "3" && view != "8") return usage("--view must be 1, 3 or 8");
+    } else if (arg == "--id") {
+      id = v;
+      if (id.empty() || id.size() > 64) return usage("--id must be 1..64 characters");
+    } else if (arg == "--speed" || arg == "--duration") {
+      const auto n = positive(v);
+      if (!n) return usage(arg + " needs a positive number");
+      (arg == "--speed" ? speed : duration_s.emplace()) = *n;
+    } else {
+      return usage("unknown argument '" + arg + "'");
+    }
+    ++i;
+  }
+  if (pets.empty() || view.empty()) return usage("--pets and --view are required");
+  const std::string v3 = "00" + view;
+  if (id.empty()) id = "view-" + v3;
+
+  constexpr double kFps = 7.0;  // PETS09-S2L1
+  std::vector<tracking::DetectionFrame> frames;
+  try {
+    const std::filesystem::path dir(pets);
+    const auto camera = data::readTsaiCamera((dir / ("calibration_tsai/View_" + v3 + ".xml")).string());
+    data::DetectionSourceParams params;
+    params.min_score = 0.5;
+    params.seconds_per_frame = 1.0 / kFps;
+    frames = data::readKeypointDetections(
+        (dir / ("detections_mot3d_keypointrcnn/keypointsrcnn_resnet50_fpn_View_" + v3 + "_finetuned_2.json")).string(),
+        *camera, params);
+  } catch (const std::exception& e) {
+    std::cerr << "intent-camera: " << e.what() << "\n";
+    return 1;
+  }
+  if (frames.empty()) {
+    std::cerr << "intent-camera: no frames in view " << view << "\n";
+    return 1;
+  }
+
+  clients::StopSignals stop;  // before DDS starts its threads
+  dds::Entity participant;
+  dds::Writer<intent_dds_Belief> writer;
+  try {
+    participant = dds::createParticipant();
+    writer = dds::Writer<intent_dds_Belief>(participant, &intent_dds_Belief_desc, "intent/beliefs",
+                                            dds::QosKind::kBeliefs);
+  } catch (const dds::DdsError& e) {
+    std::cerr << "intent-camera: " << e.what() << "\n";
+    return 1;
+  }
+
+  tracking::LocalTracker tracker;
+  std::vector<intent_dds_BeliefComponent> storage;
+  const auto start = Clock::now();
+  std::uint64_t seq = 0, published = 0;
+  double next_report = 1.0;
+  for (std::size_t k = 0;; ++k) {
+    // Frame k of the looped recording, k / fps seconds of recording time after the start.
+    const double stamp = static_cast<double>(k) / kFps;
+    const auto due = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(stamp / speed));
+    while (Clock::now() < due) {
+      if (stop.requested()) return 0;
+      std::this_thread::sleep_until(std::min(due, Clock::now() + std::chrono::milliseconds(50)));
+    }
+    if (stop.requested()) break;
+    const double t = std::chrono::duration<double>(Clock::now() - start).count();
+    if (duration_s && t >= *duration_s) break;
+
+    const auto& frame = frames[k % frames.size()];
+    tracker.update(stamp, frame.detections);
+    tracking::Belief belief;
+    belief.stamp_s = stamp;
+    belief.components.assign(tracker.belief().begin(), tracker.belief().end());
+    const auto wire = dds::toWire(belief, id, ++seq, clients::realtimeNs(), storage);
+    if (writer.write(wire)) ++published;
+    if (t >= next_report) {
+      next_report += 1.0;
+      std::printf("{\"t\":%.3f,\"camera\":\"%s\",\"frames\":%zu,\"published\":%llu,\"components\":%zu,\"matched\":%u}\n",
+                  t, id.c_str(), k + 1, static_cast<unsigned long long>(published), belief.components.size(),
+                  writer.matched());
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}

@@ -1,0 +1,161 @@
+// intent-youbot-sim: a simulated omnidirectional KUKA YouBot on DDS, as a ROS 2 robot on
+// rmw_cyclonedds looks to intentd. Follows rt/NAME/cmd_vel (geometry_msgs/Twist) within its
+// speed and acceleration limits, publishes rt/NAME/amcl_pose (PoseWithCovarianceStamped), and
+// prints one JSON line every 0.1 s: {"t","name","x","y","vx","vy","cmd_age_s","watchdog"}.
+//
+// Watchdog: when no command has arrived for --watchdog seconds (default 0.5) the base brakes
+// to zero at once, as a real base driver's timeout does; a robot must never keep driving on a
+// stale command after its planner dies or the network drops. The next command releases it.
+//
+// Exit: 0 after SIGINT/SIGTERM or --duration, 1 when DDS cannot start, 2 on bad arguments.
+
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "dds/dds_entity.h"
+#include "dds_common/stop_signals.h"
+#include "planning/omni_base.h"
+#include "ros2_geometry.h"
+
+namespace {
+
+using namespace intent;
+using Clock = std::chrono::steady_clock;
+
+constexpr const char* kUsage =
+    "usage: intent-youbot-sim --name NAME [--x X] [--y Y] [--max-speed MPS] [--max-accel MPS2]\n"
+    "                         [--watchdog S] [--duration S]\n"
+    "  subscribes rt/NAME/cmd_vel, publishes rt/NAME/amcl_pose; CYCLONEDDS_URI configures DDS\n";
+
+struct Options {
+  std::string name;
+  double x = 0.0, y = 0.0;
+  planning::OmniBaseLimits limits;
+  double watchdog_s = 0.5;
+  std::optional<double> duration_s;
+};
+
+int usage(const std::string& problem) {
+  std::cerr << "intent-youbot-sim: " << problem << "\n" << kUsage;
+  return 2;
+}
+
+bool validName(const std::string& n) {
+  if (n.empty() || n.size() > 64) return false;
+  for (char c : n)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
+  return true;
+}
+
+std::optional<double> number(const char* v) {
+  if (!v) return std::nullopt;
+  char* end = nullptr;
+  const double d = std::strtod(v, &end);
+  if (end == v || *end != '\0' || !std::isfinite(d)) return std::nullopt;
+  return d;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const char* v = i + 1 < argc ? argv[i + 1] : nullptr;
+    if (arg == "--help" || arg == "-h") {
+      std::cout << kUsage;
+      return 0;
+    }
+    if (arg == "--name") {
+      if (!v || !validName(v)) return usage("--name needs 1..64 letters, digits, '_' or '-'");
+      o.name = v;
+    } else if (arg == "--x" || arg == "--y" || arg == "--max-speed" || arg == "--max-accel" || arg == "--watchdog" ||
+               arg == "--duration") {
+      const auto n = number(v);
+      if (!n) return usage(arg + " needs a finite number");
+      if (arg == "--x") o.x = *n;
+      else if (arg == "--y") o.y = *n;
+      else if (*n <= 0.0) return usage(arg + " must be positive");
+      else if (arg == "--max-speed") o.limits.max_speed_mps = *n;
+      else if (arg == "--max-accel") o.limits.max_acceleration_mps2 = *n;
+      else if (arg == "--watchdog") o.watchdog_s = *n;
+      else o.duration_s = *n;
+    } else {
+      return usage("unknown argument '" + arg + "'");
+    }
+    ++i;
+  }
+  if (o.name.empty()) return usage("--name is required");
+
+  clients::StopSignals stop;  // before DDS starts its threads, so they inherit the mask
+  dds::Entity participant;
+  dds::Reader<geometry_msgs_msg_dds__Twist_> commands;
+  dds::Writer<geometry_msgs_msg_dds__PoseWithCovarianceStamped_> poses;
+  try {
+    participant = dds::createParticipant();
+    commands = dds::Reader<geometry_msgs_msg_dds__Twist_>(participant, &geometry_msgs_msg_dds__Twist__desc,
+                                                          "rt/" + o.name + "/cmd_vel", dds::QosKind::kCommands);
+    poses = dds::Writer<geometry_msgs_msg_dds__PoseWithCovarianceStamped_>(
+        participant, &geometry_msgs_msg_dds__PoseWithCovarianceStamped__desc, "rt/" + o.name + "/amcl_pose",
+        dds::QosKind::kPoses);
+  } catch (const dds::DdsError& e) {
+    std::cerr << "intent-youbot-sim: " << e.what() << "\n";
+    return 1;
+  }
+
+  // 50 Hz integration, a JSON line and a pose every fifth step (0.1 s).
+  constexpr double kDt = 0.02;
+  constexpr int kReportEvery = 5;
+  planning::OmniBaseState state{{o.x, o.y}, {}};
+  Vec2 command{};
+  std::optional<Clock::time_point> last_command;
+  const auto start = Clock::now();
+  auto next = start;
+  char frame_id[] = "map";
+  for (long step = 0;; ++step) {
+    if (stop.requested()) break;
+    const auto now = Clock::now();
+    const double t = std::chrono::duration<double>(now - start).count();
+    if (o.duration_s && t >= *o.duration_s) break;
+
+    commands.take([&](const geometry_msgs_msg_dds__Twist_& m, std::int64_t) {
+      command = {m.linear.x, m.linear.y};
+      last_command = now;
+    });
+    const double age = last_command ? std::chrono::duration<double>(now - *last_command).count() : INFINITY;
+    const bool watchdog = age > o.watchdog_s;
+    if (watchdog) {
+      command = {};
+      state.velocity = {};  // the base's brake: no ramp on a timeout
+    }
+    state = planning::stepOmniBase(state, command, kDt, o.limits);
+
+    if (step % kReportEvery == 0) {
+      geometry_msgs_msg_dds__PoseWithCovarianceStamped_ pose{};
+      const long long ns = clients::realtimeNs();
+      pose.header.stamp.sec = static_cast<std::int32_t>(ns / 1000000000LL);
+      pose.header.stamp.nanosec = static_cast<std::uint32_t>(ns % 1000000000LL);
+      pose.header.frame_id = frame_id;
+      pose.pose.pose.position.x = state.position.x;
+      pose.pose.pose.position.y = state.position.y;
+      pose.pose.pose.orientation.w = 1.0;
+      pose.pose.covariance[0] = pose.pose.covariance[7] = 1e-4;  // x, y: about a centimetre
+      poses.write(pose);
+      std::printf("{\"t\":%.3f,\"name\":\"%s\",\"x\":%.4f,\"y\":%.4f,\"vx\":%.4f,\"vy\":%.4f,\"cmd_age_s\":%.3f,"
+                  "\"watchdog\":%s}\n",
+                  t, o.name.c_str(), state.position.x, state.position.y, state.velocity.x, state.velocity.y,
+                  std::isfinite(age) ? age : -1.0, watchdog ? "true" : "false");
+      std::fflush(stdout);
+    }
+    next += std::chrono::microseconds(static_cast<long>(kDt * 1e6));
+    std::this_thread::sleep_until(next);
+  }
+  return 0;
+}

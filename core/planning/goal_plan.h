@@ -1,0 +1,42 @@
+#pragma once
+// What a robot is asked to do: hold still, go to one goal, or tour a list of goals for ever
+// (the paper's experiment: the site's goals clockwise). advance() moves a cycle on when the
+// robot reaches its current goal. A plain value; the caller owns one per robot.
+
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "geometry/vec2.h"
+
+namespace intent::planning {
+
+class GoalPlan {
+ public:
+  enum class Kind { kStop, kSingle, kCycle };
+
+  static GoalPlan stop() { return GoalPlan(Kind::kStop, {}); }
+  static GoalPlan single(Vec2 goal) { return GoalPlan(Kind::kSingle, {goal}); }
+  // Throws std::invalid_argument for an empty list.
+  static GoalPlan cycle(std::vector<Vec2> goals);
+
+  Kind kind() const { return kind_; }
+  // Where to head now; nullopt when stopped.
+  std::optional<Vec2> current() const;
+  // Within reach_radius_m of the current goal, a cycle moves to the next one (a single goal stays).
+  void advance(Vec2 position, double reach_radius_m);
+  std::size_t index() const { return index_; }
+
+ private:
+  GoalPlan(Kind kind, std::vector<Vec2> goals) : kind_(kind), goals_(std::move(goals)) {}
+  Kind kind_;
+  std::vector<Vec2> goals_;
+  std::size_t index_ = 0;
+};
+
+// The points ordered clockwise (decreasing angle) around their centroid, starting with the one
+// nearest to `from`. Ties in angle are kept in input order.
+std::vector<Vec2> clockwiseTour(std::span<const Vec2> points, Vec2 from);
+
+}  // namespace intent::planning

@@ -1,0 +1,284 @@
+#include "dds/dds_bridge.h"
+
+#include <ctime>
+
+#include "dds/belief_codec.h"
+
+namespace intent::server {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+long long realtimeNs() {
+  timespec ts;
+  clock_gettime(CLOCK_REALTIME, &ts);
+  return static_cast<long long>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
+}
+
+const char* planName(planning::GoalPlan::Kind k) {
+  switch (k) {
+    case planning::GoalPlan::Kind::kStop: return "stop";
+    case planning::GoalPlan::Kind::kSingle: return "single";
+    case planning::GoalPlan::Kind::kCycle: return "cycle";
+  }
+  return "stop";
+}
+
+std::vector<motion::WallSegment> wallsOf(const SiteConfig& site) {
+  std::vector<motion::WallSegment> walls = site.walls;
+  const Vec2 a = site.floor.min, c = site.floor.max, b{c.x, a.y}, d{a.x, c.y};
+  walls.push_back({a, b});
+  walls.push_back({b, c});
+  walls.push_back({c, d});
+  walls.push_back({d, a});
+  return walls;
+}
+
+}  // namespace
+
+bool siteUsesDds(const SiteConfig& site) {
+  for (const auto& c : site.cameras)
+    if (c.source == "dds") return true;
+  for (const auto& r : site.robots)
+    if (r.source == "dds") return true;
+  return false;
+}
+
+DdsBridge::DdsBridge(PipelineRunner& runner, Log& log, const DdsBridgeParams& params)
+    : runner_(runner), log_(log), params_(params) {
+  for (const auto fault : {tracking::BeliefFault::kVersion, tracking::BeliefFault::kTooManyComponents,
+                           tracking::BeliefFault::kNonFinite, tracking::BeliefFault::kWeight,
+                           tracking::BeliefFault::kCovariance, tracking::BeliefFault::kOutOfRange})
+    rejected_[tracking::faultName(fault)];
+  const SiteConfig& site = runner_.site();
+  for (std::size_t i = 0; i < site.cameras.size(); ++i)
+    if (site.cameras[i].source == "dds") dds_cameras_[site.cameras[i].id] = i;
+
+  participant_ = dds::createParticipant();
+  if (!dds_cameras_.empty())
+    beliefs_ = std::make_unique<dds::Reader<intent_dds_Belief>>(participant_, &intent_dds_Belief_desc, "intent/beliefs",
+                                                                dds::QosKind::kBeliefs);
+  for (const auto& r : site.robots) {
+    if (r.source != "dds") {
+      simulated_.push_back(r);
+      continue;
+    }
+    Robot robot;
+    robot.config = r;
+    robot.commands = std::make_unique<dds::Writer<geometry_msgs_msg_dds__Twist_>>(
+        participant_, &geometry_msgs_msg_dds__Twist__desc, "rt/" + r.id + "/cmd_vel", dds::QosKind::kCommands);
+    robot.poses = std::make_unique<dds::Reader<geometry_msgs_msg_dds__PoseWithCovarianceStamped_>>(
+        participant_, &geometry_msgs_msg_dds__PoseWithCovarianceStamped__desc, "rt/" + r.id + "/amcl_pose",
+        dds::QosKind::kPoses);
+    robots_.emplace(r.id, std::move(robot));
+  }
+}
+
+DdsBridge::~DdsBridge() { stop(); }
+
+void DdsBridge::start() {
+  if (running_.exchange(true)) return;
+  thread_ = std::thread([this] { run(); });
+}
+
+void DdsBridge::stop() {
+  if (running_.exchange(false) && thread_.joinable()) thread_.join();
+  std::lock_guard lock(mutex_);
+  for (auto& [id, r] : robots_) {
+    r.plan = planning::GoalPlan::stop();
+    send(r, {});  // a clean shutdown stops the robots at once (a crash leaves it to their watchdogs)
+  }
+}
+
+void DdsBridge::run() {
+  const auto poll = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(params_.poll_interval_s));
+  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / params_.command_hz));
+  auto next_command = Clock::now();
+  while (running_.load()) {
+    try {
+      takeBeliefs();
+      takePoses();
+      if (Clock::now() >= next_command) {
+        next_command += period;
+        if (Clock::now() - next_command > std::chrono::seconds(1)) next_command = Clock::now();
+        publishCommands();
+      }
+    } catch (const std::exception& e) {
+      log_.error(std::string("dds bridge: ") + e.what());
+    }
+    std::this_thread::sleep_for(poll);
+  }
+}
+
+void DdsBridge::takeBeliefs() {
+  if (!beliefs_) return;
+  // Bounded per poll (kMaxBatch), and the pipeline's queue is bounded: a flood costs dropped
+  // beliefs, never memory or the pipeline's time.
+  beliefs_->take([&](const intent_dds_Belief& m, std::int64_t) {
+    beliefs_received_.fetch_add(1, std::memory_order_relaxed);
+    const auto camera = dds_cameras_.find(std::string(m.camera, strnlen(m.camera, sizeof(m.camera))));
+    if (camera == dds_cameras_.end()) {
+      beliefs_unknown_camera_.fetch_add(1, std::memory_order_relaxed);
+      return;
+    }
+    tracking::Belief belief;
+    const auto fault = dds::fromWire(m, params_.belief_limits, belief);
+    if (fault != tracking::BeliefFault::kNone) {
+      rejected_.at(tracking::faultName(fault)).fetch_add(1, std::memory_order_relaxed);
+      return;
+    }
+    if (m.sent_ns > 0) {
+      const double ms = static_cast<double>(realtimeNs() - m.sent_ns) / 1e6;
+      if (ms >= 0.0) belief_latency_.add(ms);
+    }
+    const std::size_t index = camera->second;
+    if (runner_.postWork([index, b = std::move(belief)](Pipeline& p) { p.receiveBelief(index, b); }))
+      beliefs_fused_.fetch_add(1, std::memory_order_relaxed);
+    else
+      beliefs_queue_full_.fetch_add(1, std::memory_order_relaxed);
+  });
+}
+
+void DdsBridge::takePoses() {
+  std::lock_guard lock(mutex_);
+  for (auto& [id, r] : robots_) {
+    r.poses->take([&](const geometry_msgs_msg_dds__PoseWithCovarianceStamped_& m, std::int64_t) {
+      const Vec2 p{m.pose.pose.position.x, m.pose.pose.position.y};
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || std::abs(p.x) > 1e4 || std::abs(p.y) > 1e4) return;
+      poses_received_.fetch_add(1, std::memory_order_relaxed);
+      r.position = p;
+      r.pose_at = Clock::now();
+      runner_.postWork([name = id, p, v = r.command](Pipeline& pipeline) { pipeline.setRobotPose(name, p, v); });
+    });
+  }
+}
+
+void DdsBridge::send(Robot& r, Vec2 velocity) {
+  geometry_msgs_msg_dds__Twist_ t{};
+  t.linear.x = velocity.x;
+  t.linear.y = velocity.y;
+  r.command = velocity;
+  if (r.commands->write(t)) commands_sent_.fetch_add(1, std::memory_order_relaxed);
+}
+
+void DdsBridge::publishCommands() {
+  const SnapshotPtr snapshot = runner_.latest();
+  const SiteConfig& site = runner_.site();
+  const auto walls = wallsOf(site);
+  planning::PlannerParams pp;
+  pp.dt_s = 1.0 / params_.command_hz;
+  pp.prediction_step_s = site.params.prediction_step_s;
+  std::lock_guard lock(mutex_);
+  const auto now = Clock::now();
+  for (auto& [id, r] : robots_) {
+    const bool fresh =
+        r.position && std::chrono::duration<double>(now - r.pose_at).count() <= site.params.camera_stale_after_s;
+    planning::RobotLimits limits;
+    limits.radius_m = r.config.radius_m;
+    limits.max_speed_mps = r.config.speed_mps;
+    limits.preferred_speed_mps = r.config.speed_mps;
+    limits.max_acceleration_mps2 = params_.robot_acceleration_mps2;
+    if (fresh) r.plan.advance(*r.position, limits.goal_radius_m + 0.05);
+    const auto goal = r.plan.current();
+    if (!fresh || !goal) {
+      send(r, {});
+      continue;
+    }
+    std::vector<planning::PlannedAgent> others;
+    if (snapshot)
+      for (const auto& a : snapshot->agents) {
+        if (a.id == id) continue;
+        others.push_back({a.position, a.velocity, a.predicted_path, a.robot ? 0.3 : pp.person_radius_m});
+      }
+    const auto cmd = planning::planStep({*r.position, r.command}, *goal, others, walls, limits, pp);
+    send(r, cmd.velocity);
+  }
+}
+
+RobotStatus DdsBridge::status(const Robot& r) const {
+  RobotStatus s;
+  s.id = r.config.id;
+  s.source = "dds";
+  s.position = r.position;
+  s.velocity = r.command;
+  s.command = r.command;
+  s.plan = planName(r.plan.kind());
+  s.goal = r.plan.current();
+  if (r.position) {
+    s.pose_age_s = std::chrono::duration<double>(Clock::now() - r.pose_at).count();
+    s.connected = *s.pose_age_s <= runner_.site().params.camera_stale_after_s;
+  }
+  return s;
+}
+
+std::vector<RobotStatus> DdsBridge::robots() const {
+  std::vector<RobotStatus> out;
+  const auto snapshot = runner_.latest();
+  for (const auto& c : simulated_) {
+    RobotStatus s;
+    s.id = c.id;
+    s.source = "simulated";
+    s.plan = "cycle";  // the demo world's own goals
+    if (snapshot)
+      for (const auto& a : snapshot->agents)
+        if (a.id == c.id) {
+          s.position = a.position;
+          s.velocity = a.velocity;
+          s.connected = true;
+        }
+    out.push_back(s);
+  }
+  std::lock_guard lock(mutex_);
+  for (const auto& [id, r] : robots_) out.push_back(status(r));
+  return out;
+}
+
+std::optional<RobotStatus> DdsBridge::robot(const std::string& id) const {
+  for (auto& s : robots())
+    if (s.id == id) return s;
+  return std::nullopt;
+}
+
+bool DdsBridge::setPlan(const std::string& id, planning::GoalPlan plan) {
+  std::lock_guard lock(mutex_);
+  const auto r = robots_.find(id);
+  if (r == robots_.end()) return false;
+  r->second.plan = std::move(plan);
+  return true;
+}
+
+bool DdsBridge::stop(const std::string& id) {
+  std::lock_guard lock(mutex_);
+  const auto r = robots_.find(id);
+  if (r == robots_.end()) return false;
+  r->second.plan = planning::GoalPlan::stop();
+  send(r->second, {});
+  return true;
+}
+
+void DdsBridge::writeMetrics(std::ostream& out) const {
+  out << "# HELP intent_dds_beliefs_received_total Beliefs taken from DDS topic intent/beliefs.\n"
+         "# TYPE intent_dds_beliefs_received_total counter\n"
+      << "intent_dds_beliefs_received_total " << beliefs_received_.load() << "\n"
+      << "# HELP intent_dds_beliefs_fused_total Beliefs that passed the checks and went to fusion.\n"
+         "# TYPE intent_dds_beliefs_fused_total counter\n"
+      << "intent_dds_beliefs_fused_total " << beliefs_fused_.load() << "\n"
+      << "# HELP intent_dds_beliefs_rejected_total Beliefs dropped by validation, by reason.\n"
+         "# TYPE intent_dds_beliefs_rejected_total counter\n";
+  for (const auto& [reason, n] : rejected_)
+    out << "intent_dds_beliefs_rejected_total{reason=\"" << reason << "\"} " << n.load() << "\n";
+  out << "intent_dds_beliefs_rejected_total{reason=\"unknown_camera\"} " << beliefs_unknown_camera_.load() << "\n"
+      << "intent_dds_beliefs_rejected_total{reason=\"queue_full\"} " << beliefs_queue_full_.load() << "\n"
+      << "# HELP intent_dds_robot_poses_received_total Robot poses taken from rt/<robot>/amcl_pose.\n"
+         "# TYPE intent_dds_robot_poses_received_total counter\n"
+      << "intent_dds_robot_poses_received_total " << poses_received_.load() << "\n"
+      << "# HELP intent_dds_commands_sent_total Twist commands written to rt/<robot>/cmd_vel.\n"
+         "# TYPE intent_dds_commands_sent_total counter\n"
+      << "intent_dds_commands_sent_total " << commands_sent_.load() << "\n"
+      << "# HELP intent_dds_belief_latency_ms Camera node's write to intentd's take (CLOCK_REALTIME).\n"
+         "# TYPE intent_dds_belief_latency_ms histogram\n";
+  belief_latency_.write(out, "intent_dds_belief_latency_ms");
+}
+
+}  // namespace intent::server

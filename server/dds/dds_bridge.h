@@ -1,0 +1,102 @@
+#pragma once
+// intentd's side of DDS: the site's remote cameras and external robots.
+//
+//   beliefs   intent/beliefs from camera nodes whose id is a "dds" camera of the site: checked
+//             (tracking/belief_check.h), then handed to the pipeline thread, which fuses them
+//             like an in-process camera's. A belief that fails is dropped and counted
+//             (intent_dds_beliefs_rejected_total{reason}), never fused.
+//   poses     rt/<robot>/amcl_pose for each "dds" robot: the robot joins the agents.
+//   commands  rt/<robot>/cmd_vel at 10 Hz: the HRVO planner (core/planning) toward the robot's
+//             current goal, everyone else moving along their predicted paths from the latest
+//             snapshot. A robot with no pose yet, a stale pose or a stop plan gets zero.
+//
+// One thread polls the readers (every 5 ms) and publishes the commands; REST calls set plans
+// and stop robots from HTTP threads (a mutex guards the robots' state).
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "app/log.h"
+#include "app/metrics.h"
+#include "dds/dds_entity.h"
+#include "http/robot_control.h"
+#include "pipeline/pipeline_runner.h"
+#include "planning/goal_plan.h"
+#include "planning/robot_planner.h"
+#include "belief.h"  // idlc-generated
+#include "tracking/belief_check.h"
+#include "ros2_geometry.h"
+
+namespace intent::server {
+
+struct DdsBridgeParams {
+  double command_hz = 10.0;               // commands per second per robot
+  double poll_interval_s = 0.005;         // reader polling; bounds the added belief latency
+  double robot_acceleration_mps2 = 1.0;   // planner's limit (the site gives speed and radius)
+  tracking::BeliefLimits belief_limits{};
+};
+
+// Whether the site needs DDS at all (a "dds" camera or robot).
+bool siteUsesDds(const SiteConfig& site);
+
+class DdsBridge : public RobotControl {
+ public:
+  // Creates the participant, readers and writers; throws dds::DdsError when DDS cannot start.
+  DdsBridge(PipelineRunner& runner, Log& log, const DdsBridgeParams& params = {});
+  ~DdsBridge() override;
+
+  void start();
+  void stop();  // idempotent; joins the thread; every robot gets a last zero command
+
+  std::vector<RobotStatus> robots() const override;
+  std::optional<RobotStatus> robot(const std::string& id) const override;
+  bool setPlan(const std::string& id, planning::GoalPlan plan) override;
+  bool stop(const std::string& id) override;
+  void writeMetrics(std::ostream& out) const override;
+
+ private:
+  struct Robot {
+    RobotConfig config;
+    std::unique_ptr<dds::Writer<geometry_msgs_msg_dds__Twist_>> commands;
+    std::unique_ptr<dds::Reader<geometry_msgs_msg_dds__PoseWithCovarianceStamped_>> poses;
+    planning::GoalPlan plan = planning::GoalPlan::stop();
+    std::optional<Vec2> position;
+    std::chrono::steady_clock::time_point pose_at{};
+    Vec2 command;
+  };
+
+  void run();
+  void takeBeliefs();
+  void takePoses();
+  void publishCommands();
+  RobotStatus status(const Robot& r) const;  // mutex held
+  void send(Robot& r, Vec2 velocity);        // mutex held
+
+  PipelineRunner& runner_;
+  Log& log_;
+  DdsBridgeParams params_;
+  std::map<std::string, std::size_t> dds_cameras_;  // camera id -> site index
+  dds::Entity participant_;
+  std::unique_ptr<dds::Reader<intent_dds_Belief>> beliefs_;
+  mutable std::mutex mutex_;
+  std::map<std::string, Robot> robots_;
+  std::vector<RobotConfig> simulated_;
+  std::atomic<bool> running_{false};
+  std::thread thread_;
+
+  // Counters (Prometheus).
+  std::atomic<std::uint64_t> beliefs_received_{0}, beliefs_fused_{0}, beliefs_unknown_camera_{0},
+      beliefs_queue_full_{0}, poses_received_{0}, commands_sent_{0};
+  std::map<std::string, std::atomic<std::uint64_t>> rejected_;  // by fault name, fixed at construction
+  LatencyHistogram belief_latency_;                              // camera's write -> taken here
+};
+
+}  // namespace intent::server

@@ -1,0 +1,90 @@
+#include "dds/dds_entity.h"
+
+namespace intent::dds {
+
+namespace {
+
+// Owns a dds_qos_t for the duration of one create call.
+struct Qos {
+  dds_qos_t* q = dds_create_qos();
+  ~Qos() { dds_delete_qos(q); }
+  Qos() = default;
+  Qos(const Qos&) = delete;
+  Qos& operator=(const Qos&) = delete;
+};
+
+void apply(dds_qos_t* q, QosKind kind, bool reader) {
+  switch (kind) {
+    case QosKind::kBeliefs:
+      dds_qset_reliability(q, DDS_RELIABILITY_BEST_EFFORT, 0);
+      dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
+      dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
+      break;
+    case QosKind::kCommands:
+      dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
+      dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 10);
+      dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
+      break;
+    case QosKind::kPoses:
+      dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
+      dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
+      dds_qset_durability(q, reader ? DDS_DURABILITY_VOLATILE : DDS_DURABILITY_TRANSIENT_LOCAL);
+      break;
+  }
+}
+
+dds_entity_t check(const char* call, dds_entity_t handle) {
+  if (handle < 0) throw DdsError(call, handle);
+  return handle;
+}
+
+}  // namespace
+
+DdsError::DdsError(const std::string& call, dds_return_t code)
+    : std::runtime_error(call + " failed: " + dds_strretcode(code) +
+                         " (is CYCLONEDDS_URI set to a configuration this host can use?)") {}
+
+void Entity::reset() {
+  if (handle_ > 0) dds_delete(handle_);
+  handle_ = 0;
+}
+
+Entity createParticipant() {
+  return Entity(check("dds_create_participant", dds_create_participant(DDS_DOMAIN_DEFAULT, nullptr, nullptr)));
+}
+
+Entity createTopic(const Entity& participant, const dds_topic_descriptor_t* type, const std::string& name,
+                   QosKind kind) {
+  Qos qos;
+  apply(qos.q, kind, true);
+  return Entity(check("dds_create_topic", dds_create_topic(participant.get(), type, name.c_str(), qos.q, nullptr)));
+}
+
+std::uint32_t matchedCount(const Entity& endpoint, bool reader) {
+  if (reader) {
+    dds_subscription_matched_status_t s{};
+    if (dds_get_subscription_matched_status(endpoint.get(), &s) < 0) return 0;
+    return s.current_count;
+  }
+  dds_publication_matched_status_t s{};
+  if (dds_get_publication_matched_status(endpoint.get(), &s) < 0) return 0;
+  return s.current_count;
+}
+
+namespace detail {
+
+Entity createWriter(const Entity& participant, const Entity& topic, QosKind kind) {
+  Qos qos;
+  apply(qos.q, kind, false);
+  return Entity(check("dds_create_writer", dds_create_writer(participant.get(), topic.get(), qos.q, nullptr)));
+}
+
+Entity createReader(const Entity& participant, const Entity& topic, QosKind kind) {
+  Qos qos;
+  apply(qos.q, kind, true);
+  return Entity(check("dds_create_reader", dds_create_reader(participant.get(), topic.get(), qos.q, nullptr)));
+}
+
+}  // namespace detail
+
+}  // namespace intent::dds

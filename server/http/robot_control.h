@@ -1,0 +1,41 @@
+#pragma once
+// What the REST API may ask of the site's robots (GET /v1/robots, POST .../goal, .../stop),
+// without knowing the transport that reaches them (DDS today). Implementations are
+// thread-safe: HTTP threads call them concurrently.
+
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "geometry/vec2.h"
+#include "planning/goal_plan.h"
+
+namespace intent::server {
+
+struct RobotStatus {
+  std::string id;
+  std::string source;            // "simulated" | "dds"
+  bool connected = false;        // a pose arrived within the site's staleness limit
+  std::optional<Vec2> position;  // m, the last pose
+  Vec2 velocity;                 // m/s, as last commanded
+  std::string plan = "stop";     // "stop" | "single" | "cycle"
+  std::optional<Vec2> goal;      // m, where it heads now
+  Vec2 command;                  // m/s, the last command sent
+  std::optional<double> pose_age_s;
+};
+
+class RobotControl {
+ public:
+  virtual ~RobotControl() = default;
+  virtual std::vector<RobotStatus> robots() const = 0;
+  virtual std::optional<RobotStatus> robot(const std::string& id) const = 0;
+  // false when the robot does not exist or cannot be commanded (a simulated one).
+  virtual bool setPlan(const std::string& id, planning::GoalPlan plan) = 0;
+  // Sends a zero command at once and holds the robot there.
+  virtual bool stop(const std::string& id) = 0;
+  // Prometheus lines of the transport's counters.
+  virtual void writeMetrics(std::ostream& out) const = 0;
+};
+
+}  // namespace intent::server
