@@ -40,7 +40,7 @@ struct TrackView {
 
 struct CameraView {
   std::string id;
-  std::string source;  // "simulated" | "external"
+  std::string source;  // "simulated" | "external" | "replay" | "dds"
   bool live = false;
   double rate_hz = 0.0;                // measured over the last two seconds of site time
   std::optional<double> last_stamp_s;  // the last frame's stamp (as the source gave it)

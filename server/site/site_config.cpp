@@ -44,9 +44,9 @@ CameraConfig camera(const json& j, const std::string& path, std::size_t index, c
     throw JsonError(childPath(path, "replay"), "only a replay camera has replay parameters");
   }
   if (j.contains("calibration")) {
-    if (c.source != "external")
+    if (c.source != "external" && c.source != "dds")
       throw JsonError(childPath(path, "calibration"),
-                      "only an external camera has a calibration here (a replay camera's is in replay)");
+                      "only an external or dds camera has a calibration here (a replay camera's is in replay)");
     c.calibration = string(j["calibration"], childPath(path, "calibration"), 1024);
   }
   c.expected_rate_hz = numberOr(j, "rate_hz", path, 30.0, 0.1, 1000.0);
