@@ -9,6 +9,9 @@ cd "$(dirname "$0")/.."
 
 ./scripts/setup.sh
 jobs=$(nproc)
+# DDS stays on loopback (Cyclone's default multicasts on the network): the DDS tests set this
+# themselves; anything else started from here inherits it.
+export CYCLONEDDS_URI="${CYCLONEDDS_URI:-file://$PWD/tests/dds/cyclonedds-loopback.xml}"
 
 echo "== release build"
 # Data sets are read in place: ../shared/data beside the checkout, or INTENT_DATA_DIR.

@@ -129,4 +129,19 @@ if(NOT INTENT_CORE_TESTS_ONLY)
   target_link_libraries(intent_dds_tests PRIVATE intent_dds GTest::gtest_main intent_warnings)
   gtest_discover_tests(intent_dds_tests DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS dds TIMEOUT 30 ENVIRONMENT "CYCLONEDDS_URI=${INTENT_DDS_URI}")
+
+  # A DDS peer for the multi-process tests and docs/dds.md's measurements.
+  add_executable(intent-dds-probe dds/dds_probe.cpp)
+  target_link_libraries(intent-dds-probe PRIVATE intent_dds intent_warnings)
+
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_FOUND)
+    foreach(scenario camera robot hostile)
+      add_test(NAME dds.multiprocess_${scenario}
+               COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/multiprocess_test.py
+                       ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${CMAKE_SOURCE_DIR} ${INTENT_DATA_DIR} ${scenario})
+      set_tests_properties(dds.multiprocess_${scenario} PROPERTIES LABELS "dds;server" SKIP_RETURN_CODE 77 TIMEOUT 60
+                           RESOURCE_LOCK dds_loopback)
+    endforeach()
+  endif()
 endif()

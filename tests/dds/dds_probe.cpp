@@ -1,0 +1,205 @@
+// intent-dds-probe: a DDS peer for the multi-process tests and the measurements in docs/dds.md.
+//
+//   hostile --camera ID --kind nan|huge|notpd|version|many|million [--count N]
+//       publishes N (default 20) beliefs that must be refused, one every 20 ms
+//   flood --camera ID --rate HZ --seconds S [--components K]
+//       publishes valid beliefs (K components, default 5) at HZ for S seconds; prints what it sent
+//   beliefs --seconds S
+//       takes intent/beliefs for S seconds; prints per camera: count, latency p50/p99 (ms, from
+//       the sender's sent_ns), CDR bytes per belief and per second
+//   commands --robot NAME --seconds S
+//       takes rt/NAME/cmd_vel for S seconds; prints count, rate and latency p50/p99 (ms, from
+//       the writer's source timestamp)
+//
+// One JSON line of results on stdout. Exit 0, 1 when DDS cannot start, 2 on bad arguments.
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <map>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <dds/ddsi/ddsi_serdata.h>
+
+#include "belief.h"
+#include "dds/belief_codec.h"
+#include "dds/dds_entity.h"
+#include "ros2_geometry.h"
+
+namespace {
+
+using namespace intent;
+using Clock = std::chrono::steady_clock;
+
+long long nowNs() {
+  timespec ts;
+  clock_gettime(CLOCK_REALTIME, &ts);
+  return static_cast<long long>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const auto i = static_cast<std::size_t>(std::min<double>(v.size() - 1, std::floor(q * static_cast<double>(v.size()))));
+  return v[i];
+}
+
+std::string arg(int argc, char** argv, const std::string& name, const std::string& fallback = "") {
+  for (int i = 2; i + 1 < argc; ++i)
+    if (argv[i] == name) return argv[i + 1];
+  return fallback;
+}
+
+tracking::Belief validBelief(double stamp, int components) {
+  tracking::Belief b;
+  b.stamp_s = stamp;
+  for (int k = 0; k < components; ++k) {
+    tracking::BeliefComponent c;
+    c.gaussian = {1.0 / components, {-10.0 + 2.0 * k, -5.0}, {0.05, 0.0, 0.05}};
+    c.velocity_mps = {0.5, 0.0};
+    b.components.push_back(c);
+  }
+  return b;
+}
+
+int hostile(const dds::Entity& p, const std::string& camera, const std::string& kind, int count) {
+  dds::Writer<intent_dds_Belief> w(p, &intent_dds_Belief_desc, "intent/beliefs", dds::QosKind::kBeliefs);
+  std::vector<intent_dds_BeliefComponent> storage;
+  std::vector<intent_dds_BeliefComponent> million;
+  int sent = 0;
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // discovery
+  for (int i = 0; i < count; ++i) {
+    auto b = validBelief(0.1 * i, 2);
+    auto m = dds::toWire(b, camera, static_cast<std::uint64_t>(i + 1), nowNs(), storage);
+    if (kind == "nan") storage[0].mean[0] = std::nan("");
+    else if (kind == "huge") storage[0].covariance[0] = storage[0].covariance[2] = 1e9;
+    else if (kind == "notpd") storage[0].covariance[1] = 1.0;
+    else if (kind == "version") m.version = 999;
+    else if (kind == "many") {  // over the 256 limit, small enough to cross the network
+      million.assign(1000, storage[0]);
+      m.components._buffer = million.data();
+      m.components._length = m.components._maximum = static_cast<std::uint32_t>(million.size());
+    } else if (kind == "million") {
+      if (million.empty()) million.assign(1000000, storage[0]);
+      m.components._buffer = million.data();
+      m.components._length = m.components._maximum = static_cast<std::uint32_t>(million.size());
+    } else {
+      std::fprintf(stderr, "intent-dds-probe: unknown --kind %s\n", kind.c_str());
+      return 2;
+    }
+    sent += w.write(m) ? 1 : 0;
+    std::this_thread::sleep_for(std::chrono::milliseconds(kind == "million" ? 200 : 20));
+  }
+  std::printf("{\"kind\":\"%s\",\"sent\":%d}\n", kind.c_str(), sent);
+  return 0;
+}
+
+int flood(const dds::Entity& p, const std::string& camera, double rate, double seconds, int components) {
+  dds::Writer<intent_dds_Belief> w(p, &intent_dds_Belief_desc, "intent/beliefs", dds::QosKind::kBeliefs);
+  std::vector<intent_dds_BeliefComponent> storage;
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const auto start = Clock::now();
+  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / rate));
+  auto next = start;
+  std::uint64_t sent = 0;
+  while (std::chrono::duration<double>(Clock::now() - start).count() < seconds) {
+    const auto b = validBelief(static_cast<double>(sent) / rate, components);
+    sent += w.write(dds::toWire(b, camera, sent + 1, nowNs(), storage)) ? 1 : 0;
+    next += period;
+    std::this_thread::sleep_until(next);
+  }
+  std::printf("{\"sent\":%llu,\"rate_hz\":%.1f}\n", static_cast<unsigned long long>(sent),
+              static_cast<double>(sent) / seconds);
+  return 0;
+}
+
+int beliefs(const dds::Entity& p, double seconds) {
+  dds::Reader<intent_dds_Belief> r(p, &intent_dds_Belief_desc, "intent/beliefs", dds::QosKind::kBeliefs);
+  struct Stats {
+    std::vector<double> latency_ms;
+    std::uint64_t bytes = 0;
+  };
+  std::map<std::string, Stats> per_camera;
+  const auto start = Clock::now();
+  while (std::chrono::duration<double>(Clock::now() - start).count() < seconds) {
+    ddsi_serdata* data[64];
+    dds_sample_info_t info[64];
+    const dds_return_t n = dds_takecdr(r.handle(), data, 64, info, DDS_ANY_STATE);
+    const long long now = nowNs();
+    for (dds_return_t i = 0; i < n; ++i) {
+      const std::uint32_t size = ddsi_serdata_size(data[i]);
+      intent_dds_Belief sample{};
+      if (info[i].valid_data && ddsi_serdata_to_sample(data[i], &sample, nullptr, nullptr)) {
+        auto& s = per_camera[sample.camera];
+        s.bytes += size;
+        if (sample.sent_ns > 0) s.latency_ms.push_back(static_cast<double>(now - sample.sent_ns) / 1e6);
+        dds_sample_free(&sample, &intent_dds_Belief_desc, DDS_FREE_CONTENTS);
+      }
+      ddsi_serdata_unref(data[i]);
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(500));
+  }
+  std::printf("{\"cameras\":[");
+  bool first = true;
+  for (const auto& [camera, s] : per_camera) {
+    const double n = static_cast<double>(s.latency_ms.size());
+    std::printf("%s{\"camera\":\"%s\",\"beliefs\":%zu,\"latency_p50_ms\":%.3f,\"latency_p99_ms\":%.3f,"
+                "\"cdr_bytes_per_belief\":%.1f,\"cdr_bytes_per_s\":%.1f}",
+                first ? "" : ",", camera.c_str(), s.latency_ms.size(), percentile(s.latency_ms, 0.5),
+                percentile(s.latency_ms, 0.99), n > 0 ? static_cast<double>(s.bytes) / n : 0.0,
+                static_cast<double>(s.bytes) / seconds);
+    first = false;
+  }
+  std::printf("]}\n");
+  return 0;
+}
+
+int commands(const dds::Entity& p, const std::string& robot, double seconds) {
+  dds::Reader<geometry_msgs_msg_dds__Twist_> r(p, &geometry_msgs_msg_dds__Twist__desc, "rt/" + robot + "/cmd_vel",
+                                               dds::QosKind::kCommands);
+  std::vector<double> latency_ms;
+  const auto start = Clock::now();
+  while (std::chrono::duration<double>(Clock::now() - start).count() < seconds) {
+    r.take([&](const geometry_msgs_msg_dds__Twist_&, std::int64_t source_ns) {
+      latency_ms.push_back(static_cast<double>(nowNs() - source_ns) / 1e6);
+    });
+    std::this_thread::sleep_for(std::chrono::microseconds(500));
+  }
+  std::printf("{\"robot\":\"%s\",\"commands\":%zu,\"rate_hz\":%.2f,\"latency_p50_ms\":%.3f,\"latency_p99_ms\":%.3f}\n",
+              robot.c_str(), latency_ms.size(), static_cast<double>(latency_ms.size()) / seconds,
+              percentile(latency_ms, 0.5), percentile(latency_ms, 0.99));
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: intent-dds-probe hostile|flood|beliefs|commands ...\n");
+    return 2;
+  }
+  const std::string mode = argv[1];
+  dds::Entity p;
+  try {
+    p = dds::createParticipant();
+  } catch (const dds::DdsError& e) {
+    std::fprintf(stderr, "intent-dds-probe: %s\n", e.what());
+    return 1;
+  }
+  const double seconds = std::atof(arg(argc, argv, "--seconds", "5").c_str());
+  if (mode == "hostile")
+    return hostile(p, arg(argc, argv, "--camera", "view-001"), arg(argc, argv, "--kind", "nan"),
+                   std::atoi(arg(argc, argv, "--count", "20").c_str()));
+  if (mode == "flood")
+    return flood(p, arg(argc, argv, "--camera", "view-001"), std::atof(arg(argc, argv, "--rate", "100").c_str()),
+                 seconds, std::atoi(arg(argc, argv, "--components", "5").c_str()));
+  if (mode == "beliefs") return beliefs(p, seconds);
+  if (mode == "commands") return commands(p, arg(argc, argv, "--robot", "youbot"), seconds);
+  std::fprintf(stderr, "intent-dds-probe: unknown mode %s\n", mode.c_str());
+  return 2;
+}

@@ -1,0 +1,223 @@
+#!/usr/bin/env python3
+"""Multi-process DDS tests on loopback: real intentd, intent-camera, intent-youbot-sim and
+intent-dds-probe processes, each its own Cyclone participant, talking over 127.0.0.1.
+
+usage: multiprocess_test.py BIN_DIR SOURCE_DIR DATA_DIR SCENARIO
+  SCENARIO: camera (camera node -> tracks; killed -> stale, intentd serves on)
+            robot  (REST goal -> youbot-sim gets there; intentd killed -> the robot stops)
+            hostile (NaN, huge covariance, too many components: refused and counted)
+
+Sets CYCLONEDDS_URI to tests/dds/cyclonedds-loopback.xml itself. Exit 0 pass, 1 fail,
+77 skip (DDS cannot start here, or the PETS data is missing)."""
+
+import json
+import os
+import select
+import signal
+import subprocess
+import sys
+import time
+import urllib.error
+import urllib.request
+
+BIN, SRC, DATA, SCENARIO = sys.argv[1:5]
+ENV = dict(os.environ, CYCLONEDDS_URI="file://" + os.path.join(SRC, "tests/dds/cyclonedds-loopback.xml"),
+           INTENT_TOKEN="dds-test-token")
+PROCS = []
+
+
+def fail(msg):
+    print("FAIL:", msg)
+    sys.exit(1)
+
+
+def skip(msg):
+    print("SKIP:", msg)
+    sys.exit(77)
+
+
+def start(args, **kw):
+    p = subprocess.Popen(args, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, bufsize=1, **kw)
+    PROCS.append(p)
+    return p
+
+
+def intentd(args):
+    p = start([os.path.join(BIN, "intentd"), "--port", "0", "--log-level", "warn"] + args)
+    ready, _, _ = select.select([p.stdout], [], [], 10)
+    line = p.stdout.readline() if ready else ""
+    if "listening on" not in line:
+        err = p.stderr.read() if p.poll() is not None else ""
+        if "dds_create_participant" in err:
+            skip("DDS cannot start here: " + err.strip())
+        fail("intentd did not start: " + line + err)
+    return p, line.split("listening on ")[1].strip()
+
+
+def get(url):
+    with urllib.request.urlopen(url, timeout=5) as r:
+        return r.read().decode()
+
+
+def post(url, body):
+    req = urllib.request.Request(url, data=json.dumps(body).encode(), method="POST",
+                                 headers={"Authorization": "Bearer dds-test-token"})
+    try:
+        with urllib.request.urlopen(req, timeout=5) as r:
+            return r.status, json.loads(r.read())
+    except urllib.error.HTTPError as e:
+        return e.code, json.loads(e.read())
+
+
+def wait_for(what, pred, timeout):
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        v = pred()
+        if v:
+            return v
+        time.sleep(0.1)
+    fail("timed out waiting for " + what)
+
+
+def metric(url, name):
+    for line in get(url + "/metrics").splitlines():
+        if line.startswith(name + " "):
+            return float(line.split()[-1])
+    return None
+
+
+def camera_scenario():
+    pets = os.path.join(DATA, "pets09_s2l1")
+    if not os.path.isdir(pets):
+        skip("no PETS09-S2L1 data in " + DATA)
+    d, url = intentd(["--site", os.path.join(SRC, "server/sites/pets09_s2l1_dds.json"), "--data", DATA])
+    cams = [start([os.path.join(BIN, "intent-camera"), "--pets", pets, "--view", v, "--speed", "1"]) for v in "13"]
+
+    def cameras():
+        return {c["id"]: c["status"] for c in json.loads(get(url + "/v1/cameras"))["cameras"]}
+
+    wait_for("both camera nodes live", lambda: cameras()["view-001"] == "live" and cameras()["view-003"] == "live", 10)
+    n = wait_for("tracks from the camera nodes", lambda: len(json.loads(get(url + "/v1/tracks"))["tracks"]), 8)
+    print("tracks from remote cameras:", n)
+    if cameras()["view-008"] != "stale":
+        fail("view-008 has no node and must be stale")
+    cams[0].kill()
+    killed = time.monotonic()
+    wait_for("view-001 stale after its node died", lambda: cameras()["view-001"] == "stale", 4)
+    print("view-001 stale %.2f s after its node was killed" % (time.monotonic() - killed))
+    time.sleep(1.0)
+    if cameras()["view-003"] != "live":
+        fail("view-003 must stay live")
+    if not json.loads(get(url + "/v1/tracks"))["tracks"]:
+        fail("tracking must go on with view-003 alone")
+    if json.loads(get(url + "/v1/health"))["status"] != "ok":
+        fail("intentd unhealthy")
+    if d.poll() is not None:
+        fail("intentd exited")
+
+
+def robot_scenario():
+    d, url = intentd(["--demo", "--robot", "yb"])
+    sim = start([os.path.join(BIN, "intent-youbot-sim"), "--name", "yb", "--x", "1.0", "--y", "1.0"])
+    lines = []
+
+    def read_lines(timeout=0.05):
+        while True:
+            ready, _, _ = select.select([sim.stdout], [], [], timeout)
+            if not ready:
+                return
+            line = sim.stdout.readline()
+            if not line:
+                return
+            lines.append((time.monotonic(), json.loads(line)))
+            timeout = 0
+
+    def robot():
+        return json.loads(get(url + "/v1/robots/yb"))
+
+    wait_for("intentd to hear the robot's pose", lambda: robot()["connected"], 8)
+    code, body = post(url + "/v1/robots/yb/goal", {"position": [60, 1]})
+    if code != 400:
+        fail("a goal off the floor must be a 400, got %d %s" % (code, body))
+    code, _ = post(url + "/v1/robots/ghost/goal", {"position": [2, 2]})
+    if code != 404:
+        fail("an unknown robot must be a 404, got %d" % code)
+    goal = (3.0, 1.5)
+    code, body = post(url + "/v1/robots/yb/goal", {"position": list(goal)})
+    if code != 202:
+        fail("goal refused: %d %s" % (code, body))
+
+    def reached():
+        read_lines()
+        if not lines:
+            return False
+        s = lines[-1][1]
+        return ((s["x"] - goal[0]) ** 2 + (s["y"] - goal[1]) ** 2) ** 0.5 < 0.25 and abs(s["vx"]) + abs(s["vy"]) < 0.05
+
+    wait_for("the robot to reach its goal", reached, 20)
+    print("reached (%.2f, %.2f) at t=%.1f s" % (lines[-1][1]["x"], lines[-1][1]["y"], lines[-1][1]["t"]))
+    if not any(json.loads(get(url + "/v1/agents")) and a["id"] == "yb" and a["kind"] == "robot"
+               for a in json.loads(get(url + "/v1/agents"))["agents"]):
+        fail("the robot must be among the agents, kind robot")
+
+    # Moving again, then intentd dies without a word: the watchdog must stop the robot.
+    code, _ = post(url + "/v1/robots/yb/goal", {"position": [7.0, 5.0]})
+    wait_for("the robot to move again", lambda: (read_lines(), lines and abs(lines[-1][1]["vx"]) + abs(lines[-1][1]["vy"]) > 0.2)[1], 5)
+    d.send_signal(signal.SIGKILL)
+    killed = time.monotonic()
+    d.wait()
+    wait_for("the robot to stop", lambda: (read_lines(), lines[-1][1]["vx"] == 0 and lines[-1][1]["vy"] == 0)[1], 3)
+    stopped = next(t for t, s in lines if t >= killed and s["vx"] == 0 and s["vy"] == 0)
+    moving_stale = [s for t, s in lines if t >= killed and (s["vx"] != 0 or s["vy"] != 0) and s["cmd_age_s"] > 0.52]
+    print("stopped %.3f s after intentd was killed (its JSON line read then)" % (stopped - killed))
+    if moving_stale:
+        fail("the robot moved on a command older than 0.5 s: %s" % moving_stale[0])
+    if stopped - killed > 0.5 + 0.15:  # watchdog 0.5 s + one report period + scheduling
+        fail("the robot took %.3f s to stop" % (stopped - killed))
+
+
+def hostile_scenario():
+    d, url = intentd(["--site", os.path.join(SRC, "server/sites/pets09_s2l1_dds.json"), "--data", DATA]) \
+        if os.path.isdir(os.path.join(DATA, "pets09_s2l1")) else skip("no PETS09-S2L1 data in " + DATA)
+    probe = os.path.join(BIN, "intent-dds-probe")
+    for kind in ["nan", "huge", "notpd", "version", "many"]:
+        r = subprocess.run([probe, "hostile", "--camera", "view-001", "--kind", kind, "--count", "10"], env=ENV,
+                           capture_output=True, text=True, timeout=20)
+        if r.returncode == 1:
+            skip("DDS cannot start: " + r.stderr)
+    subprocess.run([probe, "hostile", "--camera", "view-001", "--kind", "million", "--count", "2"], env=ENV,
+                   capture_output=True, timeout=30)
+    subprocess.run([probe, "flood", "--camera", "view-003", "--rate", "50", "--seconds", "1"], env=ENV,
+                   capture_output=True, timeout=20)
+    time.sleep(0.5)
+
+    def rejected(reason):
+        return metric(url, 'intent_dds_beliefs_rejected_total{reason="%s"}' % reason)
+
+    got = {r: rejected(r) for r in ["non_finite", "covariance", "version", "components"]}
+    print("rejected:", got, "fused:", metric(url, "intent_dds_beliefs_fused_total"))
+    # Best effort: a probe's first samples may go out before intentd's reader matched it.
+    if not (8 <= got["non_finite"] <= 10 and 16 <= got["covariance"] <= 20 and 8 <= got["version"] <= 10
+            and 8 <= got["components"] <= 12):
+        fail("hostile beliefs were not all refused and counted: %s" % got)
+    fused = metric(url, "intent_dds_beliefs_fused_total")
+    if not fused or fused < 30:
+        fail("valid beliefs after the hostile ones must still be fused, got %s" % fused)
+    if json.loads(get(url + "/v1/health"))["status"] != "ok" or d.poll() is not None:
+        fail("intentd did not survive")
+    # The view the hostile probe claimed to be never fed fusion.
+    if json.loads(get(url + "/v1/cameras"))["cameras"][0]["status"] != "stale":
+        fail("view-001 only ever sent refused beliefs and must not be live")
+
+
+try:
+    {"camera": camera_scenario, "robot": robot_scenario, "hostile": hostile_scenario}[SCENARIO]()
+    print("PASS")
+finally:
+    for p in PROCS:
+        if p.poll() is None:
+            p.terminate()
+            try:
+                p.wait(3)
+            except subprocess.TimeoutExpired:
+                p.kill()
