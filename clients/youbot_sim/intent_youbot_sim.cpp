@@ -1,7 +1,8 @@
 // intent-youbot-sim: a simulated omnidirectional KUKA YouBot on DDS, as a ROS 2 robot on
 // rmw_cyclonedds looks to intentd. Follows rt/NAME/cmd_vel (geometry_msgs/Twist) within its
 // speed and acceleration limits, publishes rt/NAME/amcl_pose (PoseWithCovarianceStamped), and
-// prints one JSON line every 0.1 s: {"t","name","x","y","vx","vy","cmd_age_s","watchdog"}.
+// prints one JSON line every 0.1 s: {"t","name","x","y","vx","vy","cmd_age_s","watchdog"}, and
+// one more the moment the watchdog trips.
 //
 // Watchdog: when no command has arrived for --watchdog seconds (default 0.5) the base brakes
 // to zero at once, as a real base driver's timeout does; a robot must never keep driving on a
@@ -116,6 +117,7 @@ int main(int argc, char** argv) {
   planning::OmniBaseState state{{o.x, o.y}, {}};
   Vec2 command{};
   std::optional<Clock::time_point> last_command;
+  bool was_watchdog = true;
   const auto start = Clock::now();
   auto next = start;
   char frame_id[] = "map";
@@ -131,13 +133,17 @@ int main(int argc, char** argv) {
     });
     const double age = last_command ? std::chrono::duration<double>(now - *last_command).count() : INFINITY;
     const bool watchdog = age > o.watchdog_s;
+    // The moment it trips is reported at once, not at the next 0.1 s line, so that the JSON
+    // shows exactly how old the last command was when the robot stopped.
+    const bool tripped = watchdog && !was_watchdog && last_command;
+    was_watchdog = watchdog;
     if (watchdog) {
       command = {};
       state.velocity = {};  // the base's brake: no ramp on a timeout
     }
     state = planning::stepOmniBase(state, command, kDt, o.limits);
 
-    if (step % kReportEvery == 0) {
+    if (step % kReportEvery == 0 || tripped) {
       geometry_msgs_msg_dds__PoseWithCovarianceStamped_ pose{};
       const long long ns = clients::realtimeNs();
       pose.header.stamp.sec = static_cast<std::int32_t>(ns / 1000000000LL);

@@ -167,13 +167,18 @@ def robot_scenario():
     killed = time.monotonic()
     d.wait()
     wait_for("the robot to stop", lambda: (read_lines(), lines[-1][1]["vx"] == 0 and lines[-1][1]["vy"] == 0)[1], 3)
-    stopped = next(t for t, s in lines if t >= killed and s["vx"] == 0 and s["vy"] == 0)
+    stopped_at, stop = next((t, s) for t, s in lines if t >= killed and s["vx"] == 0 and s["vy"] == 0)
     moving_stale = [s for t, s in lines if t >= killed and (s["vx"] != 0 or s["vy"] != 0) and s["cmd_age_s"] > 0.52]
-    print("stopped %.3f s after intentd was killed (its JSON line read then)" % (stopped - killed))
+    # The sim's own clock: the last command arrived before intentd was killed, so the age of
+    # that command when the robot stopped bounds the time from the kill to the stop.
+    print("stopped with its last command %.3f s old (line read %.3f s after the kill)" %
+          (stop["cmd_age_s"], stopped_at - killed))
     if moving_stale:
         fail("the robot moved on a command older than 0.5 s: %s" % moving_stale[0])
-    if stopped - killed > 0.5 + 0.15:  # watchdog 0.5 s + one report period + scheduling
-        fail("the robot took %.3f s to stop" % (stopped - killed))
+    if stop["cmd_age_s"] > 0.5 + 0.04:  # watchdog 0.5 s + two 20 ms integration steps
+        fail("the robot stopped %.3f s after its last command" % stop["cmd_age_s"])
+    if stopped_at - killed > 1.0:  # wall clock, generous: the machine is shared
+        fail("the robot's stop was reported %.3f s after the kill" % (stopped_at - killed))
 
 
 def hostile_scenario():
