@@ -81,6 +81,10 @@ try:
     check(call("GET", "/v1/health")[1], "health.schema.json", "GET /v1/health")
     check(call("GET", "/v1/site")[1], "site.schema.json", "GET /v1/site")
     check(call("GET", "/v1/cameras")[1], "cameras.schema.json", "GET /v1/cameras")
+    check(call("GET", "/v1/robots")[1], "robots.schema.json", "GET /v1/robots")
+    status, body = call("POST", "/v1/robots/nobody/goal", {"position": [1, 1]}, TOKEN)
+    assert status == 404, status
+    check(body, "error.schema.json", "POST /v1/robots/nobody/goal")
     agents = call("GET", "/v1/agents")[1]
     check(agents, "agents.schema.json", "GET /v1/agents")
     for a in agents["agents"][:3]:
