@@ -92,8 +92,18 @@ void DdsBridge::stop() {
 }
 
 void DdsBridge::run() {
-  const auto poll = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(params_.poll_interval_s));
+  // Woken by data on any reader (a waitset on DATA_AVAILABLE), not by polling, so a belief
+  // reaches the pipeline's queue as soon as Cyclone has it; the timeout is the next command.
+  dds::Entity waitset(dds_create_waitset(participant_.get()));
+  const auto attach = [&](dds_entity_t reader) {
+    dds_set_status_mask(reader, DDS_DATA_AVAILABLE_STATUS);
+    dds_waitset_attach(waitset.get(), reader, reader);
+  };
+  if (beliefs_) attach(beliefs_->handle());
+  for (auto& [id, r] : robots_) attach(r.poses->handle());
   const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / params_.command_hz));
+  // Bounds how long stop() waits for this thread.
+  const auto max_wait = std::chrono::milliseconds(50);
   auto next_command = Clock::now();
   while (running_.load()) {
     try {
@@ -107,15 +117,24 @@ void DdsBridge::run() {
     } catch (const std::exception& e) {
       log_.error(std::string("dds bridge: ") + e.what());
     }
-    std::this_thread::sleep_for(poll);
+    const auto wait = std::min<Clock::duration>(max_wait, std::max<Clock::duration>(next_command - Clock::now(), {}));
+    dds_waitset_wait(waitset.get(), nullptr, 0, std::chrono::duration_cast<std::chrono::nanoseconds>(wait).count());
+    // A flood must not starve the commands: at most one batch per reader per wake-up, and
+    // the waitset returns at once while data is pending, so the loop stays bounded per pass.
   }
 }
 
 void DdsBridge::takeBeliefs() {
   if (!beliefs_) return;
-  // Bounded per poll (kMaxBatch), and the pipeline's queue is bounded: a flood costs dropped
-  // beliefs, never memory or the pipeline's time.
-  beliefs_->take([&](const intent_dds_Belief& m, std::int64_t) {
+  // Bounded per wake-up (kMaxBeliefBatches of kMaxBatch), and the pipeline's queue is bounded:
+  // a flood costs dropped beliefs, never memory or the commands' schedule.
+  constexpr int kMaxBeliefBatches = 16;
+  for (int batch = 0; batch < kMaxBeliefBatches; ++batch)
+    if (takeBeliefBatch() < dds::Reader<intent_dds_Belief>::kMaxBatch) break;
+}
+
+std::size_t DdsBridge::takeBeliefBatch() {
+  return beliefs_->take([&](const intent_dds_Belief& m, std::int64_t) {
     beliefs_received_.fetch_add(1, std::memory_order_relaxed);
     const auto camera = dds_cameras_.find(std::string(m.camera, strnlen(m.camera, sizeof(m.camera))));
     if (camera == dds_cameras_.end()) {

@@ -10,7 +10,7 @@
 //             current goal, everyone else moving along their predicted paths from the latest
 //             snapshot. A robot with no pose yet, a stale pose or a stop plan gets zero.
 //
-// One thread polls the readers (every 5 ms) and publishes the commands; REST calls set plans
+// One thread waits on the readers (a DDS waitset) and publishes the commands; REST calls set plans
 // and stop robots from HTTP threads (a mutex guards the robots' state).
 
 #include <atomic>
@@ -39,7 +39,6 @@ namespace intent::server {
 
 struct DdsBridgeParams {
   double command_hz = 10.0;               // commands per second per robot
-  double poll_interval_s = 0.005;         // reader polling; bounds the added belief latency
   double robot_acceleration_mps2 = 1.0;   // planner's limit (the site gives speed and radius)
   tracking::BeliefLimits belief_limits{};
 };
@@ -75,6 +74,7 @@ class DdsBridge : public RobotControl {
 
   void run();
   void takeBeliefs();
+  std::size_t takeBeliefBatch();
   void takePoses();
   void publishCommands();
   RobotStatus status(const Robot& r) const;  // mutex held

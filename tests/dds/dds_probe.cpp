@@ -2,8 +2,9 @@
 //
 //   hostile --camera ID --kind nan|huge|notpd|version|many|million [--count N]
 //       publishes N (default 20) beliefs that must be refused, one every 20 ms
-//   flood --camera ID --rate HZ --seconds S [--components K]
-//       publishes valid beliefs (K components, default 5) at HZ for S seconds; prints what it sent
+//   flood --camera ID --rate HZ --seconds S [--components K] [--cameras N]
+//       publishes valid beliefs (K components, default 5) at HZ for S seconds; prints what it sent.
+//       With N > 1 the beliefs take turns among cameras cam-000 .. cam-(N-1)
 //   beliefs --seconds S
 //       takes intent/beliefs for S seconds; prints per camera: count, latency p50/p99 (ms, from
 //       the sender's sent_ns), CDR bytes per belief and per second
@@ -99,7 +100,7 @@ int hostile(const dds::Entity& p, const std::string& camera, const std::string& 
   return 0;
 }
 
-int flood(const dds::Entity& p, const std::string& camera, double rate, double seconds, int components) {
+int flood(const dds::Entity& p, const std::string& camera, double rate, double seconds, int components, int cameras) {
   dds::Writer<intent_dds_Belief> w(p, &intent_dds_Belief_desc, "intent/beliefs", dds::QosKind::kBeliefs);
   std::vector<intent_dds_BeliefComponent> storage;
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
@@ -109,7 +110,13 @@ int flood(const dds::Entity& p, const std::string& camera, double rate, double s
   std::uint64_t sent = 0;
   while (std::chrono::duration<double>(Clock::now() - start).count() < seconds) {
     const auto b = validBelief(static_cast<double>(sent) / rate, components);
-    sent += w.write(dds::toWire(b, camera, sent + 1, nowNs(), storage)) ? 1 : 0;
+    std::string id = camera;
+    if (cameras > 1) {  // cam-000, cam-001, ...: each its own instance (the key)
+      char buf[16];
+      std::snprintf(buf, sizeof buf, "cam-%03d", static_cast<int>(sent % static_cast<std::uint64_t>(cameras)));
+      id = buf;
+    }
+    sent += w.write(dds::toWire(b, id, sent + 1, nowNs(), storage)) ? 1 : 0;
     next += period;
     std::this_thread::sleep_until(next);
   }
@@ -197,7 +204,8 @@ int main(int argc, char** argv) {
                    std::atoi(arg(argc, argv, "--count", "20").c_str()));
   if (mode == "flood")
     return flood(p, arg(argc, argv, "--camera", "view-001"), std::atof(arg(argc, argv, "--rate", "100").c_str()),
-                 seconds, std::atoi(arg(argc, argv, "--components", "5").c_str()));
+                 seconds, std::atoi(arg(argc, argv, "--components", "5").c_str()),
+                 std::atoi(arg(argc, argv, "--cameras", "1").c_str()));
   if (mode == "beliefs") return beliefs(p, seconds);
   if (mode == "commands") return commands(p, arg(argc, argv, "--robot", "youbot"), seconds);
   std::fprintf(stderr, "intent-dds-probe: unknown mode %s\n", mode.c_str());
