@@ -134,6 +134,15 @@ if(NOT INTENT_CORE_TESTS_ONLY)
   add_executable(intent-dds-probe dds/dds_probe.cpp)
   target_link_libraries(intent-dds-probe PRIVATE intent_dds intent_warnings)
 
+  add_test(NAME cli.youbot_sim_bad_arguments_exit_2
+           COMMAND sh -c "$<TARGET_FILE:intent-youbot-sim> --x 1; test $? -eq 2 && $<TARGET_FILE:intent-youbot-sim> --name 'a b'; test $? -eq 2")
+  add_test(NAME cli.camera_bad_arguments_exit_2
+           COMMAND sh -c "$<TARGET_FILE:intent-camera> --view 4; test $? -eq 2 && $<TARGET_FILE:intent-camera> --pets /x; test $? -eq 2")
+  add_test(NAME cli.camera_missing_file_exit_1
+           COMMAND sh -c "$<TARGET_FILE:intent-camera> --pets /nonexistent --view 1 2>&1 | grep -q nonexistent; $<TARGET_FILE:intent-camera> --pets /nonexistent --view 1; test $? -eq 1")
+  set_tests_properties(cli.youbot_sim_bad_arguments_exit_2 cli.camera_bad_arguments_exit_2 cli.camera_missing_file_exit_1
+                       PROPERTIES LABELS "cli;dds")
+
   find_package(Python3 COMPONENTS Interpreter)
   if(Python3_FOUND)
     foreach(scenario camera robot hostile)

@@ -5,7 +5,9 @@
 //
 //   --pets DIR --view 1|3|8   replay a PETS09-S2L1 view's keypoint-RCNN detections (DIR is the
 //                             sequence's folder: calibration_tsai/, detections_mot3d_keypointrcnn/)
-//   --speed X                 X times real time (7 fps at 1)
+//   --detections FILE --calibration FILE [--format keypoint_rcnn|motchallenge] [--fps F]
+//                             any recorded detection file through a Tsai calibration (--id needed)
+//   --speed X                 X times real time (the recording's fps at 1; PETS: 7)
 //   --id ID                   the camera id in the site (default view-00N)
 //   --duration S              stop after S seconds (default: loop the recording for ever)
 //
@@ -40,6 +42,8 @@ using Clock = std::chrono::steady_clock;
 
 constexpr const char* kUsage =
     "usage: intent-camera --pets DIR --view 1|3|8 [--speed X] [--id ID] [--duration S]\n"
+    "       intent-camera --detections FILE --calibration FILE --id ID [--format keypoint_rcnn|motchallenge]\n"
+    "                     [--fps F] [--min-score S] [--speed X] [--duration S]\n"
     "  publishes the view's beliefs on DDS topic intent/beliefs; CYCLONEDDS_URI configures DDS\n";
 
 int usage(const std::string& problem) {
@@ -58,8 +62,8 @@ std::optional<double> positive(const char* v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string pets, view, id;
-  double speed = 1.0;
+  std::string pets, view, id, detections, calibration, format = "keypoint_rcnn";
+  double speed = 1.0, fps = 7.0, min_score = 0.5;
   std::optional<double> duration_s;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -77,36 +81,57 @@ int main(int argc, char** argv) {
     } else if (arg == "--id") {
       id = v;
       if (id.empty() || id.size() > 64) return usage("--id must be 1..64 characters");
-    } else if (arg == "--speed" || arg == "--duration") {
+    } else if (arg == "--detections") {
+      detections = v;
+    } else if (arg == "--calibration") {
+      calibration = v;
+    } else if (arg == "--format") {
+      format = v;
+      if (format != "keypoint_rcnn" && format != "motchallenge") return usage("--format must be keypoint_rcnn or motchallenge");
+    } else if (arg == "--min-score") {
+      char* end = nullptr;
+      min_score = std::strtod(v, &end);
+      if (end == v || *end != '\0' || !std::isfinite(min_score)) return usage("--min-score needs a number");
+    } else if (arg == "--speed" || arg == "--duration" || arg == "--fps") {
       const auto n = positive(v);
       if (!n) return usage(arg + " needs a positive number");
-      (arg == "--speed" ? speed : duration_s.emplace()) = *n;
+      (arg == "--speed" ? speed : arg == "--fps" ? fps : duration_s.emplace()) = *n;
     } else {
       return usage("unknown argument '" + arg + "'");
     }
     ++i;
   }
-  if (pets.empty() || view.empty()) return usage("--pets and --view are required");
-  const std::string v3 = "00" + view;
-  if (id.empty()) id = "view-" + v3;
+  if (!pets.empty()) {
+    if (view.empty()) return usage("--pets needs --view");
+    if (!detections.empty() || !calibration.empty()) return usage("--pets or --detections, not both");
+    const std::string v3 = "00" + view;
+    if (id.empty()) id = "view-" + v3;
+    const std::filesystem::path dir(pets);
+    calibration = (dir / ("calibration_tsai/View_" + v3 + ".xml")).string();
+    detections =
+        (dir / ("detections_mot3d_keypointrcnn/keypointsrcnn_resnet50_fpn_View_" + v3 + "_finetuned_2.json")).string();
+    format = "keypoint_rcnn";
+    fps = 7.0;  // PETS09-S2L1
+    min_score = 0.5;
+  } else if (detections.empty() || calibration.empty() || id.empty()) {
+    return usage("give --pets DIR --view N, or --detections FILE --calibration FILE --id ID");
+  }
 
-  constexpr double kFps = 7.0;  // PETS09-S2L1
+  const double kFps = fps;
   std::vector<tracking::DetectionFrame> frames;
   try {
-    const std::filesystem::path dir(pets);
-    const auto camera = data::readTsaiCamera((dir / ("calibration_tsai/View_" + v3 + ".xml")).string());
+    const auto camera = data::readTsaiCamera(calibration);
     data::DetectionSourceParams params;
-    params.min_score = 0.5;
-    params.seconds_per_frame = 1.0 / kFps;
-    frames = data::readKeypointDetections(
-        (dir / ("detections_mot3d_keypointrcnn/keypointsrcnn_resnet50_fpn_View_" + v3 + "_finetuned_2.json")).string(),
-        *camera, params);
+    params.min_score = min_score;
+    params.seconds_per_frame = 1.0 / fps;
+    frames = format == "motchallenge" ? data::readMotDetections(detections, *camera, params)
+                                      : data::readKeypointDetections(detections, *camera, params);
   } catch (const std::exception& e) {
     std::cerr << "intent-camera: " << e.what() << "\n";
     return 1;
   }
   if (frames.empty()) {
-    std::cerr << "intent-camera: no frames in view " << view << "\n";
+    std::cerr << "intent-camera: no frames in " << detections << "\n";
     return 1;
   }
 

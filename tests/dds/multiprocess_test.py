@@ -114,6 +114,9 @@ def camera_scenario():
         fail("intentd unhealthy")
     if d.poll() is not None:
         fail("intentd exited")
+    # The node comes back: so does the camera.
+    start([os.path.join(BIN, "intent-camera"), "--pets", pets, "--view", "1", "--speed", "1"])
+    wait_for("view-001 live again after its node restarted", lambda: cameras()["view-001"] == "live", 5)
 
 
 def robot_scenario():
