@@ -60,14 +60,14 @@ services:
   youbot-1: &youbot
     <<: *intent
     hostname: youbot-1
-    command: ["intent-youbot-sim", "--name", "youbot-1", "--x", "-8", "--y", "-5"]
+    command: ["intent-youbot-sim", "--name", "youbot_1", "--x", "-8", "--y", "-5"]
     depends_on:
       intentd: {condition: service_healthy}
     healthcheck: {disable: true}
   youbot-2:
     <<: *youbot
     hostname: youbot-2
-    command: ["intent-youbot-sim", "--name", "youbot-2", "--x", "-3", "--y", "2"]
+    command: ["intent-youbot-sim", "--name", "youbot_2", "--x", "-3", "--y", "2"]
 
 networks:
   site:

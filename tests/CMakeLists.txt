@@ -23,6 +23,7 @@ add_executable(intent_core_tests
   core/vision/test_foot_uncertainty.cpp
   core/vision/test_background_detector.cpp
   core/vision/test_colour_histogram.cpp
+  core/planning/test_robot_planner.cpp
 )
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 target_link_libraries(intent_core_tests PRIVATE intent_core opencv_imgproc GTest::gtest_main intent_warnings)
@@ -94,7 +95,7 @@ if(NOT INTENT_CORE_TESTS_ONLY)
                        PROPERTIES LABELS server TIMEOUT 60 ENVIRONMENT "INTENT_DATA_DIR=${INTENT_DATA_DIR}")
 
   # The server's pieces in-process (site files, checks, pipeline determinism).
-  add_executable(intent_server_unit_tests server/test_pipeline.cpp)
+  add_executable(intent_server_unit_tests server/test_pipeline.cpp server/test_pipeline_dds.cpp)
   target_link_libraries(intent_server_unit_tests PRIVATE intent_server GTest::gtest_main intent_warnings)
   gtest_discover_tests(intent_server_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS server)
 endif()
@@ -134,4 +135,35 @@ if(NOT INTENT_CORE_TESTS_ONLY)
   add_subdirectory(python)
   add_subdirectory(docker)
   add_subdirectory(docs)
+
+  # DDS: the wire layout, and the processes talking to each other over loopback (they set
+  # CYCLONEDDS_URI to tests/dds/cyclonedds-loopback.xml themselves).
+  set(INTENT_DDS_URI "file://${CMAKE_CURRENT_SOURCE_DIR}/dds/cyclonedds-loopback.xml")
+  add_executable(intent_dds_tests dds/test_wire.cpp)
+  target_link_libraries(intent_dds_tests PRIVATE intent_dds GTest::gtest_main intent_warnings)
+  gtest_discover_tests(intent_dds_tests DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS dds TIMEOUT 30 ENVIRONMENT "CYCLONEDDS_URI=${INTENT_DDS_URI}")
+
+  # A DDS peer for the multi-process tests and docs/dds.md's measurements.
+  add_executable(intent-dds-probe dds/dds_probe.cpp)
+  target_link_libraries(intent-dds-probe PRIVATE intent_dds intent_warnings)
+
+  add_test(NAME cli.youbot_sim_bad_arguments_exit_2
+           COMMAND sh -c "$<TARGET_FILE:intent-youbot-sim> --x 1; test $? -eq 2 && $<TARGET_FILE:intent-youbot-sim> --name 'a b'; test $? -eq 2")
+  add_test(NAME cli.camera_bad_arguments_exit_2
+           COMMAND sh -c "$<TARGET_FILE:intent-camera> --view 4; test $? -eq 2 && $<TARGET_FILE:intent-camera> --pets /x; test $? -eq 2")
+  add_test(NAME cli.camera_missing_file_exit_1
+           COMMAND sh -c "$<TARGET_FILE:intent-camera> --pets /nonexistent --view 1 2>&1 | grep -q nonexistent; $<TARGET_FILE:intent-camera> --pets /nonexistent --view 1; test $? -eq 1")
+  set_tests_properties(cli.youbot_sim_bad_arguments_exit_2 cli.camera_bad_arguments_exit_2 cli.camera_missing_file_exit_1
+                       PROPERTIES LABELS "cli;dds")
+
+  if(INTENT_PYTHON)
+    foreach(scenario camera robot hostile)
+      add_test(NAME dds.multiprocess_${scenario}
+               COMMAND ${INTENT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/dds/multiprocess_test.py
+                       ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${CMAKE_SOURCE_DIR} ${INTENT_DATA_DIR} ${scenario})
+      set_tests_properties(dds.multiprocess_${scenario} PROPERTIES LABELS "dds;server" SKIP_RETURN_CODE 77 TIMEOUT 60
+                           RESOURCE_LOCK dds_loopback)
+    endforeach()
+  endif()
 endif()

@@ -71,8 +71,8 @@ if rc == 0:
     expect(views == ["1", "3", "8"] and all(services[c]["command"][:3] == ["intent-camera", "--pets", "/data/pets09_s2l1"]
                                             for c in ("camera-1", "camera-3", "camera-8")), "cameras replay views 1, 3, 8")
     expect([services[r]["command"][:3] for r in ("youbot-1", "youbot-2")] ==
-           [["intent-youbot-sim", "--name", "youbot-1"], ["intent-youbot-sim", "--name", "youbot-2"]],
-           "two youbot simulators named youbot-1 and youbot-2")
+           [["intent-youbot-sim", "--name", "youbot_1"], ["intent-youbot-sim", "--name", "youbot_2"]],
+           "two youbot simulators named youbot_1 and youbot_2")
     for name in ("intentd", "camera-1", "camera-3", "camera-8"):
         mounts = services[name].get("volumes", [])
         expect(any(m.get("target") == "/data" and m.get("read_only") and m.get("type") == "volume" for m in mounts),

@@ -106,27 +106,20 @@ class RestTest(ServerTest):
         self.assertEqual(self.client().post_detections("door", 2.0, [[6.0, 4.0], [5.0, 3.0]]),
                          {"accepted": 2, "camera": "door"})
 
-    def test_robots_follow_the_spec_or_name_the_status(self):
-        # GET /v1/robots and POST /v1/robots/{name}/goal|stop come with the DDS robot relay
-        # (issue 6). A server without them answers 404, which must surface as IntentError 404.
+    def test_robots_are_listed_and_commands_name_the_status(self):
+        # The crowd site's robots r1 and r2 are the simulated world's: listed, but they take no
+        # commands (409); an unknown robot is a 404. Both surface as IntentError with the status.
         c = self.client()
-        try:
-            robots = c.robots()
-        except IntentError as e:
-            self.assertEqual(e.status, 404)
-            self.assertIn("HTTP 404", str(e))
-            self.assertIn("/v1/robots", str(e))
-            with self.assertRaises(IntentError) as cm:
-                c.send_goal("r1", (5.0, 4.0))
-            self.assertEqual(cm.exception.status, 404)
-            with self.assertRaises(IntentError) as cm:
-                c.stop("r1")
-            self.assertEqual(cm.exception.status, 404)
-            return
-        self.assertIsInstance(robots, list)
+        robots = c.robots()
+        self.assertEqual(sorted(r["id"] for r in robots), ["r1", "r2"])
+        self.assertTrue(all(r["source"] == "simulated" for r in robots))
         with self.assertRaises(IntentError) as cm:
             c.send_goal("no-such-robot", (5.0, 4.0))
         self.assertEqual(cm.exception.status, 404)
+        self.assertIn("no-such-robot", str(cm.exception))
+        with self.assertRaises(IntentError) as cm:
+            c.stop("r1")
+        self.assertEqual(cm.exception.status, 409)
 
     def test_send_goal_needs_exactly_one_target(self):
         with self.assertRaises(ValueError):

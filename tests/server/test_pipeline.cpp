@@ -43,10 +43,14 @@ TEST(Site, RefusalsNameThePathAndTheReason) {
   EXPECT_EQ(refusal(s), "/floor: max must exceed min on both axes");
   s = demoSiteDocument();
   s["cameras"][0]["source"] = "usb";
-  EXPECT_EQ(refusal(s), "/cameras/0/source: must be \"simulated\", \"external\" or \"replay\"");
+  EXPECT_EQ(refusal(s), "/cameras/0/source: must be \"simulated\", \"external\", \"replay\" or \"dds\"");
   s = demoSiteDocument();
   s["cameras"][1]["simulated"]["foot"] = json::array({1, nullptr});
   EXPECT_EQ(refusal(s), "/cameras/1/simulated/foot/1: must be a number");
+  // A DDS robot's id becomes its topics: DDS refuses a hyphen there, so the site does first.
+  s = demoSiteDocument();
+  s["robots"] = json::array({{{"id", "youbot-2"}, {"source", "dds"}}});
+  EXPECT_EQ(refusal(s).substr(0, 14), "/robots/0/id: ");
   s = demoSiteDocument();
   s["rates"]["inference_hz"] = 60;
   EXPECT_EQ(refusal(s), "/rates/inference_hz: must not exceed tracking_hz");
