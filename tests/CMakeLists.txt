@@ -145,7 +145,7 @@ if(NOT INTENT_CORE_TESTS_ONLY)
 
   find_package(Python3 COMPONENTS Interpreter)
   if(Python3_FOUND)
-    foreach(scenario camera robot hostile)
+    foreach(scenario camera robot hostile netns)
       add_test(NAME dds.multiprocess_${scenario}
                COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/multiprocess_test.py
                        ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${CMAKE_SOURCE_DIR} ${INTENT_DATA_DIR} ${scenario})

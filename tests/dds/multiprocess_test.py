@@ -6,6 +6,7 @@ usage: multiprocess_test.py BIN_DIR SOURCE_DIR DATA_DIR SCENARIO
   SCENARIO: camera (camera node -> tracks; killed -> stale, intentd serves on)
             robot  (REST goal -> youbot-sim gets there; intentd killed -> the robot stops)
             hostile (NaN, huge covariance, too many components: refused and counted)
+            netns  (a camera node in its own network namespace over veth; the link cut and restored)
 
 Sets CYCLONEDDS_URI to tests/dds/cyclonedds-loopback.xml itself. Exit 0 pass, 1 fail,
 77 skip (DDS cannot start here, or the PETS data is missing)."""
@@ -218,8 +219,71 @@ def hostile_scenario():
         fail("view-001 only ever sent refused beliefs and must not be live")
 
 
+NETNS_CLEANUP = []
+
+
+def sh(*args):
+    return subprocess.run(list(args), capture_output=True, text=True)
+
+
+def netns_scenario():
+    """A camera node in its own network namespace, joined to intentd by a veth pair: the project's
+    test hosts in miniature. Cutting the link makes the camera stale; restoring it, live again."""
+    pets = os.path.join(DATA, "pets09_s2l1")
+    if not os.path.isdir(pets):
+        skip("no PETS09-S2L1 data in " + DATA)
+    tag = os.getpid() % 100000
+    ns, host_if, ns_if = "intent-dds-%d" % tag, "idh%d" % tag, "idn%d" % tag
+    net = "10.77.%d" % (tag % 250)
+    if sh("ip", "netns", "add", ns).returncode != 0:
+        skip("cannot create a network namespace here (needs root and ip netns)")
+    NETNS_CLEANUP.append(lambda: sh("ip", "netns", "del", ns))
+    NETNS_CLEANUP.append(lambda: sh("ip", "link", "del", host_if))
+    for cmd in (["ip", "link", "add", host_if, "type", "veth", "peer", "name", ns_if],
+                ["ip", "link", "set", ns_if, "netns", ns],
+                ["ip", "addr", "add", net + ".1/24", "dev", host_if],
+                ["ip", "link", "set", host_if, "up"],
+                ["ip", "netns", "exec", ns, "ip", "addr", "add", net + ".2/24", "dev", ns_if],
+                ["ip", "netns", "exec", ns, "ip", "link", "set", ns_if, "up"],
+                ["ip", "netns", "exec", ns, "ip", "link", "set", "lo", "up"]):
+        r = sh(*cmd)
+        if r.returncode != 0:
+            skip("veth setup refused: %s: %s" % (" ".join(cmd), r.stderr.strip()))
+
+    def config(interface, peer):
+        path = "/tmp/intent-dds-%d-%s.xml" % (tag, interface)
+        with open(path, "w") as f:
+            f.write('<CycloneDDS xmlns="https://cdds.io/config"><Domain Id="any"><General><Interfaces>'
+                    '<NetworkInterface name="%s"/></Interfaces><AllowMulticast>false</AllowMulticast></General>'
+                    '<Discovery><ParticipantIndex>auto</ParticipantIndex><Peers><Peer address="%s"/></Peers>'
+                    '</Discovery></Domain></CycloneDDS>' % (interface, peer))
+        NETNS_CLEANUP.append(lambda: os.remove(path))
+        return "file://" + path
+
+    ENV["CYCLONEDDS_URI"] = config(host_if, net + ".2")
+    d, url = intentd(["--site", os.path.join(SRC, "server/sites/pets09_s2l1_dds.json"), "--data", DATA])
+    cam_env = dict(ENV, CYCLONEDDS_URI=config(ns_if, net + ".1"))
+    cam = subprocess.Popen(["ip", "netns", "exec", ns, os.path.join(BIN, "intent-camera"), "--pets", pets, "--view", "1"],
+                           env=cam_env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    PROCS.append(cam)
+
+    def status():
+        return json.loads(get(url + "/v1/cameras"))["cameras"][0]["status"]
+
+    wait_for("the camera in namespace %s live over the veth" % ns, lambda: status() == "live", 10)
+    sh("ip", "link", "set", host_if, "down")
+    cut = time.monotonic()
+    wait_for("the cut-off camera stale", lambda: status() == "stale", 4)
+    print("camera behind the veth stale %.2f s after the link was cut" % (time.monotonic() - cut))
+    if json.loads(get(url + "/v1/health"))["status"] != "ok":
+        fail("intentd unhealthy after the cut")
+    sh("ip", "link", "set", host_if, "up")
+    wait_for("the camera live again after the link came back", lambda: status() == "live", 15)
+
+
 try:
-    {"camera": camera_scenario, "robot": robot_scenario, "hostile": hostile_scenario}[SCENARIO]()
+    {"camera": camera_scenario, "robot": robot_scenario, "hostile": hostile_scenario,
+     "netns": netns_scenario}[SCENARIO]()
     print("PASS")
 finally:
     for p in PROCS:
@@ -229,3 +293,8 @@ finally:
                 p.wait(3)
             except subprocess.TimeoutExpired:
                 p.kill()
+    for undo in reversed(NETNS_CLEANUP):
+        try:
+            undo()
+        except OSError:
+            pass
