@@ -85,7 +85,7 @@ if(NOT INTENT_CORE_TESTS_ONLY)
   # Integration tests: the real intentd as a child process on an ephemeral loopback port, real
   # HTTP and WebSocket clients.
   add_executable(intent_server_tests server/server_process.cpp server/test_api.cpp server/test_stream.cpp
-                 server/test_lifecycle.cpp server/test_hostile.cpp)
+                 server/test_lifecycle.cpp server/test_hostile.cpp server/test_robots_api.cpp)
   target_link_libraries(intent_server_tests PRIVATE intent_client nlohmann_json::nlohmann_json GTest::gtest_main
                         intent_warnings)
   target_compile_definitions(intent_server_tests PRIVATE INTENTD_PATH="$<TARGET_FILE:intentd>"
