@@ -1,5 +1,8 @@
 #include "dds/dds_bridge.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstring>
 #include <ctime>
 
 #include "dds/belief_codec.h"
@@ -136,6 +139,7 @@ void DdsBridge::takeBeliefs() {
 std::size_t DdsBridge::takeBeliefBatch() {
   return beliefs_->take([&](const intent_dds_Belief& m, std::int64_t) {
     beliefs_received_.fetch_add(1, std::memory_order_relaxed);
+    // strnlen (POSIX): a hostile peer's name need not be terminated within the bound.
     const auto camera = dds_cameras_.find(std::string(m.camera, strnlen(m.camera, sizeof(m.camera))));
     if (camera == dds_cameras_.end()) {
       beliefs_unknown_camera_.fetch_add(1, std::memory_order_relaxed);
