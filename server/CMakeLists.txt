@@ -35,14 +35,20 @@ add_library(intent_server
   http/ws_session.cpp
   http/http_session.cpp
   http/listener.cpp
+  http/static_files.cpp
+  app/playback.cpp
 )
 target_include_directories(intent_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(intent_server SYSTEM PUBLIC ${Boost_INCLUDE_DIRS})
 target_link_libraries(intent_server PUBLIC intent_core intent_data nlohmann_json::nlohmann_json Threads::Threads
                       PRIVATE intent_warnings)
 
+add_subdirectory(recording)
+
 add_executable(intentd intentd/main.cpp)
 target_link_libraries(intentd PRIVATE intent_server intent_warnings)
+# The dashboard is served from the source tree unless --web says otherwise.
+target_compile_definitions(intentd PRIVATE INTENT_WEB_DIR="${PROJECT_SOURCE_DIR}/web")
 
 # Blocking HTTP/WebSocket client for intentctl and the integration tests.
 add_library(intent_client client/http_client.cpp)

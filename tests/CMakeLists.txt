@@ -119,3 +119,15 @@ if(NOT INTENT_CORE_TESTS_ONLY AND Python3_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/server/fuzz_requests.py $<TARGET_FILE:intentd> 5)
   set_tests_properties(server.fuzz_requests PROPERTIES LABELS server TIMEOUT 60)
 endif()
+
+# MCAP recordings read by an independent reader (@mcap/core, protobufjs from web/node_modules);
+# skipped (77) where the npm packages are not installed.
+if(NOT INTENT_CORE_TESTS_ONLY)
+  find_program(NODE_EXECUTABLE node)
+  if(NODE_EXECUTABLE)
+    add_test(NAME mcap.read_by_mcap_core
+             COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mcap/read_recording.mjs $<TARGET_FILE:intentd>
+                     $<TARGET_FILE:intent-mcap> ${CMAKE_CURRENT_BINARY_DIR}/mcap)
+    set_tests_properties(mcap.read_by_mcap_core PROPERTIES LABELS "recording;server" SKIP_RETURN_CODE 77 TIMEOUT 90)
+  endif()
+endif()

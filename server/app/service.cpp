@@ -19,14 +19,32 @@ SiteConfig loadSite(const ServiceOptions& options) {
 
 Service::Service(ServiceOptions options, Log& log)
     : options_(std::move(options)), log_(log), hub_(options_.max_stream_clients), signals_(io_), duration_timer_(io_) {
-  SiteConfig site = loadSite(options_);
+  RunnerOptions run;
+  SiteConfig site;
+  if (options_.playback) {
+    playback_ = std::make_unique<Playback>(*options_.playback, log_);
+    site = playback_->site();
+    run = playback_->runnerOptions([this] {
+      if (options_.exit_at_end) stop();
+    });
+  } else {
+    site = loadSite(options_);
+  }
+  if (options_.record_file) {
+    run.after_tick = [this](const Pipeline& p, const SnapshotPtr& s) {
+      if (recorder_) recorder_->onTick(p.lastInputs(), s);
+    };
+  }
   log_.info("site '" + site.name + "': " + std::to_string(site.cameras.size()) + " cameras, " +
             std::to_string(site.goals.size()) + " goals, " + std::to_string(site.robots.size()) + " robots" +
             (site.simulation.enabled ? ", " + std::to_string(site.simulation.people) + " simulated people" : ""));
-  runner_ = std::make_unique<PipelineRunner>(std::make_unique<Pipeline>(std::move(site)), log_);
+  runner_ = std::make_unique<PipelineRunner>(std::make_unique<Pipeline>(std::move(site)), log_, std::move(run));
+  if (options_.record_file)
+    recorder_ = std::make_unique<recording::Recorder>(recording::RecorderParams{*options_.record_file}, runner_->site(), log_);
   runner_->setListener([this](const SnapshotPtr& s) { hub_.broadcast(s); });
   if (options_.token.empty()) log_.warn("no INTENT_TOKEN: PUT /v1/goals and POST /v1/detections answer 401");
   api_ = std::make_unique<Api>(*runner_, metrics_, options_.token);
+  if (!options_.web_dir.empty()) api_->setWebRoot(options_.web_dir);
   context_ = std::make_unique<HttpContext>(HttpContext{*api_, hub_, metrics_, log_, *runner_, HttpLimits{}});
 
   try {
@@ -49,6 +67,7 @@ Service::~Service() {
   for (auto& t : threads_)
     if (t.joinable()) t.join();
   if (runner_) runner_->stop();
+  if (recorder_) recorder_->stop();
 }
 
 std::string Service::url() const {
@@ -83,6 +102,7 @@ void Service::run() {
     if (t.joinable()) t.join();
   threads_.clear();
   runner_->stop();
+  if (recorder_) recorder_->stop();
   log_.info("stopped");
 }
 

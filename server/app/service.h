@@ -17,11 +17,13 @@
 
 #include "app/log.h"
 #include "app/metrics.h"
+#include "app/playback.h"
 #include "http/api.h"
 #include "http/http_session.h"
 #include "http/listener.h"
 #include "http/stream_hub.h"
 #include "pipeline/pipeline_runner.h"
+#include "recording/recorder.h"
 
 namespace intent::server {
 
@@ -35,6 +37,10 @@ struct ServiceOptions {
   unsigned http_threads = 2;
   std::size_t max_stream_clients = 256;
   bool handle_signals = true;  // SIGINT/SIGTERM stop the service
+  std::optional<std::string> record_file;   // --record: MCAP of every tick (server/recording/)
+  std::optional<PlaybackOptions> playback;  // --replay: a recorded session instead of the live site
+  bool exit_at_end = false;                 // stop when the replay has played its last tick
+  std::string web_dir;                      // static files served at / (the dashboard); "" none
 };
 
 // Loads and checks a site file; throws JsonError (with the JSON path) or DataFileError.
@@ -54,6 +60,8 @@ class Service {
   ServiceOptions options_;
   Log& log_;
   ServerMetrics metrics_;
+  std::unique_ptr<Playback> playback_;
+  std::unique_ptr<recording::Recorder> recorder_;  // stopped after the runner: no tick after close
   std::unique_ptr<PipelineRunner> runner_;
   StreamHub hub_;
   std::unique_ptr<Api> api_;

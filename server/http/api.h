@@ -27,6 +27,8 @@ class Api {
   Api(PipelineRunner& runner, ServerMetrics& metrics, std::string token);
 
   Reply handle(const ApiRequest& request) const;
+  // Serve the files under dir at / (the dashboard); before the first request only.
+  void setWebRoot(std::string dir) { web_root_ = std::move(dir); }
 
  private:
   bool authorised(std::string_view header) const;
@@ -43,6 +45,7 @@ class Api {
   std::shared_ptr<const std::string> site_json_;
   std::shared_ptr<const std::string> openapi_json_;
   std::chrono::steady_clock::time_point started_;
+  std::string web_root_;
 };
 
 // The OpenAPI 3.0 description of everything Api serves (and WS /v1/stream).

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include "app/service.h"
@@ -15,7 +16,8 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: intentd [--demo | --site FILE] [--port P] [--bind ADDR] [--data DIR] [--duration S]\n"
-    "               [--threads N] [--log-level debug|info|warn|error]\n"
+    "               [--threads N] [--log-level debug|info|warn|error] [--web DIR]\n"
+    "               [--record FILE.mcap] [--replay FILE.mcap [--reprocess] [--speed X] [--exit-at-end]]\n"
     "  --demo        the built-in demo site (default)\n"
     "  --site FILE   a site file (schemas/site.schema.json)\n"
     "  --port P      TCP port, 0 for an ephemeral one (default 8080)\n"
@@ -23,6 +25,11 @@ constexpr const char* kUsage =
     "  --data DIR    data root that site files' data paths are relative to (default ../shared/data)\n"
     "  --duration S  stop cleanly after S seconds\n"
     "  --threads N   HTTP I/O threads (default 2)\n"
+    "  --web DIR     the dashboard's files, served at / (default: the source tree's web/; '' none)\n"
+    "  --record FILE record every tick to an MCAP file (Foxglove/Rerun channels and replayable inputs)\n"
+    "  --replay FILE serve a recorded session instead of the site; --reprocess runs its inputs\n"
+    "                through the pipeline again; --speed X site seconds per second (0: as fast as\n"
+    "                possible, default 1); --exit-at-end stops after the last tick\n"
     "  INTENT_TOKEN  bearer token that PUT /v1/goals and POST /v1/detections require\n";
 
 int usage(const std::string& problem) {
@@ -34,6 +41,12 @@ int usage(const std::string& problem) {
 
 int main(int argc, char** argv) {
   intent::server::ServiceOptions options;
+#ifdef INTENT_WEB_DIR
+  options.web_dir = INTENT_WEB_DIR;
+#endif
+  std::optional<std::string> replay;
+  bool reprocess = false;
+  double speed = 1.0;
   intent::server::LogLevel level = intent::server::LogLevel::kInfo;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -71,6 +84,22 @@ int main(int argc, char** argv) {
       } else {
         options.duration_s = n;
       }
+    } else if (arg == "--web" || arg == "--record" || arg == "--replay") {
+      const char* v = value();
+      if (!v) return usage(arg + " needs a " + (arg == "--web" ? "directory" : "file"));
+      if (arg == "--web") options.web_dir = v;
+      else if (arg == "--record") options.record_file = v;
+      else replay = v;
+    } else if (arg == "--reprocess") {
+      reprocess = true;
+    } else if (arg == "--exit-at-end") {
+      options.exit_at_end = true;
+    } else if (arg == "--speed") {
+      const char* v = value();
+      char* end = nullptr;
+      const double n = v ? std::strtod(v, &end) : -1.0;
+      if (!v || end == v || *end != '\0' || !(n >= 0.0) || n > 1e9) return usage("--speed needs a number >= 0");
+      speed = n;
     } else if (arg == "--log-level") {
       const char* v = value();
       const std::string l = v ? v : "";
@@ -89,6 +118,13 @@ int main(int argc, char** argv) {
     }
   }
   if (const char* token = std::getenv("INTENT_TOKEN")) options.token = token;
+  if (replay) {
+    options.playback = intent::server::PlaybackOptions{*replay, reprocess, speed, options.data_dir};
+    // Re-recording a replay would record no inputs; re-recording a reprocess is how one compares.
+    if (options.record_file && !reprocess) return usage("--record with --replay needs --reprocess");
+  } else if (reprocess || speed != 1.0 || options.exit_at_end) {
+    return usage("--reprocess, --speed and --exit-at-end need --replay");
+  }
 
   intent::server::Log log(level);
   try {

@@ -109,26 +109,60 @@ void Pipeline::setGoals(std::vector<inference::Goal> goals) {
 SnapshotPtr Pipeline::tick() {
   ++ticks_;
   const double stamp = time();
-
-  auto t0 = Clock::now();
+  const auto t0 = Clock::now();
   inputs_taken_ = t0;
+  TickInputs in = gatherInputs(stamp);
+  detections_ms_.add(msSince(t0));
+  return process(std::move(in));
+}
+
+SnapshotPtr Pipeline::tick(TickInputs in) {
+  ++ticks_;
+  reprocessing_ = true;
+  const double stamp = time();
+  const auto t0 = Clock::now();
+  inputs_taken_ = t0;
+  in.tick = ticks_;
+  in.stamp_s = stamp;
+  in.cameras.resize(cameras_.size());
+  // The same camera bookkeeping as a live frame, so that camera status replays too.
+  for (std::size_t c = 0; c < cameras_.size(); ++c) {
+    CameraState& cam = cameras_[c];
+    if (in.cameras[c].has_frame) {
+      if (in.cameras[c].source_stamp_s) cam.last_source_stamp_s = in.cameras[c].source_stamp_s;
+      cam.last_data_s = stamp;
+      cam.frames_s.push_back(stamp);
+      cam.last_detections = in.cameras[c].detections.size();
+    }
+    while (!cam.frames_s.empty() && cam.frames_s.front() <= stamp - 2.0) cam.frames_s.pop_front();
+  }
+  detections_ms_.add(msSince(t0));
+  return process(std::move(in));
+}
+
+TickInputs Pipeline::gatherInputs(double stamp) {
+  TickInputs in;
+  in.tick = ticks_;
+  in.stamp_s = stamp;
   std::vector<Vec2> people;
   if (world_) {
     world_->step();
-    for (const auto& b : world_->bodies())
+    for (const auto& b : world_->bodies()) {
       if (!b.robot) people.push_back(b.position);
+      else in.robots.push_back({b.index, robotId(b.index), b.position, b.velocity});
+    }
   }
-  std::vector<std::vector<tracking::Detection>> frames(cameras_.size());
-  std::vector<bool> has_frame(cameras_.size(), false);
+  in.cameras.resize(cameras_.size());
   for (std::size_t c = 0; c < cameras_.size(); ++c) {
     CameraState& cam = cameras_[c];
+    CameraInput& frame = in.cameras[c];
     if (cam.simulated) {
-      frames[c] = cam.simulated->observe(people);
-      has_frame[c] = true;
+      frame.detections = cam.simulated->observe(people);
+      frame.has_frame = true;
       cam.last_source_stamp_s = stamp;
       cam.last_data_s = stamp;
       cam.frames_s.push_back(stamp);
-      cam.last_detections = frames[c].size();
+      cam.last_detections = frame.detections.size();
     }
     if (cam.replay) {
       // The recording loops; a frame is fed once, when site time reaches it.
@@ -138,29 +172,34 @@ SnapshotPtr Pipeline::tick() {
           static_cast<std::size_t>(std::floor(stamp * fps + 1e-9)) % n;  // k / fps * fps may round to just below k
       if (cam.replay_frame != index) {
         cam.replay_frame = index;
-        const auto& frame = (*cam.replay)[index];
-        frames[c] = frame.detections;
-        has_frame[c] = true;
-        cam.last_source_stamp_s = frame.stamp_s;
+        const auto& f = (*cam.replay)[index];
+        frame.detections = f.detections;
+        frame.has_frame = true;
+        cam.last_source_stamp_s = f.stamp_s;
         cam.last_data_s = stamp;
         cam.frames_s.push_back(stamp);
-        cam.last_detections = frame.detections.size();
+        cam.last_detections = f.detections.size();
       }
     }
     if (cam.posted) {
-      frames[c].insert(frames[c].end(), cam.pending.begin(), cam.pending.end());
+      frame.detections.insert(frame.detections.end(), cam.pending.begin(), cam.pending.end());
       cam.pending.clear();
       cam.posted = false;
-      has_frame[c] = true;
+      frame.has_frame = true;
     }
+    frame.source_stamp_s = cam.last_source_stamp_s;
     while (!cam.frames_s.empty() && cam.frames_s.front() <= stamp - 2.0) cam.frames_s.pop_front();
   }
-  detections_ms_.add(msSince(t0));
+  return in;
+}
 
-  t0 = Clock::now();
+SnapshotPtr Pipeline::process(TickInputs in) {
+  inputs_ = std::move(in);
+  const double stamp = inputs_.stamp_s;
+  auto t0 = Clock::now();
   for (std::size_t c = 0; c < cameras_.size(); ++c) {
-    if (!has_frame[c]) continue;
-    cameras_[c].tracker.update(stamp, frames[c]);
+    if (!inputs_.cameras[c].has_frame) continue;
+    cameras_[c].tracker.update(stamp, inputs_.cameras[c].detections);
     fusion_.receive(static_cast<int>(c), stamp, cameras_[c].tracker.belief());
   }
   local_ms_.add(msSince(t0));
@@ -195,13 +234,10 @@ void Pipeline::runInference(double stamp) {
     id += std::to_string(t.id);
     agent_ids_[t.id] = std::move(id);
   }
-  if (world_) {
-    for (const auto& b : world_->bodies()) {
-      if (!b.robot) continue;
-      const std::uint64_t id = kRobotIdBase + b.index;
-      observed.push_back({id, b.position, b.velocity});
-      agent_ids_[id] = robotId(b.index);
-    }
+  for (const auto& r : inputs_.robots) {
+    const std::uint64_t id = kRobotIdBase + r.body;
+    observed.push_back({id, r.position, r.velocity});
+    agent_ids_[id] = r.id;
   }
   // Inputs come from our own tracker, so a refusal would be a bug upstream; it must still not
   // take the service down: this tick then has no new beliefs.
@@ -234,10 +270,8 @@ SnapshotPtr Pipeline::buildSnapshot(double stamp) {
   for (const auto& t : tracks_) track_of[t.id] = &t;
   std::map<std::uint64_t, const inference::PredictedPath*> path_of;
   for (const auto& p : paths_) path_of[p.id] = &p;
-  std::map<std::uint64_t, const sim::WorldBody*> robot_of;
-  if (world_)
-    for (const auto& b : world_->bodies())
-      if (b.robot) robot_of[kRobotIdBase + b.index] = &b;
+  std::map<std::uint64_t, const RobotInput*> robot_of;
+  for (const auto& r : inputs_.robots) robot_of[kRobotIdBase + r.body] = &r;
 
   std::map<std::string, std::deque<HistoryEntry>> history;
   for (const auto& b : inference_->beliefs()) {
@@ -295,7 +329,7 @@ SnapshotPtr Pipeline::buildSnapshot(double stamp) {
 }
 
 void Pipeline::measureAccuracy(Snapshot& s) {
-  if (!world_) return;
+  if (!world_ || reprocessing_) return;  // recorded inputs carry no truth
   Accuracy& acc = s.accuracy;
   acc.available = true;
   // Greedy nearest pairs within 0.75 m, closest first: a person is "tracked" by at most one

@@ -26,6 +26,7 @@
 #include "inference/prediction.h"
 #include "pipeline/latency_window.h"
 #include "pipeline/snapshot.h"
+#include "pipeline/tick_inputs.h"
 #include "sim/demo_world.h"
 #include "sim/simulated_camera.h"
 #include "site/site_config.h"
@@ -48,6 +49,11 @@ class Pipeline {
 
   // One tracking tick. Returns the new snapshot on inference ticks, nullptr otherwise.
   SnapshotPtr tick();
+  // The same with recorded inputs instead of the live sources (--reprocess): no simulation
+  // step, no source is read, no truth to measure accuracy against.
+  SnapshotPtr tick(TickInputs inputs);
+  // What the last tick took in (for the recorder).
+  const TickInputs& lastInputs() const { return inputs_; }
 
   // Queued for the next tick. Returns false (and drops them) when the camera's queue is full.
   bool post(PostedDetections detections);
@@ -72,6 +78,8 @@ class Pipeline {
     std::size_t last_detections = 0;
   };
 
+  TickInputs gatherInputs(double stamp);
+  SnapshotPtr process(TickInputs inputs);
   void runInference(double stamp);
   SnapshotPtr buildSnapshot(double stamp);
   void measureAccuracy(Snapshot& s);
@@ -82,6 +90,8 @@ class Pipeline {
   std::vector<CameraState> cameras_;
   tracking::GlobalFusion fusion_;
   std::unique_ptr<inference::GoalInference> inference_;
+  TickInputs inputs_;                    // the current (last) tick's
+  bool reprocessing_ = false;            // inputs come from a recording
   std::vector<tracking::Track> tracks_;  // the last fusion's output
   std::vector<inference::PredictedPath> paths_;
   std::map<std::uint64_t, std::string> agent_ids_;  // inference id -> API id, last inference tick

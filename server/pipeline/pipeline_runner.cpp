@@ -6,12 +6,15 @@
 
 namespace intent::server {
 
-PipelineRunner::PipelineRunner(std::unique_ptr<Pipeline> pipeline, Log& log)
+PipelineRunner::PipelineRunner(std::unique_ptr<Pipeline> pipeline, Log& log, RunnerOptions options)
     : pipeline_(std::move(pipeline)),
       site_(pipeline_->site()),
       log_(log),
+      options_(std::move(options)),
       timer_(io_),
-      period_(std::chrono::nanoseconds(static_cast<long long>(1e9 / site_.rates.tracking_hz))) {}
+      period_(options_.speed > 0.0
+                  ? std::chrono::nanoseconds(static_cast<long long>(1e9 / site_.rates.tracking_hz / options_.speed))
+                  : std::chrono::nanoseconds(0)) {}
 
 PipelineRunner::~PipelineRunner() { stop(); }
 
@@ -54,10 +57,20 @@ void PipelineRunner::schedule() {
 void PipelineRunner::onTick() {
   SnapshotPtr snapshot;
   try {
-    snapshot = pipeline_->tick();
+    if (options_.step) {
+      auto next = options_.step(*pipeline_);
+      if (!next) {
+        if (options_.finished) options_.finished();
+        return;  // nothing left to play: keep serving the last snapshot
+      }
+      snapshot = std::move(*next);
+    } else {
+      snapshot = pipeline_->tick();
+    }
   } catch (const std::exception& e) {
     log_.error(std::string("pipeline tick failed: ") + e.what());
   }
+  if (options_.after_tick) options_.after_tick(*pipeline_, snapshot);
   if (snapshot) {
     latest_.store(snapshot, std::memory_order_release);
     if (listener_) listener_(snapshot);

@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -22,12 +23,24 @@
 
 namespace intent::server {
 
+// How the runner steps: live by default; a replay or reprocess supplies its own step and speed.
+struct RunnerOptions {
+  // Site time per wall time: 1 real time, 10 ten times faster, 0 as fast as the machine goes.
+  double speed = 1.0;
+  // Replaces pipeline.tick() when set: returns the tick's snapshot (null on ticks without
+  // inference), nullopt when there is nothing left (the runner then stops ticking).
+  std::function<std::optional<SnapshotPtr>(Pipeline&)> step;
+  std::function<void()> finished;  // pipeline thread, once, after step returned nullopt
+  // Pipeline thread, after every tick (the recorder); must not block.
+  std::function<void(const Pipeline&, const SnapshotPtr&)> after_tick;
+};
+
 class PipelineRunner {
  public:
   using Listener = std::function<void(const SnapshotPtr&)>;
   static constexpr std::size_t kMaxQueuedPosts = 256;  // POST /v1/detections waiting for the pipeline
 
-  PipelineRunner(std::unique_ptr<Pipeline> pipeline, Log& log);
+  PipelineRunner(std::unique_ptr<Pipeline> pipeline, Log& log, RunnerOptions options = {});
   ~PipelineRunner();
 
   // Called on the pipeline thread with every new snapshot; must not block (post elsewhere).
@@ -48,6 +61,7 @@ class PipelineRunner {
   std::unique_ptr<Pipeline> pipeline_;
   const SiteConfig site_;
   Log& log_;
+  RunnerOptions options_;
   Listener listener_;
   boost::asio::io_context io_;
   boost::asio::steady_timer timer_;

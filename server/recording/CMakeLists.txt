@@ -1,0 +1,48 @@
+# Recording and playback: the MCAP container (hand-written, spec-exact), Foxglove Protobuf
+# messages, the recorder, and the replay of a recorded session.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+find_package(Protobuf REQUIRED)
+
+# The container alone: no protobuf, no pipeline (intent-mcap and the format tests need only this).
+add_library(intent_mcap crc32.cpp mcap_records.cpp mcap_writer.cpp mcap_reader.cpp)
+target_include_directories(intent_mcap PUBLIC ${PROJECT_SOURCE_DIR}/server)
+target_link_libraries(intent_mcap PUBLIC PkgConfig::ZSTD PRIVATE intent_warnings)
+
+# Foxglove's .proto files come from the npm package @foxglove/schemas (web/node_modules, installed
+# by scripts/setup.sh), copied into the build tree and compiled with Debian's protoc.
+set(FOXGLOVE_PROTO_SRC "${PROJECT_SOURCE_DIR}/web/node_modules/@foxglove/schemas/schemas/proto/foxglove")
+if(NOT EXISTS "${FOXGLOVE_PROTO_SRC}/FrameTransform.proto")
+  message(FATAL_ERROR "Foxglove .proto files not found in ${FOXGLOVE_PROTO_SRC}: run scripts/setup.sh "
+                      "(it runs npm ci in web/)")
+endif()
+file(GLOB FOXGLOVE_PROTOS RELATIVE "${FOXGLOVE_PROTO_SRC}" "${FOXGLOVE_PROTO_SRC}/*.proto")
+set(PROTO_ROOT "${CMAKE_CURRENT_BINARY_DIR}/proto")
+set(PROTO_GEN "${CMAKE_CURRENT_BINARY_DIR}/gen")
+file(MAKE_DIRECTORY "${PROTO_ROOT}/foxglove" "${PROTO_GEN}")
+set(FOXGLOVE_SOURCES)
+set(FOXGLOVE_PROTO_COPIES)
+foreach(proto ${FOXGLOVE_PROTOS})
+  configure_file("${FOXGLOVE_PROTO_SRC}/${proto}" "${PROTO_ROOT}/foxglove/${proto}" COPYONLY)
+  list(APPEND FOXGLOVE_PROTO_COPIES "${PROTO_ROOT}/foxglove/${proto}")
+  string(REPLACE ".proto" "" stem "${proto}")
+  list(APPEND FOXGLOVE_SOURCES "${PROTO_GEN}/foxglove/${stem}.pb.cc")
+endforeach()
+set(FOXGLOVE_HEADERS ${FOXGLOVE_SOURCES})
+list(TRANSFORM FOXGLOVE_HEADERS REPLACE "\\.pb\\.cc$" ".pb.h")
+add_custom_command(
+  OUTPUT ${FOXGLOVE_SOURCES} ${FOXGLOVE_HEADERS}
+  COMMAND protobuf::protoc --cpp_out=${PROTO_GEN} -I ${PROTO_ROOT} -I ${Protobuf_INCLUDE_DIRS} ${FOXGLOVE_PROTO_COPIES}
+  DEPENDS ${FOXGLOVE_PROTO_COPIES}
+  COMMENT "protoc: Foxglove schemas")
+add_library(intent_foxglove_proto STATIC ${FOXGLOVE_SOURCES})
+target_include_directories(intent_foxglove_proto SYSTEM PUBLIC ${PROTO_GEN})
+target_link_libraries(intent_foxglove_proto PUBLIC protobuf::libprotobuf)
+
+# The recorder and the replay work on the pipeline's types, so they are part of intent_server
+# (added from here to keep server/CMakeLists.txt's own list untouched).
+target_sources(intent_server PRIVATE foxglove_messages.cpp session_record.cpp recorder.cpp replay_session.cpp)
+target_link_libraries(intent_server PUBLIC intent_mcap PRIVATE intent_foxglove_proto)
+
+add_executable(intent-mcap intent_mcap_main.cpp)
+target_link_libraries(intent-mcap PRIVATE intent_mcap intent_warnings)

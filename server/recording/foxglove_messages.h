@@ -1,0 +1,43 @@
+#pragma once
+// A snapshot as Foxglove Protobuf messages (foxglove.* from @foxglove/schemas), the channels
+// Rerun and Foxglove render. Protobuf stays behind this interface: callers see topic names,
+// schema names, descriptor sets and serialised bytes.
+//
+//   /tf              foxglove.FrameTransform  tf#/ -> world, identity (Rerun's 3D view needs a root)
+//   /agents/people   foxglove.PosesInFrame    tracked people, heading along their velocity
+//   /agents/robots   foxglove.PosesInFrame    robots
+//   /agents/points   foxglove.PointCloud      every agent (x, y, z, p = most likely goal's probability)
+//   /scene           foxglove.SceneUpdate     floor, walls, goals, camera footprints, predicted paths
+//   /log             foxglove.Log             events (recording started, agents appearing and leaving)
+
+#include <string>
+#include <vector>
+
+#include "pipeline/snapshot.h"
+#include "site/site_config.h"
+
+namespace intent::recording {
+
+struct FoxgloveTopic {
+  std::string topic;
+  std::string schema;  // full Protobuf name, e.g. "foxglove.FrameTransform"
+};
+
+struct EncodedMessage {
+  std::string topic;
+  std::string data;  // serialised Protobuf
+};
+
+enum class LogLevel { kInfo = 2, kWarning = 3, kError = 4 };  // foxglove.Log.Level values
+
+inline constexpr const char* kWorldFrame = "world";
+inline constexpr const char* kRootFrame = "tf#/";
+
+std::vector<FoxgloveTopic> foxgloveTopics();
+// A serialised google.protobuf.FileDescriptorSet of the message and everything it imports: the
+// schema data MCAP's "protobuf" encoding asks for. Throws std::invalid_argument for an unknown name.
+std::string foxgloveDescriptorSet(const std::string& schema);
+std::vector<EncodedMessage> foxgloveMessages(const server::Snapshot& s, const server::SiteConfig& site);
+EncodedMessage foxgloveLog(double stamp_s, LogLevel level, const std::string& message);
+
+}  // namespace intent::recording

@@ -1,0 +1,56 @@
+// intent-mcap: look into and repair MCAP recordings.
+//   intent-mcap info FILE            one line per channel (topic, schema, messages), then totals
+//   intent-mcap repair FILE [OUT]    rewrite a file cut short (kill -9, power loss) with its
+//                                    summary; in place unless OUT is given
+// Exit status: 0 done, 1 unreadable or corrupt file, 2 bad arguments.
+
+#include <iostream>
+#include <map>
+#include <string>
+
+#include "recording/mcap_reader.h"
+
+namespace {
+
+constexpr const char* kUsage = "usage: intent-mcap info FILE | intent-mcap repair FILE [OUT]\n";
+
+int info(const std::string& path) {
+  using namespace intent::recording;
+  const McapContents c = readMcap(path);
+  std::map<std::uint16_t, std::size_t> counts;
+  for (const auto& m : c.messages) ++counts[m.channel_id];
+  for (const auto& [id, ch] : c.channels) {
+    const auto s = c.schemas.find(ch.schema_id);
+    std::cout << ch.topic << "\t" << (s != c.schemas.end() ? s->second.name : "-") << "\t" << ch.message_encoding
+              << "\t" << counts[id] << "\n";
+  }
+  std::cout << "messages " << c.messages.size() << "\nchunks " << c.chunks << "\nmessage_indexes "
+            << c.message_indexes << "\nsummary " << (c.has_summary ? "yes" : "no") << "\nchunk_indexes "
+            << c.chunk_indexes.size() << "\ntruncated " << (c.truncated ? "yes" : "no") << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 3) {
+    std::cerr << kUsage;
+    return 2;
+  }
+  const std::string command = argv[1];
+  try {
+    if (command == "info" && argc == 3) return info(argv[2]);
+    if (command == "repair" && (argc == 3 || argc == 4)) {
+      const std::string out = argc == 4 ? argv[3] : argv[2];
+      const auto r = intent::recording::repairMcap(argv[2], out);
+      std::cout << "repaired " << out << ": " << r.messages << " messages from " << r.chunks_before << " chunks"
+                << (r.was_truncated ? " (the file had been cut short)" : " (the file was complete)") << "\n";
+      return 0;
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "intent-mcap: " << e.what() << "\n";
+    return 1;
+  }
+  std::cerr << kUsage;
+  return 2;
+}

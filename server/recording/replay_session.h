@@ -1,0 +1,50 @@
+#pragma once
+// A recorded session read back (--replay, --reprocess): the site it ran, and per tracking tick
+// the inputs it took and, on inference ticks, the snapshot it published.
+
+#include <cstddef>
+#include <deque>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "pipeline/snapshot.h"
+#include "pipeline/tick_inputs.h"
+
+namespace intent::recording {
+
+struct RecordedTick {
+  server::TickInputs inputs;
+  std::optional<nlohmann::json> snapshot;  // the /intent/snapshot record, on inference ticks
+};
+
+struct Recording {
+  nlohmann::json site_document;
+  std::vector<RecordedTick> ticks;
+  bool truncated = false;  // read from a file without a summary (crashed): still usable
+};
+
+// Throws McapFormatError / McapIoError, or std::runtime_error when the file has no
+// /intent/site message (not an intentd recording).
+Recording loadRecording(const std::string& path);
+
+// Plays the recorded snapshots back one tracking tick at a time, rebuilding the per-agent
+// posterior history that GET /v1/agents/{id} serves, as the live pipeline keeps it.
+class SnapshotReplay {
+ public:
+  SnapshotReplay(const Recording& recording, std::size_t history_length);
+  // The next tick's snapshot (nullptr on ticks without inference); nullopt after the last tick.
+  std::optional<server::SnapshotPtr> next();
+  std::size_t position() const { return next_; }
+
+ private:
+  const Recording& recording_;
+  std::size_t history_length_;
+  std::size_t next_ = 0;
+  std::map<std::string, std::deque<server::HistoryEntry>> history_;
+};
+
+}  // namespace intent::recording

@@ -1,0 +1,175 @@
+#include "recording/session_record.h"
+
+#include "pipeline/snapshot_json.h"
+
+namespace intent::recording {
+
+using nlohmann::json;
+using server::Snapshot;
+using server::TickInputs;
+
+namespace {
+
+json vec(Vec2 v) { return json::array({v.x, v.y}); }
+Vec2 vec(const json& j) { return {j.at(0).get<double>(), j.at(1).get<double>()}; }
+json cov(const inference::Covariance2& c) { return json::array({c.xx, c.xy, c.yy}); }
+inference::Covariance2 cov(const json& j) { return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()}; }
+// The API writes covariances as a 2 x 2 matrix.
+inference::Covariance2 matrix(const json& j) {
+  return {j.at(0).at(0).get<double>(), j.at(0).at(1).get<double>(), j.at(1).at(1).get<double>()};
+}
+
+json detectionJson(const tracking::Detection& d) {
+  json j = {{"camera", d.camera},
+            {"ground", vec(d.ground_m)},
+            {"score", d.score},
+            {"box", json::array({d.box.left, d.box.top, d.box.width, d.box.height})},
+            {"covariance", cov(d.ground_covariance_m2)}};
+  if (d.file_ground_m) j["file_ground"] = vec(*d.file_ground_m);
+  if (!d.appearance.empty()) j["appearance"] = d.appearance;
+  return j;
+}
+
+tracking::Detection detectionFromJson(const json& j) {
+  tracking::Detection d;
+  d.camera = j.at("camera").get<int>();
+  d.ground_m = vec(j.at("ground"));
+  d.score = j.at("score").get<double>();
+  const json& b = j.at("box");
+  d.box = {b.at(0).get<double>(), b.at(1).get<double>(), b.at(2).get<double>(), b.at(3).get<double>()};
+  d.ground_covariance_m2 = cov(j.at("covariance"));
+  if (j.contains("file_ground")) d.file_ground_m = vec(j["file_ground"]);
+  if (j.contains("appearance")) d.appearance = j["appearance"].get<std::vector<double>>();
+  return d;
+}
+
+}  // namespace
+
+json inputsJson(const TickInputs& in, const std::vector<std::string>& camera_ids) {
+  json cameras = json::array();
+  for (std::size_t c = 0; c < in.cameras.size(); ++c) {
+    const auto& f = in.cameras[c];
+    json dets = json::array();
+    for (const auto& d : f.detections) dets.push_back(detectionJson(d));
+    cameras.push_back({{"camera", c < camera_ids.size() ? camera_ids[c] : std::to_string(c)},
+                       {"has_frame", f.has_frame},
+                       {"source_stamp", f.source_stamp_s ? json(*f.source_stamp_s) : json(nullptr)},
+                       {"detections", dets}});
+  }
+  json robots = json::array();
+  for (const auto& r : in.robots)
+    robots.push_back({{"body", r.body}, {"id", r.id}, {"position", vec(r.position)}, {"velocity", vec(r.velocity)}});
+  return {{"tick", in.tick}, {"stamp", in.stamp_s}, {"cameras", cameras}, {"robots", robots}};
+}
+
+TickInputs inputsFromJson(const json& j) {
+  TickInputs in;
+  in.tick = j.at("tick").get<std::uint64_t>();
+  in.stamp_s = j.at("stamp").get<double>();
+  for (const auto& c : j.at("cameras")) {
+    server::CameraInput f;
+    f.has_frame = c.at("has_frame").get<bool>();
+    if (!c.at("source_stamp").is_null()) f.source_stamp_s = c["source_stamp"].get<double>();
+    for (const auto& d : c.at("detections")) f.detections.push_back(detectionFromJson(d));
+    in.cameras.push_back(std::move(f));
+  }
+  for (const auto& r : j.at("robots"))
+    in.robots.push_back({r.at("body").get<std::size_t>(), r.at("id").get<std::string>(), vec(r.at("position")),
+                         vec(r.at("velocity"))});
+  return in;
+}
+
+json snapshotRecordJson(const Snapshot& s) {
+  json j = s.stream_document;  // tick, stamp, agents, tracks, cameras: exactly what clients got
+  j.erase("type");
+  json goals = json::array();
+  for (const auto& g : s.goals)
+    goals.push_back({{"id", g.id}, {"name", g.name}, {"position", vec(g.position)}, {"radius", g.radius_m}});
+  j["goals"] = goals;
+  json lat = json::array();
+  for (const auto& l : s.latencies)
+    lat.push_back({{"stage", l.stage}, {"last_ms", l.last_ms}, {"mean_ms", l.mean_ms}, {"max_ms", l.max_ms}, {"runs", l.runs}});
+  j["latencies"] = lat;
+  const auto& a = s.accuracy;
+  j["accuracy"] = {{"available", a.available},
+                   {"truth_people", a.truth_people},
+                   {"matched_people", a.matched_people},
+                   {"mean_position_error_m", a.mean_position_error_m},
+                   {"goal_accuracy", a.goal_accuracy},
+                   {"goal_accuracy_cumulative", a.goal_accuracy_cumulative},
+                   {"goal_samples", a.goal_samples}};
+  return j;
+}
+
+Snapshot snapshotFromRecord(const json& j) {
+  Snapshot s;
+  s.tick = j.at("tick").get<std::uint64_t>();
+  s.stamp_s = j.at("stamp").get<double>();
+  for (const auto& g : j.at("goals"))
+    s.goals.push_back({g.at("id").get<int>(), g.at("name").get<std::string>(), vec(g.at("position")),
+                       g.at("radius").get<double>()});
+  for (const auto& a : j.at("agents")) {
+    server::AgentView v;
+    v.id = a.at("id").get<std::string>();
+    v.robot = a.at("kind").get<std::string>() == "robot";
+    v.position = vec(a.at("position"));
+    v.velocity = vec(a.at("velocity"));
+    v.covariance = matrix(a.at("covariance"));
+    for (const auto& g : a.at("goals")) v.posterior.push_back(g.at("p").get<double>());
+    v.most_likely_goal = a.at("most_likely_goal").get<int>();
+    v.expected_time_to_goal_s = a.at("expected_time_to_goal_s").get<double>();
+    for (const auto& p : a.at("predicted_path")) v.predicted_path.push_back(vec(p));
+    s.agents.push_back(std::move(v));
+  }
+  for (const auto& t : j.at("tracks"))
+    s.tracks.push_back({t.at("id").get<std::uint64_t>(), vec(t.at("position")), vec(t.at("velocity")),
+                        matrix(t.at("covariance")), t.at("age_s").get<double>()});
+  for (const auto& c : j.at("cameras")) {
+    server::CameraView v;
+    v.id = c.at("id").get<std::string>();
+    v.source = c.at("source").get<std::string>();
+    v.live = c.at("status").get<std::string>() == "live";
+    v.rate_hz = c.at("rate_hz").get<double>();
+    if (!c.at("last_stamp").is_null()) v.last_stamp_s = c["last_stamp"].get<double>();
+    v.last_detections = c.at("last_detections").get<std::size_t>();
+    s.cameras.push_back(std::move(v));
+  }
+  for (const auto& l : j.at("latencies"))
+    s.latencies.push_back({l.at("stage").get<std::string>(), l.at("last_ms").get<double>(),
+                           l.at("mean_ms").get<double>(), l.at("max_ms").get<double>(),
+                           l.at("runs").get<std::uint64_t>()});
+  const json& a = j.at("accuracy");
+  s.accuracy = {a.at("available").get<bool>(),        a.at("truth_people").get<std::size_t>(),
+                a.at("matched_people").get<std::size_t>(), a.at("mean_position_error_m").get<double>(),
+                a.at("goal_accuracy").get<double>(),    a.at("goal_accuracy_cumulative").get<double>(),
+                a.at("goal_samples").get<std::uint64_t>()};
+  return s;
+}
+
+std::string siteChannelSchema() {
+  return R"J({"$schema":"https://json-schema.org/draft/2020-12/schema","title":"intent site",)J"
+         R"J("description":"The site document (schemas/site.schema.json)","type":"object"})J";
+}
+
+std::string inputsChannelSchema() {
+  return R"J({"$schema":"https://json-schema.org/draft/2020-12/schema","title":"intent tick inputs",)J"
+         R"J("type":"object","required":["tick","stamp","cameras","robots"],"properties":{)J"
+         R"J("tick":{"type":"integer"},"stamp":{"type":"number","description":"site time, s"},)J"
+         R"J("cameras":{"type":"array","items":{"type":"object","required":["camera","has_frame","detections"],)J"
+         R"J("properties":{"camera":{"type":"string"},"has_frame":{"type":"boolean"},)J"
+         R"J("source_stamp":{"type":["number","null"]},"detections":{"type":"array","items":{"type":"object",)J"
+         R"J("properties":{"camera":{"type":"integer"},"ground":{"type":"array","description":"m"},)J"
+         R"J("score":{"type":"number"},"box":{"type":"array","description":"left, top, width, height, px"},)J"
+         R"J("covariance":{"type":"array","description":"xx, xy, yy, m^2"},)J"
+         R"J("appearance":{"type":"array"}}}}}}},)J"
+         R"J("robots":{"type":"array","items":{"type":"object","properties":{"body":{"type":"integer"},)J"
+         R"J("id":{"type":"string"},"position":{"type":"array"},"velocity":{"type":"array"}}}}}})J";
+}
+
+std::string snapshotChannelSchema() {
+  return R"J({"$schema":"https://json-schema.org/draft/2020-12/schema","title":"intent snapshot",)J"
+         R"J("description":"WS /v1/stream's tick message (schemas/stream.schema.json) without type, plus goals, latencies and accuracy",)J"
+         R"J("type":"object","required":["tick","stamp","agents","tracks","cameras","goals","latencies","accuracy"]})J";
+}
+
+}  // namespace intent::recording

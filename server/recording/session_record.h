@@ -1,0 +1,36 @@
+#pragma once
+// The project's own channels in a recording, JSON (schema encoding "jsonschema"):
+//   /intent/site      once, at the start: the site document as loaded (GET /v1/site)
+//   /intent/inputs    every tracking tick: each camera's detections, robots' poses (TickInputs),
+//                     doubles at full precision, so that --reprocess sees bit-identical inputs
+//   /intent/snapshot  every inference tick: tracks, agents with posteriors and predicted paths,
+//                     cameras, goals, stage latencies, accuracy (what the API serves)
+// Encoders and decoders are inverse: decode(encode(x)) == x for inputs, and for snapshots up to
+// the API's own rounding (mm, 1e-6).
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "pipeline/snapshot.h"
+#include "pipeline/tick_inputs.h"
+
+namespace intent::recording {
+
+inline constexpr const char* kSiteTopic = "/intent/site";
+inline constexpr const char* kInputsTopic = "/intent/inputs";
+inline constexpr const char* kSnapshotTopic = "/intent/snapshot";
+
+nlohmann::json inputsJson(const server::TickInputs& in, const std::vector<std::string>& camera_ids);
+server::TickInputs inputsFromJson(const nlohmann::json& j);  // throws nlohmann::json::exception
+
+nlohmann::json snapshotRecordJson(const server::Snapshot& s);
+// A snapshot without history and unserialised (the replay adds both).
+server::Snapshot snapshotFromRecord(const nlohmann::json& j);
+
+// JSON Schemas (draft 2020-12) of the three channels, stored in the file with them.
+std::string siteChannelSchema();
+std::string inputsChannelSchema();
+std::string snapshotChannelSchema();
+
+}  // namespace intent::recording

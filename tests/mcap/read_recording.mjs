@@ -1,0 +1,133 @@
+// A recording made by the real intentd, read by @mcap/core (an independent MCAP reader): the
+// summary, chunk indexes, message indexes and CRCs; message counts against the statistics; a
+// Foxglove message decoded by protobufjs against the schema stored in the file. Then a recording
+// killed with SIGKILL: readable up to its last chunk, repaired by intent-mcap, then indexed.
+//
+//   node read_recording.mjs INTENTD INTENT_MCAP WORK_DIR
+import assert from "node:assert/strict";
+import { readFileSync, mkdirSync, copyFileSync, rmSync } from "node:fs";
+import { execFileSync } from "node:child_process";
+import path from "node:path";
+import { requireWeb } from "./web_modules.mjs";
+import { startIntentd, sleep } from "./intentd_process.mjs";
+
+const mcap = requireWeb("@mcap/core");
+const protobuf = requireWeb("protobufjs");
+const descriptor = requireWeb("protobufjs/ext/descriptor");
+const { decompress } = requireWeb("fzstd");
+
+const [intentd, intentMcap, work] = process.argv.slice(2);
+mkdirSync(work, { recursive: true });
+const decompressHandlers = { zstd: (data, size) => decompress(data, new Uint8Array(Number(size))) };
+let passed = 0;
+const check = (name, fn) => Promise.resolve(fn()).then(() => (passed++, console.log(`ok ${name}`)));
+
+function readable(bytes) {
+  return {
+    size: async () => BigInt(bytes.length),
+    read: async (offset, size) => bytes.subarray(Number(offset), Number(offset + size)),
+  };
+}
+
+async function indexed(file) {
+  const bytes = new Uint8Array(readFileSync(file));
+  return mcap.McapIndexedReader.Initialize({ readable: readable(bytes), decompressHandlers });
+}
+
+// Every record front to back, CRCs checked (chunks and, where present, data and summary).
+function streamed(file) {
+  const reader = new mcap.McapStreamReader({ decompressHandlers, validateCrcs: true });
+  reader.append(new Uint8Array(readFileSync(file)));
+  const records = [];
+  for (let r; (r = reader.nextRecord()); ) records.push(r);
+  return { records, done: reader.done() };
+}
+
+const file = path.join(work, "session.mcap");
+rmSync(file, { force: true });
+const run = startIntentd(intentd, ["--duration", "3", "--record", file]);
+await run.url;
+const end = await run.exited;
+assert.equal(end.code, 0, run.stderr());
+
+await check("indexed reader: summary, chunk indexes, statistics", async () => {
+  const r = await indexed(file);
+  assert.ok(r.chunkIndexes.length >= 3, `3 s at <= 1 s per chunk: ${r.chunkIndexes.length} chunks`);
+  for (const c of r.chunkIndexes) {
+    assert.equal(c.compression, "zstd");
+    assert.ok(c.messageEndTime - c.messageStartTime < 1_000_000_000n, "a chunk spans less than 1 s");
+    assert.ok(c.messageIndexOffsets.size > 0);
+  }
+  const topics = [...r.channelsById.values()].map((c) => c.topic);
+  for (const t of ["/tf", "/agents/people", "/agents/robots", "/agents/points", "/scene", "/log", "/intent/inputs", "/intent/snapshot", "/intent/site"])
+    assert.ok(topics.includes(t), `channel ${t}`);
+  let n = 0;
+  const perChannel = new Map();
+  for await (const m of r.readMessages({ validateCrcs: true })) {
+    n++;
+    perChannel.set(m.channelId, (perChannel.get(m.channelId) ?? 0) + 1);
+  }
+  assert.equal(BigInt(n), r.statistics.messageCount);
+  for (const [id, count] of r.statistics.channelMessageCounts) assert.equal(BigInt(perChannel.get(id) ?? 0), count);
+  const inputs = [...r.channelsById.values()].find((c) => c.topic === "/intent/inputs");
+  assert.ok(perChannel.get(inputs.id) >= 60, "about 30 input ticks per second");
+});
+
+await check("stream reader: every record, chunk/data/summary CRCs, message indexes", () => {
+  const { records, done } = streamed(file);
+  assert.ok(done, "the stream ends with the footer and magic");
+  const ops = new Set(records.map((r) => r.type));
+  for (const t of ["Header", "Schema", "Channel", "Message", "MessageIndex", "DataEnd", "ChunkIndex", "Statistics", "SummaryOffset", "Footer"])
+    assert.ok(ops.has(t), `record ${t}`);
+});
+
+await check("protobufjs decodes foxglove messages with the schema in the file", async () => {
+  const r = await indexed(file);
+  const decoded = {};
+  for (const topic of ["/tf", "/agents/people", "/scene"]) {
+    const channel = [...r.channelsById.values()].find((c) => c.topic === topic);
+    const schema = r.schemasById.get(channel.schemaId);
+    assert.equal(schema.encoding, "protobuf");
+    const root = protobuf.Root.fromDescriptor(descriptor.FileDescriptorSet.decode(schema.data));
+    const type = root.lookupType(schema.name);
+    for await (const m of r.readMessages({ topics: [topic] })) {
+      decoded[topic] = type.toObject(type.decode(m.data), { defaults: true });
+      break;
+    }
+  }
+  // Field names as the .proto spells them (protobufjs keeps a descriptor's names).
+  assert.equal(decoded["/tf"].parent_frame_id, "tf#/");
+  assert.equal(decoded["/tf"].child_frame_id, "world");
+  assert.equal(decoded["/tf"].rotation.w, 1);
+  assert.equal(decoded["/agents/people"].frame_id, "world");
+  assert.ok(decoded["/agents/people"].poses.length >= 1, "people tracked");
+  const ids = decoded["/scene"].entities.map((e) => e.id);
+  assert.ok(ids.includes("floor") && ids.some((i) => i.startsWith("goal/")) && ids.some((i) => i.startsWith("camera/")));
+});
+
+const crashed = path.join(work, "crashed.mcap");
+rmSync(crashed, { force: true });
+await check("kill -9: readable up to the last chunk, repaired with a summary", async () => {
+  const live = startIntentd(intentd, ["--record", crashed]);
+  await live.url;
+  await sleep(3500);
+  live.child.kill("SIGKILL");
+  await live.exited;
+  const { records, done } = streamed(crashed);
+  assert.ok(!done, "no footer after a crash");
+  const messages = records.filter((r) => r.type === "Message");
+  // Chunks close every second of site time, so at least 2 of the 3.5 s are there.
+  const inputs = records.find((r) => r.type === "Channel" && r.topic === "/intent/inputs");
+  assert.ok(messages.filter((m) => m.channelId === inputs.id).length >= 60, `${messages.length} messages survived`);
+  await assert.rejects(indexed(crashed), "no summary: the indexed reader refuses the file");
+  const cut = path.join(work, "crashed-cut.mcap");
+  copyFileSync(crashed, cut);
+  execFileSync(intentMcap, ["repair", cut]);
+  const r = await indexed(cut);
+  let n = 0;
+  for await (const _ of r.readMessages({ validateCrcs: true })) n++;
+  assert.equal(n, messages.length, "every message that survived is in the repaired file");
+  assert.equal(BigInt(n), r.statistics.messageCount);
+});
+
+console.log(`${passed} passed, 0 failed`);
