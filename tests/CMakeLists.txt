@@ -129,5 +129,9 @@ if(NOT INTENT_CORE_TESTS_ONLY)
              COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mcap/read_recording.mjs $<TARGET_FILE:intentd>
                      $<TARGET_FILE:intent-mcap> ${CMAKE_CURRENT_BINARY_DIR}/mcap)
     set_tests_properties(mcap.read_by_mcap_core PROPERTIES LABELS "recording;server" SKIP_RETURN_CODE 77 TIMEOUT 90)
+    add_test(NAME mcap.replay_and_reprocess
+             COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mcap/replay.mjs $<TARGET_FILE:intentd>
+                     ${CMAKE_CURRENT_BINARY_DIR}/replay)
+    set_tests_properties(mcap.replay_and_reprocess PROPERTIES LABELS "recording;server" SKIP_RETURN_CODE 77 TIMEOUT 90)
   endif()
 endif()

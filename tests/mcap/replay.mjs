@@ -1,0 +1,84 @@
+// Replay and reprocess through the real intentd:
+//   - a live session is recorded;
+//   - --replay --speed 0 plays it back at >= 50x real time and serves it over the same API;
+//   - --reprocess, twice, with --record: the same recording gives the same outputs, and they
+//     equal the live session's own (the pipeline is a function of its site and inputs).
+//
+//   node replay.mjs INTENTD WORK_DIR
+import assert from "node:assert/strict";
+import { readFileSync, mkdirSync, rmSync } from "node:fs";
+import path from "node:path";
+import { requireWeb } from "./web_modules.mjs";
+import { startIntentd, sleep } from "./intentd_process.mjs";
+
+const mcap = requireWeb("@mcap/core");
+const { decompress } = requireWeb("fzstd");
+const [intentd, work] = process.argv.slice(2);
+mkdirSync(work, { recursive: true });
+let passed = 0;
+const check = (name, fn) => Promise.resolve(fn()).then(() => (passed++, console.log(`ok ${name}`)));
+
+// The /intent/snapshot messages' outputs (tracks, agents and posteriors), in order.
+async function outputs(file) {
+  const bytes = new Uint8Array(readFileSync(file));
+  const r = await mcap.McapIndexedReader.Initialize({
+    readable: { size: async () => BigInt(bytes.length), read: async (o, s) => bytes.subarray(Number(o), Number(o + s)) },
+    decompressHandlers: { zstd: (d, size) => decompress(d, new Uint8Array(Number(size))) },
+  });
+  const out = [];
+  for await (const m of r.readMessages({ topics: ["/intent/snapshot"] })) {
+    const s = JSON.parse(new TextDecoder().decode(m.data));
+    out.push({ tick: s.tick, stamp: s.stamp, agents: s.agents, tracks: s.tracks });
+  }
+  return out;
+}
+
+async function runToEnd(args) {
+  const p = startIntentd(intentd, args);
+  await p.url;
+  const e = await p.exited;
+  assert.equal(e.code, 0, p.stderr());
+  return p.stderr();
+}
+
+const live = path.join(work, "live.mcap");
+rmSync(live, { force: true });
+await runToEnd(["--duration", "4", "--record", live]);
+
+await check("--replay --speed 0 runs at >= 50x real time", async () => {
+  const log = await runToEnd(["--replay", live, "--speed", "0", "--exit-at-end"]);
+  const m = log.match(/replay finished: (\d+) ticks, ([\d.]+) s of site time in ([\d.]+) s \((\d+)x real time\)/);
+  assert.ok(m, log);
+  assert.ok(Number(m[1]) >= 100, "every recorded tick played");
+  assert.ok(Number(m[4]) >= 50, `${m[4]}x real time`);
+});
+
+await check("--replay serves the recorded session over the REST API", async () => {
+  const p = startIntentd(intentd, ["--replay", live, "--speed", "1"]);
+  const url = await p.url;
+  await sleep(1500);
+  const agents = await (await fetch(`${url}/v1/agents`)).json();
+  assert.ok(agents.agents.length >= 1, "agents from the recording");
+  const one = await (await fetch(`${url}/v1/agents/${encodeURIComponent(agents.agents[0].id)}`)).json();
+  assert.ok(one.history.entries.length >= 2, "posterior history rebuilt");
+  const site = await (await fetch(`${url}/v1/site`)).json();
+  assert.equal(site.name, "demo-lab");
+  p.child.kill("SIGTERM");
+  assert.equal((await p.exited).code, 0);
+});
+
+await check("--reprocess is deterministic and reproduces the live outputs", async () => {
+  const runs = [];
+  for (const name of ["reprocess-1.mcap", "reprocess-2.mcap"]) {
+    const f = path.join(work, name);
+    rmSync(f, { force: true });
+    await runToEnd(["--replay", live, "--reprocess", "--speed", "0", "--exit-at-end", "--record", f]);
+    runs.push(await outputs(f));
+  }
+  const original = await outputs(live);
+  assert.ok(original.length >= 30, `${original.length} inference ticks recorded`);
+  assert.deepEqual(runs[0], runs[1], "two reprocessings of one recording agree");
+  assert.deepEqual(runs[0], original, "the reprocessed outputs are the live session's");
+});
+
+console.log(`${passed} passed, 0 failed`);
