@@ -130,4 +130,17 @@ await check("kill -9: readable up to the last chunk, repaired with a summary", a
   assert.equal(BigInt(n), r.statistics.messageCount);
 });
 
+await check("a full disk stops the recording with an error, never the pipeline", async () => {
+  const p = startIntentd(intentd, ["--record", "/dev/full"]);
+  const url = await p.url;
+  await sleep(800);
+  const a = await (await fetch(`${url}/v1/health`)).json();
+  await sleep(800);
+  const b = await (await fetch(`${url}/v1/health`)).json();
+  assert.ok(b.tick > a.tick && a.tick > 0, `the pipeline ticks on (${a.tick} -> ${b.tick})`);
+  assert.match(p.stderr(), /ERROR recording stopped: cannot write \/dev\/full: No space left on device/);
+  p.child.kill("SIGTERM");
+  assert.equal((await p.exited).code, 0);
+});
+
 console.log(`${passed} passed, 0 failed`);
