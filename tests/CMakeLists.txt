@@ -133,5 +133,10 @@ if(NOT INTENT_CORE_TESTS_ONLY)
              COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mcap/replay.mjs $<TARGET_FILE:intentd>
                      ${CMAKE_CURRENT_BINARY_DIR}/replay)
     set_tests_properties(mcap.replay_and_reprocess PROPERTIES LABELS "recording;server" SKIP_RETURN_CODE 77 TIMEOUT 90)
+    # The dashboard in Debian's Chromium (playwright-core); screenshots in build/tests/web/.
+    add_test(NAME web.dashboard_chromium
+             COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/web/dashboard.mjs $<TARGET_FILE:intentd>
+                     ${CMAKE_CURRENT_BINARY_DIR}/web)
+    set_tests_properties(web.dashboard_chromium PROPERTIES LABELS "web;server" SKIP_RETURN_CODE 77 TIMEOUT 120)
   endif()
 endif()
