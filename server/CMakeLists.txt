@@ -37,6 +37,8 @@ add_library(intent_server
   http/listener.cpp
   http/static_files.cpp
   app/playback.cpp
+  app/recording_control.cpp
+  http/recordings_route.cpp
 )
 target_include_directories(intent_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(intent_server SYSTEM PUBLIC ${Boost_INCLUDE_DIRS})

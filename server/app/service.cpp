@@ -30,21 +30,26 @@ Service::Service(ServiceOptions options, Log& log)
   } else {
     site = loadSite(options_);
   }
-  if (options_.record_file) {
+  // A plain replay has no inputs of its own to record; a live site or a reprocess does.
+  const bool recordable = !options_.playback || options_.playback->reprocess;
+  if (recordable) {
     run.after_tick = [this](const Pipeline& p, const SnapshotPtr& s) {
-      if (recorder_) recorder_->onTick(p.lastInputs(), s);
+      if (recordings_) recordings_->onTick(p.lastInputs(), s);
     };
   }
   log_.info("site '" + site.name + "': " + std::to_string(site.cameras.size()) + " cameras, " +
             std::to_string(site.goals.size()) + " goals, " + std::to_string(site.robots.size()) + " robots" +
             (site.simulation.enabled ? ", " + std::to_string(site.simulation.people) + " simulated people" : ""));
   runner_ = std::make_unique<PipelineRunner>(std::make_unique<Pipeline>(std::move(site)), log_, std::move(run));
-  if (options_.record_file)
-    recorder_ = std::make_unique<recording::Recorder>(recording::RecorderParams{*options_.record_file}, runner_->site(), log_);
+  if (recordable) {
+    recordings_ = std::make_unique<RecordingControl>(runner_->site(), log_, options_.recordings_dir);
+    if (options_.record_file) recordings_->start(*options_.record_file);
+  }
   runner_->setListener([this](const SnapshotPtr& s) { hub_.broadcast(s); });
   if (options_.token.empty()) log_.warn("no INTENT_TOKEN: PUT /v1/goals and POST /v1/detections answer 401");
   api_ = std::make_unique<Api>(*runner_, metrics_, options_.token);
   if (!options_.web_dir.empty()) api_->setWebRoot(options_.web_dir);
+  api_->setRecordings(recordings_.get());
   context_ = std::make_unique<HttpContext>(HttpContext{*api_, hub_, metrics_, log_, *runner_, HttpLimits{}});
 
   try {
@@ -67,7 +72,7 @@ Service::~Service() {
   for (auto& t : threads_)
     if (t.joinable()) t.join();
   if (runner_) runner_->stop();
-  if (recorder_) recorder_->stop();
+  if (recordings_) recordings_->stop();
 }
 
 std::string Service::url() const {
@@ -102,7 +107,7 @@ void Service::run() {
     if (t.joinable()) t.join();
   threads_.clear();
   runner_->stop();
-  if (recorder_) recorder_->stop();
+  if (recordings_) recordings_->stop();
   log_.info("stopped");
 }
 

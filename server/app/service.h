@@ -18,12 +18,12 @@
 #include "app/log.h"
 #include "app/metrics.h"
 #include "app/playback.h"
+#include "app/recording_control.h"
 #include "http/api.h"
 #include "http/http_session.h"
 #include "http/listener.h"
 #include "http/stream_hub.h"
 #include "pipeline/pipeline_runner.h"
-#include "recording/recorder.h"
 
 namespace intent::server {
 
@@ -38,6 +38,7 @@ struct ServiceOptions {
   std::size_t max_stream_clients = 256;
   bool handle_signals = true;  // SIGINT/SIGTERM stop the service
   std::optional<std::string> record_file;   // --record: MCAP of every tick (server/recording/)
+  std::string recordings_dir = "recordings";  // where POST /v1/recordings writes (created when needed)
   std::optional<PlaybackOptions> playback;  // --replay: a recorded session instead of the live site
   bool exit_at_end = false;                 // stop when the replay has played its last tick
   std::string web_dir;                      // static files served at / (the dashboard); "" none
@@ -61,7 +62,7 @@ class Service {
   Log& log_;
   ServerMetrics metrics_;
   std::unique_ptr<Playback> playback_;
-  std::unique_ptr<recording::Recorder> recorder_;  // stopped after the runner: no tick after close
+  std::unique_ptr<RecordingControl> recordings_;  // stopped after the runner: no tick after close
   std::unique_ptr<PipelineRunner> runner_;
   StreamHub hub_;
   std::unique_ptr<Api> api_;

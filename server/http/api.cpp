@@ -104,6 +104,10 @@ Reply Api::handle(const ApiRequest& req) const {
     if (req.method == "POST") return postDetections(req);
     return methodNotAllowed("POST");
   }
+  if (path == "/v1/recordings") {
+    if (get || req.method == "POST") return recordings(req);
+    return methodNotAllowed("GET, HEAD, POST");
+  }
   if (path == "/metrics")
     return only_get([&] {
       const auto s = runner_.latest();

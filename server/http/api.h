@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "app/metrics.h"
+#include "app/recording_control.h"
 #include "http/reply.h"
 #include "pipeline/pipeline_runner.h"
 
@@ -29,6 +30,8 @@ class Api {
   Reply handle(const ApiRequest& request) const;
   // Serve the files under dir at / (the dashboard); before the first request only.
   void setWebRoot(std::string dir) { web_root_ = std::move(dir); }
+  // GET/POST /v1/recordings; null (a plain replay): they answer 409.
+  void setRecordings(RecordingControl* recordings) { recordings_ = recordings; }
 
  private:
   bool authorised(std::string_view header) const;
@@ -38,6 +41,7 @@ class Api {
   Reply goals() const;
   Reply putGoals(const ApiRequest& request) const;
   Reply postDetections(const ApiRequest& request) const;
+  Reply recordings(const ApiRequest& request) const;  // http/recordings_route.cpp
 
   PipelineRunner& runner_;
   ServerMetrics& metrics_;
@@ -46,6 +50,7 @@ class Api {
   std::shared_ptr<const std::string> openapi_json_;
   std::chrono::steady_clock::time_point started_;
   std::string web_root_;
+  RecordingControl* recordings_ = nullptr;
 };
 
 // The OpenAPI 3.0 description of everything Api serves (and WS /v1/stream).

@@ -27,6 +27,7 @@ constexpr const char* kUsage =
     "  --threads N   HTTP I/O threads (default 2)\n"
     "  --web DIR     the dashboard's files, served at / (default: the source tree's web/; '' none)\n"
     "  --record FILE record every tick to an MCAP file (Foxglove/Rerun channels and replayable inputs)\n"
+    "  --recordings-dir DIR  where POST /v1/recordings writes (default ./recordings)\n"
     "  --replay FILE serve a recorded session instead of the site; --reprocess runs its inputs\n"
     "                through the pipeline again; --speed X site seconds per second (0: as fast as\n"
     "                possible, default 1); --exit-at-end stops after the last tick\n"
@@ -84,10 +85,11 @@ int main(int argc, char** argv) {
       } else {
         options.duration_s = n;
       }
-    } else if (arg == "--web" || arg == "--record" || arg == "--replay") {
+    } else if (arg == "--web" || arg == "--record" || arg == "--replay" || arg == "--recordings-dir") {
       const char* v = value();
-      if (!v) return usage(arg + " needs a " + (arg == "--web" ? "directory" : "file"));
+      if (!v) return usage(arg + " needs a " + (arg == "--record" || arg == "--replay" ? "file" : "directory"));
       if (arg == "--web") options.web_dir = v;
+      else if (arg == "--recordings-dir") options.recordings_dir = v;
       else if (arg == "--record") options.record_file = v;
       else replay = v;
     } else if (arg == "--reprocess") {

@@ -1,8 +1,8 @@
 // Starts the real intentd on an ephemeral port and reads its URL from the first stdout line.
 import { spawn } from "node:child_process";
 
-export function startIntentd(binary, args) {
-  const child = spawn(binary, ["--port", "0", ...args], { stdio: ["ignore", "pipe", "pipe"] });
+export function startIntentd(binary, args, env = {}) {
+  const child = spawn(binary, ["--port", "0", ...args], { stdio: ["ignore", "pipe", "pipe"], env: { ...process.env, ...env } });
   let stderr = "";
   child.stderr.on("data", (d) => (stderr += d));
   const exited = new Promise((resolve) => child.on("exit", (code, signal) => resolve({ code, signal })));

@@ -143,4 +143,28 @@ await check("a full disk stops the recording with an error, never the pipeline",
   assert.equal((await p.exited).code, 0);
 });
 
+await check("POST /v1/recordings starts and stops a recording (token), GET lists it", async () => {
+  const dir = path.join(work, "recordings");
+  rmSync(dir, { recursive: true, force: true });
+  const p = startIntentd(intentd, ["--recordings-dir", dir], { INTENT_TOKEN: "secret" });
+  const url = await p.url;
+  const post = (body, token = "secret") =>
+    fetch(`${url}/v1/recordings`, { method: "POST", body: JSON.stringify(body), headers: token ? { Authorization: `Bearer ${token}` } : {} });
+  assert.equal((await post({ action: "start", name: "x" }, null)).status, 401);
+  assert.equal((await post({ action: "start", name: "../escape" })).status, 400);
+  assert.equal((await post({ action: "stop" })).status, 409);
+  const started = await post({ action: "start", name: "session-1" });
+  assert.equal(started.status, 200);
+  assert.equal((await post({ action: "start", name: "session-2" })).status, 409, "one recording at a time");
+  await sleep(2200);
+  const listed = await (await fetch(`${url}/v1/recordings`)).json();
+  assert.ok(listed.active.endsWith("session-1.mcap"));
+  assert.deepEqual(listed.recordings.map((r) => r.name), ["session-1.mcap"]);
+  assert.equal((await post({ action: "stop" })).status, 200);
+  const r = await indexed(path.join(dir, "session-1.mcap"));
+  assert.ok(r.chunkIndexes.length >= 2 && r.statistics.messageCount > 100n);
+  p.child.kill("SIGTERM");
+  assert.equal((await p.exited).code, 0);
+});
+
 console.log(`${passed} passed, 0 failed`);

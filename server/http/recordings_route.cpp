@@ -1,0 +1,50 @@
+// GET /v1/recordings: the recordings directory and the active recording.
+// POST /v1/recordings (token): {"action": "start", "name": "NAME"} | {"action": "stop"}.
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "http/api.h"
+#include "recording/mcap_writer.h"
+
+namespace intent::server {
+
+Reply Api::recordings(const ApiRequest& req) const {
+  using nlohmann::json;
+  if (!recordings_) return errorReply(409, "a replay has no inputs to record (use --reprocess)");
+  if (req.method != "POST") return Reply::json(200, recordings_->list().dump());
+  if (!authorised(req.authorization)) {
+    Reply r = errorReply(401, token_.empty() ? "state changes are disabled: the server has no token (set INTENT_TOKEN)"
+                                              : "missing or wrong bearer token");
+    r.headers.emplace_back("WWW-Authenticate", "Bearer");
+    return r;
+  }
+  const json doc = json::parse(req.body.begin(), req.body.end(), nullptr, false);
+  if (doc.is_discarded() || !doc.is_object()) return errorReply(400, "malformed JSON");
+  const std::string action = doc.value("action", json()).is_string() ? doc["action"].get<std::string>() : "";
+  try {
+    if (action == "start") {
+      if (!doc.contains("name") || !doc["name"].is_string()) {
+        const std::string p = "/name";
+        return errorReply(400, "is required (a string)", &p);
+      }
+      const std::string path = recordings_->startNamed(doc["name"].get<std::string>());
+      return Reply::json(200, json{{"recording", path}, {"state", "recording"}}.dump());
+    }
+    if (action == "stop") {
+      if (!recordings_->stop()) return errorReply(409, "nothing is being recorded");
+      return Reply::json(200, json{{"state", "stopped"}}.dump());
+    }
+  } catch (const std::invalid_argument& e) {
+    const std::string p = "/name";
+    return errorReply(400, e.what(), &p);
+  } catch (const std::logic_error& e) {
+    return errorReply(409, e.what());
+  } catch (const recording::McapIoError& e) {
+    return errorReply(503, e.what());
+  }
+  const std::string p = "/action";
+  return errorReply(400, "must be \"start\" or \"stop\"", &p);
+}
+
+}  // namespace intent::server
