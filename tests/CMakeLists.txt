@@ -93,6 +93,11 @@ if(NOT INTENT_CORE_TESTS_ONLY)
   gtest_discover_tests(intent_server_tests DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS server TIMEOUT 60 ENVIRONMENT "INTENT_DATA_DIR=${INTENT_DATA_DIR}")
 
+  # The MCAP container alone (writer, reader, repair, CRCs).
+  add_executable(intent_recording_tests recording/test_mcap.cpp)
+  target_link_libraries(intent_recording_tests PRIVATE intent_mcap GTest::gtest_main intent_warnings)
+  gtest_discover_tests(intent_recording_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS recording)
+
   # The server's pieces in-process (site files, checks, pipeline determinism).
   add_executable(intent_server_unit_tests server/test_pipeline.cpp)
   target_link_libraries(intent_server_unit_tests PRIVATE intent_server GTest::gtest_main intent_warnings)

@@ -1,5 +1,6 @@
 #include "recording/foxglove_messages.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -20,9 +21,9 @@ namespace intent::recording {
 namespace {
 
 void stamp(google::protobuf::Timestamp* t, double s) {
-  const double whole = std::floor(s);
-  t->set_seconds(static_cast<std::int64_t>(whole));
-  t->set_nanos(static_cast<std::int32_t>(std::round((s - whole) * 1e9)) % 1000000000);
+  const long long ns = std::llround(std::max(0.0, s) * 1e9);  // the same rounding as the log time
+  t->set_seconds(ns / 1000000000);
+  t->set_nanos(static_cast<std::int32_t>(ns % 1000000000));
 }
 
 void point(foxglove::Point3* p, Vec2 v, double z = 0.0) {

@@ -81,6 +81,21 @@ McapContents readMcap(const std::string& path) {
   const Bytes file = readFile(path);
   const std::span<const std::uint8_t> all(file);
   if (file.size() < 8 || std::memcmp(file.data(), kMagic, 8) != 0) throw McapFormatError(path + ": not an MCAP file");
+  // A complete file ends with footer and magic: check the summary CRC from there first, as an
+  // indexed reader would, so that a damaged length in the summary cannot pass for a cut file.
+  constexpr std::size_t kFooterRecord = 1 + 8 + 8 + 8 + 4;
+  if (file.size() >= 8 + kFooterRecord + 8 && std::memcmp(file.data() + file.size() - 8, kMagic, 8) == 0) {
+    const std::size_t footer = file.size() - 8 - kFooterRecord;
+    RecordParser f(all.subspan(footer, kFooterRecord));
+    if (f.u8() == static_cast<std::uint8_t>(Op::kFooter) && f.u64() == 20) {
+      const std::uint64_t start = f.u64();
+      f.u64();
+      const std::uint32_t crc = f.u32();
+      if (start > footer) throw McapFormatError(path + ": footer's summary start is past the footer");
+      if (start != 0 && crc != 0 && crc32Update(0, all.subspan(start, footer + 25 - start)) != crc)
+        throw McapFormatError(path + ": summary CRC mismatch");
+    }
+  }
   McapContents c;
   std::size_t pos = 8;
   bool in_summary = false;

@@ -120,9 +120,10 @@ void Recorder::run() {
       for (const auto& item : batch) write(item);
     }
     writer_.finish();
+    const std::uint64_t dropped = this->dropped();
     log_.info("recording " + params_.path + " closed: " + std::to_string(writer_.messages()) + " messages, " +
               std::to_string(writer_.bytesWritten()) + " bytes" +
-              (dropped_ ? ", " + std::to_string(dropped_) + " ticks dropped (queue full)" : ""));
+              (dropped ? ", " + std::to_string(dropped) + " ticks dropped (queue full)" : ""));
   } catch (const std::exception& e) {
     // A full disk or an I/O error ends the recording, never the pipeline.
     log_.error("recording stopped: " + std::string(e.what()));
