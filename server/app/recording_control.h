@@ -33,6 +33,9 @@ class RecordingControl {
   // Pipeline thread, every tick: forwards to the active recorder, if any (lock-free).
   void onTick(const TickInputs& inputs, const SnapshotPtr& snapshot);
 
+  const std::string& directory() const { return directory_; }
+  static bool validName(const std::string& name);
+
   // {"directory", "active": path|null, "recordings": [{"name", "bytes"}]}
   nlohmann::json list() const;
 

@@ -108,6 +108,10 @@ Reply Api::handle(const ApiRequest& req) const {
     if (get || req.method == "POST") return recordings(req);
     return methodNotAllowed("GET, HEAD, POST");
   }
+  if (path.starts_with("/v1/recordings/")) {
+    const std::string name(path.substr(std::string_view("/v1/recordings/").size()));
+    return only_get([&] { return recordingFile(name); });
+  }
   if (path == "/metrics")
     return only_get([&] {
       const auto s = runner_.latest();

@@ -42,6 +42,7 @@ class Api {
   Reply putGoals(const ApiRequest& request) const;
   Reply postDetections(const ApiRequest& request) const;
   Reply recordings(const ApiRequest& request) const;  // http/recordings_route.cpp
+  Reply recordingFile(const std::string& name) const;  // GET /v1/recordings/{name}: the file
 
   PipelineRunner& runner_;
   ServerMetrics& metrics_;

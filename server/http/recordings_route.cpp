@@ -5,13 +5,18 @@
 #include <nlohmann/json.hpp>
 
 #include "http/api.h"
+#include "http/static_files.h"
 #include "recording/mcap_writer.h"
 
 namespace intent::server {
 
 Reply Api::recordings(const ApiRequest& req) const {
   using nlohmann::json;
-  if (!recordings_) return errorReply(409, "a replay has no inputs to record (use --reprocess)");
+  if (!recordings_) {
+    // A plain replay: nothing to list or record (the dashboard still asks).
+    if (req.method != "POST") return Reply::json(200, R"({"directory":null,"active":null,"recordings":[]})");
+    return errorReply(409, "a replay has no inputs to record (use --reprocess)");
+  }
   if (req.method != "POST") return Reply::json(200, recordings_->list().dump());
   if (!authorised(req.authorization)) {
     Reply r = errorReply(401, token_.empty() ? "state changes are disabled: the server has no token (set INTENT_TOKEN)"
@@ -45,6 +50,16 @@ Reply Api::recordings(const ApiRequest& req) const {
   }
   const std::string p = "/action";
   return errorReply(400, "must be \"start\" or \"stop\"", &p);
+}
+
+Reply Api::recordingFile(const std::string& name) const {
+  // The file itself, for a viewer in the page (Rerun's web viewer) or a download. Only names
+  // of the recordings directory; the active recording is served as far as it has been written.
+  if (!recordings_ || !RecordingControl::validName(name) || !name.ends_with(".mcap"))
+    return errorReply(404, "no such recording");
+  auto file = serveStatic(recordings_->directory(), "/" + name);
+  if (!file) return errorReply(404, "no such recording");
+  return std::move(*file);
 }
 
 }  // namespace intent::server

@@ -40,8 +40,12 @@ std::optional<Reply> serveStatic(const std::string& root, std::string_view path)
   if (root.empty() || !safe(path)) return std::nullopt;
   std::string rel(path.substr(1));
   if (rel.empty() || rel.back() == '/') rel += "index.html";
-  const std::filesystem::path file = std::filesystem::path(root) / rel;
+  std::filesystem::path file = std::filesystem::path(root) / rel;
   std::error_code ec;
+  // npm packages written for bundlers import "./module" without its extension; resolve it
+  // as a bundler would, so that they load through the page's import map unchanged.
+  if (!std::filesystem::is_regular_file(file, ec) && path.starts_with("/node_modules/") && !file.has_extension())
+    file += ".js";
   if (!std::filesystem::is_regular_file(file, ec)) return std::nullopt;
   std::ifstream in(file, std::ios::binary);
   if (!in) return std::nullopt;

@@ -24,14 +24,20 @@ const check = (name, fn) => Promise.resolve(fn()).then(() => (passed++, console.
 const browser = await chromium.launch({
   executablePath: CHROMIUM,
   headless: true,
-  args: ["--no-sandbox", "--disable-background-networking", "--disable-component-update", "--no-first-run"],
+  // SwiftShader: Rerun's viewer renders with WebGL on the CPU (no GPU here).
+  args: ["--no-sandbox", "--disable-background-networking", "--disable-component-update", "--no-first-run",
+         "--enable-unsafe-swiftshader", "--use-angle=swiftshader"],
 });
 
 // A page that records console errors, uncaught exceptions and any request to another host.
 async function openPage(url) {
   const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
   const problems = [];
-  page.on("console", (m) => m.type() === "error" && problems.push(`console: ${m.text()}`));
+  const messages = [];
+  page.on("console", (m) => {
+    messages.push(m.text());
+    if (m.type() === "error") problems.push(`console: ${m.text()}`);
+  });
   page.on("pageerror", (e) => problems.push(`exception: ${e.message}`));
   const origin = new URL(url).host;
   await page.route("**/*", (route) => {
@@ -43,7 +49,7 @@ async function openPage(url) {
     return route.continue();
   });
   await page.goto(url);
-  return { page, problems };
+  return { page, problems, messages };
 }
 
 try {
@@ -86,6 +92,27 @@ try {
   });
   replay.child.kill("SIGTERM");
   await replay.exited;
+
+  const server = startIntentd(intentd, ["--recordings-dir", out]);
+  const serverUrl = await server.url;
+  await check("recordings: listed in the dashboard, opened by the embedded Rerun viewer", async () => {
+    const { page, problems } = await openPage(serverUrl);
+    await page.waitForSelector('[data-recording="dashboard-session.mcap"] a[href^="rerun.html"]', { timeout: 10000 });
+    await page.close();
+    const viewer = await openPage(`${serverUrl}/rerun.html?recording=dashboard-session.mcap`);
+    await viewer.page.waitForFunction(() => document.body.dataset.viewer === "started", null, { timeout: 60000 });
+    // Rerun logs when it has read the whole source (at debug level, on the console).
+    const deadline = Date.now() + 60000;
+    while (!viewer.messages.some((m) => /Data source .*dashboard-session\.mcap has finished/.test(m)) && Date.now() < deadline)
+      await viewer.page.waitForTimeout(250);
+    assert.ok(viewer.messages.some((m) => /has finished/.test(m)), "Rerun read the recording");
+    await viewer.page.waitForTimeout(3000);  // let it draw for the screenshot
+    await viewer.page.screenshot({ path: path.join(out, "rerun-viewer.png") });
+    assert.deepEqual([...problems, ...viewer.problems], []);
+    await viewer.page.close();
+  });
+  server.child.kill("SIGTERM");
+  await server.exited;
 } finally {
   await browser.close();
 }

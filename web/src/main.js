@@ -4,9 +4,11 @@ import { getJson, getText, openStream, parseStageLatencies } from "./api.js";
 import { FloorView } from "./floor_view.js";
 import { renderGoalBars } from "./goal_bars.js";
 import { renderPosteriorPlot } from "./posterior_plot.js";
+import { renderRecordings } from "./recordings_panel.js";
 
 const DETAIL_PERIOD_MS = 1000;
 const METRICS_PERIOD_MS = 2000;
+const RECORDINGS_PERIOD_MS = 5000;
 
 const $ = (id) => document.getElementById(id);
 const state = { selected: null, last: null, goals: new Map() };
@@ -95,3 +97,5 @@ openStream(onTick, (s) => {
 setInterval(refreshDetail, DETAIL_PERIOD_MS);
 setInterval(refreshLatencies, METRICS_PERIOD_MS);
 refreshLatencies();
+renderRecordings($("recordings"));
+setInterval(() => renderRecordings($("recordings")), RECORDINGS_PERIOD_MS);
