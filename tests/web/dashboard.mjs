@@ -53,7 +53,7 @@ async function openPage(url) {
 }
 
 try {
-  const live = startIntentd(intentd, []);
+  const live = startIntentd(intentd, [], { INTENT_TOKEN: "dashboard-test" });
   const url = await live.url;
   await check("live: agents appear, selecting one shows its plot, no errors", async () => {
     const { page, problems } = await openPage(url);
@@ -68,6 +68,21 @@ try {
     await page.waitForFunction(() => document.querySelectorAll("#latencies tbody tr").length >= 5, null, { timeout: 10000 });
     assert.equal(await page.textContent("#selected-id"), person);
     await page.screenshot({ path: path.join(out, "dashboard.png") });
+    assert.deepEqual(problems, []);
+    await page.close();
+  });
+  await check("live: a grid of goals (PUT /v1/goals) is drawn as a posterior heat map", async () => {
+    const grid = [];
+    for (let i = 0; i < 4; i++)
+      for (let j = 0; j < 3; j++) grid.push({ id: 100 + 3 * i + j, name: `grid ${i},${j}`, position: [1 + 2 * i, 1 + 2 * j], radius: 0.25 });
+    const { page, problems } = await openPage(url);
+    await page.waitForFunction(() => document.querySelectorAll("[data-agent-id]").length >= 3, null, { timeout: 20000 });
+    const put = await fetch(`${url}/v1/goals`, { method: "PUT", body: JSON.stringify({ goals: grid }), headers: { Authorization: "Bearer dashboard-test" } });
+    assert.equal(put.status, 200);
+    await page.waitForFunction(() => document.querySelectorAll("#floor .goals.heat-map circle[data-mass]").length === 12, null, { timeout: 15000 });
+    const masses = await page.$$eval("#floor .goals circle[data-mass]", (els) => els.map((e) => Number(e.dataset.mass)));
+    assert.ok(masses.reduce((a, b) => a + b, 0) > 0.9, `posterior mass on the grid: ${masses}`);
+    await page.screenshot({ path: path.join(out, "dashboard-goal-grid.png") });
     assert.deepEqual(problems, []);
     await page.close();
   });

@@ -5,6 +5,9 @@
 import { el, points, goalColour } from "./svg.js";
 
 const TRAIL_LENGTH = 60; // positions kept per agent (6 s at 10 Hz inference)
+// With this many goals or more they are a sampled grid: drawn as a heat map of the posterior
+// mass summed over agents, not as places with names.
+const HEAT_MAP_GOALS = 10;
 
 export class FloorView {
   constructor(svg, site, onSelect) {
@@ -45,7 +48,15 @@ export class FloorView {
     this.goals = new Map(goals.map((g) => [g.id, g]));
     this.goalLayer.replaceChildren();
     this.goalCircles = new Map();
+    const grid = goals.length >= HEAT_MAP_GOALS;
+    this.goalLayer.classList.toggle("heat-map", grid);
     for (const g of goals) {
+      if (grid) {
+        const [x, y] = this.flip(g.position);
+        const c = el("circle", { cx: x, cy: y, r: g.radius ?? 0.25, fill: "#ff7b00", "fill-opacity": 0.05, "data-goal-id": g.id }, this.goalLayer);
+        this.goalCircles.set(g.id, c);
+        continue;
+      }
       const [x, y] = this.flip(g.position);
       const c = el("circle", { cx: x, cy: y, r: g.radius ?? 0.5, fill: goalColour(g.id), "fill-opacity": 0.15,
                                stroke: goalColour(g.id), "stroke-width": 0.03, "data-goal-id": g.id }, this.goalLayer);
@@ -77,6 +88,17 @@ export class FloorView {
       g.remove();
       this.groups.delete(id);
       this.trails.delete(id);
+    }
+    if (this.goals.size >= HEAT_MAP_GOALS) {
+      const mass = new Map();
+      for (const a of tick.agents) for (const g of a.goals) mass.set(g.id, (mass.get(g.id) ?? 0) + g.p);
+      const top = Math.max(1e-9, ...mass.values());
+      for (const [id, c] of this.goalCircles) {
+        const m = mass.get(id) ?? 0;
+        c.dataset.mass = m.toFixed(4);
+        c.setAttribute("fill-opacity", (0.05 + 0.85 * (m / top)).toFixed(3));
+      }
+      return;
     }
     // Goals: more agents heading there, more opaque.
     for (const [id, c] of this.goalCircles) c.setAttribute("fill-opacity", Math.min(0.7, 0.15 + 0.15 * (heading.get(id) ?? 0)));

@@ -43,8 +43,19 @@ function renderAgentList(tick) {
   for (const li of rows.values()) li.remove();
 }
 
+// Goals replaced (PUT /v1/goals): the tick names goals this page does not know.
+async function refreshGoals() {
+  const goals = await getJson("/v1/goals");
+  state.goals = new Map(goals.goals.map((g) => [g.id, g]));
+  view.setGoals(goals.goals);
+}
+
 function onTick(tick) {
   state.last = tick;
+  if (!state.refreshingGoals && tick.agents.some((a) => a.goals.some((g) => !state.goals.has(g.id)))) {
+    state.refreshingGoals = true;
+    refreshGoals().finally(() => (state.refreshingGoals = false));
+  }
   view.update(tick);
   renderAgentList(tick);
   $("clock").textContent = `t = ${tick.stamp.toFixed(1)} s · tick ${tick.tick}`;
