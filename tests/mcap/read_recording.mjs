@@ -109,8 +109,9 @@ const crashed = path.join(work, "crashed.mcap");
 rmSync(crashed, { force: true });
 await check("kill -9: readable up to the last chunk, repaired with a summary", async () => {
   const live = startIntentd(intentd, ["--record", crashed]);
-  await live.url;
-  await sleep(3500);
+  const liveUrl = await live.url;
+  // 3.5 s of site time (35 inference ticks), however loaded the machine is.
+  while ((await (await fetch(`${liveUrl}/v1/health`)).json()).tick < 35) await sleep(100);
   live.child.kill("SIGKILL");
   await live.exited;
   const { records, done } = streamed(crashed);
