@@ -94,8 +94,13 @@ if(NOT INTENT_CORE_TESTS_ONLY)
   gtest_discover_tests(intent_server_tests DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS server TIMEOUT 60 ENVIRONMENT "INTENT_DATA_DIR=${INTENT_DATA_DIR}")
 
+  # The MCAP container alone (writer, reader, repair, CRCs).
+  add_executable(intent_recording_tests recording/test_mcap.cpp)
+  target_link_libraries(intent_recording_tests PRIVATE intent_mcap GTest::gtest_main intent_warnings)
+  gtest_discover_tests(intent_recording_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS recording)
+
   # The server's pieces in-process (site files, checks, pipeline determinism).
-  add_executable(intent_server_unit_tests server/test_pipeline.cpp server/test_pipeline_dds.cpp)
+  add_executable(intent_server_unit_tests server/test_pipeline.cpp server/test_pipeline_dds.cpp recording/test_reprocess.cpp)
   target_link_libraries(intent_server_unit_tests PRIVATE intent_server GTest::gtest_main intent_warnings)
   gtest_discover_tests(intent_server_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS server)
 endif()
@@ -165,5 +170,26 @@ if(NOT INTENT_CORE_TESTS_ONLY)
       set_tests_properties(dds.multiprocess_${scenario} PROPERTIES LABELS "dds;server" SKIP_RETURN_CODE 77 TIMEOUT 60
                            RESOURCE_LOCK dds_loopback)
     endforeach()
+  endif()
+endif()
+
+# MCAP recordings read by an independent reader (@mcap/core, protobufjs from web/node_modules);
+# skipped (77) where the npm packages are not installed.
+if(NOT INTENT_CORE_TESTS_ONLY)
+  find_program(NODE_EXECUTABLE node)
+  if(NODE_EXECUTABLE)
+    add_test(NAME mcap.read_by_mcap_core
+             COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mcap/read_recording.mjs $<TARGET_FILE:intentd>
+                     $<TARGET_FILE:intent-mcap> ${CMAKE_CURRENT_BINARY_DIR}/mcap)
+    set_tests_properties(mcap.read_by_mcap_core PROPERTIES LABELS "recording;server" SKIP_RETURN_CODE 77 TIMEOUT 90)
+    add_test(NAME mcap.replay_and_reprocess
+             COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mcap/replay.mjs $<TARGET_FILE:intentd>
+                     ${CMAKE_CURRENT_BINARY_DIR}/replay)
+    set_tests_properties(mcap.replay_and_reprocess PROPERTIES LABELS "recording;server" SKIP_RETURN_CODE 77 TIMEOUT 90)
+    # The dashboard in Debian's Chromium (playwright-core); screenshots in build/tests/web/.
+    add_test(NAME web.dashboard_chromium
+             COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/web/dashboard.mjs $<TARGET_FILE:intentd>
+                     ${CMAKE_CURRENT_BINARY_DIR}/web)
+    set_tests_properties(web.dashboard_chromium PROPERTIES LABELS "web;server" SKIP_RETURN_CODE 77 TIMEOUT 120)
   endif()
 endif()

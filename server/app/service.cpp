@@ -24,11 +24,32 @@ SiteConfig loadSite(const ServiceOptions& options) {
 
 Service::Service(ServiceOptions options, Log& log)
     : options_(std::move(options)), log_(log), hub_(options_.max_stream_clients), signals_(io_), duration_timer_(io_) {
-  SiteConfig site = loadSite(options_);
+  RunnerOptions run;
+  SiteConfig site;
+  if (options_.playback) {
+    playback_ = std::make_unique<Playback>(*options_.playback, log_);
+    site = playback_->site();
+    run = playback_->runnerOptions([this] {
+      if (options_.exit_at_end) stop();
+    });
+  } else {
+    site = loadSite(options_);
+  }
+  // A plain replay has no inputs of its own to record; a live site or a reprocess does.
+  const bool recordable = !options_.playback || options_.playback->reprocess;
+  if (recordable) {
+    run.after_tick = [this](const Pipeline& p, const SnapshotPtr& s) {
+      if (recordings_) recordings_->onTick(p.lastInputs(), s);
+    };
+  }
   log_.info("site '" + site.name + "': " + std::to_string(site.cameras.size()) + " cameras, " +
             std::to_string(site.goals.size()) + " goals, " + std::to_string(site.robots.size()) + " robots" +
             (site.simulation.enabled ? ", " + std::to_string(site.simulation.people) + " simulated people" : ""));
-  runner_ = std::make_unique<PipelineRunner>(std::make_unique<Pipeline>(std::move(site)), log_);
+  runner_ = std::make_unique<PipelineRunner>(std::make_unique<Pipeline>(std::move(site)), log_, std::move(run));
+  if (recordable) {
+    recordings_ = std::make_unique<RecordingControl>(runner_->site(), log_, options_.recordings_dir);
+    if (options_.record_file) recordings_->start(*options_.record_file);
+  }
   runner_->setListener([this](const SnapshotPtr& s) { hub_.broadcast(s); });
   if (options_.token.empty()) log_.warn("no INTENT_TOKEN: PUT /v1/goals and POST /v1/detections answer 401");
   api_ = std::make_unique<Api>(*runner_, metrics_, options_.token);
@@ -37,6 +58,8 @@ Service::Service(ServiceOptions options, Log& log)
     api_->setRobots(dds_.get());
     log_.info("DDS: camera beliefs on intent/beliefs, robots on rt/<robot>/cmd_vel and rt/<robot>/amcl_pose");
   }
+  if (!options_.web_dir.empty()) api_->setWebRoot(options_.web_dir);
+  api_->setRecordings(recordings_.get());
   context_ = std::make_unique<HttpContext>(HttpContext{*api_, hub_, metrics_, log_, *runner_, HttpLimits{}});
 
   try {
@@ -60,6 +83,7 @@ Service::~Service() {
     if (t.joinable()) t.join();
   if (dds_) dds_->stop();
   if (runner_) runner_->stop();
+  if (recordings_) recordings_->stop();
 }
 
 std::string Service::url() const {
@@ -95,6 +119,7 @@ void Service::run() {
     if (t.joinable()) t.join();
   threads_.clear();
   runner_->stop();
+  if (recordings_) recordings_->stop();
   log_.info("stopped");
 }
 

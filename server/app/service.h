@@ -18,6 +18,8 @@
 #include "app/log.h"
 #include "app/metrics.h"
 #include "dds/dds_bridge.h"
+#include "app/playback.h"
+#include "app/recording_control.h"
 #include "http/api.h"
 #include "http/http_session.h"
 #include "http/listener.h"
@@ -38,6 +40,11 @@ struct ServiceOptions {
   bool handle_signals = true;  // SIGINT/SIGTERM stop the service
   // External DDS robots added to the site (intentd --robot NAME), commanded on rt/NAME/cmd_vel.
   std::vector<std::string> dds_robots;
+  std::optional<std::string> record_file;   // --record: MCAP of every tick (server/recording/)
+  std::string recordings_dir = "recordings";  // where POST /v1/recordings writes (created when needed)
+  std::optional<PlaybackOptions> playback;  // --replay: a recorded session instead of the live site
+  bool exit_at_end = false;                 // stop when the replay has played its last tick
+  std::string web_dir;                      // static files served at / (the dashboard); "" none
 };
 
 // Loads and checks a site file; throws JsonError (with the JSON path) or DataFileError.
@@ -57,6 +64,8 @@ class Service {
   ServiceOptions options_;
   Log& log_;
   ServerMetrics metrics_;
+  std::unique_ptr<Playback> playback_;
+  std::unique_ptr<RecordingControl> recordings_;  // stopped after the runner: no tick after close
   std::unique_ptr<PipelineRunner> runner_;
   StreamHub hub_;
   std::unique_ptr<Api> api_;

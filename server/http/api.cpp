@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "http/static_files.h"
 #include "json/json_check.h"
 #include "pipeline/snapshot_json.h"
 
@@ -105,6 +106,14 @@ Reply Api::handle(const ApiRequest& req) const {
     return methodNotAllowed("POST");
   }
   if (path == "/v1/robots" || path.starts_with("/v1/robots/")) return robotsRequest(req, path);
+  if (path == "/v1/recordings") {
+    if (get || req.method == "POST") return recordings(req);
+    return methodNotAllowed("GET, HEAD, POST");
+  }
+  if (path.starts_with("/v1/recordings/")) {
+    const std::string name(path.substr(std::string_view("/v1/recordings/").size()));
+    return only_get([&] { return recordingFile(name); });
+  }
   if (path == "/metrics")
     return only_get([&] {
       const auto s = runner_.latest();
@@ -118,6 +127,8 @@ Reply Api::handle(const ApiRequest& req) const {
     });
   if (path == "/openapi.json") return only_get([&] { return Reply{200, "application/json", openapi_json_, {}}; });
   if (path == "/v1/stream") return errorReply(426, "WS /v1/stream needs a WebSocket upgrade");
+  if (get && !path.starts_with("/v1/"))
+    if (auto file = serveStatic(web_root_, path)) return std::move(*file);
   return errorReply(404, "no such resource");
 }
 

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "app/metrics.h"
+#include "app/recording_control.h"
 #include "http/reply.h"
 #include "http/robot_control.h"
 #include "pipeline/pipeline_runner.h"
@@ -31,6 +32,10 @@ class Api {
   // The transport that commands the site's robots (DDS); without one, robots are listed only.
   // Set before serving starts.
   void setRobots(RobotControl* robots) { robots_ = robots; }
+  // Serve the files under dir at / (the dashboard); before the first request only.
+  void setWebRoot(std::string dir) { web_root_ = std::move(dir); }
+  // GET/POST /v1/recordings; null (a plain replay): they answer 409.
+  void setRecordings(RecordingControl* recordings) { recordings_ = recordings; }
 
  private:
   bool authorised(std::string_view header) const;
@@ -42,6 +47,8 @@ class Api {
   Reply postDetections(const ApiRequest& request) const;
   Reply robotsRequest(const ApiRequest& request, std::string_view path) const;  // robots_api.cpp
   std::vector<RobotStatus> robotStatuses() const;
+  Reply recordings(const ApiRequest& request) const;  // http/recordings_route.cpp
+  Reply recordingFile(const std::string& name) const;  // GET /v1/recordings/{name}: the file
 
   PipelineRunner& runner_;
   ServerMetrics& metrics_;
@@ -50,6 +57,8 @@ class Api {
   std::shared_ptr<const std::string> openapi_json_;
   std::chrono::steady_clock::time_point started_;
   RobotControl* robots_ = nullptr;
+  std::string web_root_;
+  RecordingControl* recordings_ = nullptr;
 };
 
 // The OpenAPI 3.0 description of everything Api serves (and WS /v1/stream).

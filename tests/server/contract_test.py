@@ -6,7 +6,9 @@ Exits 77 (CTest's skip) when python3-jsonschema is not installed.
 """
 import json
 import os
+import shutil
 import subprocess
+import tempfile
 import sys
 import time
 import urllib.error
@@ -56,7 +58,9 @@ for site in ("server/sites/demo.json", "server/sites/pets09_s2l1.json", "tests/s
 
 TOKEN = "contract-token"
 env = dict(os.environ, INTENT_TOKEN=TOKEN)
-proc = subprocess.Popen([intentd, "--site", os.path.join(source, "tests/server/sites/crowd.json"), "--port", "0"],
+recordings = tempfile.mkdtemp(prefix="intent_contract_")
+proc = subprocess.Popen([intentd, "--site", os.path.join(source, "tests/server/sites/crowd.json"), "--port", "0",
+                         "--recordings-dir", recordings],
                         stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, env=env, text=True)
 try:
     line = proc.stdout.readline()
@@ -100,6 +104,14 @@ try:
     status, put = call("PUT", "/v1/goals", goals, TOKEN)
     assert status == 200, status
     check(put, "goals.schema.json", "PUT /v1/goals answer")
+    start = {"action": "start", "name": "contract"}
+    check(start, "recording_control.schema.json", "POST /v1/recordings body")
+    status, started = call("POST", "/v1/recordings", start, TOKEN)
+    assert status == 200, (status, started)
+    check(started, "recording_state.schema.json", "POST /v1/recordings start answer")
+    check(call("GET", "/v1/recordings")[1], "recordings.schema.json", "GET /v1/recordings")
+    status, stopped = call("POST", "/v1/recordings", {"action": "stop"}, TOKEN)
+    check(stopped, "recording_state.schema.json", "POST /v1/recordings stop answer")
     for method, path, body, token, code in [("GET", "/v1/agents/nobody", None, None, 404),
                                             ("PUT", "/v1/goals", goals, None, 401),
                                             ("PUT", "/v1/goals", {"goals": [{"id": "x"}]}, TOKEN, 400),
@@ -127,6 +139,7 @@ try:
 finally:
     proc.terminate()
     proc.wait(timeout=5)
+    shutil.rmtree(recordings, ignore_errors=True)
 
 if failures:
     print("\n".join(failures))
