@@ -24,6 +24,7 @@ add_library(intent_core
   tracking/appearance.cpp
   tracking/kclusterize.cpp
   tracking/local_tracker.cpp
+  tracking/seeded_clusters.cpp
   tracking/track_book.cpp
   tracking/global_fusion.cpp
   tracking/belief_check.cpp

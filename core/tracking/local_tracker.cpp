@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "metrics/hungarian.h"
+#include "tracking/seeded_clusters.h"
 
 namespace intent::tracking {
 
@@ -80,43 +80,9 @@ void LocalTracker::clusterize(std::span<const Detection> detections) {
   std::vector<WeightedPoint> points;
   points.reserve(particles_.size());
   for (const Particle& p : particles_) points.push_back({p.position, p.weight});
-  std::vector<GaussianComponent> comps;
-  if (params_.seed_with_detections && !detections.empty()) {
-    // The detector has already told people apart: each detection is a cluster, holding the
-    // particles nearer to it than to any other detection and within q; KClusterize finds the
-    // rest (people this step's detections missed, whose clouds coast on).
-    // Two detections closer than KClusterize's merge distance are one person boxed twice.
-    const double merge2 = std::pow(params_.clusters.merge_fraction * params_.clusters.q_m, 2);
-    std::vector<std::size_t> seed_of(detections.size());
-    for (std::size_t d = 0; d < detections.size(); ++d) {
-      seed_of[d] = d;
-      for (std::size_t e = 0; e < d; ++e)
-        if (seed_of[e] == e && normSq(detections[d].ground_m - detections[e].ground_m) < merge2) {
-          seed_of[d] = e;
-          break;
-        }
-    }
-    std::vector<std::vector<std::size_t>> members(detections.size());
-    std::vector<WeightedPoint> rest;
-    const double q2 = params_.clusters.q_m * params_.clusters.q_m;
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      std::size_t best = detections.size();
-      double best_d = q2;
-      for (std::size_t d = 0; d < detections.size(); ++d)
-        if (const double dist = normSq(points[i].position - detections[d].ground_m); dist < best_d) best_d = dist, best = d;
-      if (best < detections.size()) members[seed_of[best]].push_back(i);
-      else rest.push_back(points[i]);
-    }
-    for (const auto& m : members)
-      if (m.size() >= params_.clusters.min_particles) comps.push_back(summarise(points, m, params_.clusters.covariance_floor_m));
-    for (const GaussianComponent& c : kclusterize(rest, params_.clusters)) {
-      bool near_detection = false;
-      for (const Detection& d : detections) near_detection |= normSq(c.mean - d.ground_m) < q2;
-      if (!near_detection) comps.push_back(c);
-    }
-  } else {
-    comps = kclusterize(points, params_.clusters);
-  }
+  const std::vector<GaussianComponent> comps = params_.seed_with_detections
+                                                   ? clustersAtDetections(points, detections, params_.clusters)
+                                                   : kclusterize(points, params_.clusters);
   belief_.clear();
   std::vector<Vec2> velocities;
   velocities.reserve(particles_.size());
