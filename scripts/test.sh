@@ -9,6 +9,9 @@ cd "$(dirname "$0")/.."
 
 ./scripts/setup.sh
 jobs=$(nproc)
+# ccache keys on paths below this checkout relative to it, so a fresh clone elsewhere (CI's)
+# reuses what an earlier build compiled instead of starting cold.
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"
 # DDS stays on loopback (Cyclone's default multicasts on the network): the DDS tests set this
 # themselves; anything else started from here inherits it.
 export CYCLONEDDS_URI="${CYCLONEDDS_URI:-file://$PWD/tests/dds/cyclonedds-loopback.xml}"

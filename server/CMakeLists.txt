@@ -23,6 +23,7 @@ add_library(intent_server
   site/demo_site.cpp
   site/replay_loader.cpp
   pipeline/pipeline.cpp
+  pipeline/demo_robots.cpp
   pipeline/snapshot_json.cpp
   pipeline/pipeline_runner.cpp
   app/log.cpp

@@ -1,5 +1,6 @@
 #include "motion/hrvo_simulator.h"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -49,7 +50,9 @@ void HrvoSimulator::step(ParallelFor& executor) {
   if (scratch_.size() < executor.workerCount()) scratch_.resize(executor.workerCount());
   executor.run(agents_.size(), [&](std::size_t worker, std::size_t begin, std::size_t end) {
     DecisionScratch& scratch = scratch_[worker];
-    for (std::size_t i = begin; i < end; ++i) decisions_[i] = decide(world, i, scratch, params_.selection);
+    for (std::size_t i = begin; i < end; ++i)
+      decisions_[i] = i < driven_.size() && driven_[i] ? Decision{*driven_[i], true}
+                                                       : decide(world, i, scratch, params_.selection);
   });
 
   boxed_in_ = 0;
@@ -59,6 +62,14 @@ void HrvoSimulator::step(ParallelFor& executor) {
     if (!decisions_[i].collision_free) ++boxed_in_;
   }
   ++steps_;
+}
+
+void HrvoSimulator::setDrivenVelocity(std::size_t agent, std::optional<Vec2> velocity) {
+  (void)agents_.at(agent);  // throws std::out_of_range on a bad index
+  if (velocity && (!std::isfinite(velocity->x) || !std::isfinite(velocity->y)))
+    throw std::invalid_argument("HrvoSimulator::setDrivenVelocity: velocity is not finite");
+  if (driven_.size() < agents_.size()) driven_.resize(agents_.size());
+  driven_[agent] = velocity;
 }
 
 std::vector<Decision> HrvoSimulator::counterfactualVelocities(std::size_t agent,

@@ -7,6 +7,7 @@
 // threads, bit for bit.
 
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -28,6 +29,11 @@ class HrvoSimulator {
   std::size_t addAgent(const AgentState& state);
   void addWall(const WallSegment& wall);
   void setGoal(std::size_t agent, Vec2 goal);
+  // An agent driven from outside (a robot following its own planner and base) moves with this
+  // velocity at every step instead of deciding; the others see it like any neighbour. nullopt
+  // hands it back to HRVO. Throws std::out_of_range for a bad index, std::invalid_argument
+  // for a non-finite velocity.
+  void setDrivenVelocity(std::size_t agent, std::optional<Vec2> velocity);
 
   // Advances time by one step, serially or across the executor's workers (same result).
   void step();
@@ -62,6 +68,7 @@ class HrvoSimulator {
   std::vector<Vec2> positions_;
   std::vector<Vec2> preferred_;
   std::vector<Decision> decisions_;
+  std::vector<std::optional<Vec2>> driven_;  // per agent: a velocity from outside, or HRVO decides
   std::vector<DecisionScratch> scratch_;
 };
 

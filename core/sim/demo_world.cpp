@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
+#include <string>
 
 namespace intent::sim {
 
@@ -122,6 +123,12 @@ void DemoWorld::step() {
     sim_.setGoal(b.index, goals_[b.goal].position);
   }
   syncBodies();
+}
+
+void DemoWorld::driveRobot(std::size_t index, Vec2 velocity_mps) {
+  if (index >= bodies_.size() || !bodies_[index].robot)
+    throw std::invalid_argument("DemoWorld::driveRobot: body " + std::to_string(index) + " is not a robot");
+  sim_.setDrivenVelocity(index, velocity_mps);
 }
 
 void DemoWorld::syncBodies() {

@@ -45,6 +45,10 @@ class DemoWorld {
             const DemoWorldParams& params = {});
 
   void step();
+  // A robot driven by its own planner and base (the same code as a real robot's): it moves
+  // with this velocity from the next step and people avoid it as they would anyone. It still
+  // cycles the goals clockwise; bodies()[i].goal says which it is heading to.
+  void driveRobot(std::size_t index, Vec2 velocity_mps);
   double time() const { return sim_.time(); }
   std::span<const WorldBody> bodies() const { return bodies_; }
   std::span<const inference::Goal> goals() const { return goals_; }

@@ -173,6 +173,7 @@ TickInputs Pipeline::gatherInputs(double stamp) {
   in.stamp_s = stamp;
   std::vector<Vec2> people;
   if (world_) {
+    driveSimulatedRobots();
     world_->step();
     for (const auto& b : world_->bodies()) {
       if (!b.robot) people.push_back(b.position);

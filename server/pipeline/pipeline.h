@@ -87,6 +87,9 @@ class Pipeline {
   TickInputs gatherInputs(double stamp);
   SnapshotPtr process(TickInputs inputs);
   void runInference(double stamp);
+  // The demo world's robots drive like real ones: the HRVO planner through everyone's
+  // predicted paths, then the omnidirectional base model (pipeline/demo_robots.cpp).
+  void driveSimulatedRobots();
   SnapshotPtr buildSnapshot(double stamp);
   void measureAccuracy(Snapshot& s);
   std::string robotId(std::size_t body) const;

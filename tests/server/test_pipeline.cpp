@@ -1,6 +1,7 @@
 // The server's pieces in-process: site files, request checks, the pipeline's determinism.
 
 #include <fstream>
+#include <set>
 
 #include <gtest/gtest.h>
 
@@ -103,6 +104,27 @@ TEST(Pipeline, SameSiteSameSnapshotsAndPosteriorsSumToOne) {
   EXPECT_TRUE(sa->accuracy.available);
   EXPECT_EQ(sa->accuracy.truth_people, 6u);
   EXPECT_GE(sa->accuracy.matched_people, 3u);
+}
+
+TEST(Pipeline, TheDemoRobotDrivesItsClockwiseCycleThroughThePlannerAndBase) {
+  // 90 s of site time: the robot (planner + omnidirectional base, as a real one) visits every
+  // goal, never faster than its 0.6 m/s.
+  const SiteConfig site = parseSite(demoSiteDocument());
+  Pipeline p(site);
+  std::set<std::uint64_t> visited;
+  double fastest = 0.0;
+  for (int i = 0; i < 90 * 30; ++i) {
+    const auto s = p.tick();
+    if (!s) continue;
+    for (const auto& a : s->agents) {
+      if (!a.robot) continue;
+      fastest = std::max(fastest, norm(a.velocity));
+      for (const auto& g : site.goals)
+        if (norm(a.position - g.position) < g.radius_m + 0.3) visited.insert(static_cast<std::uint64_t>(g.id));
+    }
+  }
+  EXPECT_EQ(visited.size(), site.goals.size());
+  EXPECT_LE(fastest, site.robots.front().speed_mps + 1e-9);
 }
 
 TEST(Pipeline, PostedDetectionsAreBoundedAndNewGoalsRestartInference) {
