@@ -23,6 +23,7 @@ add_library(intent_server
   site/demo_site.cpp
   site/replay_loader.cpp
   pipeline/pipeline.cpp
+  pipeline/frames_camera.cpp
   pipeline/snapshot_json.cpp
   pipeline/pipeline_runner.cpp
   app/log.cpp
@@ -43,8 +44,9 @@ add_library(intent_server
 )
 target_include_directories(intent_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(intent_server SYSTEM PUBLIC ${Boost_INCLUDE_DIRS})
+# imgcodecs for the frames camera, which decodes the JPEG bytes it also hands to the recorder.
 target_link_libraries(intent_server PUBLIC intent_core intent_data nlohmann_json::nlohmann_json Threads::Threads
-                      PRIVATE intent_warnings)
+                      PRIVATE opencv_imgcodecs intent_warnings)
 
 add_subdirectory(dds)
 add_subdirectory(recording)

@@ -85,7 +85,7 @@ if(NOT INTENT_CORE_TESTS_ONLY)
   # Integration tests: the real intentd as a child process on an ephemeral loopback port, real
   # HTTP and WebSocket clients.
   add_executable(intent_server_tests server/server_process.cpp server/test_api.cpp server/test_stream.cpp
-                 server/test_lifecycle.cpp server/test_hostile.cpp server/test_robots_api.cpp)
+                 server/test_lifecycle.cpp server/test_hostile.cpp server/test_robots_api.cpp server/test_frames_site.cpp)
   target_link_libraries(intent_server_tests PRIVATE intent_client nlohmann_json::nlohmann_json GTest::gtest_main
                         intent_warnings)
   target_compile_definitions(intent_server_tests PRIVATE INTENTD_PATH="$<TARGET_FILE:intentd>"
@@ -103,6 +103,13 @@ if(NOT INTENT_CORE_TESTS_ONLY)
   add_executable(intent_server_unit_tests server/test_pipeline.cpp server/test_pipeline_dds.cpp recording/test_reprocess.cpp)
   target_link_libraries(intent_server_unit_tests PRIVATE intent_server GTest::gtest_main intent_warnings)
   gtest_discover_tests(intent_server_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS server)
+
+  # The frames camera in-process (site checks; detections on PETS's frames when the data is there).
+  add_executable(intent_frames_tests server/test_frames_camera.cpp)
+  target_link_libraries(intent_frames_tests PRIVATE intent_server GTest::gtest_main intent_warnings)
+  target_compile_definitions(intent_frames_tests PRIVATE INTENT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  gtest_discover_tests(intent_frames_tests DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS server TIMEOUT 60 ENVIRONMENT "INTENT_DATA_DIR=${INTENT_DATA_DIR}")
 endif()
 
 # Python for the tests, chosen once: Debian's own interpreter first, because apt's python3-*

@@ -48,6 +48,13 @@ Pipeline::Pipeline(SiteConfig site) : site_(std::move(site)) {
   for (std::size_t c = 0; c < cameras_.size(); ++c)
     if (site_.cameras[c].source == "replay" && !site_.cameras[c].replay.frames.empty())
       cameras_[c].replay = &site_.cameras[c].replay.frames;
+  for (std::size_t c = 0; c < cameras_.size(); ++c) {
+    const auto& cam = site_.cameras[c];
+    if (cam.source != "frames") continue;
+    if (!cam.frames.listing || !cam.model)
+      throw std::invalid_argument("frames camera " + cam.id + " has no folder listing or calibration (loadSiteData)");
+    cameras_[c].frames = std::make_unique<FramesCamera>(cam.frames.listing, cam.model, static_cast<int>(c));
+  }
   tracking::GlobalFusionParams fp;
   fp.gate_sigma = site_.params.fusion_gate_sigma;
   fusion_ = tracking::GlobalFusion(fp);
@@ -146,6 +153,7 @@ SnapshotPtr Pipeline::tick() {
 SnapshotPtr Pipeline::tick(TickInputs in) {
   ++ticks_;
   reprocessing_ = true;
+  images_.clear();
   const double stamp = time();
   const auto t0 = Clock::now();
   inputs_taken_ = t0;
@@ -167,7 +175,29 @@ SnapshotPtr Pipeline::tick(TickInputs in) {
   return process(std::move(in));
 }
 
+// A frames camera's frame, once, when site time reaches it (as a replay's). Decoding and
+// detection run here, inline: about 6 ms a frame, inside the "detections" stage's latency.
+void Pipeline::readFrame(std::size_t c, double stamp, CameraInput& frame) {
+  CameraState& cam = cameras_[c];
+  const FramesConfig& config = site_.cameras[c].frames;
+  const auto index =
+      static_cast<std::size_t>(std::floor(stamp * config.fps + 1e-9)) % cam.frames->frames();  // as replay's
+  if (cam.replay_frame == index) return;
+  cam.replay_frame = index;
+  auto image = cam.frames->detect(index);  // a file that does not decode throws: this tick fails, logged
+  if (!image) return;                      // a gap in the numbering: the camera gave no frame
+  frame.detections = std::move(image->detections);
+  frame.has_frame = true;
+  cam.last_source_stamp_s = static_cast<double>(image->number - cam.frames->first()) / config.fps;
+  cam.last_data_s = stamp;
+  cam.frames_s.push_back(stamp);
+  cam.last_detections = frame.detections.size();
+  if (cam.frames_read++ % static_cast<std::uint64_t>(config.record_every) == 0)
+    images_.push_back({c, stamp, image->number, std::make_shared<const std::string>(std::move(image->jpeg))});
+}
+
 TickInputs Pipeline::gatherInputs(double stamp) {
+  images_.clear();
   TickInputs in;
   in.tick = ticks_;
   in.stamp_s = stamp;
@@ -208,6 +238,7 @@ TickInputs Pipeline::gatherInputs(double stamp) {
         cam.last_detections = f.detections.size();
       }
     }
+    if (cam.frames) readFrame(c, stamp, frame);
     if (cam.posted) {
       frame.detections.insert(frame.detections.end(), cam.pending.begin(), cam.pending.end());
       cam.pending.clear();

@@ -2,7 +2,8 @@
 // The site's processing chain, one call per tracking tick, no threads and no clock of its own
 // (site time advances by 1 / tracking_hz per tick; wall-clock pacing is the runner's job):
 //
-//   sources      simulated cameras observe the demo world; posted detections are merged in
+//   sources      simulated cameras observe the demo world; replay and frames cameras give their
+//                frame when site time reaches it; posted detections are merged in
 //   local        one PTracking LocalTracker per camera -> its belief (Gaussian mixture)
 //   fusion       GlobalFusion of the fresh beliefs -> person tracks with global ids
 //   agents       tracks + robots (robots' poses are known, not tracked)
@@ -24,6 +25,7 @@
 
 #include "inference/goal_inference.h"
 #include "inference/prediction.h"
+#include "pipeline/frames_camera.h"
 #include "pipeline/latency_window.h"
 #include "pipeline/snapshot.h"
 #include "pipeline/tick_inputs.h"
@@ -54,6 +56,9 @@ class Pipeline {
   SnapshotPtr tick(TickInputs inputs);
   // What the last tick took in (for the recorder).
   const TickInputs& lastInputs() const { return inputs_; }
+  // The frames cameras' images the last live tick read and the site asks to record (every
+  // record_every-th frame); empty on other ticks and when reprocessing.
+  const std::vector<CameraImage>& lastImages() const { return images_; }
 
   // Queued for the next tick. Returns false (and drops them) when the camera's queue is full.
   bool post(PostedDetections detections);
@@ -75,6 +80,8 @@ class Pipeline {
     std::optional<sim::SimulatedCamera> simulated;
     const std::vector<tracking::DetectionFrame>* replay = nullptr;  // into site_, when replaying
     std::optional<std::size_t> replay_frame;                        // the last frame fed
+    std::unique_ptr<FramesCamera> frames;                           // source "frames"
+    std::uint64_t frames_read = 0;                                  // for record_every
     tracking::LocalTracker tracker;
     std::vector<tracking::Detection> pending;  // posted since the last tick
     bool posted = false;                       // a post (maybe of no points) since the last tick
@@ -85,6 +92,7 @@ class Pipeline {
   };
 
   TickInputs gatherInputs(double stamp);
+  void readFrame(std::size_t camera, double stamp, CameraInput& frame);
   SnapshotPtr process(TickInputs inputs);
   void runInference(double stamp);
   SnapshotPtr buildSnapshot(double stamp);
@@ -106,6 +114,7 @@ class Pipeline {
   tracking::GlobalFusion fusion_;
   std::unique_ptr<inference::GoalInference> inference_;
   TickInputs inputs_;                    // the current (last) tick's
+  std::vector<CameraImage> images_;      // the current (last) tick's, for the recorder
   bool reprocessing_ = false;            // inputs come from a recording
   std::vector<tracking::Track> tracks_;  // the last fusion's output
   std::vector<inference::PredictedPath> paths_;

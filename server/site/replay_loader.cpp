@@ -2,6 +2,7 @@
 
 #include "data/calibration.h"
 #include "data/detections.h"
+#include "data/frame_folder.h"
 #include "site/site_config.h"
 
 namespace intent::server {
@@ -11,6 +12,9 @@ void loadSiteData(SiteConfig& site, const std::string& data_dir) {
   for (std::size_t i = 0; i < site.cameras.size(); ++i) {
     CameraConfig& c = site.cameras[i];
     if (!c.calibration.empty()) c.model = data::readTsaiCamera((root / c.calibration).string());
+    // Listed now so that a missing or empty folder is refused at start, naming it; the frames
+    // themselves are decoded one at a time as site time reaches them.
+    if (c.source == "frames") c.frames.listing = std::make_shared<const data::FrameFolder>((root / c.frames.folder).string());
     ReplayConfig& r = c.replay;
     if (c.source != "replay") continue;
     std::shared_ptr<const vision::Camera> camera = data::readTsaiCamera((root / r.calibration).string());

@@ -25,12 +25,14 @@ bool inside(const inference::Region& r, Vec2 p) {
 }
 
 CameraConfig camera(const json& j, const std::string& path, std::size_t index, const inference::Region& floor) {
-  onlyMembers(j, {"id", "source", "rate_hz", "simulated", "replay", "calibration"}, path);
+  onlyMembers(j, {"id", "source", "rate_hz", "simulated", "replay", "frames", "calibration"}, path);
   CameraConfig c;
   c.id = string(member(j, "id", path), childPath(path, "id"), 64);
   c.source = string(member(j, "source", path), childPath(path, "source"));
-  if (c.source != "simulated" && c.source != "external" && c.source != "replay" && c.source != "dds")
-    throw JsonError(childPath(path, "source"), "must be \"simulated\", \"external\", \"replay\" or \"dds\"");
+  if (c.source != "simulated" && c.source != "external" && c.source != "replay" && c.source != "frames" &&
+      c.source != "dds")
+    throw JsonError(childPath(path, "source"),
+                    "must be \"simulated\", \"external\", \"replay\", \"frames\" or \"dds\"");
   if (c.source == "replay") {
     const std::string rp = childPath(path, "replay");
     const json& r = member(j, "replay", path);
@@ -45,10 +47,23 @@ CameraConfig camera(const json& j, const std::string& path, std::size_t index, c
   } else if (j.contains("replay")) {
     throw JsonError(childPath(path, "replay"), "only a replay camera has replay parameters");
   }
+  if (c.source == "frames") {
+    const std::string fp = childPath(path, "frames");
+    const json& f = member(j, "frames", path);
+    onlyMembers(f, {"folder", "fps", "record_every"}, fp);
+    c.frames.folder = string(member(f, "folder", fp), childPath(fp, "folder"), 1024);
+    c.frames.fps = numberOr(f, "fps", fp, 7.0, 0.1, 1000.0);
+    if (f.contains("record_every"))
+      c.frames.record_every = static_cast<int>(integer(f["record_every"], childPath(fp, "record_every"), 1, 100000));
+    if (!j.contains("calibration"))
+      throw JsonError(childPath(path, "calibration"), "a frames camera needs its calibration (Tsai XML)");
+  } else if (j.contains("frames")) {
+    throw JsonError(childPath(path, "frames"), "only a frames camera has frames parameters");
+  }
   if (j.contains("calibration")) {
-    if (c.source != "external" && c.source != "dds")
+    if (c.source != "external" && c.source != "dds" && c.source != "frames")
       throw JsonError(childPath(path, "calibration"),
-                      "only an external or dds camera has a calibration here (a replay camera's is in replay)");
+                      "only an external, frames or dds camera has a calibration here (a replay camera's is in replay)");
     c.calibration = string(j["calibration"], childPath(path, "calibration"), 1024);
   }
   c.expected_rate_hz = numberOr(j, "rate_hz", path, 30.0, 0.1, 1000.0);

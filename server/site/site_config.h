@@ -18,7 +18,23 @@
 #include "tracking/detection.h"
 #include "vision/camera.h"
 
+namespace intent::data {
+class FrameFolder;
+}
+
 namespace intent::server {
+
+// A camera reading a folder of numbered frames (MOTChallenge img1/000001.jpg ...), looped, and
+// finding people in them with the background detector through the camera's calibration. The
+// folder is relative to --data and listed by loadSiteData(), not by parseSite().
+struct FramesConfig {
+  std::string folder;
+  double fps = 7.0;  // the frames' rate; frame k (from the folder's first) is fed at site time k / fps
+  // Every how many frames one goes to the recorder as a foxglove.CompressedImage (1: all; at
+  // PETS's 7 fps that is about 0.5 MB/s of JPEG).
+  int record_every = 1;
+  std::shared_ptr<const data::FrameFolder> listing;  // filled by loadSiteData()
+};
 
 // A camera replaying a recorded detection file through its calibration (PETS 2009 views).
 // Paths are relative to --data; the frames are filled by loadSiteData(), not by parseSite().
@@ -34,14 +50,17 @@ struct ReplayConfig {
 struct CameraConfig {
   std::string id;
   // "simulated": the demo's overhead camera model; "external": fed only by POST /v1/detections;
-  // "replay": a recorded detection file, looped; "dds": a camera node on DDS (intent-camera),
+  // "replay": a recorded detection file, looped; "frames": a folder of images through the
+  // background detector, looped; "dds": a camera node on DDS (intent-camera),
   // whose beliefs go straight to fusion.
   std::string source = "external";
   sim::SimulatedCameraParams simulated{};  // used when source == "simulated"
   ReplayConfig replay{};                   // used when source == "replay"
+  FramesConfig frames{};                   // used when source == "frames"
   // Optional for an external camera: a Tsai calibration (path relative to --data) that lets
   // POST /v1/detections send image boxes instead of ground points. A replay camera's own
-  // calibration serves the same purpose. Loaded by loadSiteData().
+  // calibration serves the same purpose. Required for a frames camera (the detector's size gate
+  // and the foot points need it). Loaded by loadSiteData().
   std::string calibration;
   std::shared_ptr<const vision::Camera> model;  // immutable once loaded: safe to share between threads
   double expected_rate_hz = 30.0;               // what the camera should deliver
@@ -97,8 +116,8 @@ std::size_t simulatedRobots(const SiteConfig& site);
 // Throws JsonError (path and reason) for anything the schema refuses or that makes no sense
 // (a goal off the floor, duplicate ids, inference faster than tracking, ...).
 SiteConfig parseSite(const nlohmann::json& document);
-// Reads every camera's calibration and every replay camera's detections (paths relative to
-// data_dir). Throws data::DataFileError naming the file (and line) on a bad or missing file.
+// Reads every camera's calibration, every replay camera's detections and lists every frames
+// camera's folder (paths relative to data_dir). Throws data::DataFileError naming the file (and line) on a bad or missing file.
 void loadSiteData(SiteConfig& site, const std::string& data_dir);
 
 // Goals in their API form: {"goals": [{"id", "name", "position", "radius"}]}; throws JsonError.

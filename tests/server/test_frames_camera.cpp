@@ -1,0 +1,109 @@
+// The frames camera in-process: its site checks, and that the same folder gives the same
+// detections (the background model starts over with every pass of the loop).
+
+#include <cstdlib>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "json/json_check.h"
+#include "pipeline/pipeline.h"
+#include "site/site_config.h"
+
+namespace intent::server {
+namespace {
+
+using nlohmann::json;
+
+json framesSite() {
+  return json::parse(std::ifstream(std::string(INTENT_SOURCE_DIR) + "/server/sites/pets09_s2l1_frames.json"));
+}
+
+std::string refusal(const json& site) {
+  try {
+    parseSite(site);
+  } catch (const JsonError& e) {
+    return e.path() + ": " + e.reason();
+  }
+  return "accepted";
+}
+
+TEST(FramesSite, ParsesAndRefusesWhatItShould) {
+  const SiteConfig s = parseSite(framesSite());
+  ASSERT_EQ(s.cameras.size(), 1u);
+  EXPECT_EQ(s.cameras[0].source, "frames");
+  EXPECT_EQ(s.cameras[0].frames.folder, "pets09_s2l1/img1");
+  EXPECT_EQ(s.cameras[0].frames.fps, 7.0);
+  EXPECT_EQ(s.cameras[0].frames.record_every, 1);
+
+  json j = framesSite();
+  j["cameras"][0].erase("calibration");
+  EXPECT_EQ(refusal(j), "/cameras/0/calibration: a frames camera needs its calibration (Tsai XML)");
+  j = framesSite();
+  j["cameras"][0]["frames"]["colour"] = true;
+  EXPECT_EQ(refusal(j).rfind("/cameras/0/frames/colour", 0), 0u) << refusal(j);
+  j = framesSite();
+  j["cameras"][0]["frames"].erase("folder");
+  EXPECT_EQ(refusal(j).rfind("/cameras/0/frames", 0), 0u) << refusal(j);
+  j = framesSite();
+  j["cameras"][0]["frames"]["fps"] = 0;
+  EXPECT_EQ(refusal(j).rfind("/cameras/0/frames/fps", 0), 0u) << refusal(j);
+  j = framesSite();
+  j["cameras"][0]["source"] = "replay";
+  EXPECT_NE(refusal(j), "accepted");
+  j = framesSite();
+  j["cameras"][0]["source"] = "external";
+  EXPECT_EQ(refusal(j), "/cameras/0/frames: only a frames camera has frames parameters");
+}
+
+std::string dataDir() {
+  const char* data = std::getenv("INTENT_DATA_DIR");
+  if (!data || !std::ifstream(std::string(data) + "/pets09_s2l1/img1/000001.jpg")) return {};
+  return data;
+}
+
+TEST(FramesSite, MissingFolderIsRefusedNamingIt) {
+  const std::string data = dataDir();
+  if (data.empty()) GTEST_SKIP() << "PETS09-S2L1's frames are not in INTENT_DATA_DIR";
+  json j = framesSite();
+  j["cameras"][0]["frames"]["folder"] = "pets09_s2l1/no-such-folder";
+  SiteConfig s = parseSite(j);
+  try {
+    loadSiteData(s, data);
+    FAIL() << "accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("pets09_s2l1/no-such-folder"), std::string::npos) << e.what();
+  }
+}
+
+// Two pipelines over the same folder, and a second pass of the loop, see the same detections.
+TEST(FramesSite, SameFolderSameDetections) {
+  const std::string data = dataDir();
+  if (data.empty()) GTEST_SKIP() << "PETS09-S2L1's frames are not in INTENT_DATA_DIR";
+  SiteConfig site = parseSite(framesSite());
+  loadSiteData(site, data);
+  Pipeline a(site), b(site);
+  std::size_t detections = 0, images = 0;
+  for (int t = 0; t < 40; ++t) {
+    a.tick();
+    b.tick();
+    const auto& da = a.lastInputs().cameras.at(0).detections;
+    const auto& db = b.lastInputs().cameras.at(0).detections;
+    ASSERT_EQ(da.size(), db.size()) << "tick " << t;
+    for (std::size_t i = 0; i < da.size(); ++i) {
+      EXPECT_EQ(da[i].ground_m.x, db[i].ground_m.x);
+      EXPECT_EQ(da[i].ground_m.y, db[i].ground_m.y);
+      EXPECT_EQ(da[i].appearance, db[i].appearance);
+      EXPECT_FALSE(da[i].appearance.empty());
+    }
+    detections += da.size();
+    images += a.lastImages().size();
+  }
+  EXPECT_GT(detections, 20u);  // the first frames are background learning; people appear soon after
+  EXPECT_EQ(images, 40u);      // record_every 1: every frame's JPEG
+  ASSERT_FALSE(a.lastImages().empty());
+  EXPECT_EQ(a.lastImages()[0].jpeg->substr(0, 2), "\xFF\xD8");  // a JPEG's start-of-image marker
+}
+
+}  // namespace
+}  // namespace intent::server
