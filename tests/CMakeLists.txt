@@ -193,6 +193,10 @@ if(NOT INTENT_CORE_TESTS_ONLY)
              COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mcap/replay.mjs $<TARGET_FILE:intentd>
                      ${CMAKE_CURRENT_BINARY_DIR}/replay)
     set_tests_properties(mcap.replay_and_reprocess PROPERTIES LABELS "recording;server" SKIP_RETURN_CODE 77 TIMEOUT 90)
+    add_test(NAME mcap.frames_camera_images
+             COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mcap/frames_recording.mjs $<TARGET_FILE:intentd>
+                     ${CMAKE_CURRENT_BINARY_DIR}/frames ${INTENT_DATA_DIR})
+    set_tests_properties(mcap.frames_camera_images PROPERTIES LABELS "recording;server" SKIP_RETURN_CODE 77 TIMEOUT 60)
     # The dashboard in Debian's Chromium (playwright-core); screenshots in build/tests/web/.
     add_test(NAME web.dashboard_chromium
              COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/web/dashboard.mjs $<TARGET_FILE:intentd>

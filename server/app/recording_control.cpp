@@ -48,8 +48,9 @@ bool RecordingControl::stop() {
   return true;
 }
 
-void RecordingControl::onTick(const TickInputs& inputs, const SnapshotPtr& snapshot) {
-  if (auto r = active_.load()) r->onTick(inputs, snapshot);
+void RecordingControl::onTick(const TickInputs& inputs, const SnapshotPtr& snapshot,
+                              const std::vector<CameraImage>& images) {
+  if (auto r = active_.load()) r->onTick(inputs, snapshot, images);
 }
 
 nlohmann::json RecordingControl::list() const {

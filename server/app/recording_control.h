@@ -31,7 +31,7 @@ class RecordingControl {
   std::string startNamed(const std::string& name);
   bool stop();  // false when nothing was recording
   // Pipeline thread, every tick: forwards to the active recorder, if any (lock-free).
-  void onTick(const TickInputs& inputs, const SnapshotPtr& snapshot);
+  void onTick(const TickInputs& inputs, const SnapshotPtr& snapshot, const std::vector<CameraImage>& images = {});
 
   const std::string& directory() const { return directory_; }
   static bool validName(const std::string& name);

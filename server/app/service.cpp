@@ -39,7 +39,7 @@ Service::Service(ServiceOptions options, Log& log)
   const bool recordable = !options_.playback || options_.playback->reprocess;
   if (recordable) {
     run.after_tick = [this](const Pipeline& p, const SnapshotPtr& s) {
-      if (recordings_) recordings_->onTick(p.lastInputs(), s);
+      if (recordings_) recordings_->onTick(p.lastInputs(), s, p.lastImages());
     };
   }
   log_.info("site '" + site.name + "': " + std::to_string(site.cameras.size()) + " cameras, " +

@@ -41,7 +41,8 @@ target_link_libraries(intent_foxglove_proto PUBLIC protobuf::libprotobuf)
 
 # The recorder and the replay work on the pipeline's types, so they are part of intent_server
 # (added from here to keep server/CMakeLists.txt's own list untouched).
-target_sources(intent_server PRIVATE foxglove_messages.cpp session_record.cpp recorder.cpp replay_session.cpp)
+target_sources(intent_server PRIVATE foxglove_messages.cpp camera_messages.cpp session_record.cpp recorder.cpp
+                                     replay_session.cpp)
 target_link_libraries(intent_server PUBLIC intent_mcap PRIVATE intent_foxglove_proto)
 
 add_executable(intent-mcap intent_mcap_main.cpp)

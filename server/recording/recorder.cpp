@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "recording/camera_messages.h"
 #include "recording/foxglove_messages.h"
 #include "recording/session_record.h"
 
@@ -36,7 +37,8 @@ std::uint64_t Recorder::dropped() const {
   return dropped_;
 }
 
-void Recorder::onTick(const server::TickInputs& inputs, const server::SnapshotPtr& snapshot) {
+void Recorder::onTick(const server::TickInputs& inputs, const server::SnapshotPtr& snapshot,
+                      const std::vector<server::CameraImage>& images) {
   {
     std::lock_guard lock(mutex_);
     if (stopping_ || failed_) return;
@@ -44,7 +46,7 @@ void Recorder::onTick(const server::TickInputs& inputs, const server::SnapshotPt
       ++dropped_;
       return;
     }
-    queue_.push_back({inputs, snapshot});
+    queue_.push_back({inputs, snapshot, images});
   }
   wake_.notify_one();
 }
@@ -76,6 +78,17 @@ void Recorder::open() {
     }
     channel_[t.topic] = writer_.addChannel(schema_ids[t.schema], t.topic, "protobuf");
   }
+  // A frames camera's images and calibration, on channels of their own per camera.
+  for (const auto& c : site_.cameras) {
+    if (c.source != "frames") continue;
+    for (const auto& t : cameraTopics(c.id)) {
+      if (!schema_ids.count(t.schema)) {
+        const std::string set = cameraDescriptorSet(t.schema);
+        schema_ids[t.schema] = writer_.addSchema(t.schema, "protobuf", Bytes(set.begin(), set.end()));
+      }
+      channel_[t.topic] = writer_.addChannel(schema_ids[t.schema], t.topic, "protobuf");
+    }
+  }
   const std::string site = site_.document.dump();
   writer_.write(channel_[kSiteTopic], 0, 0, bytes(site));
   const auto hello = foxgloveLog(0.0, LogLevel::kInfo, "recording site '" + site_.name + "'");
@@ -86,6 +99,12 @@ void Recorder::write(const Item& item) {
   const std::uint64_t t = nanos(item.inputs.stamp_s);
   const std::string inputs = inputsJson(item.inputs, camera_ids_).dump();
   writer_.write(channel_[kInputsTopic], t, t, bytes(inputs));
+  for (const auto& image : item.images) {
+    const auto& camera = site_.cameras.at(image.camera);
+    // The calibration goes with every image: a reader joining anywhere (or seeking) has it.
+    for (const auto& m : cameraMessages(image, camera.id, camera.frames.tsai))
+      writer_.write(channel_[m.topic], t, t, bytes(m.data));
+  }
   if (!item.snapshot) return;
   const auto& s = *item.snapshot;
   const std::string snap = snapshotRecordJson(s).dump();

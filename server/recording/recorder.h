@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "app/log.h"
+#include "pipeline/frames_camera.h"
 #include "pipeline/snapshot.h"
 #include "pipeline/tick_inputs.h"
 #include "recording/mcap_writer.h"
@@ -36,9 +37,11 @@ class Recorder {
   Recorder(const Recorder&) = delete;
   Recorder& operator=(const Recorder&) = delete;
 
-  // Pipeline thread, after every tick; snapshot is null on ticks without inference. Never blocks
-  // on I/O and never throws.
-  void onTick(const server::TickInputs& inputs, const server::SnapshotPtr& snapshot);
+  // Pipeline thread, after every tick; snapshot is null on ticks without inference; images are
+  // the frames cameras' JPEGs read this tick (shared, not copied). Never blocks on I/O and never
+  // throws.
+  void onTick(const server::TickInputs& inputs, const server::SnapshotPtr& snapshot,
+              const std::vector<server::CameraImage>& images = {});
   // Drains the queue, writes the summary and closes the file; idempotent.
   void stop();
 
@@ -49,6 +52,7 @@ class Recorder {
   struct Item {
     server::TickInputs inputs;
     server::SnapshotPtr snapshot;
+    std::vector<server::CameraImage> images;
   };
   void run();
   void open();

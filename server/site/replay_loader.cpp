@@ -14,7 +14,10 @@ void loadSiteData(SiteConfig& site, const std::string& data_dir) {
     if (!c.calibration.empty()) c.model = data::readTsaiCamera((root / c.calibration).string());
     // Listed now so that a missing or empty folder is refused at start, naming it; the frames
     // themselves are decoded one at a time as site time reaches them.
-    if (c.source == "frames") c.frames.listing = std::make_shared<const data::FrameFolder>((root / c.frames.folder).string());
+    if (c.source == "frames") {
+      c.frames.listing = std::make_shared<const data::FrameFolder>((root / c.frames.folder).string());
+      c.frames.tsai = data::readTsaiCalibration((root / c.calibration).string());
+    }
     ReplayConfig& r = c.replay;
     if (c.source != "replay") continue;
     std::shared_ptr<const vision::Camera> camera = data::readTsaiCamera((root / r.calibration).string());

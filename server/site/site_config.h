@@ -17,6 +17,7 @@
 #include "sim/simulated_camera.h"
 #include "tracking/detection.h"
 #include "vision/camera.h"
+#include "vision/tsai_camera.h"
 
 namespace intent::data {
 class FrameFolder;
@@ -34,6 +35,7 @@ struct FramesConfig {
   // PETS's 7 fps that is about 0.5 MB/s of JPEG).
   int record_every = 1;
   std::shared_ptr<const data::FrameFolder> listing;  // filled by loadSiteData()
+  vision::TsaiCalibration tsai{};  // the calibration's numbers, for the recorder's pinhole approximation
 };
 
 // A camera replaying a recorded detection file through its calibration (PETS 2009 views).
