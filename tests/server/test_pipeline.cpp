@@ -43,7 +43,7 @@ TEST(Site, RefusalsNameThePathAndTheReason) {
   EXPECT_EQ(refusal(s), "/floor: max must exceed min on both axes");
   s = demoSiteDocument();
   s["cameras"][0]["source"] = "usb";
-  EXPECT_EQ(refusal(s), "/cameras/0/source: must be \"simulated\", \"external\", \"replay\" or \"dds\"");
+  EXPECT_EQ(refusal(s), "/cameras/0/source: must be \"simulated\", \"external\", \"replay\", \"frames\" or \"dds\"");
   s = demoSiteDocument();
   s["cameras"][1]["simulated"]["foot"] = json::array({1, nullptr});
   EXPECT_EQ(refusal(s), "/cameras/1/simulated/foot/1: must be a number");
