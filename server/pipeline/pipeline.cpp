@@ -50,9 +50,9 @@ Pipeline::Pipeline(SiteConfig site) : site_(std::move(site)) {
       cameras_[c].replay = &site_.cameras[c].replay.frames;
   for (std::size_t c = 0; c < cameras_.size(); ++c) {
     const auto& cam = site_.cameras[c];
-    if (cam.source != "frames") continue;
-    if (!cam.frames.listing || !cam.model)
-      throw std::invalid_argument("frames camera " + cam.id + " has no folder listing or calibration (loadSiteData)");
+    // Without its data (a recording replayed or reprocessed where the frames are not), the
+    // camera reads nothing: a reprocess feeds it the recorded detections instead.
+    if (cam.source != "frames" || !cam.frames.listing || !cam.model) continue;
     cameras_[c].frames = std::make_unique<FramesCamera>(cam.frames.listing, cam.model, static_cast<int>(c));
   }
   tracking::GlobalFusionParams fp;

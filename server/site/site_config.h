@@ -32,7 +32,7 @@ struct FramesConfig {
   std::string folder;
   double fps = 7.0;  // the frames' rate; frame k (from the folder's first) is fed at site time k / fps
   // Every how many frames one goes to the recorder as a foxglove.CompressedImage (1: all; at
-  // PETS's 7 fps that is about 0.5 MB/s of JPEG).
+  // PETS's 7 fps that is about 0.86 MB/s of JPEG).
   int record_every = 1;
   std::shared_ptr<const data::FrameFolder> listing;  // filled by loadSiteData()
   vision::TsaiCalibration tsai{};  // the calibration's numbers, for the recorder's pinhole approximation

@@ -1,7 +1,7 @@
 // A recording of the frames site (PETS09-S2L1 view 1's JPEGs through the background detector),
 // read by @mcap/core: /camera/view-001/image carries the files' JPEG bytes as read, and
 // /camera/view-001/calibration an approximate pinhole model, both decoded by protobufjs with the
-// schemas stored in the file. Skips (77) without the PETS frames or web/node_modules.
+// schemas stored in the file; the recording reprocesses without the frames. Skips (77) without the PETS frames or web/node_modules.
 //
 //   node frames_recording.mjs INTENTD WORK_DIR DATA_DIR
 import assert from "node:assert/strict";
@@ -64,4 +64,10 @@ assert.equal(k.height, 576);
 assert.equal(k.K.length, 9);
 assert.ok(k.K[0] > 100 && k.K[4] > 100, `focal lengths in pixels: ${k.K[0]}, ${k.K[4]}`);
 assert.ok(k.K[2] > 0 && k.K[2] < 768 && k.K[5] > 0 && k.K[5] < 576, "principal point inside the image");
+// The recorded detections reprocess without the frames (a recording moved to another machine).
+const again = startIntentd(intentd, ["--replay", file, "--reprocess", "--speed", "0", "--exit-at-end", "--data", "/nonexistent"]);
+again.url.catch(() => {});  // it may finish before a client could connect
+const done = await again.exited;
+assert.equal(done.code, 0, again.stderr());
+assert.match(again.stderr(), /replay finished/);
 console.log(`ok frames recording: ${images.length} images, fx ${k.K[0].toFixed(1)} fy ${k.K[4].toFixed(1)} px`);
