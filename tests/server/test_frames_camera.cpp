@@ -1,12 +1,19 @@
-// The frames camera in-process: its site checks, and that the same folder gives the same
-// detections (the background model starts over with every pass of the loop).
+// The frames camera in-process: its site checks, that the same folder gives the same detections
+// (the background model starts over with every pass of the loop), and a broken frame file.
+
+#include <unistd.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 
 #include <gtest/gtest.h>
 
+#include "data/calibration.h"
+#include "data/data_file_error.h"
+#include "data/frame_folder.h"
 #include "json/json_check.h"
+#include "pipeline/frames_camera.h"
 #include "pipeline/pipeline.h"
 #include "site/site_config.h"
 
@@ -103,6 +110,31 @@ TEST(FramesSite, SameFolderSameDetections) {
   EXPECT_EQ(images, 40u);      // record_every 1: every frame's JPEG
   ASSERT_FALSE(a.lastImages().empty());
   EXPECT_EQ(a.lastImages()[0].jpeg->substr(0, 2), "\xFF\xD8");  // a JPEG's start-of-image marker
+}
+
+// A file that is there but is no image fails its frame naming the file; the next frame goes on.
+TEST(FramesSite, AFrameThatDoesNotDecodeIsAnErrorNamingIt) {
+  const std::string data = dataDir();
+  if (data.empty()) GTEST_SKIP() << "PETS09-S2L1's frames are not in INTENT_DATA_DIR";
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("intent-frames-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "000001.jpg") << "not a JPEG";
+  fs::copy_file(fs::path(data) / "pets09_s2l1/img1/000001.jpg", dir / "000002.jpg", fs::copy_options::overwrite_existing);
+  FramesCamera camera(std::make_shared<const data::FrameFolder>(dir.string()),
+                      data::readTsaiCamera(data + "/pets09_s2l1/calibration_tsai/View_001.xml"), 0);
+  ASSERT_EQ(camera.frames(), 2u);
+  try {
+    camera.detect(0);
+    ADD_FAILURE() << "a broken file decoded";
+  } catch (const data::DataFileError& e) {
+    EXPECT_EQ(e.path(), (dir / "000001.jpg").string());
+  }
+  const auto next = camera.detect(1);
+  ASSERT_TRUE(next);
+  EXPECT_EQ(next->number, 2);
+  EXPECT_FALSE(next->jpeg.empty());
+  fs::remove_all(dir);
 }
 
 }  // namespace
