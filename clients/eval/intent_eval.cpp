@@ -29,6 +29,7 @@
 #include "eval/goal_evaluation.h"
 #include "inference/goal_discovery.h"
 #include "wildtrack_eval.h"
+#include "recording_eval.h"
 
 namespace {
 
@@ -40,6 +41,7 @@ constexpr const char* kUsage =
     "       intent-eval tracking --pets DIR --setup mono|multi|frames [--tracker kalman|ptracking|ptracking-local]\n"
     "                            [--json] [--out HYP.txt] [--no-merge] [--no-split]\n"
     "       intent-eval tracking --wildtrack DIR [--drop P] [--seed N] [--json]\n"
+    "       intent-eval tracking --mcap FILE.mcap --gt GT.txt [--frames-per-second F] [--threshold M] [--json]\n"
     "       intent-eval goals --data DIR [--json] [--max-goal-distance M]\n"
     "       intent-eval goals --trajectories FILE.csv (--goals FILE.csv | --discover-goals) [--json]\n"
     "  --data DIR           the ETH/UCY folder (../shared/data/eth_ucy): scenes eth, hotel,\n"
@@ -63,7 +65,10 @@ constexpr const char* kUsage =
     "  tracks (also for one view); ptracking-local: one view's filter's own tracks, unfused.\n"
     "  --wildtrack DIR (../shared/data/wildtrack): 7 views' annotated boxes, a filter per view and\n"
     "  global fusion against all views in one Kalman tracker; --drop P drops each box with\n"
-    "  probability P (seeded by --seed, default 1).\n";
+    "  probability P (seeded by --seed, default 1).\n"
+    "  --mcap FILE: the fused tracks of an intentd recording (/intent/snapshot, live or --reprocess)\n"
+    "  against --gt; a snapshot at site time t is frame round(t * F) + 1 (--frames-per-second,\n"
+    "  default 7); only frames with a snapshot are scored, hypotheses inside the truth's area.\n";
 
 [[noreturn]] void usageError(const std::string& problem) {
   std::fprintf(stderr, "intent-eval: %s\n%s", problem.c_str(), kUsage);
@@ -325,7 +330,8 @@ PetsRun runPets(const std::filesystem::path& dir, const std::string& setup, cons
 }
 
 int runTracking(int argc, char** argv) {
-  std::optional<std::string> gt, hyp, pets, setup, out_path, wildtrack, drop, seed;
+  std::optional<std::string> gt, hyp, pets, setup, out_path, wildtrack, drop, seed, mcap;
+  intent::eval_cli::RecordingEvalParams recording;
   std::string tracker = "kalman";
   bool as_json = false;
   intent::metrics::ClearMotParams params;
@@ -340,6 +346,7 @@ int runTracking(int argc, char** argv) {
     else if (arg == "--hyp") hyp = value();
     else if (arg == "--pets") pets = value();
     else if (arg == "--wildtrack") wildtrack = value();
+    else if (arg == "--mcap") mcap = value();
     else if (arg == "--drop") drop = value();
     else if (arg == "--seed") seed = value();
     else if (arg == "--setup") setup = value();
@@ -354,10 +361,21 @@ int runTracking(int argc, char** argv) {
       params.threshold_m = std::strtod(v.c_str(), &end);
       if (end == v.c_str() || *end != '\0' || !(params.threshold_m > 0.0))
         usageError("--threshold needs a positive number of metres, got '" + v + "'");
+    } else if (arg == "--frames-per-second") {
+      const std::string v = value();
+      char* end = nullptr;
+      recording.frames_per_second = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end != '\0' || !(recording.frames_per_second > 0.0))
+        usageError("--frames-per-second needs a positive number, got '" + v + "'");
     } else if (arg == "--help" || arg == "-h") {
       std::fputs(kUsage, stdout);
       return 0;
     } else usageError("unknown argument '" + arg + "'");
+  }
+  if (mcap) {
+    if (!gt || hyp || pets || wildtrack) usageError("--mcap goes with --gt only");
+    recording.threshold_m = params.threshold_m;
+    return intent::eval_cli::reportRecordingEval(*mcap, *gt, recording, as_json);
   }
   if (wildtrack) {
     if (pets || gt || hyp) usageError("--wildtrack goes alone, without --pets, --gt or --hyp");
