@@ -72,6 +72,11 @@ if(NOT INTENT_CORE_TESTS_ONLY)
   add_test(NAME eval.tracking_frames
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/eval_frames.sh $<TARGET_FILE:intent-eval> ${INTENT_DATA_DIR})
   set_tests_properties(eval.tracking_frames PROPERTIES LABELS "eval;data" SKIP_RETURN_CODE 77 TIMEOUT 120)
+  # A 20 s live PETS session recorded by intentd, reprocessed, both scored (about 25 s).
+  add_test(NAME eval.tracking_recording
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/eval_recording.sh $<TARGET_FILE:intentd> $<TARGET_FILE:intent-eval>
+                   ${CMAKE_SOURCE_DIR}/server/sites/pets09_s2l1.json ${INTENT_DATA_DIR})
+  set_tests_properties(eval.tracking_recording PROPERTIES LABELS "eval;data;recording" SKIP_RETURN_CODE 77 TIMEOUT 90)
   add_test(NAME cli.eval_csv_trajectories_with_goals
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/eval_goals_csv.sh $<TARGET_FILE:intent-eval>)
   set_tests_properties(cli.eval_tracking cli.eval_bad_arguments_exit_2 cli.eval_bad_file_names_file_and_line
