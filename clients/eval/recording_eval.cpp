@@ -11,6 +11,7 @@
 #include "data/data_file_error.h"
 #include "data/mot_files.h"
 #include "recording/mcap_reader.h"
+#include "recording/session_record.h"
 
 namespace intent::eval_cli {
 
@@ -18,9 +19,7 @@ namespace {
 
 using nlohmann::json;
 
-// The topic intentd writes its outputs on (server/recording/session_record.h). Spelled out here
-// rather than included: that header pulls in the pipeline, and this tool needs only the container.
-constexpr const char* kSnapshotTopic = "/intent/snapshot";
+using recording::kSnapshotTopic;  // only the name: this tool links the container, not the pipeline
 
 struct Area {
   double min_x = 1e18, max_x = -1e18, min_y = 1e18, max_y = -1e18;
