@@ -377,6 +377,8 @@ int runTracking(int argc, char** argv) {
     recording.threshold_m = params.threshold_m;
     return intent::eval_cli::reportRecordingEval(*mcap, *gt, recording, as_json);
   }
+  if (recording.frames_per_second != intent::eval_cli::RecordingEvalParams{}.frames_per_second)
+    usageError("--frames-per-second goes with --mcap");
   if (wildtrack) {
     if (pets || gt || hyp) usageError("--wildtrack goes alone, without --pets, --gt or --hyp");
     if (!std::filesystem::is_directory(*wildtrack)) usageError("no such folder: " + *wildtrack);

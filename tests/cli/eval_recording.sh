@@ -12,6 +12,13 @@ eval_bin=$2
 site=$3
 data=${4:-${INTENT_DATA_DIR:-/work/shared/data}}
 seconds=${EVAL_RECORDING_SECONDS:-20}
+# Usage errors (exit 2) need no data: --mcap goes with --gt only, --frames-per-second with --mcap.
+for args in "--mcap x.mcap" "--mcap x.mcap --gt g.txt --hyp h.txt" "--gt g.txt --hyp h.txt --frames-per-second 5" \
+            "--mcap x.mcap --gt g.txt --frames-per-second 0"; do
+  # shellcheck disable=SC2086  # the words of args are the arguments
+  if "$eval_bin" tracking $args 2>/dev/null; then echo "accepted: $args"; exit 1; else rc=$?; fi
+  [ "$rc" -eq 2 ] || { echo "exit $rc, not 2, for: $args"; exit 1; }
+done
 gt=$data/pets09_s2l1/motchallenge_3dmot2015/gt/gt.txt
 if [ ! -f "$gt" ] || [ ! -d "$data/pets09_s2l1/detections_mot3d_keypointrcnn" ]; then
   echo "PETS09-S2L1 not found under '$data': skipped"
