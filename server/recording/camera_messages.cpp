@@ -12,17 +12,9 @@
 #include "foxglove/CameraCalibration.pb.h"
 #include "foxglove/CompressedImage.pb.h"
 
+#include "recording/foxglove_time.h"
+
 namespace intent::recording {
-
-namespace {
-
-void stamp(google::protobuf::Timestamp* t, double s) {
-  const long long ns = std::llround(std::max(0.0, s) * 1e9);  // the same rounding as the log time
-  t->set_seconds(ns / 1000000000);
-  t->set_nanos(static_cast<std::int32_t>(ns % 1000000000));
-}
-
-}  // namespace
 
 std::vector<FoxgloveTopic> cameraTopics(const std::string& camera_id) {
   return {{"/camera/" + camera_id + "/image", "foxglove.CompressedImage"},
@@ -56,13 +48,13 @@ std::vector<EncodedMessage> cameraMessages(const server::CameraImage& image, con
                                            const vision::TsaiCalibration& c) {
   const auto topics = cameraTopics(camera_id);
   foxglove::CompressedImage img;
-  stamp(img.mutable_timestamp(), image.stamp_s);
+  setFoxgloveStamp(img.mutable_timestamp(), image.stamp_s);
   img.set_frame_id(camera_id);
   if (image.jpeg) img.set_data(*image.jpeg);
   img.set_format("jpeg");
 
   foxglove::CameraCalibration cal;
-  stamp(cal.mutable_timestamp(), image.stamp_s);
+  setFoxgloveStamp(cal.mutable_timestamp(), image.stamp_s);
   cal.set_frame_id(camera_id);
   cal.set_width(static_cast<std::uint32_t>(c.width));
   cal.set_height(static_cast<std::uint32_t>(c.height));

@@ -16,15 +16,12 @@
 #include "foxglove/PosesInFrame.pb.h"
 #include "foxglove/SceneUpdate.pb.h"
 
+#include "recording/foxglove_time.h"
+
 namespace intent::recording {
 
 namespace {
 
-void stamp(google::protobuf::Timestamp* t, double s) {
-  const long long ns = std::llround(std::max(0.0, s) * 1e9);  // the same rounding as the log time
-  t->set_seconds(ns / 1000000000);
-  t->set_nanos(static_cast<std::int32_t>(ns % 1000000000));
-}
 
 void point(foxglove::Point3* p, Vec2 v, double z = 0.0) {
   p->set_x(v.x);
@@ -49,7 +46,7 @@ void colour(foxglove::Color* c, double r, double g, double b, double a = 1.0) {
 
 foxglove::SceneEntity* entity(foxglove::SceneUpdate& u, double t, const std::string& id) {
   auto* e = u.add_entities();
-  stamp(e->mutable_timestamp(), t);
+  setFoxgloveStamp(e->mutable_timestamp(), t);
   e->set_frame_id(kWorldFrame);
   e->set_id(id);
   return e;
@@ -75,7 +72,7 @@ std::vector<Vec2> footprint(const server::CameraConfig& c) {
 
 std::string poses(const server::Snapshot& s, bool robots) {
   foxglove::PosesInFrame m;
-  stamp(m.mutable_timestamp(), s.stamp_s);
+  setFoxgloveStamp(m.mutable_timestamp(), s.stamp_s);
   m.set_frame_id(kWorldFrame);
   for (const auto& a : s.agents)
     if (a.robot == robots) pose(m.add_poses(), a.position, std::atan2(a.velocity.y, a.velocity.x));
@@ -84,7 +81,7 @@ std::string poses(const server::Snapshot& s, bool robots) {
 
 std::string points(const server::Snapshot& s) {
   foxglove::PointCloud m;
-  stamp(m.mutable_timestamp(), s.stamp_s);
+  setFoxgloveStamp(m.mutable_timestamp(), s.stamp_s);
   m.set_frame_id(kWorldFrame);
   m.mutable_pose()->mutable_orientation()->set_w(1.0);
   const char* names[] = {"x", "y", "z", "p"};
@@ -111,7 +108,7 @@ std::string scene(const server::Snapshot& s, const server::SiteConfig& site) {
   foxglove::SceneUpdate u;
   // Everything is re-sent each tick: drop what the last tick drew (agents that left, old paths).
   auto* d = u.add_deletions();
-  stamp(d->mutable_timestamp(), s.stamp_s);
+  setFoxgloveStamp(d->mutable_timestamp(), s.stamp_s);
   d->set_type(foxglove::SceneEntityDeletion_Type_ALL);
 
   const auto& f = site.floor;
@@ -194,7 +191,7 @@ std::string foxgloveDescriptorSet(const std::string& schema) {
 
 std::vector<EncodedMessage> foxgloveMessages(const server::Snapshot& s, const server::SiteConfig& site) {
   foxglove::FrameTransform tf;
-  stamp(tf.mutable_timestamp(), s.stamp_s);
+  setFoxgloveStamp(tf.mutable_timestamp(), s.stamp_s);
   tf.set_parent_frame_id(kRootFrame);
   tf.set_child_frame_id(kWorldFrame);
   tf.mutable_translation()->set_x(0.0);
@@ -208,7 +205,7 @@ std::vector<EncodedMessage> foxgloveMessages(const server::Snapshot& s, const se
 
 EncodedMessage foxgloveLog(double stamp_s, LogLevel level, const std::string& message) {
   foxglove::Log m;
-  stamp(m.mutable_timestamp(), stamp_s);
+  setFoxgloveStamp(m.mutable_timestamp(), stamp_s);
   m.set_level(static_cast<foxglove::Log_Level>(level));
   m.set_message(message);
   m.set_name("intentd");
