@@ -37,9 +37,12 @@ std::optional<json> parseBody(std::string_view body, Reply& error) {
 
 Reply fromJsonError(const JsonError& e) { return errorReply(400, e.reason(), &e.path()); }
 
-Reply unauthorised(bool no_token) {
-  Reply r = errorReply(401, no_token ? "state changes are disabled: the server has no token (set INTENT_TOKEN)"
-                                     : "missing or wrong bearer token");
+}  // namespace
+
+Reply unauthorised(bool server_has_no_token) {
+  Reply r = errorReply(401, server_has_no_token
+                                ? "state changes are disabled: the server has no token (set INTENT_TOKEN)"
+                                : "missing or wrong bearer token");
   r.headers.emplace_back("WWW-Authenticate", "Bearer");
   return r;
 }
@@ -49,8 +52,6 @@ Reply methodNotAllowed(const char* allow) {
   r.headers.emplace_back("Allow", allow);
   return r;
 }
-
-}  // namespace
 
 Reply errorReply(int status, const std::string& message, const std::string* path) {
   json body = {{"error", message}, {"path", path ? json(*path) : json(nullptr)}};

@@ -18,12 +18,7 @@ Reply Api::recordings(const ApiRequest& req) const {
     return errorReply(409, "a replay has no inputs to record (use --reprocess)");
   }
   if (req.method != "POST") return Reply::json(200, recordings_->list().dump());
-  if (!authorised(req.authorization)) {
-    Reply r = errorReply(401, token_.empty() ? "state changes are disabled: the server has no token (set INTENT_TOKEN)"
-                                              : "missing or wrong bearer token");
-    r.headers.emplace_back("WWW-Authenticate", "Bearer");
-    return r;
-  }
+  if (!authorised(req.authorization)) return unauthorised(token_.empty());
   const json doc = json::parse(req.body.begin(), req.body.end(), nullptr, false);
   if (doc.is_discarded() || !doc.is_object()) return errorReply(400, "malformed JSON");
   const std::string action = doc.value("action", json()).is_string() ? doc["action"].get<std::string>() : "";

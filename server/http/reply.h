@@ -22,5 +22,9 @@ struct Reply {
 
 // {"error": message, "path": JSON Pointer or null}
 Reply errorReply(int status, const std::string& message, const std::string* path = nullptr);
+// 401 with WWW-Authenticate; the message says whether the server has a token at all.
+Reply unauthorised(bool server_has_no_token);
+// 405 with the Allow header listing what the resource takes.
+Reply methodNotAllowed(const char* allow);
 
 }  // namespace intent::server

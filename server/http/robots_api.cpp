@@ -58,11 +58,7 @@ std::vector<RobotStatus> Api::robotStatuses() const {
 Reply Api::robotsRequest(const ApiRequest& req, std::string_view path) const {
   const bool get = req.method == "GET" || req.method == "HEAD";
   if (path == "/v1/robots") {
-    if (!get) {
-      Reply r = errorReply(405, "method not allowed");
-      r.headers.emplace_back("Allow", "GET, HEAD");
-      return r;
-    }
+    if (!get) return methodNotAllowed("GET, HEAD");
     json list = json::array();
     for (const auto& r : robotStatuses()) list.push_back(robotJson(r));
     return Reply::json(200, json{{"robots", list}}.dump());
@@ -72,27 +68,14 @@ Reply Api::robotsRequest(const ApiRequest& req, std::string_view path) const {
   const std::string id(rest.substr(0, slash));
   const std::string_view action = slash == std::string_view::npos ? "" : rest.substr(slash + 1);
   if (action.empty()) {
-    if (!get) {
-      Reply r = errorReply(405, "method not allowed");
-      r.headers.emplace_back("Allow", "GET, HEAD");
-      return r;
-    }
+    if (!get) return methodNotAllowed("GET, HEAD");
     for (const auto& r : robotStatuses())
       if (r.id == id) return Reply::json(200, robotJson(r).dump());
     return errorReply(404, "no robot '" + id + "'");
   }
   if (action != "goal" && action != "stop") return errorReply(404, "no such resource");
-  if (req.method != "POST") {
-    Reply r = errorReply(405, "method not allowed");
-    r.headers.emplace_back("Allow", "POST");
-    return r;
-  }
-  if (!authorised(req.authorization)) {
-    Reply r = errorReply(401, token_.empty() ? "state changes are disabled: the server has no token (set INTENT_TOKEN)"
-                                             : "missing or wrong bearer token");
-    r.headers.emplace_back("WWW-Authenticate", "Bearer");
-    return r;
-  }
+  if (req.method != "POST") return methodNotAllowed("POST");
+  if (!authorised(req.authorization)) return unauthorised(token_.empty());
   std::optional<RobotStatus> robot;
   for (auto& r : robotStatuses())
     if (r.id == id) robot = r;
