@@ -2,12 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
-#include <set>
 #include <stdexcept>
 
 #include <google/protobuf/descriptor.h>
-#include <google/protobuf/descriptor.pb.h>
 
 #include "foxglove/CameraCalibration.pb.h"
 #include "foxglove/CompressedImage.pb.h"
@@ -26,16 +23,7 @@ std::string cameraDescriptorSet(const std::string& schema) {
   if (schema == "foxglove.CompressedImage") d = foxglove::CompressedImage::descriptor();
   if (schema == "foxglove.CameraCalibration") d = foxglove::CameraCalibration::descriptor();
   if (!d) throw std::invalid_argument("no camera schema '" + schema + "'");
-  google::protobuf::FileDescriptorSet set;
-  std::set<std::string> added;
-  // Imports first, each file once: readers build their pool in order.
-  std::function<void(const google::protobuf::FileDescriptor*)> add = [&](const google::protobuf::FileDescriptor* f) {
-    if (!added.insert(f->name()).second) return;
-    for (int i = 0; i < f->dependency_count(); ++i) add(f->dependency(i));
-    f->CopyTo(set.add_file());
-  };
-  add(d->file());
-  return set.SerializeAsString();
+  return descriptorSetOf(*d);
 }
 
 std::vector<double> pinholeK(const vision::TsaiCalibration& c) {

@@ -176,7 +176,9 @@ std::vector<FoxgloveTopic> foxgloveTopics() {
           {"/scene", "foxglove.SceneUpdate"},     {"/log", "foxglove.Log"}};
 }
 
-std::string foxgloveDescriptorSet(const std::string& schema) {
+std::string foxgloveDescriptorSet(const std::string& schema) { return descriptorSetOf(*descriptorOf(schema)); }
+
+std::string descriptorSetOf(const google::protobuf::Descriptor& message) {
   google::protobuf::FileDescriptorSet set;
   std::set<std::string> added;
   // Imports first, each file once: readers build their pool in order.
@@ -185,7 +187,7 @@ std::string foxgloveDescriptorSet(const std::string& schema) {
     for (int i = 0; i < f->dependency_count(); ++i) add(f->dependency(i));
     f->CopyTo(set.add_file());
   };
-  add(descriptorOf(schema)->file());
+  add(message.file());
   return set.SerializeAsString();
 }
 

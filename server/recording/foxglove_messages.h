@@ -16,6 +16,10 @@
 #include "pipeline/snapshot.h"
 #include "site/site_config.h"
 
+namespace google::protobuf {
+class Descriptor;
+}
+
 namespace intent::recording {
 
 struct FoxgloveTopic {
@@ -37,6 +41,8 @@ std::vector<FoxgloveTopic> foxgloveTopics();
 // A serialised google.protobuf.FileDescriptorSet of the message and everything it imports: the
 // schema data MCAP's "protobuf" encoding asks for. Throws std::invalid_argument for an unknown name.
 std::string foxgloveDescriptorSet(const std::string& schema);
+// The same for any compiled message type (camera_messages uses it for its own two).
+std::string descriptorSetOf(const google::protobuf::Descriptor& message);
 std::vector<EncodedMessage> foxgloveMessages(const server::Snapshot& s, const server::SiteConfig& site);
 EncodedMessage foxgloveLog(double stamp_s, LogLevel level, const std::string& message);
 
