@@ -30,6 +30,7 @@
 #include "data/calibration.h"
 #include "data/data_file_error.h"
 #include "data/detections.h"
+#include "common/finite_number.h"
 #include "dds/belief_codec.h"
 #include "dds/dds_entity.h"
 #include "dds_common/stop_signals.h"
@@ -52,11 +53,8 @@ int usage(const std::string& problem) {
 }
 
 std::optional<double> positive(const char* v) {
-  if (!v) return std::nullopt;
-  char* end = nullptr;
-  const double d = std::strtod(v, &end);
-  if (end == v || *end != '\0' || !std::isfinite(d) || d <= 0.0) return std::nullopt;
-  return d;
+  const auto d = v ? finiteNumber(v) : std::nullopt;
+  return d && *d > 0.0 ? d : std::nullopt;
 }
 
 }  // namespace
@@ -89,9 +87,9 @@ int main(int argc, char** argv) {
       format = v;
       if (format != "keypoint_rcnn" && format != "motchallenge") return usage("--format must be keypoint_rcnn or motchallenge");
     } else if (arg == "--min-score") {
-      char* end = nullptr;
-      min_score = std::strtod(v, &end);
-      if (end == v || *end != '\0' || !std::isfinite(min_score)) return usage("--min-score needs a number");
+      const auto n = finiteNumber(v);
+      if (!n) return usage("--min-score needs a number");
+      min_score = *n;
     } else if (arg == "--speed" || arg == "--duration" || arg == "--fps") {
       const auto n = positive(v);
       if (!n) return usage(arg + " needs a positive number");

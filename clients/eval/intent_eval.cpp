@@ -15,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/finite_number.h"
 #include "data/calibration.h"
 #include "data/data_file_error.h"
 #include "data/detections.h"
@@ -73,6 +74,13 @@ constexpr const char* kUsage =
 [[noreturn]] void usageError(const std::string& problem) {
   std::fprintf(stderr, "intent-eval: %s\n%s", problem.c_str(), kUsage);
   std::exit(2);
+}
+
+// An option's value that must be a positive number (unit named in the message).
+double positiveOption(const std::string& option, const std::string& text, const char* unit) {
+  const auto v = intent::finiteNumber(text);
+  if (!v || !(*v > 0.0)) usageError(option + " needs a positive number" + unit + ", got '" + text + "'");
+  return *v;
 }
 
 struct Scene {
@@ -176,11 +184,7 @@ int runGoals(int argc, char** argv) {
     else if (arg == "--discover-goals") discover = true;
     else if (arg == "--json") as_json = true;
     else if (arg == "--max-goal-distance") {
-      const std::string v = value();
-      char* end = nullptr;
-      params.max_goal_distance_m = std::strtod(v.c_str(), &end);
-      if (end == v.c_str() || *end != '\0' || !(params.max_goal_distance_m > 0.0))
-        usageError("--max-goal-distance needs a positive number of metres, got '" + v + "'");
+      params.max_goal_distance_m = positiveOption(arg, value(), " of metres");
     } else if (arg == "--help" || arg == "-h") {
       std::fputs(kUsage, stdout);
       return 0;
@@ -356,17 +360,9 @@ int runTracking(int argc, char** argv) {
     else if (arg == "--no-merge") detector.merge_fragments = false;
     else if (arg == "--no-split") detector.split_wide = false;
     else if (arg == "--threshold") {
-      const std::string v = value();
-      char* end = nullptr;
-      params.threshold_m = std::strtod(v.c_str(), &end);
-      if (end == v.c_str() || *end != '\0' || !(params.threshold_m > 0.0))
-        usageError("--threshold needs a positive number of metres, got '" + v + "'");
+      params.threshold_m = positiveOption(arg, value(), " of metres");
     } else if (arg == "--frames-per-second") {
-      const std::string v = value();
-      char* end = nullptr;
-      recording.frames_per_second = std::strtod(v.c_str(), &end);
-      if (end == v.c_str() || *end != '\0' || !(recording.frames_per_second > 0.0))
-        usageError("--frames-per-second needs a positive number, got '" + v + "'");
+      recording.frames_per_second = positiveOption(arg, value(), "");
     } else if (arg == "--help" || arg == "-h") {
       std::fputs(kUsage, stdout);
       return 0;

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/finite_number.h"
 #include "data/data_file_error.h"
 #include "data/wildtrack.h"
 #include "tracking/global_fusion.h"
@@ -124,9 +125,9 @@ WildtrackEvalParams wildtrackParams(const std::optional<std::string>& drop, cons
   WildtrackEvalParams p;
   p.threshold_m = threshold_m;
   if (drop) {
-    char* end = nullptr;
-    p.drop_probability = std::strtod(drop->c_str(), &end);
-    if (end == drop->c_str() || *end != '\0' || !(p.drop_probability >= 0.0 && p.drop_probability <= 1.0))
+    const auto v = finiteNumber(*drop);
+    p.drop_probability = v.value_or(-1.0);
+    if (!(p.drop_probability >= 0.0 && p.drop_probability <= 1.0))
       throw std::invalid_argument("--drop needs a probability 0..1, got '" + *drop + "'");
   }
   if (seed) {

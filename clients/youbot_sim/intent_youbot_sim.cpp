@@ -20,6 +20,7 @@
 #include <string>
 #include <thread>
 
+#include "common/finite_number.h"
 #include "dds/ros_names.h"
 #include "dds/dds_entity.h"
 #include "dds_common/stop_signals.h"
@@ -49,13 +50,7 @@ int usage(const std::string& problem) {
   return 2;
 }
 
-std::optional<double> number(const char* v) {
-  if (!v) return std::nullopt;
-  char* end = nullptr;
-  const double d = std::strtod(v, &end);
-  if (end == v || *end != '\0' || !std::isfinite(d)) return std::nullopt;
-  return d;
-}
+std::optional<double> number(const char* v) { return v ? finiteNumber(v) : std::nullopt; }
 
 }  // namespace
 

@@ -1,20 +1,17 @@
 #include "data/parse_number.h"
 
-#include <charconv>
 #include <cmath>
 
+#include "common/finite_number.h"
 #include "data/data_file_error.h"
 
 namespace intent::data {
 
 double parseFiniteNumber(std::string_view text, const std::string& path, std::size_t line, const std::string& what) {
+  if (const auto value = finiteNumber(text)) return *value;
   const std::size_t b = text.find_first_not_of(" \t\r"), e = text.find_last_not_of(" \t\r");
   const std::string_view t = b == std::string_view::npos ? std::string_view() : text.substr(b, e - b + 1);
-  double value = 0.0;
-  const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
-  if (t.empty() || ec != std::errc() || ptr != t.data() + t.size() || !std::isfinite(value))
-    throw DataFileError(path, line, what + " is not a finite number: '" + std::string(t) + "'");
-  return value;
+  throw DataFileError(path, line, what + " is not a finite number: '" + std::string(t) + "'");
 }
 
 std::int64_t parseInteger(std::string_view text, const std::string& path, std::size_t line, const std::string& what) {

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "common/finite_number.h"
 #include "app/service.h"
 #include "data/data_file_error.h"
 #include "json/json_check.h"
@@ -77,9 +78,9 @@ int main(int argc, char** argv) {
     } else if (arg == "--port" || arg == "--duration" || arg == "--threads") {
       const char* v = value();
       if (!v) return usage(arg + " needs a number");
-      char* end = nullptr;
-      const double n = std::strtod(v, &end);
-      if (end == v || *end != '\0' || !(n >= 0.0)) return usage(arg + " needs a non-negative number, got '" + v + "'");
+      const auto parsed = intent::finiteNumber(v);
+      if (!parsed || !(*parsed >= 0.0)) return usage(arg + " needs a non-negative number, got '" + v + "'");
+      const double n = *parsed;
       if (arg == "--port") {
         if (n > 65535 || n != static_cast<double>(static_cast<int>(n)))
           return usage("--port must be an integer 0..65535");
@@ -103,10 +104,9 @@ int main(int argc, char** argv) {
       options.exit_at_end = true;
     } else if (arg == "--speed") {
       const char* v = value();
-      char* end = nullptr;
-      const double n = v ? std::strtod(v, &end) : -1.0;
-      if (!v || end == v || *end != '\0' || !(n >= 0.0) || n > 1e9) return usage("--speed needs a number >= 0");
-      speed = n;
+      const auto n = v ? intent::finiteNumber(v) : std::nullopt;
+      if (!n || !(*n >= 0.0) || *n > 1e9) return usage("--speed needs a number >= 0");
+      speed = *n;
     } else if (arg == "--log-level") {
       const char* v = value();
       const std::string l = v ? v : "";
