@@ -24,6 +24,7 @@ add_library(intent_server
   site/replay_loader.cpp
   pipeline/pipeline.cpp
   pipeline/demo_robots.cpp
+  pipeline/tick_arrivals.cpp
   pipeline/frames_camera.cpp
   pipeline/snapshot_json.cpp
   pipeline/pipeline_runner.cpp

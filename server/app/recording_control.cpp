@@ -49,8 +49,12 @@ bool RecordingControl::stop() {
 }
 
 void RecordingControl::onTick(const TickInputs& inputs, const SnapshotPtr& snapshot,
-                              const std::vector<CameraImage>& images) {
-  if (auto r = active_.load()) r->onTick(inputs, snapshot, images);
+                              const std::vector<CameraImage>& images, const std::vector<RobotCommand>& commands) {
+  if (auto r = active_.load()) r->onTick(inputs, snapshot, images, commands);
+}
+
+void RecordingControl::onCommand(const RobotCommand& command) {
+  if (auto r = active_.load()) r->onCommand(command);
 }
 
 nlohmann::json RecordingControl::list() const {

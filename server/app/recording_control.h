@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/log.h"
+#include "pipeline/robot_command.h"
 #include "pipeline/tick_inputs.h"
 #include "recording/recorder.h"
 #include "site/site_config.h"
@@ -31,7 +32,10 @@ class RecordingControl {
   std::string startNamed(const std::string& name);
   bool stop();  // false when nothing was recording
   // Pipeline thread, every tick: forwards to the active recorder, if any (lock-free).
-  void onTick(const TickInputs& inputs, const SnapshotPtr& snapshot, const std::vector<CameraImage>& images = {});
+  void onTick(const TickInputs& inputs, const SnapshotPtr& snapshot, const std::vector<CameraImage>& images = {},
+              const std::vector<RobotCommand>& commands = {});
+  // Any thread (the DDS bridge's): a robot command, to the active recorder if any (lock-free).
+  void onCommand(const RobotCommand& command);
 
   const std::string& directory() const { return directory_; }
   static bool validName(const std::string& name);

@@ -39,7 +39,7 @@ Service::Service(ServiceOptions options, Log& log)
   const bool recordable = !options_.playback || options_.playback->reprocess;
   if (recordable) {
     run.after_tick = [this](const Pipeline& p, const SnapshotPtr& s) {
-      if (recordings_) recordings_->onTick(p.lastInputs(), s, p.lastImages());
+      if (recordings_) recordings_->onTick(p.lastInputs(), s, p.lastImages(), p.lastCommands());
     };
   }
   log_.info("site '" + site.name + "': " + std::to_string(site.cameras.size()) + " cameras, " +
@@ -53,10 +53,15 @@ Service::Service(ServiceOptions options, Log& log)
   runner_->setListener([this](const SnapshotPtr& s) { hub_.broadcast(s); });
   if (options_.token.empty()) log_.warn("no INTENT_TOKEN: PUT /v1/goals and POST /v1/detections answer 401");
   api_ = std::make_unique<Api>(*runner_, metrics_, options_.token);
-  if (siteUsesDds(runner_->site())) {
+  // A replay's inputs are the file's: no live belief may mix into a reprocess, and no robot is
+  // commanded from a recorded session.
+  if (siteUsesDds(runner_->site()) && !options_.playback) {
     dds_ = std::make_unique<DdsBridge>(*runner_, log_);  // throws when DDS cannot start
     api_->setRobots(dds_.get());
+    if (recordings_) dds_->setCommandSink([this](const RobotCommand& c) { recordings_->onCommand(c); });
     log_.info("DDS: camera beliefs on intent/beliefs, robots on rt/<robot>/cmd_vel and rt/<robot>/amcl_pose");
+  } else if (siteUsesDds(runner_->site())) {
+    log_.info("DDS not started for a replay: its beliefs and robot poses come from the recording");
   }
   if (!options_.web_dir.empty()) api_->setWebRoot(options_.web_dir);
   api_->setRecordings(recordings_.get());

@@ -87,11 +87,17 @@ void DdsBridge::start() {
 
 void DdsBridge::stop() {
   if (running_.exchange(false) && thread_.joinable()) thread_.join();
+  const double stamp = latestStamp();
   std::lock_guard lock(mutex_);
   for (auto& [id, r] : robots_) {
     r.plan = planning::GoalPlan::stop();
-    send(r, {});  // a clean shutdown stops the robots at once (a crash leaves it to their watchdogs)
+    send(r, {}, stamp);  // a clean shutdown stops the robots at once (a crash leaves it to their watchdogs)
   }
+}
+
+double DdsBridge::latestStamp() const {
+  const auto s = runner_.latest();
+  return s ? s->stamp_s : 0.0;
 }
 
 void DdsBridge::run() {
@@ -156,10 +162,11 @@ std::size_t DdsBridge::takeBeliefBatch() {
       if (ms >= 0.0) belief_latency_.add(ms);
     }
     const std::size_t index = camera->second;
-    if (runner_.postWork([index, b = std::move(belief)](Pipeline& p) { p.receiveBelief(index, b); }))
-      beliefs_fused_.fetch_add(1, std::memory_order_relaxed);
-    else
-      beliefs_queue_full_.fetch_add(1, std::memory_order_relaxed);
+    const auto counts = pipeline_counts_;
+    const bool queued = runner_.postWork([index, counts, b = std::move(belief)](Pipeline& p) {
+      (p.receiveBelief(index, b) ? counts->fused : counts->over_tick_limit).fetch_add(1, std::memory_order_relaxed);
+    });
+    if (!queued) beliefs_queue_full_.fetch_add(1, std::memory_order_relaxed);
   });
 }
 
@@ -177,16 +184,18 @@ void DdsBridge::takePoses() {
   }
 }
 
-void DdsBridge::send(Robot& r, Vec2 velocity) {
+void DdsBridge::send(Robot& r, Vec2 velocity, double planned_at_s) {
   geometry_msgs_msg_dds__Twist_ t{};
   t.linear.x = velocity.x;
   t.linear.y = velocity.y;
   r.command = velocity;
   if (r.commands->write(t)) commands_sent_.fetch_add(1, std::memory_order_relaxed);
+  if (sink_) sink_({r.config.id, "dds", planned_at_s, r.position, velocity, planName(r.plan.kind()), r.plan.current()});
 }
 
 void DdsBridge::publishCommands() {
   const SnapshotPtr snapshot = runner_.latest();
+  const double planned_at = snapshot ? snapshot->stamp_s : 0.0;
   const SiteConfig& site = runner_.site();
   const auto walls = wallsOf(site);
   planning::PlannerParams pp;
@@ -205,7 +214,7 @@ void DdsBridge::publishCommands() {
     if (fresh) r.plan.advance(*r.position, limits.goal_radius_m + 0.05);
     const auto goal = r.plan.current();
     if (!fresh || !goal) {
-      send(r, {});
+      send(r, {}, planned_at);
       continue;
     }
     std::vector<planning::PlannedAgent> others;
@@ -215,7 +224,7 @@ void DdsBridge::publishCommands() {
         others.push_back({a.position, a.velocity, a.predicted_path, a.robot ? 0.3 : pp.person_radius_m});
       }
     const auto cmd = planning::planStep({*r.position, r.command}, *goal, others, walls, limits, pp);
-    send(r, cmd.velocity);
+    send(r, cmd.velocity, planned_at);
   }
 }
 
@@ -276,7 +285,7 @@ bool DdsBridge::stop(const std::string& id) {
   const auto r = robots_.find(id);
   if (r == robots_.end()) return false;
   r->second.plan = planning::GoalPlan::stop();
-  send(r->second, {});
+  send(r->second, {}, latestStamp());
   return true;
 }
 
@@ -286,13 +295,14 @@ void DdsBridge::writeMetrics(std::ostream& out) const {
       << "intent_dds_beliefs_received_total " << beliefs_received_.load() << "\n"
       << "# HELP intent_dds_beliefs_fused_total Beliefs that passed the checks and went to fusion.\n"
          "# TYPE intent_dds_beliefs_fused_total counter\n"
-      << "intent_dds_beliefs_fused_total " << beliefs_fused_.load() << "\n"
+      << "intent_dds_beliefs_fused_total " << pipeline_counts_->fused.load() << "\n"
       << "# HELP intent_dds_beliefs_rejected_total Beliefs dropped by validation, by reason.\n"
          "# TYPE intent_dds_beliefs_rejected_total counter\n";
   for (const auto& [reason, n] : rejected_)
     out << "intent_dds_beliefs_rejected_total{reason=\"" << reason << "\"} " << n.load() << "\n";
   out << "intent_dds_beliefs_rejected_total{reason=\"unknown_camera\"} " << beliefs_unknown_camera_.load() << "\n"
       << "intent_dds_beliefs_rejected_total{reason=\"queue_full\"} " << beliefs_queue_full_.load() << "\n"
+      << "intent_dds_beliefs_rejected_total{reason=\"tick_limit\"} " << pipeline_counts_->over_tick_limit.load() << "\n"
       << "# HELP intent_dds_robot_poses_received_total Robot poses taken from rt/<robot>/amcl_pose.\n"
          "# TYPE intent_dds_robot_poses_received_total counter\n"
       << "intent_dds_robot_poses_received_total " << poses_received_.load() << "\n"

@@ -11,11 +11,13 @@
 //             snapshot. A robot with no pose yet, a stale pose or a stop plan gets zero.
 //
 // One thread waits on the readers (a DDS waitset) and publishes the commands; REST calls set plans
-// and stop robots from HTTP threads (a mutex guards the robots' state).
+// and stop robots from HTTP threads (a mutex guards the robots' state). Every command sent also
+// goes to the command sink (the recorder's /intent/commands), which must not block.
 
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -29,6 +31,7 @@
 #include "dds/dds_entity.h"
 #include "http/robot_control.h"
 #include "pipeline/pipeline_runner.h"
+#include "pipeline/robot_command.h"
 #include "planning/goal_plan.h"
 #include "planning/robot_planner.h"
 #include "belief.h"  // idlc-generated
@@ -51,6 +54,11 @@ class DdsBridge : public RobotControl {
   // Creates the participant, readers and writers; throws dds::DdsError when DDS cannot start.
   DdsBridge(PipelineRunner& runner, Log& log, const DdsBridgeParams& params = {});
   ~DdsBridge() override;
+
+  // Where every command sent is reported (the recorder); set before start(). Called with the
+  // robots' mutex held, from the bridge's thread or a REST call's: it must be quick and never block.
+  using CommandSink = std::function<void(const RobotCommand&)>;
+  void setCommandSink(CommandSink sink) { sink_ = std::move(sink); }
 
   void start();
   void stop();  // idempotent; joins the thread; every robot gets a last zero command
@@ -78,7 +86,9 @@ class DdsBridge : public RobotControl {
   void takePoses();
   void publishCommands();
   RobotStatus status(const Robot& r) const;  // mutex held
-  void send(Robot& r, Vec2 velocity);        // mutex held
+  // mutex held; planned_at_s: site time of the snapshot the command was planned from
+  void send(Robot& r, Vec2 velocity, double planned_at_s);
+  double latestStamp() const;  // the latest snapshot's site time, 0 before the first
 
   PipelineRunner& runner_;
   Log& log_;
@@ -89,12 +99,19 @@ class DdsBridge : public RobotControl {
   mutable std::mutex mutex_;
   std::map<std::string, Robot> robots_;
   std::vector<RobotConfig> simulated_;
+  CommandSink sink_;
   std::atomic<bool> running_{false};
   std::thread thread_;
 
   // Counters (Prometheus).
-  std::atomic<std::uint64_t> beliefs_received_{0}, beliefs_fused_{0}, beliefs_unknown_camera_{0},
-      beliefs_queue_full_{0}, poses_received_{0}, commands_sent_{0};
+  std::atomic<std::uint64_t> beliefs_received_{0}, beliefs_unknown_camera_{0}, beliefs_queue_full_{0},
+      poses_received_{0}, commands_sent_{0};
+  // Counted on the pipeline thread when a queued belief is taken (fused, or refused beyond
+  // Pipeline::kMaxArrivalsPerTick); shared so that a queued belief never outlives its counters.
+  struct PipelineCounts {
+    std::atomic<std::uint64_t> fused{0}, over_tick_limit{0};
+  };
+  std::shared_ptr<PipelineCounts> pipeline_counts_ = std::make_shared<PipelineCounts>();
   std::map<std::string, std::atomic<std::uint64_t>> rejected_;  // by fault name, fixed at construction
   LatencyHistogram belief_latency_;                              // camera's write -> taken here
 };

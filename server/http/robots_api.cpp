@@ -80,8 +80,9 @@ Reply Api::robotsRequest(const ApiRequest& req, std::string_view path) const {
   for (auto& r : robotStatuses())
     if (r.id == id) robot = r;
   if (!robot) return errorReply(404, "no robot '" + id + "'");
-  if (robot->source != "dds" || !robots_)
+  if (robot->source != "dds")
     return errorReply(409, "robot '" + id + "' is simulated: it walks the demo's own goals");
+  if (!robots_) return errorReply(409, "robot '" + id + "' is not commanded here: this is a replay");
 
   if (action == "stop") {
     robots_->stop(id);

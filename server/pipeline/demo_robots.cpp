@@ -48,6 +48,9 @@ void Pipeline::driveSimulatedRobots() {
         others.push_back({other.position, other.velocity, {}, limits.radius_m});
     const Vec2 goal = world_->goals()[body.goal].position;
     const auto command = planning::planStep({body.position, body.velocity}, goal, others, site_.walls, limits, params);
+    // Recorded like a DDS robot's command (/intent/commands), stamped with this tick: the world
+    // step of this tick carries it out.
+    commands_.push_back({robotId(body.index), "simulated", time(), body.position, command.velocity, "cycle", goal});
     const planning::OmniBaseLimits base{limits.max_speed_mps, limits.max_acceleration_mps2};
     const auto next = planning::stepOmniBase({body.position, body.velocity}, command.velocity, params.dt_s, base);
     world_->driveRobot(body.index, next.velocity);

@@ -89,8 +89,9 @@ Pipeline::Pipeline(SiteConfig site) : site_(std::move(site)) {
     if (r.source == "dds") external_robots_[r.id] = ExternalRobot{next_robot++, {}, {}, r.radius_m, std::nullopt};
 }
 
-void Pipeline::receiveBelief(std::size_t camera, const tracking::Belief& belief) {
+bool Pipeline::receiveBelief(std::size_t camera, const tracking::Belief& belief) {
   if (camera >= cameras_.size()) throw std::invalid_argument("no such camera");
+  if (arrivals_.beliefs.size() >= kMaxArrivalsPerTick) return false;
   CameraState& cam = cameras_[camera];
   fusion_.receive(static_cast<int>(camera), time(), belief.components);
   cam.last_source_stamp_s = belief.stamp_s;
@@ -98,14 +99,19 @@ void Pipeline::receiveBelief(std::size_t camera, const tracking::Belief& belief)
   cam.frames_s.push_back(time());
   while (!cam.frames_s.empty() && cam.frames_s.front() <= time() - 2.0) cam.frames_s.pop_front();
   cam.last_detections = belief.components.size();
+  arrivals_.beliefs.push_back({camera, belief});
+  return true;
 }
 
-void Pipeline::setRobotPose(const std::string& robot, Vec2 position_m, Vec2 velocity_mps) {
+bool Pipeline::setRobotPose(const std::string& robot, Vec2 position_m, Vec2 velocity_mps) {
   const auto r = external_robots_.find(robot);
   if (r == external_robots_.end()) throw std::invalid_argument("no such external robot");
+  if (arrivals_.robot_poses.size() >= kMaxArrivalsPerTick) return false;
   r->second.position = position_m;
   r->second.velocity = velocity_mps;
   r->second.last_pose_s = time();
+  arrivals_.robot_poses.push_back({robot, position_m, velocity_mps});
+  return true;
 }
 
 bool Pipeline::robotFresh(const ExternalRobot& r) const {
@@ -138,6 +144,7 @@ void Pipeline::setGoals(std::vector<inference::Goal> goals) {
   site_.goals = std::move(goals);
   history_.clear();
   paths_.clear();
+  arrivals_.goals = site_.goals;  // a second change before the next tick supersedes this one
 }
 
 SnapshotPtr Pipeline::tick() {
@@ -146,20 +153,24 @@ SnapshotPtr Pipeline::tick() {
   const auto t0 = Clock::now();
   inputs_taken_ = t0;
   TickInputs in = gatherInputs(stamp);
+  takeArrivals(in);
   detections_ms_.add(msSince(t0));
   return process(std::move(in));
 }
 
 SnapshotPtr Pipeline::tick(TickInputs in) {
+  applyArrivals(in);  // before site time advances, as they arrived live
   ++ticks_;
   reprocessing_ = true;
   images_.clear();
+  commands_.clear();
   const double stamp = time();
   const auto t0 = Clock::now();
   inputs_taken_ = t0;
   in.tick = ticks_;
   in.stamp_s = stamp;
   in.cameras.resize(cameras_.size());
+  takeArrivals(in);  // the ones just applied (and any that arrived meanwhile), for a new recording
   // The same camera bookkeeping as a live frame, so that camera status replays too.
   for (std::size_t c = 0; c < cameras_.size(); ++c) {
     CameraState& cam = cameras_[c];
@@ -198,6 +209,7 @@ void Pipeline::readFrame(std::size_t c, double stamp, CameraInput& frame) {
 
 TickInputs Pipeline::gatherInputs(double stamp) {
   images_.clear();
+  commands_.clear();
   TickInputs in;
   in.tick = ticks_;
   in.stamp_s = stamp;

@@ -27,6 +27,7 @@
 #include "inference/prediction.h"
 #include "pipeline/frames_camera.h"
 #include "pipeline/latency_window.h"
+#include "pipeline/robot_command.h"
 #include "pipeline/snapshot.h"
 #include "pipeline/tick_inputs.h"
 #include "sim/demo_world.h"
@@ -46,6 +47,10 @@ struct PostedDetections {
 class Pipeline {
  public:
   static constexpr std::size_t kMaxPendingPoints = 4096;  // per camera, between two ticks
+  // DDS beliefs, and DDS robot poses, taken between two ticks (each kind): what a tick keeps for
+  // the recorder stays bounded under a flood. A real camera or robot sends about one per tick;
+  // docs/dds.md measured 18 800 beliefs/s (630 per tick at 30 Hz) taken and fused.
+  static constexpr std::size_t kMaxArrivalsPerTick = 4096;
 
   explicit Pipeline(SiteConfig site);  // throws std::invalid_argument on an unusable site
 
@@ -54,8 +59,11 @@ class Pipeline {
   // The same with recorded inputs instead of the live sources (--reprocess): no simulation
   // step, no source is read, no truth to measure accuracy against.
   SnapshotPtr tick(TickInputs inputs);
-  // What the last tick took in (for the recorder).
+  // What the last tick took in (for the recorder), including the beliefs, robot poses and goal
+  // set that arrived before it; tick(TickInputs) applies those the same way.
   const TickInputs& lastInputs() const { return inputs_; }
+  // The velocity commands the demo world's robots were given this tick (empty when reprocessing).
+  const std::vector<RobotCommand>& lastCommands() const { return commands_; }
   // The frames cameras' images the last live tick read and the site asks to record (every
   // record_every-th frame); empty on other ticks and when reprocessing.
   const std::vector<CameraImage>& lastImages() const { return images_; }
@@ -64,12 +72,16 @@ class Pipeline {
   bool post(PostedDetections detections);
   // A belief from a camera node (source "dds"), already validated: fused at the next tick as
   // this camera's latest, stamped with site time on arrival (its own stamp is reported only).
-  void receiveBelief(std::size_t camera, const tracking::Belief& belief);
+  // false (and dropped) beyond kMaxArrivalsPerTick since the last tick.
+  bool receiveBelief(std::size_t camera, const tracking::Belief& belief);
   // An external (DDS) robot's pose: it joins the agents as a robot while poses keep coming
   // (within camera_stale_after_s), and a camera track on it is the robot, not a person.
-  void setRobotPose(const std::string& robot, Vec2 position_m, Vec2 velocity_mps);
+  // false (and dropped) beyond kMaxArrivalsPerTick since the last tick.
+  bool setRobotPose(const std::string& robot, Vec2 position_m, Vec2 velocity_mps);
   // Replaces the goal set; inference starts over (posteriors are over the old goals).
   void setGoals(std::vector<inference::Goal> goals);
+  // Each of these is also kept for the next tick's inputs (TickInputs::beliefs, robot_poses,
+  // goals), so that a recording replays them.
 
   const SiteConfig& site() const { return site_; }
   double time() const { return static_cast<double>(ticks_) / site_.rates.tracking_hz; }
@@ -92,6 +104,11 @@ class Pipeline {
   };
 
   TickInputs gatherInputs(double stamp);
+  // --reprocess: what arrived before the recorded tick, applied as it was live (before site time
+  // advances). pipeline/tick_arrivals.cpp.
+  void applyArrivals(const TickInputs& recorded);
+  // Moves what arrived since the last tick into the tick's inputs.
+  void takeArrivals(TickInputs& in);
   void readFrame(std::size_t camera, double stamp, CameraInput& frame);
   SnapshotPtr process(TickInputs inputs);
   void runInference(double stamp);
@@ -118,6 +135,8 @@ class Pipeline {
   std::unique_ptr<inference::GoalInference> inference_;
   TickInputs inputs_;                    // the current (last) tick's
   std::vector<CameraImage> images_;      // the current (last) tick's, for the recorder
+  std::vector<RobotCommand> commands_;   // the current (last) tick's demo robot commands
+  TickInputs arrivals_;                  // goals, beliefs, robot poses since the last tick
   bool reprocessing_ = false;            // inputs come from a recording
   std::vector<tracking::Track> tracks_;  // the last fusion's output
   std::vector<inference::PredictedPath> paths_;

@@ -1,7 +1,9 @@
 #pragma once
 // Everything one tracking tick takes from the outside world: each camera's frame (if it gave
-// one) and the robots' poses. The pipeline is a function of its site and the sequence of these,
-// which is what makes a recording replayable: feed the same sequence, get the same outputs.
+// one), the robots' poses, and what the transports and the API handed the pipeline since the
+// last tick (DDS beliefs and robot poses, a new goal set). The pipeline is a function of its
+// site and the sequence of these, which is what makes a recording replayable: feed the same
+// sequence, get the same outputs.
 
 #include <cstdint>
 #include <optional>
@@ -9,7 +11,9 @@
 #include <vector>
 
 #include "geometry/vec2.h"
+#include "inference/goal_set.h"
 #include "tracking/detection.h"
+#include "tracking/messages.h"
 
 namespace intent::server {
 
@@ -25,11 +29,29 @@ struct RobotInput {
   Vec2 position, velocity;  // m, m/s
 };
 
+// A camera node's belief (source "dds"), as Pipeline::receiveBelief took it.
+struct BeliefInput {
+  std::size_t camera = 0;  // index into the site's cameras
+  tracking::Belief belief;
+};
+
+// An external (DDS) robot's pose, as Pipeline::setRobotPose took it.
+struct RobotPoseInput {
+  std::string robot;        // the site's robot id
+  Vec2 position, velocity;  // m, m/s
+};
+
 struct TickInputs {
   std::uint64_t tick = 0;  // tracking ticks since start, from 1
   double stamp_s = 0.0;    // site time, s
   std::vector<CameraInput> cameras;  // one per site camera, in site order
   std::vector<RobotInput> robots;
+  // Arrived between the previous tick and this one and applied before it (at the previous
+  // tick's site time), each kind in arrival order. The kinds touch disjoint state (goal
+  // inference, fusion, external robots), so their relative order does not matter.
+  std::optional<std::vector<inference::Goal>> goals;  // the goal set that replaced the old one
+  std::vector<BeliefInput> beliefs;
+  std::vector<RobotPoseInput> robot_poses;
 };
 
 }  // namespace intent::server

@@ -39,11 +39,22 @@ add_library(intent_foxglove_proto STATIC ${FOXGLOVE_SOURCES})
 target_include_directories(intent_foxglove_proto SYSTEM PUBLIC ${PROTO_GEN})
 target_link_libraries(intent_foxglove_proto PUBLIC protobuf::libprotobuf)
 
+# The channel schemas that live in schemas/ (the contract the tests validate against) are
+# compiled in, so that a recording stores exactly that text; a change to them re-runs CMake.
+set(INTENT_SCHEMA_DIR "${PROJECT_SOURCE_DIR}/schemas")
+file(READ "${INTENT_SCHEMA_DIR}/recording_inputs.schema.json" INTENT_INPUTS_SCHEMA)
+file(READ "${INTENT_SCHEMA_DIR}/recording_commands.schema.json" INTENT_COMMANDS_SCHEMA)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${INTENT_SCHEMA_DIR}/recording_inputs.schema.json"
+                                                               "${INTENT_SCHEMA_DIR}/recording_commands.schema.json")
+set(INTENT_SCHEMA_GEN "${CMAKE_CURRENT_BINARY_DIR}/gen_schemas")
+configure_file(channel_schemas.h.in "${INTENT_SCHEMA_GEN}/recording/channel_schemas.h" @ONLY)
+
 # The recorder and the replay work on the pipeline's types, so they are part of intent_server
 # (added from here to keep server/CMakeLists.txt's own list untouched).
 target_sources(intent_server PRIVATE foxglove_messages.cpp camera_messages.cpp session_record.cpp recorder.cpp
                                      replay_session.cpp)
 target_link_libraries(intent_server PUBLIC intent_mcap PRIVATE intent_foxglove_proto)
+target_include_directories(intent_server PRIVATE "${INTENT_SCHEMA_GEN}")
 
 add_executable(intent-mcap intent_mcap_main.cpp)
 target_link_libraries(intent-mcap PRIVATE intent_mcap intent_warnings)

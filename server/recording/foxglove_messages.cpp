@@ -173,7 +173,8 @@ const google::protobuf::Descriptor* descriptorOf(const std::string& schema) {
 std::vector<FoxgloveTopic> foxgloveTopics() {
   return {{"/tf", "foxglove.FrameTransform"},     {"/agents/people", "foxglove.PosesInFrame"},
           {"/agents/robots", "foxglove.PosesInFrame"}, {"/agents/points", "foxglove.PointCloud"},
-          {"/scene", "foxglove.SceneUpdate"},     {"/log", "foxglove.Log"}};
+          {"/scene", "foxglove.SceneUpdate"},     {"/log", "foxglove.Log"},
+          {"/robots/commands", "foxglove.SceneUpdate"}};
 }
 
 std::string foxgloveDescriptorSet(const std::string& schema) { return descriptorSetOf(*descriptorOf(schema)); }
@@ -212,6 +213,24 @@ EncodedMessage foxgloveLog(double stamp_s, LogLevel level, const std::string& me
   m.set_message(message);
   m.set_name("intentd");
   return {"/log", m.SerializeAsString()};
+}
+
+EncodedMessage foxgloveCommandArrow(const server::RobotCommand& c) {
+  foxglove::SceneUpdate u;
+  auto* e = entity(u, c.stamp_s, "command/" + c.robot);
+  e->mutable_lifetime()->set_seconds(1);
+  const double speed = norm(c.velocity);
+  if (c.position && speed > 1e-3) {
+    constexpr double kHeadM = 0.12;
+    auto* a = e->add_arrows();
+    pose(a->mutable_pose(), *c.position, std::atan2(c.velocity.y, c.velocity.x), 0.15);
+    a->set_shaft_length(std::max(0.02, speed * 1.0 - kHeadM));  // the arrow spans one second of travel
+    a->set_shaft_diameter(0.04);
+    a->set_head_length(kHeadM);
+    a->set_head_diameter(0.12);
+    colour(a->mutable_color(), 1.0, 0.45, 0.0);
+  }
+  return {"/robots/commands", u.SerializeAsString()};
 }
 
 }  // namespace intent::recording

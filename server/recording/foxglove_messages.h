@@ -9,10 +9,12 @@
 //   /agents/points   foxglove.PointCloud      every agent (x, y, z, p = most likely goal's probability)
 //   /scene           foxglove.SceneUpdate     floor, walls, goals, camera footprints, predicted paths
 //   /log             foxglove.Log             events (recording started, agents appearing and leaving)
+//   /robots/commands foxglove.SceneUpdate     each robot's last command as an arrow from the robot
 
 #include <string>
 #include <vector>
 
+#include "pipeline/robot_command.h"
 #include "pipeline/snapshot.h"
 #include "site/site_config.h"
 
@@ -45,5 +47,9 @@ std::string foxgloveDescriptorSet(const std::string& schema);
 std::string descriptorSetOf(const google::protobuf::Descriptor& message);
 std::vector<EncodedMessage> foxgloveMessages(const server::Snapshot& s, const server::SiteConfig& site);
 EncodedMessage foxgloveLog(double stamp_s, LogLevel level, const std::string& message);
+// An arrow from the robot along the commanded velocity, as long as the robot would go in one
+// second, replacing the robot's previous one; it fades after a second without a new command.
+// No arrow (an empty entity) for a stop or a robot without a pose.
+EncodedMessage foxgloveCommandArrow(const server::RobotCommand& command);
 
 }  // namespace intent::recording

@@ -17,6 +17,19 @@ std::span<const std::uint8_t> bytes(const std::string& s) {
   return {reinterpret_cast<const std::uint8_t*>(s.data()), s.size()};
 }
 
+// What an item keeps alive, roughly: the inputs' variable parts and the images' bytes (a
+// snapshot is a few kB and shared with the API).
+std::size_t approxBytes(const server::TickInputs& in, const std::vector<server::CameraImage>& images) {
+  std::size_t n = sizeof(in);
+  for (const auto& c : in.cameras)
+    for (const auto& d : c.detections) n += sizeof(d) + d.appearance.size() * sizeof(double);
+  for (const auto& b : in.beliefs)
+    for (const auto& c : b.belief.components) n += sizeof(c) + c.appearance.size() * sizeof(double);
+  n += in.robot_poses.size() * sizeof(server::RobotPoseInput);
+  for (const auto& i : images) n += i.jpeg ? i.jpeg->size() : 0;
+  return n;
+}
+
 }  // namespace
 
 Recorder::Recorder(RecorderParams params, const server::SiteConfig& site, server::Log& log)
@@ -37,16 +50,44 @@ std::uint64_t Recorder::dropped() const {
   return dropped_;
 }
 
+std::uint64_t Recorder::droppedCommands() const {
+  std::lock_guard lock(mutex_);
+  return dropped_commands_;
+}
+
 void Recorder::onTick(const server::TickInputs& inputs, const server::SnapshotPtr& snapshot,
-                      const std::vector<server::CameraImage>& images) {
+                      const std::vector<server::CameraImage>& images,
+                      const std::vector<server::RobotCommand>& commands) {
+  const std::size_t size = approxBytes(inputs, images);
+  Item item{inputs, snapshot, images, commands, nanos(inputs.stamp_s)};  // copied outside the lock
   {
     std::lock_guard lock(mutex_);
     if (stopping_ || failed_) return;
-    if (queue_.size() >= params_.max_queued_ticks) {
+    last_tick_ns_ = std::max(last_tick_ns_, item.log_time_ns);
+    if (queued_ticks_ >= params_.max_queued_ticks || queued_bytes_ + size > params_.max_queued_bytes) {
       ++dropped_;
       return;
     }
-    queue_.push_back({inputs, snapshot, images});
+    queue_.push_back(std::move(item));
+    ++queued_ticks_;
+    queued_bytes_ += size;
+  }
+  wake_.notify_one();
+}
+
+void Recorder::onCommand(const server::RobotCommand& command) {
+  Item item;
+  item.commands.push_back(command);
+  {
+    std::lock_guard lock(mutex_);
+    if (stopping_ || failed_) return;
+    if (queued_commands_ >= params_.max_queued_commands) {
+      ++dropped_commands_;
+      return;
+    }
+    item.log_time_ns = last_tick_ns_;
+    queue_.push_back(std::move(item));
+    ++queued_commands_;
   }
   wake_.notify_one();
 }
@@ -70,6 +111,7 @@ void Recorder::open() {
   json_channel(kSiteTopic, siteChannelSchema());
   json_channel(kInputsTopic, inputsChannelSchema());
   json_channel(kSnapshotTopic, snapshotChannelSchema());
+  json_channel(kCommandsTopic, commandsChannelSchema());
   std::map<std::string, std::uint16_t> schema_ids;
   for (const auto& t : foxgloveTopics()) {
     if (!schema_ids.count(t.schema)) {
@@ -95,9 +137,17 @@ void Recorder::open() {
   writer_.write(channel_["/log"], 0, 0, bytes(hello.data));
 }
 
+void Recorder::writeCommand(std::uint64_t t, const server::RobotCommand& command) {
+  const std::string json = commandJson(command).dump();
+  writer_.write(channel_[kCommandsTopic], t, t, bytes(json));
+  writer_.write(channel_["/robots/commands"], t, t, bytes(foxgloveCommandArrow(command).data));
+}
+
 void Recorder::write(const Item& item) {
-  const std::uint64_t t = nanos(item.inputs.stamp_s);
-  const std::string inputs = inputsJson(item.inputs, camera_ids_).dump();
+  const std::uint64_t t = item.log_time_ns;
+  for (const auto& c : item.commands) writeCommand(t, c);
+  if (!item.inputs) return;  // a command alone
+  const std::string inputs = inputsJson(*item.inputs, camera_ids_).dump();
   writer_.write(channel_[kInputsTopic], t, t, bytes(inputs));
   for (const auto& image : item.images) {
     const auto& camera = site_.cameras.at(image.camera);
@@ -134,6 +184,7 @@ void Recorder::run() {
         std::unique_lock lock(mutex_);
         wake_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
         batch.swap(queue_);
+        queued_ticks_ = queued_commands_ = queued_bytes_ = 0;
         if (batch.empty() && stopping_) break;
       }
       for (const auto& item : batch) write(item);
@@ -142,7 +193,8 @@ void Recorder::run() {
     const std::uint64_t dropped = this->dropped();
     log_.info("recording " + params_.path + " closed: " + std::to_string(writer_.messages()) + " messages, " +
               std::to_string(writer_.bytesWritten()) + " bytes" +
-              (dropped ? ", " + std::to_string(dropped) + " ticks dropped (queue full)" : ""));
+              (dropped ? ", " + std::to_string(dropped) + " ticks dropped (queue full)" : "") +
+              (droppedCommands() ? ", " + std::to_string(droppedCommands()) + " commands dropped (queue full)" : ""));
   } catch (const std::exception& e) {
     // A full disk or an I/O error ends the recording, never the pipeline.
     log_.error("recording stopped: " + std::string(e.what()));

@@ -1,20 +1,23 @@
 #pragma once
-// Records a running pipeline to MCAP (--record FILE): every tick's inputs, every snapshot, and
-// the Foxglove channels. The pipeline thread only queues (inputs, snapshot) pairs; encoding,
-// compression and file writes happen on the recorder's own thread, so a slow or full disk never
-// holds the pipeline up. A write error (ENOSPC, EIO) stops the recording with an error in the
-// log; the pipeline and the API carry on. When the queue is full, ticks are dropped and counted.
+// Records a running pipeline to MCAP (--record FILE): every tick's inputs, every snapshot, every
+// robot command, and the Foxglove channels. The pipeline thread (and the DDS bridge's, for its
+// commands) only queue values; encoding, compression and file writes happen on the recorder's
+// own thread, so a slow or full disk never holds either up. A write error (ENOSPC, EIO) stops
+// the recording with an error in the log; the pipeline and the API carry on. When the queue is
+// full, ticks (or commands) are dropped and counted.
 
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 
 #include "app/log.h"
 #include "pipeline/frames_camera.h"
+#include "pipeline/robot_command.h"
 #include "pipeline/snapshot.h"
 #include "pipeline/tick_inputs.h"
 #include "recording/mcap_writer.h"
@@ -26,6 +29,10 @@ struct RecorderParams {
   std::string path;
   McapWriterParams mcap{};
   std::size_t max_queued_ticks = 3000;  // about 100 s at 30 Hz before ticks are dropped
+  std::size_t max_queued_commands = 10000;  // DDS commands: 100 s of 10 robots at 10 Hz
+  // What the queue may hold in inputs (detections, beliefs, images; estimated): a flood of
+  // posted detections or DDS beliefs drops ticks before it exhausts memory.
+  std::size_t max_queued_bytes = std::size_t{256} << 20;
 };
 
 class Recorder {
@@ -38,25 +45,35 @@ class Recorder {
   Recorder& operator=(const Recorder&) = delete;
 
   // Pipeline thread, after every tick; snapshot is null on ticks without inference; images are
-  // the frames cameras' JPEGs read this tick (shared, not copied). Never blocks on I/O and never
-  // throws.
+  // the frames cameras' JPEGs read this tick (shared, not copied); commands the demo world's
+  // robots got this tick. Never blocks on I/O and never throws.
   void onTick(const server::TickInputs& inputs, const server::SnapshotPtr& snapshot,
-              const std::vector<server::CameraImage>& images = {});
+              const std::vector<server::CameraImage>& images = {},
+              const std::vector<server::RobotCommand>& commands = {});
+  // Any thread (the DDS bridge's): a command sent to a robot. Written with the log time of the
+  // latest tick queued, so that the file's log times never go back. Never blocks on I/O and
+  // never throws.
+  void onCommand(const server::RobotCommand& command);
   // Drains the queue, writes the summary and closes the file; idempotent.
   void stop();
 
   bool failed() const;
-  std::uint64_t dropped() const;
+  std::uint64_t dropped() const;           // ticks
+  std::uint64_t droppedCommands() const;
 
  private:
+  // A tick (inputs, with its snapshot, images and commands) or one command from another thread.
   struct Item {
-    server::TickInputs inputs;
+    std::optional<server::TickInputs> inputs;
     server::SnapshotPtr snapshot;
     std::vector<server::CameraImage> images;
+    std::vector<server::RobotCommand> commands;
+    std::uint64_t log_time_ns = 0;
   };
   void run();
   void open();
   void write(const Item& item);
+  void writeCommand(std::uint64_t log_time_ns, const server::RobotCommand& command);
 
   RecorderParams params_;
   const server::SiteConfig& site_;
@@ -69,8 +86,10 @@ class Recorder {
   mutable std::mutex mutex_;
   std::condition_variable wake_;
   std::deque<Item> queue_;
+  std::size_t queued_ticks_ = 0, queued_commands_ = 0, queued_bytes_ = 0;  // in queue_
+  std::uint64_t last_tick_ns_ = 0;                      // the latest tick queued
   bool stopping_ = false, failed_ = false;
-  std::uint64_t dropped_ = 0;
+  std::uint64_t dropped_ = 0, dropped_commands_ = 0;
   std::thread thread_;
 };
 

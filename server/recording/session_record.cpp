@@ -1,6 +1,8 @@
 #include "recording/session_record.h"
 
 #include "pipeline/snapshot_json.h"
+#include "recording/channel_schemas.h"
+#include "site/site_config.h"
 
 namespace intent::recording {
 
@@ -43,6 +45,42 @@ tracking::Detection detectionFromJson(const json& j) {
   return d;
 }
 
+json optionalVec(const std::optional<Vec2>& v) { return v ? vec(*v) : json(nullptr); }
+std::optional<Vec2> optionalVec(const json& j) {
+  if (j.is_null()) return std::nullopt;
+  return vec(j);
+}
+
+json beliefJson(const server::BeliefInput& b, const std::vector<std::string>& camera_ids) {
+  json components = json::array();
+  for (const auto& c : b.belief.components) {
+    json k = {{"weight", c.gaussian.weight},
+              {"mean", vec(c.gaussian.mean)},
+              {"covariance", cov(c.gaussian.covariance)},
+              {"velocity", vec(c.velocity_mps)}};
+    if (!c.appearance.empty()) k["appearance"] = c.appearance;
+    components.push_back(std::move(k));
+  }
+  json j = {{"camera", b.camera}, {"stamp", b.belief.stamp_s}, {"components", std::move(components)}};
+  if (b.camera < camera_ids.size()) j["camera_id"] = camera_ids[b.camera];
+  return j;
+}
+
+server::BeliefInput beliefFromJson(const json& j) {
+  server::BeliefInput b;
+  b.camera = j.at("camera").get<std::size_t>();
+  b.belief.camera = static_cast<int>(b.camera);
+  b.belief.stamp_s = j.at("stamp").get<double>();
+  for (const auto& k : j.at("components")) {
+    tracking::BeliefComponent c;
+    c.gaussian = {k.at("weight").get<double>(), vec(k.at("mean")), cov(k.at("covariance"))};
+    c.velocity_mps = vec(k.at("velocity"));
+    if (k.contains("appearance")) c.appearance = k["appearance"].get<std::vector<double>>();
+    b.belief.components.push_back(std::move(c));
+  }
+  return b;
+}
+
 }  // namespace
 
 json inputsJson(const TickInputs& in, const std::vector<std::string>& camera_ids) {
@@ -59,7 +97,21 @@ json inputsJson(const TickInputs& in, const std::vector<std::string>& camera_ids
   json robots = json::array();
   for (const auto& r : in.robots)
     robots.push_back({{"body", r.body}, {"id", r.id}, {"position", vec(r.position)}, {"velocity", vec(r.velocity)}});
-  return {{"tick", in.tick}, {"stamp", in.stamp_s}, {"cameras", cameras}, {"robots", robots}};
+  json j = {{"tick", in.tick}, {"stamp", in.stamp_s}, {"cameras", cameras}, {"robots", robots}};
+  // Only when something arrived: most ticks carry none, and old readers never see the keys.
+  if (in.goals) j["goals"] = server::goalsJson(*in.goals)["goals"];
+  if (!in.beliefs.empty()) {
+    json beliefs = json::array();
+    for (const auto& b : in.beliefs) beliefs.push_back(beliefJson(b, camera_ids));
+    j["beliefs"] = std::move(beliefs);
+  }
+  if (!in.robot_poses.empty()) {
+    json poses = json::array();
+    for (const auto& p : in.robot_poses)
+      poses.push_back({{"robot", p.robot}, {"position", vec(p.position)}, {"velocity", vec(p.velocity)}});
+    j["robot_poses"] = std::move(poses);
+  }
+  return j;
 }
 
 TickInputs inputsFromJson(const json& j) {
@@ -76,7 +128,37 @@ TickInputs inputsFromJson(const json& j) {
   for (const auto& r : j.at("robots"))
     in.robots.push_back({r.at("body").get<std::size_t>(), r.at("id").get<std::string>(), vec(r.at("position")),
                          vec(r.at("velocity"))});
+  if (j.contains("goals")) {
+    std::vector<inference::Goal> goals;
+    for (const auto& g : j["goals"])
+      goals.push_back({g.at("id").get<int>(), g.at("name").get<std::string>(), vec(g.at("position")),
+                       g.at("radius").get<double>()});
+    in.goals = std::move(goals);
+  }
+  if (j.contains("beliefs"))
+    for (const auto& b : j["beliefs"]) in.beliefs.push_back(beliefFromJson(b));
+  if (j.contains("robot_poses"))
+    for (const auto& p : j["robot_poses"])
+      in.robot_poses.push_back({p.at("robot").get<std::string>(), vec(p.at("position")), vec(p.at("velocity"))});
   return in;
+}
+
+json commandJson(const server::RobotCommand& c) {
+  return {{"robot", c.robot},           {"source", c.source},        {"stamp", c.stamp_s},
+          {"position", optionalVec(c.position)}, {"velocity", vec(c.velocity)}, {"plan", c.plan},
+          {"goal", optionalVec(c.goal)}};
+}
+
+server::RobotCommand commandFromJson(const json& j) {
+  server::RobotCommand c;
+  c.robot = j.at("robot").get<std::string>();
+  c.source = j.at("source").get<std::string>();
+  c.stamp_s = j.at("stamp").get<double>();
+  c.position = optionalVec(j.at("position"));
+  c.velocity = vec(j.at("velocity"));
+  c.plan = j.at("plan").get<std::string>();
+  c.goal = optionalVec(j.at("goal"));
+  return c;
 }
 
 json snapshotRecordJson(const Snapshot& s) {
@@ -151,20 +233,9 @@ std::string siteChannelSchema() {
          R"J("description":"The site document (schemas/site.schema.json)","type":"object"})J";
 }
 
-std::string inputsChannelSchema() {
-  return R"J({"$schema":"https://json-schema.org/draft/2020-12/schema","title":"intent tick inputs",)J"
-         R"J("type":"object","required":["tick","stamp","cameras","robots"],"properties":{)J"
-         R"J("tick":{"type":"integer"},"stamp":{"type":"number","description":"site time, s"},)J"
-         R"J("cameras":{"type":"array","items":{"type":"object","required":["camera","has_frame","detections"],)J"
-         R"J("properties":{"camera":{"type":"string"},"has_frame":{"type":"boolean"},)J"
-         R"J("source_stamp":{"type":["number","null"]},"detections":{"type":"array","items":{"type":"object",)J"
-         R"J("properties":{"camera":{"type":"integer"},"ground":{"type":"array","description":"m"},)J"
-         R"J("score":{"type":"number"},"box":{"type":"array","description":"left, top, width, height, px"},)J"
-         R"J("covariance":{"type":"array","description":"xx, xy, yy, m^2"},)J"
-         R"J("appearance":{"type":"array"}}}}}}},)J"
-         R"J("robots":{"type":"array","items":{"type":"object","properties":{"body":{"type":"integer"},)J"
-         R"J("id":{"type":"string"},"position":{"type":"array"},"velocity":{"type":"array"}}}}}})J";
-}
+std::string inputsChannelSchema() { return json::parse(kInputsSchemaText).dump(); }
+
+std::string commandsChannelSchema() { return json::parse(kCommandsSchemaText).dump(); }
 
 std::string snapshotChannelSchema() {
   return R"J({"$schema":"https://json-schema.org/draft/2020-12/schema","title":"intent snapshot",)J"
