@@ -204,6 +204,12 @@ if(NOT INTENT_CORE_TESTS_ONLY)
              COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mcap/frames_recording.mjs $<TARGET_FILE:intentd>
                      ${CMAKE_CURRENT_BINARY_DIR}/frames ${INTENT_DATA_DIR})
     set_tests_properties(mcap.frames_camera_images PROPERTIES LABELS "recording;server" SKIP_RETURN_CODE 77 TIMEOUT 60)
+    # A DDS session (camera nodes, a robot) recorded with a goal change, then reprocessed twice.
+    add_test(NAME mcap.dds_session_reprocess
+             COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mcap/dds_recording.mjs ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                     ${CMAKE_CURRENT_BINARY_DIR}/dds_recording ${INTENT_DATA_DIR})
+    set_tests_properties(mcap.dds_session_reprocess PROPERTIES LABELS "recording;server;dds" SKIP_RETURN_CODE 77 TIMEOUT 90
+                         RESOURCE_LOCK dds_loopback)
     # The dashboard in Debian's Chromium (playwright-core); screenshots in build/tests/web/.
     add_test(NAME web.dashboard_chromium
              COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/web/dashboard.mjs $<TARGET_FILE:intentd>

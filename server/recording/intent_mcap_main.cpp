@@ -2,6 +2,8 @@
 //   intent-mcap info FILE            one line per channel (topic, schema, messages), then totals
 //   intent-mcap repair FILE [OUT]    rewrite a file cut short (kill -9, power loss) with its
 //                                    summary; in place unless OUT is given
+//   intent-mcap cat FILE TOPIC       a JSON channel's messages, one a line, in file order
+//                                    (e.g. /intent/commands | jq)
 // Exit status: 0 done, 1 unreadable or corrupt file, 2 bad arguments.
 
 #include <iostream>
@@ -12,7 +14,8 @@
 
 namespace {
 
-constexpr const char* kUsage = "usage: intent-mcap info FILE | intent-mcap repair FILE [OUT]\n";
+constexpr const char* kUsage =
+    "usage: intent-mcap info FILE | intent-mcap repair FILE [OUT] | intent-mcap cat FILE TOPIC\n";
 
 int info(const std::string& path) {
   using namespace intent::recording;
@@ -30,6 +33,26 @@ int info(const std::string& path) {
   return 0;
 }
 
+int cat(const std::string& path, const std::string& topic) {
+  using namespace intent::recording;
+  const McapContents c = readMcap(path);
+  const Channel* channel = c.channel(topic);
+  if (!channel) {
+    std::cerr << "intent-mcap: " << path << " has no channel " << topic << "\n";
+    return 1;
+  }
+  if (channel->message_encoding != "json") {
+    std::cerr << "intent-mcap: " << topic << " is " << channel->message_encoding << ", not json\n";
+    return 1;
+  }
+  for (const auto& m : c.messages)
+    if (m.channel_id == channel->id) {
+      std::cout.write(reinterpret_cast<const char*>(m.data.data()), static_cast<std::streamsize>(m.data.size()));
+      std::cout << "\n";
+    }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -40,6 +63,7 @@ int main(int argc, char** argv) {
   const std::string command = argv[1];
   try {
     if (command == "info" && argc == 3) return info(argv[2]);
+    if (command == "cat" && argc == 4) return cat(argv[2], argv[3]);
     if (command == "repair" && (argc == 3 || argc == 4)) {
       const std::string out = argc == 4 ? argv[3] : argv[2];
       const auto r = intent::recording::repairMcap(argv[2], out);

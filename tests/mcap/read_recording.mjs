@@ -59,7 +59,8 @@ await check("indexed reader: summary, chunk indexes, statistics", async () => {
     assert.ok(c.messageIndexOffsets.size > 0);
   }
   const topics = [...r.channelsById.values()].map((c) => c.topic);
-  for (const t of ["/tf", "/agents/people", "/agents/robots", "/agents/points", "/scene", "/log", "/intent/inputs", "/intent/snapshot", "/intent/site"])
+  for (const t of ["/tf", "/agents/people", "/agents/robots", "/agents/points", "/scene", "/log", "/intent/inputs", "/intent/snapshot", "/intent/site",
+                   "/intent/commands", "/robots/commands"])
     assert.ok(topics.includes(t), `channel ${t}`);
   let n = 0;
   const perChannel = new Map();
@@ -84,7 +85,7 @@ await check("stream reader: every record, chunk/data/summary CRCs, message index
 await check("protobufjs decodes foxglove messages with the schema in the file", async () => {
   const r = await indexed(file);
   const decoded = {};
-  for (const topic of ["/tf", "/agents/people", "/scene"]) {
+  for (const topic of ["/tf", "/agents/people", "/scene", "/robots/commands"]) {
     const channel = [...r.channelsById.values()].find((c) => c.topic === topic);
     const schema = r.schemasById.get(channel.schemaId);
     assert.equal(schema.encoding, "protobuf");
@@ -92,7 +93,8 @@ await check("protobufjs decodes foxglove messages with the schema in the file", 
     const type = root.lookupType(schema.name);
     for await (const m of r.readMessages({ topics: [topic] })) {
       decoded[topic] = type.toObject(type.decode(m.data), { defaults: true });
-      break;
+      // The demo robot's first commands may be a stop while it has no plan yet: take a moving one.
+      if (topic !== "/robots/commands" || decoded[topic].entities[0].arrows.length) break;
     }
   }
   // Field names as the .proto spells them (protobufjs keeps a descriptor's names).
@@ -103,6 +105,12 @@ await check("protobufjs decodes foxglove messages with the schema in the file", 
   assert.ok(decoded["/agents/people"].poses.length >= 1, "people tracked");
   const ids = decoded["/scene"].entities.map((e) => e.id);
   assert.ok(ids.includes("floor") && ids.some((i) => i.startsWith("goal/")) && ids.some((i) => i.startsWith("camera/")));
+  const command = decoded["/robots/commands"].entities[0];
+  assert.equal(command.id, "command/youbot-1");
+  assert.equal(command.frame_id, "world");
+  assert.equal(command.arrows.length, 1, "the robot's command as an arrow");
+  assert.ok(command.arrows[0].shaft_length > 0 && command.arrows[0].head_length > 0);
+  assert.equal(Number(command.lifetime.seconds), 1);
 });
 
 const crashed = path.join(work, "crashed.mcap");

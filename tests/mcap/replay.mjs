@@ -1,8 +1,10 @@
 // Replay and reprocess through the real intentd:
-//   - a live session is recorded;
+//   - a live session is recorded, with a goal change (PUT /v1/goals, token) half-way;
 //   - --replay --speed 0 plays it back at >= 50x real time and serves it over the same API;
 //   - --reprocess, twice, with --record: the same recording gives the same outputs, and they
-//     equal the live session's own (the pipeline is a function of its site and inputs).
+//     equal the live session's own (the pipeline is a function of its site and inputs, and
+//     the goal change is one of the recorded inputs, applied again at its tick);
+//   - the demo robot's commands are on /intent/commands, one per tracking tick.
 //
 //   node replay.mjs INTENTD WORK_DIR
 import assert from "node:assert/strict";
@@ -28,7 +30,7 @@ async function outputs(file) {
   const out = [];
   for await (const m of r.readMessages({ topics: ["/intent/snapshot"] })) {
     const s = JSON.parse(new TextDecoder().decode(m.data));
-    out.push({ tick: s.tick, stamp: s.stamp, agents: s.agents, tracks: s.tracks });
+    out.push({ tick: s.tick, stamp: s.stamp, agents: s.agents, tracks: s.tracks, goals: s.goals });
   }
   return out;
 }
@@ -41,9 +43,42 @@ async function runToEnd(args) {
   return p.stderr();
 }
 
+async function topic(file, name) {
+  const bytes = new Uint8Array(readFileSync(file));
+  const r = await mcap.McapIndexedReader.Initialize({
+    readable: { size: async () => BigInt(bytes.length), read: async (o, s) => bytes.subarray(Number(o), Number(o + s)) },
+    decompressHandlers: { zstd: (d, size) => decompress(d, new Uint8Array(Number(size))) },
+  });
+  const out = [];
+  for await (const m of r.readMessages({ topics: [name] })) out.push(JSON.parse(new TextDecoder().decode(m.data)));
+  return out;
+}
+
 const live = path.join(work, "live.mcap");
 rmSync(live, { force: true });
-await runToEnd(["--duration", "4", "--record", live]);
+const newGoals = { goals: [{ id: 5, name: "north", position: [4, 5.5] }, { id: 6, name: "south", position: [4, 0.5] }] };
+{
+  const token = "replay-token";
+  const p = startIntentd(intentd, ["--duration", "4", "--record", live], { INTENT_TOKEN: token });
+  const url = await p.url;
+  while ((await (await fetch(`${url}/v1/health`)).json()).tick < 20) await sleep(50);  // 2 s of site time
+  const put = await fetch(`${url}/v1/goals`, { method: "PUT", body: JSON.stringify(newGoals), headers: { Authorization: `Bearer ${token}` } });
+  assert.equal(put.status, 200);
+  const e = await p.exited;
+  assert.equal(e.code, 0, p.stderr());
+}
+
+await check("the goal change and the demo robot's commands are in the recording", async () => {
+  const inputs = await topic(live, "/intent/inputs");
+  const changes = inputs.filter((i) => i.goals);
+  assert.equal(changes.length, 1, "one tick carries the new goal set");
+  assert.deepEqual(changes[0].goals.map((g) => g.id), [5, 6]);
+  const commands = await topic(live, "/intent/commands");
+  assert.equal(commands.length, inputs.length, "one command per tracking tick for the demo's one robot");
+  assert.ok(commands.every((c) => c.robot === "youbot-1" && c.source === "simulated" && c.plan === "cycle"));
+  assert.deepEqual(commands.map((c) => c.stamp), inputs.map((i) => i.stamp), "each with its tick's stamp");
+  assert.ok(commands.some((c) => Math.hypot(...c.velocity) > 0.1), "commands that move the robot");
+});
 
 await check("--replay --speed 0 runs at >= 50x real time", async () => {
   const log = await runToEnd(["--replay", live, "--speed", "0", "--exit-at-end"]);
@@ -78,6 +113,7 @@ await check("--reprocess is deterministic and reproduces the live outputs", asyn
   const original = await outputs(live);
   assert.ok(original.length >= 30, `${original.length} inference ticks recorded`);
   assert.deepEqual(runs[0], runs[1], "two reprocessings of one recording agree");
+  assert.ok(original.some((s) => s.goals[0].id === 1) && original.at(-1).goals[0].id === 5, "goals changed mid-way");
   assert.deepEqual(runs[0], original, "the reprocessed outputs are the live session's");
 });
 

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Contract test: real intentd responses validated against schemas/*.schema.json.
+"""Contract test: real intentd responses validated against schemas/*.schema.json, and the
+recording's own channels (/intent/inputs, /intent/commands, read with intent-mcap cat) too.
 
 usage: contract_test.py INTENTD SOURCE_DIR
 Exits 77 (CTest's skip) when python3-jsonschema is not installed.
@@ -96,6 +97,12 @@ try:
     check(call("GET", "/v1/tracks")[1], "tracks.schema.json", "GET /v1/tracks")
     goals = call("GET", "/v1/goals")[1]
     check(goals, "goals.schema.json", "GET /v1/goals")
+    # Recording from here on: the posted detections and the goal change below are in its inputs.
+    start = {"action": "start", "name": "contract"}
+    check(start, "recording_control.schema.json", "POST /v1/recordings body")
+    status, started = call("POST", "/v1/recordings", start, TOKEN)
+    assert status == 200, (status, started)
+    check(started, "recording_state.schema.json", "POST /v1/recordings start answer")
     detections = {"camera": "door", "stamp": 1.5, "points": [[6.0, 4.0]]}
     check(detections, "detections.schema.json", "POST /v1/detections body")
     status, accepted = call("POST", "/v1/detections", detections, TOKEN)
@@ -104,14 +111,27 @@ try:
     status, put = call("PUT", "/v1/goals", goals, TOKEN)
     assert status == 200, status
     check(put, "goals.schema.json", "PUT /v1/goals answer")
-    start = {"action": "start", "name": "contract"}
-    check(start, "recording_control.schema.json", "POST /v1/recordings body")
-    status, started = call("POST", "/v1/recordings", start, TOKEN)
-    assert status == 200, (status, started)
-    check(started, "recording_state.schema.json", "POST /v1/recordings start answer")
     check(call("GET", "/v1/recordings")[1], "recordings.schema.json", "GET /v1/recordings")
+    time.sleep(0.5)
     status, stopped = call("POST", "/v1/recordings", {"action": "stop"}, TOKEN)
     check(stopped, "recording_state.schema.json", "POST /v1/recordings stop answer")
+
+    def recorded(topic):
+        out = subprocess.run([os.path.join(os.path.dirname(intentd), "intent-mcap"), "cat",
+                              os.path.join(recordings, "contract.mcap"), topic],
+                             capture_output=True, text=True, timeout=30, check=True).stdout
+        return [json.loads(line) for line in out.splitlines()]
+
+    inputs = recorded("/intent/inputs")
+    changed = [i for i in inputs if "goals" in i]
+    posted = [i for i in inputs if any(d["ground"] == [6.0, 4.0] for c in i["cameras"] for d in c["detections"])]
+    assert len(changed) == 1 and len(posted) == 1, (len(changed), len(posted))
+    for i in [inputs[0], changed[0], posted[0]] + inputs[1::10]:
+        check(i, "recording_inputs.schema.json", "/intent/inputs tick %d" % i["tick"])
+    commands = recorded("/intent/commands")
+    assert {c["robot"] for c in commands} == {"r1", "r2"}, {c["robot"] for c in commands}
+    for c in commands[:2] + commands[2::20]:
+        check(c, "recording_commands.schema.json", "/intent/commands %s at %.3f" % (c["robot"], c["stamp"]))
     for method, path, body, token, code in [("GET", "/v1/agents/nobody", None, None, 404),
                                             ("PUT", "/v1/goals", goals, None, 401),
                                             ("PUT", "/v1/goals", {"goals": [{"id": "x"}]}, TOKEN, 400),
