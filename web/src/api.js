@@ -13,27 +13,54 @@ export async function getText(path) {
   return r.text();
 }
 
+export async function getBytes(path) {
+  const r = await fetch(path, { cache: "no-store" });
+  if (!r.ok) throw new Error(`${path}: HTTP ${r.status}`);
+  return new Uint8Array(await r.arrayBuffer());
+}
+
 // Calls onTick with every tick message of WS /v1/stream; reconnects after a drop (a restart of
-// intentd, a replay that was restarted). onState gets "live" | "down".
+// intentd, a replay that was restarted). onState gets "live" | "down" | "paused". pause() closes
+// the socket (no reconnection, no ticks: a replay in the page has the screen), resume() opens it.
 export function openStream(onTick, onState) {
   let retryMs = 500;
+  let ws = null;
+  let retry = null;
   const connect = () => {
-    const ws = new WebSocket(`${location.protocol === "https:" ? "wss" : "ws"}://${location.host}/v1/stream`);
-    ws.onopen = () => {
+    retry = null;
+    const socket = new WebSocket(`${location.protocol === "https:" ? "wss" : "ws"}://${location.host}/v1/stream`);
+    ws = socket;
+    socket.onopen = () => {
       retryMs = 500;
       onState("live");
     };
-    ws.onmessage = (e) => {
+    socket.onmessage = (e) => {
       const msg = JSON.parse(e.data);
-      if (msg.type === "tick") onTick(msg);
+      if (msg.type === "tick" && ws === socket) onTick(msg);
     };
-    ws.onclose = () => {
+    socket.onclose = () => {
+      if (ws !== socket) return; // closed by pause()
       onState("down");
-      setTimeout(connect, retryMs);
+      retry = setTimeout(connect, retryMs);
       retryMs = Math.min(5000, retryMs * 2);
     };
   };
   connect();
+  return {
+    pause() {
+      clearTimeout(retry);
+      retry = null;
+      const socket = ws;
+      ws = null;
+      socket?.close();
+      onState("paused");
+    },
+    resume() {
+      if (ws || retry) return;
+      retryMs = 500;
+      connect();
+    },
+  };
 }
 
 // Stage latencies from /metrics (Prometheus text): {stage: {last, mean, max}}.

@@ -1,8 +1,9 @@
-// GET /v1/recordings as a list: each recording with its size, a link to open it in the
-// embedded Rerun viewer and one to download it (for Foxglove, or `intentd --replay`).
+// GET /v1/recordings as a list: each recording with its size, a button that replays it in this
+// page (onReplay(name)), a link to open it in the embedded Rerun viewer and one to download it
+// (for Foxglove, or `intentd --replay`). `replaying` names the recording the page is playing.
 import { getJson } from "./api.js";
 
-export async function renderRecordings(list) {
+export async function renderRecordings(list, { onReplay, replaying = null }) {
   let data;
   try {
     data = await getJson("/v1/recordings");
@@ -15,10 +16,13 @@ export async function renderRecordings(list) {
     const li = document.createElement("li");
     li.dataset.recording = r.name;
     const active = data.active && data.active.endsWith(`/${r.name}`);
-    li.append(`${r.name} (${(r.bytes / 1e6).toFixed(1)} MB${active ? ", recording" : ""}) `);
+    const notes = [`${(r.bytes / 1e6).toFixed(1)} MB`, active && "recording", r.name === replaying && "replaying"].filter(Boolean);
+    li.append(`${r.name} (${notes.join(", ")}) `);
+    const replay = Object.assign(document.createElement("button"), { type: "button", className: "replay", textContent: "replay" });
+    replay.addEventListener("click", () => onReplay(r.name));
     const rerun = Object.assign(document.createElement("a"), { href: `rerun.html?recording=${encodeURIComponent(r.name)}`, textContent: "Rerun" });
     const file = Object.assign(document.createElement("a"), { href: `/v1/recordings/${encodeURIComponent(r.name)}`, textContent: "download", download: r.name });
-    li.append(rerun, " · ", file);
+    li.append(replay, " · ", rerun, " · ", file);
     list.appendChild(li);
   }
   if (!data.recordings.length)
