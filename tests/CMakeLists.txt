@@ -210,10 +210,21 @@ if(NOT INTENT_CORE_TESTS_ONLY)
                      ${CMAKE_CURRENT_BINARY_DIR}/dds_recording ${INTENT_DATA_DIR})
     set_tests_properties(mcap.dds_session_reprocess PROPERTIES LABELS "recording;server;dds" SKIP_RETURN_CODE 77 TIMEOUT 90
                          RESOURCE_LOCK dds_loopback)
-    # The dashboard in Debian's Chromium (playwright-core); screenshots in build/tests/web/.
-    add_test(NAME web.dashboard_chromium
-             COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/web/dashboard.mjs $<TARGET_FILE:intentd>
-                     ${CMAKE_CURRENT_BINARY_DIR}/web)
-    set_tests_properties(web.dashboard_chromium PROPERTIES LABELS "web;server" SKIP_RETURN_CODE 77 TIMEOUT 120)
+    # The in-page replay's modules (web/src/replay_*.js, recording_reader.js) in Node, no browser.
+    add_test(NAME web.replay_modules
+             COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/web/replay_modules.mjs $<TARGET_FILE:intentd>
+                     ${CMAKE_CURRENT_BINARY_DIR}/web/modules)
+    set_tests_properties(web.replay_modules PROPERTIES LABELS "web;server" SKIP_RETURN_CODE 77 TIMEOUT 60)
+    # The dashboard in Debian's Chromium (playwright-core) and Firefox ESR (puppeteer-core over
+    # WebDriver BiDi), one scenario (tests/web/dashboard_scenario.mjs); screenshots in
+    # build/tests/web/<browser>/. One browser at a time: each is heavy for two cores and the
+    # scenario measures replay rates against the wall clock.
+    foreach(browser chromium firefox)
+      add_test(NAME web.dashboard_${browser}
+               COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/web/dashboard.mjs ${browser} $<TARGET_FILE:intentd>
+                       ${CMAKE_CURRENT_BINARY_DIR}/web/${browser})
+      set_tests_properties(web.dashboard_${browser} PROPERTIES LABELS "web;server" SKIP_RETURN_CODE 77 TIMEOUT 180
+                           RESOURCE_LOCK browser)
+    endforeach()
   endif()
 endif()
