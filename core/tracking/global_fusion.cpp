@@ -37,13 +37,13 @@ void GlobalFusion::setFieldOfView(int camera, std::vector<Vec2> ground_polygon) 
   field_of_view_[camera] = std::move(ground_polygon);
 }
 
-int GlobalFusion::camerasSeeing(Vec2 where) const {
-  int count = 0;
-  for (const int camera : fused_cameras_) {
-    const auto fov = field_of_view_.find(camera);
-    count += fov == field_of_view_.end() || insidePolygon(fov->second, where);
+double GlobalFusion::watchedSeconds(Vec2 where) const {
+  double seconds = 0.0;
+  for (std::size_t k = 0; k < fused_cameras_.size(); ++k) {
+    const auto fov = field_of_view_.find(fused_cameras_[k]);
+    if (fov == field_of_view_.end() || insidePolygon(fov->second, where)) seconds += fused_watched_s_[k];
   }
-  return count;
+  return seconds;
 }
 
 bool GlobalFusion::confirmable(const GlobalTrack& t) const {
@@ -171,6 +171,7 @@ std::vector<Track> GlobalFusion::update(double stamp_s) {
   }
   last_cameras_.clear();
   fused_cameras_.clear();
+  fused_watched_s_.clear();
   std::vector<Unexplained> unexplained;
   for (const auto& [camera, belief] : latest_) {
     if (stamp_s - belief.stamp_s > params_.freshness_s || belief.stamp_s > stamp_s) continue;
@@ -179,6 +180,11 @@ std::vector<Track> GlobalFusion::update(double stamp_s) {
     // camera) leaves the tracks coasting on their prediction.
     auto [fused, first_time] = fused_stamp_.try_emplace(camera, belief.stamp_s);
     if (!first_time && belief.stamp_s <= fused->second) continue;
+    // The time this belief covers: since the camera's previous one, whatever updates ran
+    // between (fusion ticks at irregular times, for each camera's data as it arrives). A camera
+    // back from silence covers no more than a fresh belief can be old.
+    const double since = first_time ? dt : belief.stamp_s - fused->second;
+    fused_watched_s_.push_back(std::min(since, std::max(params_.freshness_s, dt)));
     fused->second = belief.stamp_s;
     fused_cameras_.push_back(camera);
     associate(camera, belief.components, stamp_s, unexplained);
@@ -207,8 +213,8 @@ std::vector<Track> GlobalFusion::update(double stamp_s) {
       ++t.hits;
       t.existence = params_.existence_on_update;
       if (!t.confirmed) t.confirmed = confirmable(t);
-    } else if (const int k = t.occluded ? 0 : camerasSeeing(t.filter.position()); k > 0) {
-      const double odds = t.existence / (1.0 - t.existence) * std::exp2(-k * dt / params_.miss_halving_s);
+    } else if (const double watched = t.occluded ? 0.0 : watchedSeconds(t.filter.position()); watched > 0.0) {
+      const double odds = t.existence / (1.0 - t.existence) * std::exp2(-watched / params_.miss_halving_s);
       t.existence = odds / (1.0 + odds);
     }
     // A hidden person is kept, not reported: next to someone seen, a duplicate of that person

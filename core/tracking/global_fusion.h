@@ -34,9 +34,11 @@ struct GlobalFusionParams {
   double max_coast_s = 1.0;              // deleted after this long unseen
   // Whether a missed track is still there: every camera that watches its place without
   // reporting the person is evidence of absence, and the evidence grows with the time watched,
-  // not with the number of frames, so a camera at 2 Hz and one at 30 Hz count alike. Each such
-  // camera halves the odds that the person is there every miss_halving_s (detectors miss a
-  // visible person for a frame or two; PETS at 7 fps: about one frame in two while occluded).
+  // not with the number of frames or of updates, so a camera at 2 Hz and one at 30 Hz count
+  // alike however often update() runs. Each such camera halves the odds that the person is
+  // there every miss_halving_s of the time its new belief covers (since its previous belief, at
+  // most freshness_s) (detectors miss a visible person for a frame or two; PETS at 7 fps: about
+  // one frame in two while occluded).
   // An update sets the existence back to existence_on_update. A confirmed track is reported (at
   // its prediction when missed) while its existence is at least report_existence: with one
   // camera about 0.6 s, with three overlapping views about one frame.
@@ -94,9 +96,9 @@ class GlobalFusion {
     bool occluded = false;     // missed while next to someone who was seen
     Appearance appearance;     // learned colour histogram; empty until seen with one
   };
-  // How many of the cameras fused at this stamp see `where` (all of them when a camera's field
-  // of view is unknown).
-  int camerasSeeing(Vec2 where) const;
+  // The time covered by the new beliefs of the cameras fused at this stamp that see `where`
+  // (every camera whose field of view is unknown), summed over the cameras, s.
+  double watchedSeconds(Vec2 where) const;
   bool confirmable(const GlobalTrack& t) const;
   struct Unexplained {
     int camera;
@@ -116,6 +118,7 @@ class GlobalFusion {
   std::uint64_t next_id_ = 1;
   std::vector<int> last_cameras_;
   std::vector<int> fused_cameras_;  // the cameras whose beliefs were new at the last update
+  std::vector<double> fused_watched_s_;  // for each of them, the time its new belief covers
   double last_stamp_ = 0.0;
   bool started_ = false;
 };

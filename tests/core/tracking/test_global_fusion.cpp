@@ -136,6 +136,41 @@ TEST(GlobalFusion, AMissedPersonIsReportedWhileLikelyThereAndLessLongTheMoreCame
   EXPECT_GT(count_one, count_three);
 }
 
+// A person at the origin seen by camera 0 (7 Hz) for three frames, then missed. With
+// `interleaved`, camera 1, which looks elsewhere, sends a belief halfway between camera 0's
+// frames and fusion runs for it too (as intentd runs an arrival tick for each camera's data).
+// Returns the track's existence at each of camera 0's frames while it is kept.
+std::vector<double> existenceWhenMissed(bool interleaved) {
+  GlobalFusionParams params;
+  params.report_existence = 1e-6;  // report it while kept, to read its existence
+  GlobalFusion fusion(params);
+  fusion.setFieldOfView(0, {{-10, -10}, {10, -10}, {10, 10}, {-10, 10}});
+  fusion.setFieldOfView(1, {{40, 40}, {60, 40}, {60, 60}, {40, 60}});
+  std::vector<double> existence;
+  for (int f = 0; f < 10; ++f) {
+    const double t = f / 7.0;
+    if (interleaved && f > 0) {
+      fusion.receive(1, t - 0.5 / 7.0, std::vector<BeliefComponent>{person({50, 50}, {})});
+      fusion.update(t - 0.5 / 7.0);
+    }
+    fusion.receive(0, t, f < 3 ? std::vector<BeliefComponent>{person({0, 0}, {})} : std::vector<BeliefComponent>{});
+    for (const Track& track : fusion.update(t))
+      if (norm(track.position_m) < 1.0) existence.push_back(track.existence);
+  }
+  return existence;
+}
+
+TEST(GlobalFusion, MissEvidenceIsTheTimeWatchedHoweverOftenFusionRuns) {
+  const auto alone = existenceWhenMissed(false);
+  const auto interleaved = existenceWhenMissed(true);
+  ASSERT_GE(alone.size(), 5u);  // seen, then missed for a while
+  ASSERT_EQ(interleaved.size(), alone.size());
+  // Camera 0 watched the place for 1/7 s between its frames either way; the updates for camera
+  // 1 between them neither add to that evidence nor take from it.
+  for (std::size_t i = 0; i < alone.size(); ++i) EXPECT_NEAR(interleaved[i], alone[i], 1e-12) << "frame " << i;
+  EXPECT_LT(alone.back(), 0.5);  // the misses did count
+}
+
 // Two people walk toward each other, meet, stand together for a moment (one camera sees one blob
 // with the front person's colours) and walk back the way they came. Returns whether each kept
 // their identity.
