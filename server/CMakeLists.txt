@@ -27,6 +27,7 @@ add_library(intent_server
   pipeline/frames_camera.cpp
   pipeline/snapshot_json.cpp
   pipeline/pipeline_runner.cpp
+  pipeline/tick_schedule.cpp
   app/log.cpp
   app/metrics.cpp
   app/service.cpp

@@ -106,7 +106,9 @@ if(NOT INTENT_CORE_TESTS_ONLY)
   gtest_discover_tests(intent_recording_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS recording)
 
   # The server's pieces in-process (site files, checks, pipeline determinism).
-  add_executable(intent_server_unit_tests server/test_pipeline.cpp server/test_pipeline_dds.cpp recording/test_reprocess.cpp)
+  add_executable(intent_server_unit_tests server/test_pipeline.cpp server/test_pipeline_dds.cpp server/test_tick_schedule.cpp
+                 server/test_arrival_ticks.cpp
+                 recording/test_reprocess.cpp)
   target_link_libraries(intent_server_unit_tests PRIVATE intent_server GTest::gtest_main intent_warnings)
   gtest_discover_tests(intent_server_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS server)
 

@@ -42,8 +42,12 @@ std::string prometheusText(const ServerMetrics& m, const Snapshot* s) {
          "client.\n"
          "# TYPE intent_stream_latency_ms histogram\n";
   m.stream_latency.write(out, "intent_stream_latency_ms");
+  out << "# HELP intent_arrival_stream_latency_ms From posted detections or a DDS belief reaching the pipeline to "
+         "the first stream message carrying them written, per client.\n"
+         "# TYPE intent_arrival_stream_latency_ms histogram\n";
+  m.arrival_stream_latency.write(out, "intent_arrival_stream_latency_ms");
   if (!s) return out.str();
-  out << "# HELP intent_pipeline_tick Inference ticks since start.\n# TYPE intent_pipeline_tick counter\n"
+  out << "# HELP intent_pipeline_tick Snapshots published since start.\n# TYPE intent_pipeline_tick counter\n"
       << "intent_pipeline_tick " << s->tick << '\n'
       << "# HELP intent_site_time_seconds Site time of the latest snapshot.\n# TYPE intent_site_time_seconds gauge\n"
       << "intent_site_time_seconds " << s->stamp_s << '\n';

@@ -43,6 +43,9 @@ struct ServerMetrics {
   std::atomic<std::uint64_t> detections_rejected{0};
   // From the tick taking its camera frames to a stream message's write completing.
   LatencyHistogram stream_latency;
+  // From outside data reaching the pipeline (a POST accepted, a DDS belief handed over) to the
+  // write of the stream message that first carries it completing: what a detector waits for.
+  LatencyHistogram arrival_stream_latency;
 
   void countResponse(int code) {
     std::size_t i = 0;

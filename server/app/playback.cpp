@@ -44,6 +44,12 @@ RunnerOptions Playback::runnerOptions(std::function<void()> finished) {
       return replay_->next();
     };
   }
+  // Paced by the recorded stamps: arrival ticks fall between clock ticks.
+  r.next_stamp = [this]() -> std::optional<double> {
+    const std::size_t i = options_.reprocess ? next_ : (replay_ ? replay_->position() : 0);
+    if (i >= recording_.ticks.size()) return std::nullopt;
+    return recording_.ticks[i].inputs.stamp_s;
+  };
   r.finished = [this, finished = std::move(finished)] {
     const double wall = started_ ? std::chrono::duration<double>(std::chrono::steady_clock::now() - *started_).count() : 0.0;
     const double site_s = recording_.ticks.empty() ? 0.0 : recording_.ticks.back().inputs.stamp_s;

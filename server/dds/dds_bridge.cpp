@@ -156,7 +156,8 @@ std::size_t DdsBridge::takeBeliefBatch() {
       if (ms >= 0.0) belief_latency_.add(ms);
     }
     const std::size_t index = camera->second;
-    if (runner_.postWork([index, b = std::move(belief)](Pipeline& p) { p.receiveBelief(index, b); }))
+    // An arrival: the pipeline ticks for it at once, so its tracks are published without waiting for the clock.
+    if (runner_.postArrival([index, b = std::move(belief)](Pipeline& p) { p.receiveBelief(index, b); }))
       beliefs_fused_.fetch_add(1, std::memory_order_relaxed);
     else
       beliefs_queue_full_.fetch_add(1, std::memory_order_relaxed);

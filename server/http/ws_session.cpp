@@ -109,6 +109,7 @@ void WsSession::writeNext() {
   if (!control_.empty()) {
     in_flight_ = control_.front();
     in_flight_inputs_.reset();
+    in_flight_arrived_.reset();
     control_.pop_front();
   } else if (pending_) {
     SnapshotPtr s = std::move(pending_);
@@ -122,6 +123,7 @@ void WsSession::writeNext() {
     last_tick_ = s->tick;
     last_sent_ = now;
     in_flight_inputs_ = s->inputs_taken;
+    in_flight_arrived_ = s->arrived;
     in_flight_ = subscription_.filters()
                      ? std::make_shared<const std::string>(filtered(s->stream_document, subscription_).dump())
                      : s->stream_json;
@@ -142,9 +144,11 @@ void WsSession::onWrite(const beast::error_code& ec) {
     return;
   }
   metrics_.stream_messages_sent.fetch_add(1);
+  const auto now = std::chrono::steady_clock::now();
   if (in_flight_inputs_)
-    metrics_.stream_latency.add(
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - *in_flight_inputs_).count());
+    metrics_.stream_latency.add(std::chrono::duration<double, std::milli>(now - *in_flight_inputs_).count());
+  if (in_flight_arrived_)
+    metrics_.arrival_stream_latency.add(std::chrono::duration<double, std::milli>(now - *in_flight_arrived_).count());
   writeNext();
 }
 

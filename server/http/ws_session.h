@@ -51,6 +51,7 @@ class WsSession final : public StreamClient, public std::enable_shared_from_this
   std::deque<std::shared_ptr<const std::string>> control_;  // replies to subscriptions, bounded
   std::shared_ptr<const std::string> in_flight_;
   std::optional<std::chrono::steady_clock::time_point> in_flight_inputs_;  // a snapshot's, not a control message's
+  std::optional<std::chrono::steady_clock::time_point> in_flight_arrived_;  // when its outside data arrived
   bool writing_ = false;
   bool open_ = false;
   bool counted_ = false;

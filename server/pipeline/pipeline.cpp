@@ -98,6 +98,7 @@ void Pipeline::receiveBelief(std::size_t camera, const tracking::Belief& belief)
   cam.frames_s.push_back(time());
   while (!cam.frames_s.empty() && cam.frames_s.front() <= time() - 2.0) cam.frames_s.pop_front();
   cam.last_detections = belief.components.size();
+  arrived_ = true;
 }
 
 void Pipeline::setRobotPose(const std::string& robot, Vec2 position_m, Vec2 velocity_mps) {
@@ -125,10 +126,12 @@ bool Pipeline::post(PostedDetections d) {
   }
   cam.posted = true;
   cam.last_source_stamp_s = d.stamp_s;
-  cam.frames_s.push_back(time());
-  cam.last_data_s = time();
-  cam.last_detections = d.points_m.size();
+  arrived_ = true;
   return true;
+}
+
+void Pipeline::noteArrival(std::chrono::steady_clock::time_point at) {
+  if (!arrived_at_ || at < *arrived_at_) arrived_at_ = at;
 }
 
 void Pipeline::setGoals(std::vector<inference::Goal> goals) {
@@ -142,19 +145,51 @@ void Pipeline::setGoals(std::vector<inference::Goal> goals) {
 
 SnapshotPtr Pipeline::tick() {
   ++ticks_;
-  const double stamp = time();
+  ++clock_ticks_;
+  // From the count, not by adding periods: the clock's stamps are exact multiples, whatever
+  // arrival ticks came between.
+  stamp_ = static_cast<double>(clock_ticks_) / site_.rates.tracking_hz;
   const auto t0 = Clock::now();
   inputs_taken_ = t0;
-  TickInputs in = gatherInputs(stamp);
+  TickInputs in = gatherInputs(stamp_, true);
+  detections_ms_.add(msSince(t0));
+  return process(std::move(in));
+}
+
+SnapshotPtr Pipeline::tickOnArrival(double stamp_s) {
+  if (!std::isfinite(stamp_s) || !(stamp_s > stamp_) || !(stamp_s < nextClockStamp()))
+    throw std::invalid_argument("Pipeline::tickOnArrival: stamp " + std::to_string(stamp_s) +
+                                " s is not between the last tick's (" + std::to_string(stamp_) +
+                                " s) and the next clock tick's (" + std::to_string(nextClockStamp()) + " s)");
+  ++ticks_;
+  stamp_ = stamp_s;
+  const auto t0 = Clock::now();
+  inputs_taken_ = t0;
+  TickInputs in = gatherInputs(stamp_, false);
   detections_ms_.add(msSince(t0));
   return process(std::move(in));
 }
 
 SnapshotPtr Pipeline::tick(TickInputs in) {
+  double stamp = in.stamp_s;
+  if (in.on_clock) {
+    stamp = static_cast<double>(clock_ticks_ + 1) / site_.rates.tracking_hz;
+  } else if (!std::isfinite(stamp) || !(stamp > stamp_) || !(stamp < nextClockStamp())) {
+    throw std::invalid_argument("recorded arrival tick " + std::to_string(in.tick) + " at " + std::to_string(stamp) +
+                                " s is not between the last tick and the next clock tick");
+  }
   ++ticks_;
+  if (in.on_clock) {
+    ++clock_ticks_;
+    robots_ = in.robots;
+  }
+  stamp_ = stamp;
   reprocessing_ = true;
   images_.clear();
-  const double stamp = time();
+  // What arrives live during a reprocess is not part of the recording.
+  arrived_ = false;
+  arrived_at_.reset();
+  tick_arrived_at_.reset();
   const auto t0 = Clock::now();
   inputs_taken_ = t0;
   in.tick = ticks_;
@@ -196,13 +231,20 @@ void Pipeline::readFrame(std::size_t c, double stamp, CameraInput& frame) {
     images_.push_back({c, stamp, image->number, std::make_shared<const std::string>(std::move(image->jpeg))});
 }
 
-TickInputs Pipeline::gatherInputs(double stamp) {
+TickInputs Pipeline::gatherInputs(double stamp, bool on_clock) {
   images_.clear();
   TickInputs in;
   in.tick = ticks_;
   in.stamp_s = stamp;
+  in.on_clock = on_clock;
+  in.arrived = arrived_;
+  arrived_ = false;
+  tick_arrived_at_ = arrived_at_;
+  arrived_at_.reset();
   std::vector<Vec2> people;
-  if (world_) {
+  // The world and the cameras read on site time move with the clock only: an arrival tick
+  // takes in what arrived and nothing else.
+  if (on_clock && world_) {
     driveSimulatedRobots();
     world_->step();
     for (const auto& b : world_->bodies()) {
@@ -210,11 +252,12 @@ TickInputs Pipeline::gatherInputs(double stamp) {
       else in.robots.push_back({b.index, robotId(b.index), b.position, b.velocity});
     }
   }
+  if (on_clock) robots_ = in.robots;
   in.cameras.resize(cameras_.size());
   for (std::size_t c = 0; c < cameras_.size(); ++c) {
     CameraState& cam = cameras_[c];
     CameraInput& frame = in.cameras[c];
-    if (cam.simulated) {
+    if (on_clock && cam.simulated) {
       frame.detections = cam.simulated->observe(people);
       frame.has_frame = true;
       cam.last_source_stamp_s = stamp;
@@ -222,7 +265,7 @@ TickInputs Pipeline::gatherInputs(double stamp) {
       cam.frames_s.push_back(stamp);
       cam.last_detections = frame.detections.size();
     }
-    if (cam.replay) {
+    if (on_clock && cam.replay) {
       // The recording loops; a frame is fed once, when site time reaches it.
       const double fps = site_.cameras[c].replay.fps;
       const std::size_t n = cam.replay->size();
@@ -239,12 +282,16 @@ TickInputs Pipeline::gatherInputs(double stamp) {
         cam.last_detections = f.detections.size();
       }
     }
-    if (cam.frames) readFrame(c, stamp, frame);
+    if (on_clock && cam.frames) readFrame(c, stamp, frame);
     if (cam.posted) {
+      // Merged into the camera's frame of this tick: the same bookkeeping as a reprocess of it.
+      if (!frame.has_frame) cam.frames_s.push_back(stamp);
       frame.detections.insert(frame.detections.end(), cam.pending.begin(), cam.pending.end());
       cam.pending.clear();
       cam.posted = false;
       frame.has_frame = true;
+      cam.last_data_s = stamp;
+      cam.last_detections = frame.detections.size();
     }
     frame.source_stamp_s = cam.last_source_stamp_s;
     while (!cam.frames_s.empty() && cam.frames_s.front() <= stamp - 2.0) cam.frames_s.pop_front();
@@ -267,10 +314,14 @@ SnapshotPtr Pipeline::process(TickInputs in) {
   tracks_ = fusion_.update(stamp);
   fusion_ms_.add(msSince(t0));
 
-  if (ticks_ % ticks_per_inference_ != 0) return nullptr;
-  runInference(stamp);
+  // Inference keeps the clock's cadence: its likelihood compares velocities one inference step
+  // apart (docs/server.md, "Ticks on arrival"). A tick that took arrived data publishes anyway,
+  // so the new tracks go out at once.
+  const bool inference_tick = inputs_.on_clock && clock_ticks_ % ticks_per_inference_ == 0;
+  if (inference_tick) runInference(stamp);
+  if (!inference_tick && !inputs_.arrived) return nullptr;
   t0 = Clock::now();
-  auto snapshot = buildSnapshot(stamp);
+  auto snapshot = buildSnapshot(stamp, inference_tick);
   snapshot_ms_.add(msSince(t0));
   return snapshot;
 }
@@ -308,11 +359,12 @@ void Pipeline::runInference(double stamp) {
     id += std::to_string(t.id);
     agent_ids_[t.id] = std::move(id);
   }
-  for (const auto& r : inputs_.robots) {
+  for (const auto& r : robots_) {
     const std::uint64_t id = kRobotIdBase + r.body;
     observed.push_back({id, r.position, r.velocity});
     agent_ids_[id] = r.id;
   }
+  inference_stamp_ = stamp;
   // Inputs come from our own tracker, so a refusal would be a bug upstream; it must still not
   // take the service down: this tick then has no new beliefs.
   try {
@@ -333,11 +385,13 @@ void Pipeline::runInference(double stamp) {
   prediction_ms_.add(msSince(t0));
 }
 
-SnapshotPtr Pipeline::buildSnapshot(double stamp) {
+SnapshotPtr Pipeline::buildSnapshot(double stamp, bool inference_tick) {
   auto s = std::make_shared<Snapshot>();
-  s->tick = ++inference_ticks_;
+  s->tick = ++snapshots_;
   s->inputs_taken = inputs_taken_;
+  s->arrived = tick_arrived_at_;
   s->stamp_s = stamp;
+  s->inference_stamp_s = inference_stamp_;
   s->goals = site_.goals;
 
   std::map<std::uint64_t, const tracking::Track*> track_of;
@@ -347,7 +401,7 @@ SnapshotPtr Pipeline::buildSnapshot(double stamp) {
   std::map<std::uint64_t, const ExternalRobot*> external_of;
   for (const auto& [name, r] : external_robots_) external_of[r.agent_id] = &r;
   std::map<std::uint64_t, const RobotInput*> robot_of;
-  for (const auto& r : inputs_.robots) robot_of[kRobotIdBase + r.body] = &r;
+  for (const auto& r : robots_) robot_of[kRobotIdBase + r.body] = &r;
 
   std::map<std::string, std::deque<HistoryEntry>> history;
   for (const auto& b : inference_->beliefs()) {
@@ -368,6 +422,8 @@ SnapshotPtr Pipeline::buildSnapshot(double stamp) {
       a.position = e->second->position;
       a.velocity = e->second->velocity;
       a.covariance = {1e-4, 0.0, 1e-4};
+    } else {
+      continue;  // between inference ticks: a person whose track fusion has dropped since
     }
     a.posterior = b.posterior;
     a.most_likely_goal = site_.goals[b.most_likely].id;
@@ -375,12 +431,15 @@ SnapshotPtr Pipeline::buildSnapshot(double stamp) {
     if (const auto p = path_of.find(b.id); p != path_of.end()) a.predicted_path = p->second->positions;
     s->agents.push_back(a);
 
+    // The history is of posteriors: it grows when inference updates them, not when a snapshot
+    // republishes them with newer tracks.
+    if (!inference_tick) continue;
     auto& h = history_[a.id];
     h.push_back({stamp, b.posterior});
     while (h.size() > site_.params.history_length) h.pop_front();
     history[a.id] = h;
   }
-  history_ = std::move(history);  // agents gone from inference lose their history
+  if (inference_tick) history_ = std::move(history);  // agents gone from inference lose their history
   for (const auto& [id, h] : history_) s->history[id] = {h.begin(), h.end()};
 
   for (const auto& t : tracks_)
@@ -403,14 +462,17 @@ SnapshotPtr Pipeline::buildSnapshot(double stamp) {
   s->latencies = {detections_ms_.summary("detections"), local_ms_.summary("local_tracking"),
                   fusion_ms_.summary("fusion"),         inference_ms_.summary("inference"),
                   prediction_ms_.summary("prediction"), snapshot_ms_.summary("snapshot")};
-  measureAccuracy(*s);
+  // Against the truth as it is at inference ticks, so that the cumulative figure counts each
+  // inference once (the world does not move between clock ticks anyway).
+  if (inference_tick) measureAccuracy(accuracy_, s->agents);
+  s->accuracy = accuracy_;
   serialise(*s);
   return s;
 }
 
-void Pipeline::measureAccuracy(Snapshot& s) {
+void Pipeline::measureAccuracy(Accuracy& acc, const std::vector<AgentView>& agents) {
+  acc = Accuracy{};
   if (!world_ || reprocessing_) return;  // recorded inputs carry no truth
-  Accuracy& acc = s.accuracy;
   acc.available = true;
   // Greedy nearest pairs within 0.75 m, closest first: a person is "tracked" by at most one
   // agent and vice versa.
@@ -424,15 +486,15 @@ void Pipeline::measureAccuracy(Snapshot& s) {
     if (!b.robot) truth.push_back(&b);
   acc.truth_people = truth.size();
   for (std::size_t t = 0; t < truth.size(); ++t)
-    for (std::size_t a = 0; a < s.agents.size(); ++a) {
-      if (s.agents[a].robot) continue;
-      const double d2 = normSq(s.agents[a].position - truth[t]->position);
+    for (std::size_t a = 0; a < agents.size(); ++a) {
+      if (agents[a].robot) continue;
+      const double d2 = normSq(agents[a].position - truth[t]->position);
       if (d2 <= 0.75 * 0.75) pairs.push_back({d2, t, a});
     }
   std::sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) {
     return x.d2 != y.d2 ? x.d2 < y.d2 : (x.truth != y.truth ? x.truth < y.truth : x.agent < y.agent);
   });
-  std::vector<bool> truth_used(truth.size(), false), agent_used(s.agents.size(), false);
+  std::vector<bool> truth_used(truth.size(), false), agent_used(agents.size(), false);
   double error_sum = 0.0;
   std::size_t hits = 0;
   for (const auto& p : pairs) {
@@ -440,7 +502,7 @@ void Pipeline::measureAccuracy(Snapshot& s) {
     truth_used[p.truth] = agent_used[p.agent] = true;
     ++acc.matched_people;
     error_sum += std::sqrt(p.d2);
-    if (s.agents[p.agent].most_likely_goal == world_->goals()[truth[p.truth]->goal].id) ++hits;
+    if (agents[p.agent].most_likely_goal == world_->goals()[truth[p.truth]->goal].id) ++hits;
   }
   if (acc.matched_people) {
     acc.mean_position_error_m = error_sum / static_cast<double>(acc.matched_people);

@@ -1,17 +1,24 @@
 #pragma once
-// The site's processing chain, one call per tracking tick, no threads and no clock of its own
-// (site time advances by 1 / tracking_hz per tick; wall-clock pacing is the runner's job):
+// The site's processing chain, one call per tick, no threads and no clock of its own (the
+// caller says when to tick and, for an arrival tick, at what site time; wall-clock pacing is
+// the runner's job). Two kinds of tick:
 //
-//   sources      simulated cameras observe the demo world; replay and frames cameras give their
-//                frame when site time reaches it; posted detections are merged in
-//   local        one PTracking LocalTracker per camera -> its belief (Gaussian mixture)
+//   clock     site time k / tracking_hz: the demo world steps, simulated, replay and frames
+//             cameras give their frames, posted detections are merged in
+//   arrival   between two clock ticks, as soon as data from outside arrives (posted detections,
+//             a DDS camera's belief): only that data is taken in, nothing on the clock moves
+//
+// and in each:
+//
+//   local        one PTracking LocalTracker per camera with a frame -> its belief (Gaussian mixture)
 //   fusion       GlobalFusion of the fresh beliefs -> person tracks with global ids
 //   agents       tracks + robots (robots' poses are known, not tracked)
-//   inference    counterfactual HRVO goal inference, every tracking_hz / inference_hz ticks
+//   inference    counterfactual HRVO goal inference, every tracking_hz / inference_hz clock ticks
 //   prediction   one joint HRVO rollout toward everyone's most likely goal
-//   snapshot     immutable, serialised once
+//   snapshot     immutable, serialised once: on inference ticks, and on any tick that took data
+//                that arrived (its new tracks with the last inference's posteriors)
 //
-// Deterministic for a given site (seeded) and sequence of posted detections.
+// Deterministic for a given site (seeded) and sequence of ticks and posted data.
 
 #include <chrono>
 #include <cstddef>
@@ -49,21 +56,33 @@ class Pipeline {
 
   explicit Pipeline(SiteConfig site);  // throws std::invalid_argument on an unusable site
 
-  // One tracking tick. Returns the new snapshot on inference ticks, nullptr otherwise.
+  // One clock tick, at site time nextClockStamp(). Returns the new snapshot on inference ticks
+  // and when the tick took data that arrived (arrivalWaiting()), nullptr otherwise.
   SnapshotPtr tick();
-  // The same with recorded inputs instead of the live sources (--reprocess): no simulation
+  // An arrival tick at site time stamp_s, strictly between time() and nextClockStamp(): the
+  // posted detections and received beliefs waiting are tracked and fused, and a snapshot is
+  // published with the new tracks and the last inference's posteriors. Throws
+  // std::invalid_argument for a stamp outside that range.
+  SnapshotPtr tickOnArrival(double stamp_s);
+  // Either kind with recorded inputs instead of the live sources (--reprocess): no simulation
   // step, no source is read, no truth to measure accuracy against.
   SnapshotPtr tick(TickInputs inputs);
+  // Data arrived from outside (post(), receiveBelief()) since the last tick.
+  bool arrivalWaiting() const { return arrived_; }
+  // When that data reached the pipeline (server clock, the caller's): the earliest since the
+  // last tick is carried by the snapshot that publishes it, for the arrival -> stream latency.
+  void noteArrival(std::chrono::steady_clock::time_point at);
   // What the last tick took in (for the recorder).
   const TickInputs& lastInputs() const { return inputs_; }
   // The frames cameras' images the last live tick read and the site asks to record (every
   // record_every-th frame); empty on other ticks and when reprocessing.
   const std::vector<CameraImage>& lastImages() const { return images_; }
 
-  // Queued for the next tick. Returns false (and drops them) when the camera's queue is full.
+  // Queued for the next tick (an arrival tick when the runner is quick enough). Returns false
+  // (and drops them) when the camera's queue is full.
   bool post(PostedDetections detections);
   // A belief from a camera node (source "dds"), already validated: fused at the next tick as
-  // this camera's latest, stamped with site time on arrival (its own stamp is reported only).
+  // this camera's latest, stamped with time() on arrival (its own stamp is reported only).
   void receiveBelief(std::size_t camera, const tracking::Belief& belief);
   // An external (DDS) robot's pose: it joins the agents as a robot while poses keep coming
   // (within camera_stale_after_s), and a camera track on it is the robot, not a person.
@@ -72,8 +91,10 @@ class Pipeline {
   void setGoals(std::vector<inference::Goal> goals);
 
   const SiteConfig& site() const { return site_; }
-  double time() const { return static_cast<double>(ticks_) / site_.rates.tracking_hz; }
-  std::uint64_t ticks() const { return ticks_; }
+  double time() const { return stamp_; }  // the last tick's site time, s (0 before the first)
+  double nextClockStamp() const { return static_cast<double>(clock_ticks_ + 1) / site_.rates.tracking_hz; }
+  std::uint64_t ticks() const { return ticks_; }             // clock and arrival ticks
+  std::uint64_t clockTicks() const { return clock_ticks_; }
 
  private:
   struct CameraState {
@@ -91,15 +112,15 @@ class Pipeline {
     std::size_t last_detections = 0;
   };
 
-  TickInputs gatherInputs(double stamp);
+  TickInputs gatherInputs(double stamp, bool on_clock);
   void readFrame(std::size_t camera, double stamp, CameraInput& frame);
   SnapshotPtr process(TickInputs inputs);
   void runInference(double stamp);
   // The demo world's robots drive like real ones: the HRVO planner through everyone's
   // predicted paths, then the omnidirectional base model (pipeline/demo_robots.cpp).
   void driveSimulatedRobots();
-  SnapshotPtr buildSnapshot(double stamp);
-  void measureAccuracy(Snapshot& s);
+  SnapshotPtr buildSnapshot(double stamp, bool inference_tick);
+  void measureAccuracy(Accuracy& acc, const std::vector<AgentView>& agents);
   std::string robotId(std::size_t body) const;
 
   struct ExternalRobot {
@@ -117,17 +138,24 @@ class Pipeline {
   tracking::GlobalFusion fusion_;
   std::unique_ptr<inference::GoalInference> inference_;
   TickInputs inputs_;                    // the current (last) tick's
+  std::vector<RobotInput> robots_;       // the last clock tick's (arrival ticks move no robot)
   std::vector<CameraImage> images_;      // the current (last) tick's, for the recorder
   bool reprocessing_ = false;            // inputs come from a recording
   std::vector<tracking::Track> tracks_;  // the last fusion's output
   std::vector<inference::PredictedPath> paths_;
   std::map<std::uint64_t, std::string> agent_ids_;  // inference id -> API id, last inference tick
-  std::map<std::string, std::deque<HistoryEntry>> history_;
-  std::uint64_t ticks_ = 0;
-  std::uint64_t inference_ticks_ = 0;
+  std::map<std::string, std::deque<HistoryEntry>> history_;  // grows on inference ticks
+  Accuracy accuracy_;                                        // measured on inference ticks
+  double stamp_ = 0.0;                                       // the last tick's site time
+  double inference_stamp_ = 0.0;                             // the last inference tick's
+  std::uint64_t ticks_ = 0, clock_ticks_ = 0;
+  std::uint64_t snapshots_ = 0;
   std::uint64_t ticks_per_inference_ = 3;
   std::uint64_t goal_samples_ = 0, goal_hits_ = 0;
-  std::chrono::steady_clock::time_point inputs_taken_{};  // of the current tick
+  bool arrived_ = false;  // data from outside since the last tick
+  std::optional<std::chrono::steady_clock::time_point> arrived_at_;       // earliest, since the last tick
+  std::optional<std::chrono::steady_clock::time_point> tick_arrived_at_;  // the current tick's
+  std::chrono::steady_clock::time_point inputs_taken_{};                  // of the current tick
   LatencyWindow detections_ms_, local_ms_, fusion_ms_, inference_ms_, prediction_ms_, snapshot_ms_;
 };
 

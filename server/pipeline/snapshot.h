@@ -1,5 +1,6 @@
 #pragma once
-// One inference tick's view of the world, immutable once published. Readers (REST, WebSocket,
+// One published tick's view of the world (an inference tick, or a tick that took data arriving
+// from outside: new tracks, the last inference's posteriors), immutable once published. Readers (REST, WebSocket,
 // /metrics) hold a shared_ptr to it for as long as they need and never block the pipeline.
 // The JSON bodies that every client asks for are serialised once, here, when the pipeline
 // builds the snapshot: serving GET /v1/agents is a pointer copy and a socket write.
@@ -72,11 +73,15 @@ struct HistoryEntry {
 };
 
 struct Snapshot {
-  std::uint64_t tick = 0;  // inference ticks since start
-  // When this tick took its camera frames (server clock): the start of the "detection entered
-  // the pipeline -> stream message written" latency.
+  std::uint64_t tick = 0;  // snapshots published since start
+  // When this tick took its camera frames (server clock): the start of the "tick took the
+  // detection -> stream message written" latency.
   std::chrono::steady_clock::time_point inputs_taken{};
-  double stamp_s = 0.0;  // site time, s
+  // When the earliest of the outside data this tick took reached the pipeline (a POST accepted,
+  // a DDS belief handed over; server clock), if it took any: "arrived -> message written".
+  std::optional<std::chrono::steady_clock::time_point> arrived;
+  double stamp_s = 0.0;            // site time, s
+  double inference_stamp_s = 0.0;  // site time of the inference update the posteriors and paths are from
   std::vector<inference::Goal> goals;
   std::vector<AgentView> agents;
   std::vector<TrackView> tracks;

@@ -37,7 +37,7 @@ json agentJson(const AgentView& a, const std::vector<inference::Goal>& goals) {
 json agentsJson(const Snapshot& s) {
   json list = json::array();
   for (const auto& a : s.agents) list.push_back(agentJson(a, s.goals));
-  return {{"stamp", r4(s.stamp_s)}, {"tick", s.tick}, {"agents", list}};
+  return {{"stamp", r4(s.stamp_s)}, {"tick", s.tick}, {"inference_stamp", r4(s.inference_stamp_s)}, {"agents", list}};
 }
 
 json tracksJson(const Snapshot& s) {

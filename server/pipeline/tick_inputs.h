@@ -1,6 +1,6 @@
 #pragma once
-// Everything one tracking tick takes from the outside world: each camera's frame (if it gave
-// one) and the robots' poses. The pipeline is a function of its site and the sequence of these,
+// Everything one tick takes from the outside world: each camera's frame (if it gave one) and
+// the robots' poses (on clock ticks). The pipeline is a function of its site and the sequence of these,
 // which is what makes a recording replayable: feed the same sequence, get the same outputs.
 
 #include <cstdint>
@@ -26,8 +26,15 @@ struct RobotInput {
 };
 
 struct TickInputs {
-  std::uint64_t tick = 0;  // tracking ticks since start, from 1
-  double stamp_s = 0.0;    // site time, s
+  std::uint64_t tick = 0;  // ticks since start, from 1 (clock and arrival ticks alike)
+  double stamp_s = 0.0;    // site time, s: k / tracking_hz on the clock, in between for an arrival
+  // A tick of the periodic clock (the world steps, cameras read on site time give frames,
+  // inference runs every tracking_hz / inference_hz clock ticks); false: an arrival tick, early,
+  // for data that came from outside between two clock ticks.
+  bool on_clock = true;
+  // The tick took data that arrived from outside (posted detections, a DDS belief): it publishes
+  // a snapshot even off the inference cadence.
+  bool arrived = false;
   std::vector<CameraInput> cameras;  // one per site camera, in site order
   std::vector<RobotInput> robots;
 };

@@ -43,14 +43,19 @@ std::optional<server::SnapshotPtr> SnapshotReplay::next() {
   if (!t.snapshot) return server::SnapshotPtr{};
   auto s = std::make_shared<server::Snapshot>(snapshotFromRecord(*t.snapshot));
   s->inputs_taken = std::chrono::steady_clock::now();
-  std::map<std::string, std::deque<server::HistoryEntry>> history;
-  for (const auto& a : s->agents) {
-    auto& h = history_[a.id];
-    h.push_back({s->stamp_s, a.posterior});
-    while (h.size() > history_length_) h.pop_front();
-    history[a.id] = h;
+  // As live: the history grows on inference updates only (a snapshot published for arrived
+  // data carries the last update's posteriors again), and agents gone from it lose theirs.
+  if (!last_inference_stamp_ || s->inference_stamp_s != *last_inference_stamp_) {
+    last_inference_stamp_ = s->inference_stamp_s;
+    std::map<std::string, std::deque<server::HistoryEntry>> history;
+    for (const auto& a : s->agents) {
+      auto& h = history_[a.id];
+      h.push_back({s->inference_stamp_s, a.posterior});
+      while (h.size() > history_length_) h.pop_front();
+      history[a.id] = h;
+    }
+    history_ = std::move(history);
   }
-  history_ = std::move(history);  // as live: agents gone lose their history
   for (const auto& [id, h] : history_) s->history[id] = {h.begin(), h.end()};
   server::serialise(*s);
   return s;

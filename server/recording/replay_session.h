@@ -1,6 +1,6 @@
 #pragma once
-// A recorded session read back (--replay, --reprocess): the site it ran, and per tracking tick
-// the inputs it took and, on inference ticks, the snapshot it published.
+// A recorded session read back (--replay, --reprocess): the site it ran, and per tick (clock
+// and arrival) the inputs it took and, when it published one, the snapshot.
 
 #include <cstddef>
 #include <deque>
@@ -18,7 +18,7 @@ namespace intent::recording {
 
 struct RecordedTick {
   server::TickInputs inputs;
-  std::optional<nlohmann::json> snapshot;  // the /intent/snapshot record, on inference ticks
+  std::optional<nlohmann::json> snapshot;  // the /intent/snapshot record, when the tick published one
 };
 
 struct Recording {
@@ -31,12 +31,12 @@ struct Recording {
 // /intent/site message (not an intentd recording).
 Recording loadRecording(const std::string& path);
 
-// Plays the recorded snapshots back one tracking tick at a time, rebuilding the per-agent
+// Plays the recorded snapshots back one tick at a time, rebuilding the per-agent
 // posterior history that GET /v1/agents/{id} serves, as the live pipeline keeps it.
 class SnapshotReplay {
  public:
   SnapshotReplay(const Recording& recording, std::size_t history_length);
-  // The next tick's snapshot (nullptr on ticks without inference); nullopt after the last tick.
+  // The next tick's snapshot (nullptr on ticks that published none); nullopt after the last tick.
   std::optional<server::SnapshotPtr> next();
   std::size_t position() const { return next_; }
 
@@ -45,6 +45,7 @@ class SnapshotReplay {
   std::size_t history_length_;
   std::size_t next_ = 0;
   std::map<std::string, std::deque<server::HistoryEntry>> history_;
+  std::optional<double> last_inference_stamp_;
 };
 
 }  // namespace intent::recording

@@ -59,13 +59,17 @@ json inputsJson(const TickInputs& in, const std::vector<std::string>& camera_ids
   json robots = json::array();
   for (const auto& r : in.robots)
     robots.push_back({{"body", r.body}, {"id", r.id}, {"position", vec(r.position)}, {"velocity", vec(r.velocity)}});
-  return {{"tick", in.tick}, {"stamp", in.stamp_s}, {"cameras", cameras}, {"robots", robots}};
+  return {{"tick", in.tick},         {"stamp", in.stamp_s},  {"on_clock", in.on_clock},
+          {"arrived", in.arrived}, {"cameras", cameras}, {"robots", robots}};
 }
 
 TickInputs inputsFromJson(const json& j) {
   TickInputs in;
   in.tick = j.at("tick").get<std::uint64_t>();
   in.stamp_s = j.at("stamp").get<double>();
+  // Recordings from before arrival ticks have every tick on the clock.
+  in.on_clock = j.value("on_clock", true);
+  in.arrived = j.value("arrived", false);
   for (const auto& c : j.at("cameras")) {
     server::CameraInput f;
     f.has_frame = c.at("has_frame").get<bool>();
@@ -105,6 +109,8 @@ Snapshot snapshotFromRecord(const json& j) {
   Snapshot s;
   s.tick = j.at("tick").get<std::uint64_t>();
   s.stamp_s = j.at("stamp").get<double>();
+  // Recordings from before arrival ticks published on inference ticks only.
+  s.inference_stamp_s = j.value("inference_stamp", s.stamp_s);
   for (const auto& g : j.at("goals"))
     s.goals.push_back({g.at("id").get<int>(), g.at("name").get<std::string>(), vec(g.at("position")),
                        g.at("radius").get<double>()});
@@ -155,6 +161,8 @@ std::string inputsChannelSchema() {
   return R"J({"$schema":"https://json-schema.org/draft/2020-12/schema","title":"intent tick inputs",)J"
          R"J("type":"object","required":["tick","stamp","cameras","robots"],"properties":{)J"
          R"J("tick":{"type":"integer"},"stamp":{"type":"number","description":"site time, s"},)J"
+         R"J("on_clock":{"type":"boolean","description":"a tick of the periodic clock; false: an arrival tick between two"},)J"
+         R"J("arrived":{"type":"boolean","description":"took data that arrived from outside (posts, DDS beliefs)"},)J"
          R"J("cameras":{"type":"array","items":{"type":"object","required":["camera","has_frame","detections"],)J"
          R"J("properties":{"camera":{"type":"string"},"has_frame":{"type":"boolean"},)J"
          R"J("source_stamp":{"type":["number","null"]},"detections":{"type":"array","items":{"type":"object",)J"

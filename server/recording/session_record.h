@@ -1,10 +1,12 @@
 #pragma once
 // The project's own channels in a recording, JSON (schema encoding "jsonschema"):
 //   /intent/site      once, at the start: the site document as loaded (GET /v1/site)
-//   /intent/inputs    every tracking tick: each camera's detections, robots' poses (TickInputs),
-//                     doubles at full precision, so that --reprocess sees bit-identical inputs
-//   /intent/snapshot  every inference tick: tracks, agents with posteriors and predicted paths,
-//                     cameras, goals, stage latencies, accuracy (what the API serves)
+//   /intent/inputs    every tick (clock and arrival): each camera's detections, robots' poses,
+//                     the tick's stamp and kind (TickInputs), doubles at full precision, so
+//                     that --reprocess sees bit-identical inputs
+//   /intent/snapshot  every published snapshot (inference ticks, ticks that took arrived data):
+//                     tracks, agents with posteriors and predicted paths, cameras, goals, stage
+//                     latencies, accuracy (what the API serves)
 // Encoders and decoders are inverse: decode(encode(x)) == x for inputs, and for snapshots up to
 // the API's own rounding (mm, 1e-6).
 

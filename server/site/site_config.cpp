@@ -200,11 +200,14 @@ SiteConfig parseSite(const json& doc) {
 
   if (doc.contains("rates")) {
     const json& r = doc["rates"];
-    onlyMembers(r, {"tracking_hz", "inference_hz"}, "/rates");
+    onlyMembers(r, {"tracking_hz", "inference_hz", "min_tick_interval_ms"}, "/rates");
     site.rates.tracking_hz = numberOr(r, "tracking_hz", "/rates", 30.0, 1.0, 120.0);
     site.rates.inference_hz = numberOr(r, "inference_hz", "/rates", 10.0, 0.5, 60.0);
     if (site.rates.inference_hz > site.rates.tracking_hz)
       throw JsonError("/rates/inference_hz", "must not exceed tracking_hz");
+    site.rates.min_tick_interval_ms = numberOr(r, "min_tick_interval_ms", "/rates", 5.0, 1.0, 1000.0);
+    if (site.rates.min_tick_interval_ms > 1000.0 / site.rates.tracking_hz)
+      throw JsonError("/rates/min_tick_interval_ms", "must not exceed the tracking period, 1000 / tracking_hz ms");
   }
   if (doc.contains("params")) {
     const json& p = doc["params"];

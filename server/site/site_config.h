@@ -84,8 +84,13 @@ struct SimulationConfig {
 };
 
 struct RatesConfig {
-  double tracking_hz = 30.0;   // camera frames through local trackers and fusion
+  double tracking_hz = 30.0;   // clock ticks: the simulated world, cameras read on site time, fusion
   double inference_hz = 10.0;  // goal inference, predictions and one snapshot
+  // Data that arrives from outside (a posted frame, a DDS belief) is tracked, fused and
+  // published at once, in a tick of its own between clock ticks; no two ticks run closer than
+  // this (wall time, ms), so a flood of posts cannot spin the pipeline. At most the tracking
+  // period (1000 / tracking_hz).
+  double min_tick_interval_ms = 5.0;
 };
 
 struct AlgorithmConfig {
