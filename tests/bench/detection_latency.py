@@ -1,11 +1,14 @@
 #!/usr/bin/env python3
-"""Latency from a detection entering intentd (POST /v1/detections answered) to the first
+"""Latency from a detection entering intentd (POST /v1/detections sent) to the first
 WS /v1/stream message whose cameras[] shows that frame's stamp: HTTP parsing, the hop to the
-pipeline thread, the wait for the next tracking and inference ticks, snapshot, WebSocket write.
+pipeline thread, the wait for the tick that takes it (an arrival tick at once, at least
+rates.min_tick_interval_ms after the last tick), tracking, fusion, snapshot, WebSocket write,
+client parse.
 
-Also prints the server's own histogram intent_stream_latency_ms: from the tick taking its
-camera frames to the stream message written (the pipeline's work plus the WebSocket write,
-without the wait for the tick), as bucket bounds.
+Also prints the server's own histograms, as bucket bounds:
+  intent_arrival_stream_latency_ms   the POST accepted -> the message carrying it written
+  intent_stream_latency_ms           the tick taking its camera frames -> its message written
+                                     (every message, including the clock's inference ticks)
 
 usage: detection_latency.py [INTENTD] [SAMPLES]   (run from the repository root)
 """
@@ -51,15 +54,22 @@ try:
                 break
     with urllib.request.urlopen(url + "/metrics", timeout=5) as r:
         metrics = r.read().decode()
-    buckets = []
-    for line in metrics.splitlines():
-        if line.startswith("intent_stream_latency_ms_bucket"):
-            le = line.split('le="')[1].split('"')[0]
-            buckets.append((float("inf") if le == "+Inf" else float(le), int(line.split()[-1])))
-    total = buckets[-1][1]
-    bound = lambda q: next(le for le, n in buckets if n >= q * total)
-    print(f"server: tick input -> stream message written, {total} messages: p50 <= {bound(0.5)} ms, "
-          f"p99 <= {bound(0.99)} ms")
+    def histogram(name, what):
+        buckets = []
+        for line in metrics.splitlines():
+            if line.startswith(name + "_bucket"):
+                le = line.split('le="')[1].split('"')[0]
+                buckets.append((float("inf") if le == "+Inf" else float(le), int(line.split()[-1])))
+        if not buckets:
+            print(f"server: no {name} in /metrics")
+            return
+        total = buckets[-1][1]
+        bound = lambda q: next(le for le, n in buckets if n >= q * total)
+        print(f"server: {what}, {total} messages: p50 <= {bound(0.5)} ms, p90 <= {bound(0.9)} ms, "
+              f"p99 <= {bound(0.99)} ms")
+
+    histogram("intent_arrival_stream_latency_ms", "POST accepted -> stream message written")
+    histogram("intent_stream_latency_ms", "tick input -> stream message written")
     latencies.sort()
     pick = lambda q: latencies[min(len(latencies) - 1, int(q * len(latencies)))]
     print(f"detection -> WebSocket, {samples} samples: p50 {pick(0.5):.1f} ms, p90 {pick(0.9):.1f} ms, "

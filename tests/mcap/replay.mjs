@@ -2,7 +2,8 @@
 //   - a live session is recorded;
 //   - --replay --speed 0 plays it back at >= 50x real time and serves it over the same API;
 //   - --reprocess, twice, with --record: the same recording gives the same outputs, and they
-//     equal the live session's own (the pipeline is a function of its site and inputs).
+//     equal the live session's own (the pipeline is a function of its site and inputs), arrival
+//     ticks for posted detections included.
 //
 //   node replay.mjs INTENTD WORK_DIR
 import assert from "node:assert/strict";
@@ -41,12 +42,48 @@ async function runToEnd(args) {
   return p.stderr();
 }
 
+// How many recorded ticks were arrival ticks (between the clock's ticks, for posted data).
+async function arrivalTicks(file) {
+  const bytes = new Uint8Array(readFileSync(file));
+  const r = await mcap.McapIndexedReader.Initialize({
+    readable: { size: async () => BigInt(bytes.length), read: async (o, s) => bytes.subarray(Number(o), Number(o + s)) },
+    decompressHandlers: { zstd: (d, size) => decompress(d, new Uint8Array(Number(size))) },
+  });
+  let n = 0;
+  for await (const m of r.readMessages({ topics: ["/intent/inputs"] }))
+    if (JSON.parse(new TextDecoder().decode(m.data)).on_clock === false) n++;
+  return n;
+}
+
+// Two live sessions at once: a plain one (the replay's speed is measured on it), and one with a
+// detector posting to cam-west now and then, so that it has arrival ticks (and clock ticks that
+// took posts) for the reprocess to reproduce.
+const plain = path.join(work, "plain.mcap");
 const live = path.join(work, "live.mcap");
+rmSync(plain, { force: true });
 rmSync(live, { force: true });
-await runToEnd(["--duration", "4", "--record", live]);
+const plainRun = runToEnd(["--duration", "4", "--record", plain]);
+{
+  const token = "replay-test";
+  const p = startIntentd(intentd, ["--duration", "4", "--record", live], { INTENT_TOKEN: token });
+  const url = await p.url;
+  for (let i = 0; i < 40; i++) {
+    await sleep(20 + ((i * 37) % 60));
+    const r = await fetch(`${url}/v1/detections`, {
+      method: "POST",
+      headers: { Authorization: `Bearer ${token}` },
+      body: JSON.stringify({ camera: "cam-west", stamp: 1000 + i, points: [[2.0 + 0.02 * i, 3.0]] }),
+    }).catch(() => null);
+    if (!r) break;  // the run ended
+    assert.equal(r.status, 202);
+  }
+  const e = await p.exited;
+  assert.equal(e.code, 0, p.stderr());
+}
+await plainRun;
 
 await check("--replay --speed 0 runs at >= 50x real time", async () => {
-  const log = await runToEnd(["--replay", live, "--speed", "0", "--exit-at-end"]);
+  const log = await runToEnd(["--replay", plain, "--speed", "0", "--exit-at-end"]);
   const m = log.match(/replay finished: (\d+) ticks, ([\d.]+) s of site time in ([\d.]+) s \((\d+)x real time\)/);
   assert.ok(m, log);
   assert.ok(Number(m[1]) >= 100, "every recorded tick played");
@@ -76,7 +113,8 @@ await check("--reprocess is deterministic and reproduces the live outputs", asyn
     runs.push(await outputs(f));
   }
   const original = await outputs(live);
-  assert.ok(original.length >= 30, `${original.length} inference ticks recorded`);
+  assert.ok(original.length >= 30, `${original.length} snapshots recorded`);
+  assert.ok((await arrivalTicks(live)) >= 10, "the live session had arrival ticks");
   assert.deepEqual(runs[0], runs[1], "two reprocessings of one recording agree");
   assert.deepEqual(runs[0], original, "the reprocessed outputs are the live session's");
 });

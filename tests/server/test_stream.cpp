@@ -1,6 +1,7 @@
 // WS /v1/stream against the real intentd: delivery, subscriptions, slow clients, many clients.
 
 #include <atomic>
+#include <cmath>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -149,6 +150,41 @@ TEST(Stream, TwentyFourClientsAllReceive) {
   EXPECT_NE(metrics.find("intent_stream_messages_sent_total"), std::string::npos);
   EXPECT_NE(metrics.find("intent_stream_latency_ms_bucket{le=\"+Inf\"}"), std::string::npos);
   EXPECT_EQ(metrics.find("intent_stream_latency_ms_count 0\n"), std::string::npos);
+}
+
+TEST(Stream, APostedFrameIsPublishedByATickOfItsOwn) {
+  // The crowd site's "door" is an external camera. Each frame posted to it comes back in a
+  // message whose cameras[] shows its stamp; an arrival tick runs at the site time of its
+  // wall-clock instant, between the clock's ticks (k / 30 s), with the posteriors of the last
+  // inference. A frame that lands just before a clock tick is taken by that tick instead, so of
+  // five frames at least one must have had a tick of its own.
+  ServerProcess server({"--site", sourceDir() + "/tests/server/sites/crowd.json", "--port", "0"},
+                       {{"INTENT_TOKEN", kToken}});
+  client::WsClient ws(endpointOf(server));
+  ws.write(R"({"agents":["none"],"fields":["id"]})");  // small messages: cameras only
+  int off_the_clock = 0;
+  for (int i = 0; i < 5; ++i) {
+    const double stamp = 500.0 + i;
+    const auto r = send(server, "POST", "/v1/detections",
+                        json{{"camera", "door"}, {"stamp", stamp}, {"points", {{6.0, 4.0}}}}.dump(), kToken);
+    ASSERT_EQ(r.status, 202) << r.body;
+    json carried;
+    for (int m = 0; m < 100 && carried.is_null(); ++m) {
+      const json tick = nextTick(ws);
+      ASSERT_FALSE(tick.is_null()) << "no message carries frame " << i;
+      for (const auto& c : tick["cameras"])
+        if (c["id"] == "door" && c["last_stamp"] == stamp) carried = tick;
+    }
+    ASSERT_FALSE(carried.is_null()) << "frame " << i << " never shown";
+    const double at = carried["stamp"].get<double>(), inferred = carried["inference_stamp"].get<double>();
+    EXPECT_LE(inferred, at);
+    const double clock_ticks = at * 30.0;
+    if (std::abs(clock_ticks - std::round(clock_ticks)) * (1000.0 / 30.0) > 1.0) ++off_the_clock;  // > 1 ms off
+    std::this_thread::sleep_for(std::chrono::milliseconds(37 * (i + 1) % 50));  // another phase of the clock
+  }
+  EXPECT_GE(off_the_clock, 1);
+  const std::string metrics = get(server, "/metrics").body;
+  EXPECT_EQ(metrics.find("intent_arrival_stream_latency_ms_count 0\n"), std::string::npos) << "measured";
 }
 
 TEST(Stream, UpgradeElsewhereIs404) {
