@@ -37,7 +37,7 @@ std::string openApiDocument() {
           {"responses", {{"200", jsonResponse("cameras", "cameras.schema.json")}}}}}}},
       {"/v1/agents",
        {{"get",
-         {{"summary", "Every agent of the latest inference tick with its goal posterior"},
+         {{"summary", "Every agent of the latest snapshot with its goal posterior"},
           {"responses", {{"200", jsonResponse("agents", "agents.schema.json")}}}}}}},
       {"/v1/agents/{id}",
        {{"get",
@@ -136,7 +136,8 @@ std::string openApiDocument() {
       {"/v1/stream",
        {{"get",
          {{"summary",
-           "WebSocket: one message per inference tick (stream.schema.json). The client may send "
+           "WebSocket: one message per inference tick and per tick for data that arrived (posted "
+           "detections, a DDS belief) (stream.schema.json). The client may send "
            "a subscription (subscription.schema.json): {\"agents\": [ids], \"fields\": [names], "
            "\"rate_hz\": r}. A slow client gets only the newest snapshot."},
           {"responses",

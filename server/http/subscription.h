@@ -1,6 +1,6 @@
 #pragma once
 // What a WS /v1/stream client asked for: {"agents": [ids], "fields": [names], "rate_hz": r}.
-// Every member is optional; an empty list means all, rate 0 means every inference tick.
+// Every member is optional; an empty list means all, rate 0 means every published snapshot.
 
 #include <optional>
 #include <set>

@@ -9,7 +9,7 @@ site=${1:-tests/bench/sites/hall100.json}
 duration=${2:-10}
 connections=${3:-32}
 out=$(mktemp) err=$(mktemp)
-./build/bin/intentd --site "$site" --port 0 --threads "${INTENTD_THREADS:-2}" >"$out" 2>"$err" &
+${INTENTD:-./build/bin/intentd} --site "$site" --port 0 --threads "${INTENTD_THREADS:-2}" >"$out" 2>"$err" &
 pid=$!
 trap 'kill "$pid" 2>/dev/null || true; wait "$pid" 2>/dev/null || true; rm -f "$out" "$err"' EXIT
 for _ in $(seq 50); do grep -q 'listening on' "$out" && break; sleep 0.1; done

@@ -99,7 +99,8 @@ class IntentClient:
 
     # --- live feed -----------------------------------------------------------------------
     def stream(self, subscription: Optional[Json] = None, timeout_s: float = 10.0) -> Iterator[Json]:
-        """WS /v1/stream: yields each message (a "tick" per inference tick, 10 Hz on the demo).
+        """WS /v1/stream: yields each message (a "tick" per inference tick, 10 Hz on the demo, and
+        one per posted detection frame as soon as it is tracked).
 
         subscription, e.g. {"agents": ["p1"], "fields": ["position", "goals"], "rate_hz": 2},
         narrows the feed. Needs the websockets package (Debian: python3-websockets); without it
