@@ -10,7 +10,8 @@ Also prints the server's own histograms, as bucket bounds:
   intent_stream_latency_ms           the tick taking its camera frames -> its message written
                                      (every message, including the clock's inference ticks)
 
-usage: detection_latency.py [INTENTD] [SAMPLES]   (run from the repository root)
+usage: detection_latency.py [INTENTD] [SAMPLES] [SITE]   (run from the repository root)
+SITE defaults to tests/server/sites/crowd.json; it needs an external camera "door".
 """
 import json
 import os
@@ -25,8 +26,9 @@ from mini_ws import MiniWs  # noqa: E402
 
 intentd = sys.argv[1] if len(sys.argv) > 1 else "build/bin/intentd"
 samples = int(sys.argv[2]) if len(sys.argv) > 2 else 200
+site = sys.argv[3] if len(sys.argv) > 3 else "tests/server/sites/crowd.json"
 token = "bench"
-proc = subprocess.Popen([intentd, "--site", "tests/server/sites/crowd.json", "--port", "0"], stdout=subprocess.PIPE,
+proc = subprocess.Popen([intentd, "--site", site, "--port", "0"], stdout=subprocess.PIPE,
                         stderr=subprocess.DEVNULL, env=dict(os.environ, INTENT_TOKEN=token), text=True)
 try:
     url = proc.stdout.readline().strip().split("listening on ")[1]
