@@ -163,7 +163,8 @@ std::size_t DdsBridge::takeBeliefBatch() {
     }
     const std::size_t index = camera->second;
     const auto counts = pipeline_counts_;
-    const bool queued = runner_.postWork([index, counts, b = std::move(belief)](Pipeline& p) {
+    // An arrival: the pipeline ticks for it at once, so its tracks are published without waiting for the clock.
+    const bool queued = runner_.postArrival([index, counts, b = std::move(belief)](Pipeline& p) {
       (p.receiveBelief(index, b) ? counts->fused : counts->over_tick_limit).fetch_add(1, std::memory_order_relaxed);
     });
     if (!queued) beliefs_queue_full_.fetch_add(1, std::memory_order_relaxed);

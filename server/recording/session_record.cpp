@@ -97,7 +97,8 @@ json inputsJson(const TickInputs& in, const std::vector<std::string>& camera_ids
   json robots = json::array();
   for (const auto& r : in.robots)
     robots.push_back({{"body", r.body}, {"id", r.id}, {"position", vec(r.position)}, {"velocity", vec(r.velocity)}});
-  json j = {{"tick", in.tick}, {"stamp", in.stamp_s}, {"cameras", cameras}, {"robots", robots}};
+  json j = {{"tick", in.tick},         {"stamp", in.stamp_s},  {"on_clock", in.on_clock},
+            {"arrived", in.arrived}, {"cameras", cameras}, {"robots", robots}};
   // Only when something arrived: most ticks carry none, and old readers never see the keys.
   if (in.goals) j["goals"] = server::goalsJson(*in.goals)["goals"];
   if (!in.beliefs.empty()) {
@@ -118,6 +119,9 @@ TickInputs inputsFromJson(const json& j) {
   TickInputs in;
   in.tick = j.at("tick").get<std::uint64_t>();
   in.stamp_s = j.at("stamp").get<double>();
+  // Recordings from before arrival ticks have every tick on the clock.
+  in.on_clock = j.value("on_clock", true);
+  in.arrived = j.value("arrived", false);
   for (const auto& c : j.at("cameras")) {
     server::CameraInput f;
     f.has_frame = c.at("has_frame").get<bool>();
@@ -187,6 +191,8 @@ Snapshot snapshotFromRecord(const json& j) {
   Snapshot s;
   s.tick = j.at("tick").get<std::uint64_t>();
   s.stamp_s = j.at("stamp").get<double>();
+  // Recordings from before arrival ticks published on inference ticks only.
+  s.inference_stamp_s = j.value("inference_stamp", s.stamp_s);
   for (const auto& g : j.at("goals"))
     s.goals.push_back({g.at("id").get<int>(), g.at("name").get<std::string>(), vec(g.at("position")),
                        g.at("radius").get<double>()});

@@ -1,11 +1,13 @@
 #pragma once
 // The project's own channels in a recording, JSON (schema encoding "jsonschema"):
 //   /intent/site      once, at the start: the site document as loaded (GET /v1/site)
-//   /intent/inputs    every tracking tick: each camera's detections, robots' poses (TickInputs),
-//                     doubles at full precision, so that --reprocess sees bit-identical inputs
-//                     and what arrived before the tick: DDS beliefs and robot poses, a new goal set
-//   /intent/snapshot  every inference tick: tracks, agents with posteriors and predicted paths,
-//                     cameras, goals, stage latencies, accuracy (what the API serves)
+//   /intent/inputs    every tick (clock and arrival): each camera's detections, robots' poses,
+//                     the tick's stamp and kind (TickInputs), doubles at full precision, so
+//                     that --reprocess sees bit-identical inputs, and what arrived before the
+//                     tick: DDS beliefs and robot poses, a new goal set
+//   /intent/snapshot  every published snapshot (inference ticks, ticks that took arrived data):
+//                     tracks, agents with posteriors and predicted paths, cameras, goals, stage
+//                     latencies, accuracy (what the API serves)
 //   /intent/commands  every robot command sent (demo world's robots, DDS bridge)
 // The inputs' and commands' schemas are schemas/recording_{inputs,commands}.schema.json.
 // Encoders and decoders are inverse: decode(encode(x)) == x for inputs, and for snapshots up to

@@ -2,9 +2,10 @@
 //   - a live session is recorded, with a goal change (PUT /v1/goals, token) half-way;
 //   - --replay --speed 0 plays it back faster than real time and serves it over the same API;
 //   - --reprocess, twice, with --record: the same recording gives the same outputs, and they
-//     equal the live session's own (the pipeline is a function of its site and inputs, and
-//     the goal change is one of the recorded inputs, applied again at its tick);
-//   - the demo robot's commands are on /intent/commands, one per tracking tick.
+//     equal the live session's own (the pipeline is a function of its site and inputs: the
+//     goal change is one of the recorded inputs, applied again at its tick, and arrival ticks
+//     for posted detections are reproduced);
+//   - the demo robot's commands are on /intent/commands, one per clock tick.
 //
 //   node replay.mjs INTENTD WORK_DIR
 import assert from "node:assert/strict";
@@ -54,36 +55,62 @@ async function topic(file, name) {
   return out;
 }
 
+// How many recorded ticks were arrival ticks (between the clock's ticks, for posted data).
+async function arrivalTicks(file) {
+  return (await topic(file, "/intent/inputs")).filter((i) => i.on_clock === false).length;
+}
+
+// Two live sessions at once: a plain one (the replay's speed is measured on it), and one with a
+// detector posting to cam-west now and then, so that it has arrival ticks (and clock ticks that
+// took posts) for the reprocess to reproduce, and a goal change half-way.
+const plain = path.join(work, "plain.mcap");
 const live = path.join(work, "live.mcap");
+rmSync(plain, { force: true });
 rmSync(live, { force: true });
 const newGoals = { goals: [{ id: 5, name: "north", position: [4, 5.5] }, { id: 6, name: "south", position: [4, 0.5] }] };
+const plainRun = runToEnd(["--duration", "4", "--record", plain]);
 {
   const token = "replay-token";
+  const auth = { Authorization: `Bearer ${token}` };
   const p = startIntentd(intentd, ["--duration", "4", "--record", live], { INTENT_TOKEN: token });
   const url = await p.url;
-  while ((await (await fetch(`${url}/v1/health`)).json()).tick < 20) await sleep(50);  // 2 s of site time
-  const put = await fetch(`${url}/v1/goals`, { method: "PUT", body: JSON.stringify(newGoals), headers: { Authorization: `Bearer ${token}` } });
-  assert.equal(put.status, 200);
+  for (let i = 0; i < 40; i++) {
+    await sleep(20 + ((i * 37) % 60));
+    if (i === 20) {
+      const put = await fetch(`${url}/v1/goals`, { method: "PUT", body: JSON.stringify(newGoals), headers: auth }).catch(() => null);
+      if (!put) break;  // the run ended
+      assert.equal(put.status, 200);
+    }
+    const r = await fetch(`${url}/v1/detections`, {
+      method: "POST",
+      headers: auth,
+      body: JSON.stringify({ camera: "cam-west", stamp: 1000 + i, points: [[2.0 + 0.02 * i, 3.0]] }),
+    }).catch(() => null);
+    if (!r) break;  // the run ended
+    assert.equal(r.status, 202);
+  }
   const e = await p.exited;
   assert.equal(e.code, 0, p.stderr());
 }
+await plainRun;
 
 await check("the goal change and the demo robot's commands are in the recording", async () => {
   const inputs = await topic(live, "/intent/inputs");
   const changes = inputs.filter((i) => i.goals);
   assert.equal(changes.length, 1, "one tick carries the new goal set");
   assert.deepEqual(changes[0].goals.map((g) => g.id), [5, 6]);
+  const clock = inputs.filter((i) => i.on_clock !== false);
   const commands = await topic(live, "/intent/commands");
-  assert.equal(commands.length, inputs.length, "one command per tracking tick for the demo's one robot");
+  assert.equal(commands.length, clock.length, "one command per clock tick for the demo's one robot");
   assert.ok(commands.every((c) => c.robot === "youbot-1" && c.source === "simulated" && c.plan === "cycle"));
-  assert.deepEqual(commands.map((c) => c.stamp), inputs.map((i) => i.stamp), "each with its tick's stamp");
+  assert.deepEqual(commands.map((c) => c.stamp), clock.map((i) => i.stamp), "each with its clock tick's stamp");
   assert.ok(commands.some((c) => Math.hypot(...c.velocity) > 0.1), "commands that move the robot");
 });
 
 // Only that it runs free and reports its speed: the >= 50x goal is measured by
 // tests/bench/replay_speed.sh, not asserted here (a timed test fails whenever the machine is busy).
 await check("--replay --speed 0 plays every tick as fast as it can and reports its speed", async () => {
-  const log = await runToEnd(["--replay", live, "--speed", "0", "--exit-at-end"]);
+  const log = await runToEnd(["--replay", plain, "--speed", "0", "--exit-at-end"]);
   const m = log.match(/replay finished: (\d+) ticks, ([\d.]+) s of site time in ([\d.]+) s \((\d+)x real time\)/);
   assert.ok(m, log);
   assert.ok(Number(m[1]) >= 100, "every recorded tick played");
@@ -113,7 +140,8 @@ await check("--reprocess is deterministic and reproduces the live outputs", asyn
     runs.push(await outputs(f));
   }
   const original = await outputs(live);
-  assert.ok(original.length >= 30, `${original.length} inference ticks recorded`);
+  assert.ok(original.length >= 30, `${original.length} snapshots recorded`);
+  assert.ok((await arrivalTicks(live)) >= 10, "the live session had arrival ticks");
   assert.deepEqual(runs[0], runs[1], "two reprocessings of one recording agree");
   assert.ok(original.some((s) => s.goals[0].id === 1) && original.at(-1).goals[0].id === 5, "goals changed mid-way");
   assert.deepEqual(runs[0], original, "the reprocessed outputs are the live session's");

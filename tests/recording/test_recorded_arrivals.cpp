@@ -127,14 +127,15 @@ TEST(RecordedArrivals, DdsBeliefsAndRobotPosesAreReplayedAtTheirTicks) {
   }
   EXPECT_EQ(recorded_beliefs, beliefs);
   EXPECT_EQ(recorded_poses, poses);
-  ASSERT_EQ(live_out.size(), 40u);
+  // 40 inference ticks, and every other tick that took a belief publishes a snapshot too.
+  ASSERT_GT(live_out.size(), 40u);
   EXPECT_NE(live_out[20].find("\"yb\""), std::string::npos) << "the DDS robot is an agent";
   EXPECT_NE(live_out[20].find("\"p1\""), std::string::npos) << "the remote camera's people are tracked";
 
   const auto first = reprocess(site, recorded);
   const auto second = reprocess(site, recorded);
   ASSERT_EQ(first.size(), live_out.size());
-  for (std::size_t i = 0; i < live_out.size(); ++i) EXPECT_EQ(first[i], live_out[i]) << "inference tick " << i + 1;
+  for (std::size_t i = 0; i < live_out.size(); ++i) EXPECT_EQ(first[i], live_out[i]) << "snapshot " << i + 1;
   EXPECT_EQ(first, second);
 
   std::vector<std::string> stripped;
