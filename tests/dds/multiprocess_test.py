@@ -184,8 +184,8 @@ def robot_scenario():
         fail("the robot moved on a command older than 0.5 s: %s" % moving_stale[0])
     if stop["cmd_age_s"] > 0.5 + slack_s:  # watchdog 0.5 s + a late step or two
         fail("the robot stopped %.3f s after its last command" % stop["cmd_age_s"])
-    if stopped_at - killed > 1.0:  # wall clock, generous: the machine is shared
-        fail("the robot's stop was reported %.3f s after the kill" % (stopped_at - killed))
+    # When the test reads the sim's line (stopped_at) is not asserted: under a loaded suite that is
+    # the reader's lateness, not the robot's; the sim's own clock above bounds the robot's.
 
 
 def hostile_scenario():
@@ -212,9 +212,9 @@ def hostile_scenario():
     if not (8 <= got["non_finite"] <= 10 and 16 <= got["covariance"] <= 20 and 8 <= got["version"] <= 10
             and 8 <= got["components"] <= 12):
         fail("hostile beliefs were not all refused and counted: %s" % got)
-    fused = metric(url, "intent_dds_beliefs_fused_total")
-    if not fused or fused < 30:
-        fail("valid beliefs after the hostile ones must still be fused, got %s" % fused)
+    # The pipeline thread fuses them as it gets to them: on a loaded machine that can take a while.
+    wait_for("valid beliefs after the hostile ones to be fused",
+             lambda: (metric(url, "intent_dds_beliefs_fused_total") or 0) >= 30, 10)
     if json.loads(get(url + "/v1/health"))["status"] != "ok" or d.poll() is not None:
         fail("intentd did not survive")
     # The view the hostile probe claimed to be never fed fusion.
