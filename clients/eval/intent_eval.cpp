@@ -6,8 +6,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <memory>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -16,15 +14,9 @@
 #include <nlohmann/json.hpp>
 
 #include "common/finite_number.h"
-#include "data/calibration.h"
 #include "data/data_file_error.h"
-#include "data/detections.h"
 #include "data/mot_files.h"
-#include "pets_sources.h"
-#include "tracking/kalman_tracker.h"
-#include "tracking/global_fusion.h"
-#include "tracking/local_tracker.h"
-#include "geometry/polygon.h"
+#include "pets_eval.h"
 #include "metrics/clear_mot.h"
 #include "data/trajectories.h"
 #include "eval/goal_evaluation.h"
@@ -243,96 +235,6 @@ int runGoals(int argc, char** argv) {
   return 0;
 }
 
-struct PetsRun {
-  std::vector<intent::metrics::Frame> frames;
-  // The same, without the hypotheses view 1 cannot see: the ground truth was annotated in view 1
-  // (every ground-truth point lies in its field of view), so a person that views 3 and 8 track
-  // beyond it is unannotated, not false.
-  std::vector<intent::metrics::Frame> frames_in_view1;
-  std::string area;          // the area of interest used, for the report
-  double tracker_fps = 0.0;  // frames per second of tracking alone
-  double detector_fps = 0.0;  // frames per second of reading frames and detecting (setup frames)
-  std::vector<std::int64_t> missing_frames;  // frames with no image (setup frames)
-};
-
-// Runs the tracker over PETS09-S2L1 on one setup's detections and lines its output up with the
-// ground truth. Only where the detections come from depends on the setup.
-PetsRun runPets(const std::filesystem::path& dir, const std::string& setup, const std::string& tracker_name,
-               const std::optional<std::string>& out_path, const intent::vision::BackgroundDetectorParams& detector) {
-  namespace d = intent::data;
-  const std::string gt_path = (dir / "motchallenge_3dmot2015/gt/gt.txt").string();
-  const auto truth = d::readMot3d(gt_path);
-  std::int64_t frames = 0;
-  double min_x = 1e18, max_x = -1e18, min_y = 1e18, max_y = -1e18;
-  for (const auto& r : truth) {
-    frames = std::max(frames, r.frame);
-    min_x = std::min(min_x, r.x), max_x = std::max(max_x, r.x);
-    min_y = std::min(min_y, r.y), max_y = std::max(max_y, r.y);
-  }
-  const double margin = 1.0;
-  min_x -= margin, max_x += margin, min_y -= margin, max_y += margin;
-
-  const intent::eval_cli::PetsDetections detections = intent::eval_cli::petsDetections(dir, setup, frames, detector);
-  const auto& sources = detections.per_camera;
-  intent::tracking::KalmanTracker kalman;
-  // PTracking: one local filter per camera, their beliefs fused (with one camera too, as a
-  // site with one camera runs).
-  std::vector<intent::tracking::LocalTracker> local(sources.size());
-  intent::tracking::GlobalFusion fusion;
-  std::int64_t frame_index = 0;
-  const auto track = [&](double stamp, std::span<const intent::tracking::Detection> dets) {
-    if (tracker_name == "kalman") return kalman.update(stamp, dets);
-    if (tracker_name == "ptracking-local") return local[0].update(stamp, dets);
-    for (std::size_t c = 0; c < sources.size(); ++c) {
-      local[c].update(stamp, sources[c][static_cast<std::size_t>(frame_index)].detections);
-      fusion.receive(static_cast<int>(c), stamp, local[c].belief());
-    }
-    std::vector<intent::tracking::TrackEstimate> estimates;
-    for (const auto& t : fusion.update(stamp))
-      estimates.push_back({t.id, t.position_m, t.velocity_mps, t.covariance_m2.xx, t.covariance_m2.xy,
-                           t.covariance_m2.yy, t.age_s});
-    return estimates;
-  };
-  for (std::size_t c = 0; c < detections.cameras.size(); ++c)
-    fusion.setFieldOfView(static_cast<int>(c), detections.cameras[c]->groundFootprint());
-  const std::vector<intent::Vec2> view1 = detections.cameras.front()->groundFootprint();
-  std::vector<d::MotRow> hypotheses, hypotheses_in_view1;
-  const auto started = std::chrono::steady_clock::now();
-  std::vector<intent::tracking::Detection> all;
-  for (std::int64_t f = 1; f <= frames; ++f) {
-    all.clear();
-    for (const auto& s : sources) {
-      const auto& dets = s[static_cast<std::size_t>(f - 1)].detections;
-      all.insert(all.end(), dets.begin(), dets.end());
-    }
-    const double stamp = sources.front()[static_cast<std::size_t>(f - 1)].stamp_s;
-    frame_index = f - 1;
-    for (const auto& t : track(stamp, all)) {
-      if (t.position_m.x < min_x || t.position_m.x > max_x || t.position_m.y < min_y || t.position_m.y > max_y) continue;
-      hypotheses.push_back({f, static_cast<std::int64_t>(t.id), -1, -1, -1, -1, 1.0, t.position_m.x, t.position_m.y, 0.0, 0});
-      if (intent::insidePolygon(view1, t.position_m)) hypotheses_in_view1.push_back(hypotheses.back());
-    }
-  }
-  PetsRun run;
-  run.detector_fps = detections.detector_fps;
-  run.missing_frames = detections.missing_frames;
-  run.tracker_fps = static_cast<double>(frames) / std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  char area[160];
-  std::snprintf(area, sizeof area, "x %.2f..%.2f m, y %.2f..%.2f m (ground truth's extent plus %.0f m)", min_x, max_x,
-                min_y, max_y, margin);
-  run.area = area;
-  if (out_path) {
-    std::ofstream out(*out_path);
-    if (!out) throw d::DataFileError(*out_path, 0, "cannot write");
-    for (const auto& h : hypotheses)
-      out << h.frame << ',' << h.id << ",-1,-1,-1,-1,1," << h.x << ',' << h.y << ",0\n";
-  }
-  if (hypotheses.empty()) return run;
-  run.frames = d::alignFrames(truth, gt_path, hypotheses, "tracker output");
-  if (!hypotheses_in_view1.empty()) run.frames_in_view1 = d::alignFrames(truth, gt_path, hypotheses_in_view1, "tracker output");
-  return run;
-}
-
 int runTracking(int argc, char** argv) {
   std::optional<std::string> gt, hyp, pets, setup, out_path, wildtrack, drop, seed, mcap;
   intent::eval_cli::RecordingEvalParams recording;
@@ -400,10 +302,10 @@ int runTracking(int argc, char** argv) {
     if (!std::filesystem::is_directory(*pets)) usageError("no such folder: " + *pets);
   }
   intent::metrics::ClearMotResult r, r_view1;
-  PetsRun run;
+  intent::eval_cli::PetsRun run;
   try {
     if (pets) {
-      run = runPets(*pets, *setup, tracker, out_path, detector);
+      run = intent::eval_cli::runPets(*pets, *setup, tracker, out_path, detector);
       r = intent::metrics::evaluateClearMot(run.frames, params);
       r_view1 = intent::metrics::evaluateClearMot(run.frames_in_view1, params);
     } else {

@@ -74,7 +74,8 @@ std::vector<tracking::DetectionFrame> detectInFrames(const data::FrameFolder& fo
 }  // namespace
 
 PetsDetections petsDetections(const std::filesystem::path& dir, const std::string& setup, std::int64_t frames,
-                              const vision::BackgroundDetectorParams& detector) {
+                              const vision::BackgroundDetectorParams& detector,
+                              const vision::FootUncertaintyParams& foot) {
   PetsDetections out;
   const auto camera = [&](const std::string& view) {
     out.cameras.push_back(data::readTsaiCamera((dir / ("calibration_tsai/View_" + view + ".xml")).string()));
@@ -83,6 +84,7 @@ PetsDetections petsDetections(const std::filesystem::path& dir, const std::strin
   data::DetectionSourceParams source;
   source.frames = frames;
   source.seconds_per_frame = kSecondsPerFrame;
+  source.foot = foot;
   if (setup == "mono") {
     source.min_score = 50.0;
     out.per_camera.push_back(
@@ -99,7 +101,9 @@ PetsDetections petsDetections(const std::filesystem::path& dir, const std::strin
     }
   } else if (setup == "frames") {
     const data::FrameFolder folder((dir / "img1").string());
-    out.per_camera.push_back(detectInFrames(folder, *camera("001"), frames, detector, out));
+    vision::BackgroundDetectorParams with_foot = detector;
+    with_foot.foot = foot;
+    out.per_camera.push_back(detectInFrames(folder, *camera("001"), frames, with_foot, out));
   } else {
     throw std::invalid_argument("unknown setup '" + setup + "'");
   }

@@ -14,6 +14,7 @@
 
 #include "tracking/detection.h"
 #include "vision/background_detector.h"
+#include "vision/foot_uncertainty.h"
 #include "vision/tsai_camera.h"
 
 namespace intent::eval_cli {
@@ -29,6 +30,7 @@ struct PetsDetections {
 // Throws data::DataFileError for a missing or bad file; std::invalid_argument for an unknown
 // setup.
 PetsDetections petsDetections(const std::filesystem::path& dir, const std::string& setup, std::int64_t frames,
-                              const vision::BackgroundDetectorParams& detector = {});
+                              const vision::BackgroundDetectorParams& detector = {},
+                              const vision::FootUncertaintyParams& foot = {});
 
 }  // namespace intent::eval_cli

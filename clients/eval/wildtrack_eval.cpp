@@ -78,9 +78,11 @@ nlohmann::json summary(const metrics::ClearMotResult& r, double threshold_m) {
 }  // namespace
 
 WildtrackRun runWildtrack(const std::string& dir, const WildtrackEvalParams& params) {
-  const auto cameras = data::readWildtrackCameras(dir);
-  const auto steps = data::readWildtrackAnnotations(dir);
-  DetectionsPerView views = data::wildtrackDetections(steps, cameras);
+  data::WildtrackParams site;
+  site.foot = params.ptracking.foot;
+  const auto cameras = data::readWildtrackCameras(dir, site);
+  const auto steps = data::readWildtrackAnnotations(dir, site);
+  DetectionsPerView views = data::wildtrackDetections(steps, cameras, site);
   WildtrackRun run;
   run.steps = steps.size();
   run.boxes_dropped = dropDetections(views, params.drop_probability, params.seed);
@@ -93,8 +95,8 @@ WildtrackRun runWildtrack(const std::string& dir, const WildtrackEvalParams& par
   mot.threshold_m = params.threshold_m;
 
   // The design: a particle filter per view, the views' beliefs fused (defaults, as on PETS).
-  std::vector<tracking::LocalTracker> local(views.size());
-  tracking::GlobalFusion fusion;
+  std::vector<tracking::LocalTracker> local(views.size(), tracking::LocalTracker(params.ptracking.local));
+  tracking::GlobalFusion fusion(params.ptracking.fusion);
   for (std::size_t c = 0; c < cameras.size(); ++c) fusion.setFieldOfView(static_cast<int>(c), cameras[c]->groundFootprint());
   const auto fused = [&](std::size_t s, double stamp) {
     for (std::size_t c = 0; c < views.size(); ++c) {

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "metrics/clear_mot.h"
+#include "ptracking_params.h"
 
 namespace intent::eval_cli {
 
@@ -21,6 +22,7 @@ struct WildtrackEvalParams {
   // Hypotheses are counted inside the annotated grid (X -3..9 m, Y -9..27 m) plus this margin:
   // nobody outside the grid is annotated, so a track there is not evidence of a false positive.
   double area_margin_m = 1.0;
+  PTrackingParams ptracking{};    // the same defaults as on PETS
 };
 
 struct WildtrackRun {

@@ -1,0 +1,98 @@
+#include "pets_eval.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <span>
+
+#include "data/data_file_error.h"
+#include "data/mot_files.h"
+#include "geometry/polygon.h"
+#include "pets_sources.h"
+#include "tracking/kalman_tracker.h"
+
+namespace intent::eval_cli {
+
+// Runs the tracker over PETS09-S2L1 on one setup's detections and lines its output up with the
+// ground truth. Only where the detections come from depends on the setup.
+PetsRun runPets(const std::filesystem::path& dir, const std::string& setup, const std::string& tracker_name,
+                const std::optional<std::string>& out_path, const vision::BackgroundDetectorParams& detector,
+                const PTrackingParams& ptracking) {
+  namespace d = data;
+  const std::string gt_path = (dir / "motchallenge_3dmot2015/gt/gt.txt").string();
+  const auto truth = d::readMot3d(gt_path);
+  std::int64_t frames = 0;
+  double min_x = 1e18, max_x = -1e18, min_y = 1e18, max_y = -1e18;
+  for (const auto& r : truth) {
+    frames = std::max(frames, r.frame);
+    min_x = std::min(min_x, r.x), max_x = std::max(max_x, r.x);
+    min_y = std::min(min_y, r.y), max_y = std::max(max_y, r.y);
+  }
+  const double margin = 1.0;
+  min_x -= margin, max_x += margin, min_y -= margin, max_y += margin;
+
+  const PetsDetections detections = petsDetections(dir, setup, frames, detector, ptracking.foot);
+  const auto& sources = detections.per_camera;
+  tracking::KalmanTracker kalman;
+  // PTracking: one local filter per camera, their beliefs fused (with one camera too, as a
+  // site with one camera runs).
+  std::vector<tracking::LocalTracker> local(sources.size(), tracking::LocalTracker(ptracking.local));
+  tracking::GlobalFusion fusion(ptracking.fusion);
+  std::int64_t frame_index = 0;
+  const auto track = [&](double stamp, std::span<const tracking::Detection> dets) {
+    if (tracker_name == "kalman") return kalman.update(stamp, dets);
+    if (tracker_name == "ptracking-local") return local[0].update(stamp, dets);
+    for (std::size_t c = 0; c < sources.size(); ++c) {
+      local[c].update(stamp, sources[c][static_cast<std::size_t>(frame_index)].detections);
+      fusion.receive(static_cast<int>(c), stamp, local[c].belief());
+    }
+    std::vector<tracking::TrackEstimate> estimates;
+    for (const auto& t : fusion.update(stamp))
+      estimates.push_back({t.id, t.position_m, t.velocity_mps, t.covariance_m2.xx, t.covariance_m2.xy,
+                           t.covariance_m2.yy, t.age_s});
+    return estimates;
+  };
+  PetsRun run;
+  for (std::size_t c = 0; c < detections.cameras.size(); ++c) {
+    run.footprints.push_back(detections.cameras[c]->groundFootprint());
+    fusion.setFieldOfView(static_cast<int>(c), run.footprints.back());
+  }
+  const std::vector<Vec2>& view1 = run.footprints.front();
+  std::vector<d::MotRow> hypotheses, hypotheses_in_view1;
+  const auto started = std::chrono::steady_clock::now();
+  std::vector<tracking::Detection> all;
+  for (std::int64_t f = 1; f <= frames; ++f) {
+    all.clear();
+    for (const auto& s : sources) {
+      const auto& dets = s[static_cast<std::size_t>(f - 1)].detections;
+      all.insert(all.end(), dets.begin(), dets.end());
+    }
+    const double stamp = sources.front()[static_cast<std::size_t>(f - 1)].stamp_s;
+    frame_index = f - 1;
+    for (const auto& t : track(stamp, all)) {
+      if (t.position_m.x < min_x || t.position_m.x > max_x || t.position_m.y < min_y || t.position_m.y > max_y) continue;
+      hypotheses.push_back({f, static_cast<std::int64_t>(t.id), -1, -1, -1, -1, 1.0, t.position_m.x, t.position_m.y, 0.0, 0});
+      if (insidePolygon(view1, t.position_m)) hypotheses_in_view1.push_back(hypotheses.back());
+    }
+  }
+  run.detector_fps = detections.detector_fps;
+  run.missing_frames = detections.missing_frames;
+  run.tracker_fps = static_cast<double>(frames) / std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  char area[160];
+  std::snprintf(area, sizeof area, "x %.2f..%.2f m, y %.2f..%.2f m (ground truth's extent plus %.0f m)", min_x, max_x,
+                min_y, max_y, margin);
+  run.area = area;
+  if (out_path) {
+    std::ofstream out(*out_path);
+    if (!out) throw d::DataFileError(*out_path, 0, "cannot write");
+    for (const auto& h : hypotheses)
+      out << h.frame << ',' << h.id << ",-1,-1,-1,-1,1," << h.x << ',' << h.y << ",0\n";
+  }
+  if (hypotheses.empty()) return run;
+  run.frames = d::alignFrames(truth, gt_path, hypotheses, "tracker output");
+  if (!hypotheses_in_view1.empty()) run.frames_in_view1 = d::alignFrames(truth, gt_path, hypotheses_in_view1, "tracker output");
+  return run;
+}
+
+}  // namespace intent::eval_cli
