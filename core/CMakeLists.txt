@@ -13,6 +13,7 @@ add_library(intent_core
   eval/goal_evaluation.cpp
   metrics/hungarian.cpp
   metrics/clear_mot.cpp
+  metrics/error_breakdown.cpp
   vision/camera.cpp
   vision/tsai_camera.cpp
   vision/pinhole_camera.cpp

@@ -16,6 +16,7 @@ add_executable(intent_core_tests
   core/inference/test_goal_inference.cpp
   core/eval/test_goal_evaluation.cpp
   core/metrics/test_clear_mot.cpp
+  core/metrics/test_error_breakdown.cpp
   core/tracking/test_kalman_tracker.cpp
   core/tracking/test_kclusterize.cpp
   core/tracking/test_local_tracker.cpp

@@ -16,6 +16,7 @@
 #include "common/finite_number.h"
 #include "data/data_file_error.h"
 #include "data/mot_files.h"
+#include "metrics/error_breakdown.h"
 #include "pets_eval.h"
 #include "metrics/clear_mot.h"
 #include "data/trajectories.h"
@@ -303,10 +304,13 @@ int runTracking(int argc, char** argv) {
   }
   intent::metrics::ClearMotResult r, r_view1;
   intent::eval_cli::PetsRun run;
+  intent::metrics::ErrorBreakdown breakdown;
   try {
     if (pets) {
       run = intent::eval_cli::runPets(*pets, *setup, tracker, out_path, detector);
-      r = intent::metrics::evaluateClearMot(run.frames, params);
+      std::vector<intent::metrics::FrameMatching> matching;
+      r = intent::metrics::evaluateClearMot(run.frames, params, &matching);
+      breakdown = intent::metrics::breakDownErrors(run.frames, matching, run.footprints);
       r_view1 = intent::metrics::evaluateClearMot(run.frames_in_view1, params);
     } else {
       const auto truth = intent::data::readMot3d(*gt);
@@ -331,6 +335,13 @@ int runTracking(int argc, char** argv) {
       out["tracker"] = tracker;
       out["area"] = run.area;
       out["tracker_fps"] = run.tracker_fps;
+      const auto counted = [](const intent::metrics::ErrorCount& c) { return json{{"total", c.total}, {"by_views", c.by_views}}; };
+      out["breakdown"] = {{"fp_outside_view1", counted(breakdown.fp_outside_annotated)},
+                          {"fp_duplicate", counted(breakdown.fp_duplicate)},
+                          {"fp_displaced", counted(breakdown.fp_displaced)},
+                          {"fp_far", counted(breakdown.fp_far)},
+                          {"fn_displaced", counted(breakdown.fn_displaced)},
+                          {"fn_missed", counted(breakdown.fn_missed)}};
       if (*setup == "frames") {
         out["detector_fps"] = run.detector_fps;
         out["missing_frames"] = run.missing_frames;
@@ -353,6 +364,20 @@ int runTracking(int argc, char** argv) {
   std::printf("  MOTA %.1f %%  MOTP %.1f %%  IDF1 %.1f %%\n", 100.0 * r.mota, r.motp, 100.0 * r.idf1);
   std::printf("  FP %zu  FN %zu  ID switches %zu  MT %zu  PT %zu  ML %zu\n", r.false_positives, r.false_negatives,
               r.id_switches, r.mostly_tracked, r.partially_tracked, r.mostly_lost);
+  if (pets) {
+    const auto row = [](const char* what, const intent::metrics::ErrorCount& c) {
+      std::string views;
+      for (const std::size_t n : c.by_views) views.append(" ").append(std::to_string(n));
+      std::printf("    %-62s %5zu  (seen by 0..%zu views:%s)\n", what, c.total, c.by_views.size() - 1, views.c_str());
+    };
+    std::printf("  where the errors are (\"near\": within 2 m):\n");
+    row("FP outside view 1's floor (nobody annotated there)", breakdown.fp_outside_annotated);
+    row("FP in view 1, near a tracked person (duplicate)", breakdown.fp_duplicate);
+    row("FP in view 1, near an untracked person (displaced track)", breakdown.fp_displaced);
+    row("FP in view 1, near nobody (ghost or unannotated)", breakdown.fp_far);
+    row("FN with a hypothesis near (displaced track)", breakdown.fn_displaced);
+    row("FN with no hypothesis near (missed)", breakdown.fn_missed);
+  }
   if (pets)
     std::printf("  within view 1's field of view too (where the ground truth was annotated): MOTA %.1f %%  MOTP %.1f %%  FP %zu  FN %zu  ID switches %zu\n",
                 100.0 * r_view1.mota, r_view1.motp, r_view1.false_positives, r_view1.false_negatives, r_view1.id_switches);

@@ -22,7 +22,8 @@ void checkUnique(const std::vector<FrameObject>& objects, std::int64_t frame, co
 
 }  // namespace
 
-ClearMotResult evaluateClearMot(const std::vector<Frame>& frames, const ClearMotParams& params) {
+ClearMotResult evaluateClearMot(const std::vector<Frame>& frames, const ClearMotParams& params,
+                                std::vector<FrameMatching>* matching) {
   if (!(params.threshold_m > 0.0)) throw std::invalid_argument("ClearMotParams.threshold_m must be > 0");
   const double gate = params.threshold_m;
   ClearMotResult r;
@@ -32,6 +33,7 @@ ClearMotResult evaluateClearMot(const std::vector<Frame>& frames, const ClearMot
   std::map<std::int64_t, std::size_t> hyp_frames;
   std::map<std::pair<std::int64_t, std::int64_t>, std::size_t> co_present;  // within the gate
   std::int64_t last_number = 0;
+  if (matching) matching->clear();
 
   for (std::size_t f = 0; f < frames.size(); ++f) {
     const Frame& frame = frames[f];
@@ -97,6 +99,7 @@ ClearMotResult evaluateClearMot(const std::vector<Frame>& frames, const ClearMot
     }
     for (std::size_t j = 0; j < hyp.size(); ++j) if (!hyp_taken[j]) ++r.false_positives;
     previous_frame = std::move(this_frame);
+    if (matching) matching->push_back({std::move(gt_match)});
   }
 
   if (r.ground_truth > 0)

@@ -49,8 +49,16 @@ struct ClearMotResult {
   std::size_t truth_trajectories = 0;
 };
 
+// One frame's pairs: for each ground-truth object (in the frame's order), the index of the
+// hypothesis matched to it, -1 for a miss. What the counts were made of, to break errors down.
+struct FrameMatching {
+  std::vector<int> truth_to_hypothesis;
+};
+
 // frames must be in increasing frame order; ids must be unique within a frame's truth and
-// within its hypotheses (std::invalid_argument otherwise).
-ClearMotResult evaluateClearMot(const std::vector<Frame>& frames, const ClearMotParams& params = {});
+// within its hypotheses (std::invalid_argument otherwise). With `matching`, it also receives
+// every frame's pairs, one entry per frame.
+ClearMotResult evaluateClearMot(const std::vector<Frame>& frames, const ClearMotParams& params = {},
+                                std::vector<FrameMatching>* matching = nullptr);
 
 }  // namespace intent::metrics

@@ -72,6 +72,10 @@ print("ptracking mono:", round(r["mota"], 1), round(r["motp"], 1), "kalman:", ro
 import json, sys
 r = json.load(sys.stdin)
 assert r["mota"] > 80 and r["in_view1"]["mota"] > 87.4 and r["idsw"] < 20, r
+b = r["breakdown"]
+assert sum(b[k]["total"] for k in b if k.startswith("fp_")) == r["fp"], b
+assert sum(b[k]["total"] for k in b if k.startswith("fn_")) == r["fn"], b
+assert all(len(c["by_views"]) == 4 and sum(c["by_views"]) == c["total"] for c in b.values()), b
 print("ptracking multi:", round(r["mota"], 1), round(r["motp"], 1), "in view 1:", round(r["in_view1"]["mota"], 1))
 '
   if "$eval_bin" tracking --pets "$pets" --setup stereo 2>/dev/null; then echo "unknown setup accepted"; exit 1; fi

@@ -111,6 +111,21 @@ TEST(ClearMot, LastFramesMatchIsKeptWhileItStaysInTheGate) {
   EXPECT_EQ(r.false_positives, 3u);  // the unmatched one in every frame
 }
 
+TEST(ClearMot, ReportsEachFramesPairs) {
+  // Frame 2: truth 1 keeps hypothesis 20 (still inside the gate) although 10 is closer; truth 2
+  // has nobody within 1 m.
+  const std::vector<Frame> frames{
+      frame(1, {{1, {0, 0}}}, {{20, {0.1, 0}}}),
+      frame(2, {{1, {0, 0}}, {2, {9, 9}}}, {{10, {0.05, 0}}, {20, {0.8, 0}}}),
+  };
+  std::vector<FrameMatching> matching{{{7, 7, 7}}};  // stale content is replaced
+  const ClearMotResult r = evaluateClearMot(frames, {}, &matching);
+  ASSERT_EQ(matching.size(), 2u);
+  EXPECT_EQ(matching[0].truth_to_hypothesis, std::vector<int>{0});
+  EXPECT_EQ(matching[1].truth_to_hypothesis, (std::vector<int>{1, -1}));
+  EXPECT_EQ(r.false_positives, 1u);
+}
+
 TEST(ClearMot, RejectsDuplicateIdsAndFramesOutOfOrder) {
   EXPECT_THROW(evaluateClearMot({frame(1, {{1, {0, 0}}, {1, {1, 0}}}, {})}), std::invalid_argument);
   EXPECT_THROW(evaluateClearMot({frame(2, {}, {}), frame(1, {}, {})}), std::invalid_argument);
