@@ -18,6 +18,7 @@ add_library(intent_core
   vision/tsai_camera.cpp
   vision/pinhole_camera.cpp
   vision/foot_uncertainty.cpp
+  vision/person_size.cpp
   vision/background_detector.cpp
   vision/colour_histogram.cpp
   tracking/kalman_tracker.cpp

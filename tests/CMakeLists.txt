@@ -22,6 +22,7 @@ add_executable(intent_core_tests
   core/tracking/test_local_tracker.cpp
   core/tracking/test_global_fusion.cpp
   core/vision/test_foot_uncertainty.cpp
+  core/vision/test_person_size.cpp
   core/common/test_finite_number.cpp
   core/vision/test_background_detector.cpp
   core/vision/test_colour_histogram.cpp

@@ -60,9 +60,9 @@ BackgroundDetector::BackgroundDetector(const Camera& camera, const BackgroundDet
       model_(cv::createBackgroundSubtractorMOG2(params.history_frames, params.var_threshold, params.detect_shadows)),
       open_kernel_(ellipse(params.open_kernel_px)),
       close_kernel_(ellipse(params.close_kernel_px)) {
-  if (!(params.person_height_m > 0.0) || !(params.height_tolerance > 0.0 && params.height_tolerance < 1.0) ||
-      !(params.person_width_ratio > 0.0) || params.history_frames < 1)
-    throw std::invalid_argument("BackgroundDetector: person height, width ratio and history must be positive, tolerance in (0, 1)");
+  checkPersonSizeGate(params.size);
+  if (!(params.person_width_ratio > 0.0) || params.history_frames < 1)
+    throw std::invalid_argument("BackgroundDetector: person width ratio and history must be positive");
 }
 
 BackgroundDetector::~BackgroundDetector() = default;
@@ -70,13 +70,7 @@ BackgroundDetector::BackgroundDetector(BackgroundDetector&&) noexcept = default;
 BackgroundDetector& BackgroundDetector::operator=(BackgroundDetector&&) noexcept = default;
 
 std::optional<double> BackgroundDetector::expectedHeightPx(Vec2 foot_px) const {
-  const auto ground = camera_->imageToGround(foot_px);
-  if (!ground) return std::nullopt;
-  const auto foot = camera_->worldToImage({ground->x, ground->y, 0.0});
-  const auto head = camera_->worldToImage({ground->x, ground->y, params_.person_height_m});
-  if (!foot || !head || !(foot->y > head->y)) return std::nullopt;
-  // The vertical extent, because that is what a box's height measures.
-  return foot->y - head->y;
+  return expectedPersonHeightPx(*camera_, foot_px, params_.size.person_height_m);
 }
 
 std::vector<tracking::Detection> BackgroundDetector::detect(const cv::Mat& image) {
@@ -105,7 +99,7 @@ std::vector<tracking::Detection> BackgroundDetector::detect(const cv::Mat& image
   };
   std::sort(blobs.begin(), blobs.end(), byBox);
 
-  const double tol = params_.height_tolerance;
+  const double tol = params_.size.height_tolerance;
   // The relative height error of a box against a person standing at its foot; nullopt when no
   // person could stand there.
   const auto heightError = [&](const Blob& b) -> std::optional<double> {

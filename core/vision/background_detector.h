@@ -2,9 +2,8 @@
 // People from a fixed camera by background subtraction: OpenCV's MOG2 (Zivkovic 2004) gives a
 // foreground mask, morphology cleans it, connected components become boxes, and each box is
 // kept only if it is about as tall in the image as a person standing at its foot point would be.
-// The expected height comes from the calibration: the foot pixel goes to the ground, a head
-// point person_height_m above it comes back into the image, and their vertical distance is the
-// height a person there would have. So the size gate needs no per-camera pixel numbers.
+// The expected height comes from the calibration (vision/person_size.h), so the size gate
+// needs no per-camera pixel numbers.
 //
 // Two repairs before the gate, each optional and measured in docs/tracking.md:
 //   merge  pieces of one person stacked on top of each other (a torso and legs split by a
@@ -24,6 +23,7 @@
 #include "tracking/detection.h"
 #include "vision/camera.h"
 #include "vision/foot_uncertainty.h"
+#include "vision/person_size.h"
 
 namespace cv {
 class BackgroundSubtractorMOG2;
@@ -56,12 +56,9 @@ struct BackgroundDetectorParams {
   // 12 px wide covers far more).
   int min_component_area_px = 60;
 
-  // The gate: a person is person_height_m tall; a box passes when its height is within
-  // height_tolerance (a fraction) of the height expected at its foot point. The tolerance
-  // covers real heights (children to tall adults, about +-20 %), feet lost to shadow removal
-  // and the calibration's own error.
-  double person_height_m = 1.75;
-  double height_tolerance = 0.35;
+  // The gate (vision/person_size.h): a box passes when its height is within a tolerance of a
+  // person's expected at its foot point; the same gate as for every other detection source.
+  PersonSizeGate size{};
   // A person's box is about this wide for its height (shoulders about 0.45 m, walking legs).
   double person_width_ratio = 0.4;
   // Boxes wider than max_width_ratio x their expected height are not one person (a car, a

@@ -23,9 +23,11 @@ std::vector<tracking::DetectionFrame> emptyFrames(std::int64_t count, double sec
 }
 
 // Adds a detection whose box foot lands on the ground; a box whose foot ray misses the ground
-// (above the horizon) is not a person standing on it and is dropped.
+// (above the horizon) is not a person standing on it and is dropped, and so is one that is not
+// a person's height there (params.person_size).
 void addIfOnGround(tracking::DetectionFrame& frame, const vision::Camera& camera, const DetectionSourceParams& params,
                    const tracking::BoxPx& box, double score, std::optional<Vec2> file_ground) {
+  if (params.person_size && !vision::personSized(camera, box, *params.person_size)) return;
   const Vec2 foot_px{box.left + 0.5 * box.width, box.top + box.height};
   const auto foot = camera.imageToGround(foot_px);
   const auto covariance = vision::footCovariance(camera, foot_px, box.height, params.foot);

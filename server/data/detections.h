@@ -1,14 +1,17 @@
 #pragma once
 // Detection sources read from files, turned into foot points on the ground plane through a
 // camera's calibration: the bottom centre of each box. (The keypoint files' keypoint sits mid
-// body, not at the feet, so the box is used there too.)
+// body, not at the feet, so the box is used there too.) Boxes that are not a standing person's
+// height at their foot point are dropped (vision/person_size.h).
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "tracking/detection.h"
 #include "vision/camera.h"
 #include "vision/foot_uncertainty.h"
+#include "vision/person_size.h"
 
 namespace intent::data {
 
@@ -18,6 +21,9 @@ struct DetectionSourceParams {
   double seconds_per_frame = 1.0 / 7.0;  // PETS09-S2L1: 7 fps
   std::int64_t frames = 0;           // frames 1..frames are returned, empty or not (0: as in the file)
   vision::FootUncertaintyParams foot{};  // each foot point's covariance
+  // Boxes not a standing person's height at their foot point are dropped (a cone, a bag, legs
+  // hidden); nullopt keeps every box. The same gate as the frames detector's.
+  std::optional<vision::PersonSizeGate> person_size = vision::PersonSizeGate{};
 };
 
 // MOTChallenge detections "frame,-1,left,top,width,height,score,x,y,z" (frames from 1).

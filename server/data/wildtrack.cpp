@@ -210,8 +210,10 @@ std::vector<std::vector<tracking::DetectionFrame>> wildtrackDetections(
         const Vec2 foot_px{b.box.left + 0.5 * b.box.width, b.box.top + b.box.height};
         const auto foot = camera.imageToGround(foot_px);
         const auto covariance = vision::footCovariance(camera, foot_px, b.box.height, params.foot);
-        // A foot ray that misses the ground is not a person standing on it.
+        // A foot ray that misses the ground is not a person standing on it, a box not a
+        // person's height there (cut by the image border) not where their feet are.
         if (!foot || !covariance) continue;
+        if (params.person_size && !vision::personSized(camera, b.box, *params.person_size)) continue;
         tracking::Detection d;
         d.camera = b.view;
         d.ground_m = *foot;

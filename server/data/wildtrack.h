@@ -10,11 +10,13 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "tracking/detection.h"
 #include "vision/foot_uncertainty.h"
+#include "vision/person_size.h"
 #include "vision/pinhole_camera.h"
 
 namespace intent::data {
@@ -28,6 +30,9 @@ struct WildtrackParams {
   double seconds_per_step = 0.5;                // one annotation file per 5 frames of 10 fps video
   int frames_per_step = 5;                      // file name (video frame) / this = step index
   vision::FootUncertaintyParams foot{};         // each foot point's covariance
+  // Boxes not a standing person's height at their foot point are dropped, as for every
+  // detection source (vision/person_size.h); nullopt keeps them all.
+  std::optional<vision::PersonSizeGate> person_size = vision::PersonSizeGate{};
 };
 
 // One person's box in one view (only visible ones are kept).

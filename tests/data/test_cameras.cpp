@@ -118,6 +118,39 @@ TEST(Detections, BoxFeetThroughTheCalibrationAgreeWithTheFilesOwnWorldPoints) {
   EXPECT_GE(kp.front().detections.size(), 3u);  // the ground truth has 3 people in frame 1
 }
 
+// The keypoint detector also reports things that are not people (a traffic cone in the middle
+// of PETS's view 1 and 3 scores up to 0.9). The size gate drops boxes that are not a standing
+// person's height at their foot point, and keeps the people.
+TEST(Detections, TheSizeGateDropsBoxesThatAreNotPeopleAndKeepsThePeople) {
+  REQUIRE_PETS();
+  const auto camera = readTsaiCamera(petsDir() + "/calibration_tsai/View_001.xml");
+  const auto gt = readMot3d(petsDir() + "/motchallenge_3dmot2015/gt/gt.txt");
+  const std::string path = petsDir() + "/detections_mot3d_keypointrcnn/keypointsrcnn_resnet50_fpn_View_001_finetuned_2.json";
+  DetectionSourceParams gated{0, 0.5, 1.0 / 7.0, 795};
+  DetectionSourceParams all = gated;
+  all.person_size.reset();
+  // Per detection: whether it lies within 1 m of a ground-truth person (a person), more than
+  // 2 m from all of them (something else, or someone not annotated), or in between.
+  const auto classify = [&](const std::vector<tracking::DetectionFrame>& frames) {
+    std::size_t near = 0, far = 0;
+    for (const auto& f : frames)
+      for (const auto& d : f.detections) {
+        double nearest = 1e9;
+        for (const MotRow& r : gt)
+          if (r.frame == f.frame) nearest = std::min(nearest, norm(d.ground_m - Vec2{r.x, r.y}));
+        near += nearest <= 1.0;
+        far += nearest > 2.0;
+      }
+    return std::pair{near, far};
+  };
+  const auto [near_all, far_all] = classify(readKeypointDetections(path, *camera, all));
+  const auto [near_kept, far_kept] = classify(readKeypointDetections(path, *camera, gated));
+  std::printf("near a person: %zu of %zu kept; far from everyone: %zu of %zu kept\n", near_kept, near_all, far_kept, far_all);
+  ASSERT_GT(near_all, 4000u);
+  EXPECT_GT(static_cast<double>(near_kept), 0.98 * static_cast<double>(near_all));
+  EXPECT_LT(static_cast<double>(far_kept), 0.75 * static_cast<double>(far_all));
+}
+
 TEST(Calibration, AMissingValueNamesFileLineAndField) {
   const std::string path = (std::filesystem::temp_directory_path() / ("intent_bad_tsai_" + std::to_string(::getpid()) + ".xml")).string();
   std::ofstream(path) << "<Camera name=\"x\">\n<Geometry width=\"768\" height=\"576\" dpx=\"0.005\" dpy=\"0.005\"/>\n"

@@ -1,0 +1,57 @@
+// The person-size gate through PETS 2009 view 1's calibration: a person is about 75 px tall mid
+// image, and a cone-sized box at the same foot point is not a person.
+
+#include "vision/person_size.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "vision/tsai_camera.h"
+
+namespace intent::vision {
+namespace {
+
+TsaiCamera view1() {
+  TsaiCalibration c;
+  c.width = 768, c.height = 576;
+  c.dpx_mm = 5.1273271277e-03, c.dpy_mm = 4.65e-03;
+  c.focal_mm = 5.5549183034, c.kappa1_per_mm2 = 5.1113043639e-03;
+  c.cx_px = 324.22149053, c.cy_px = 282.56650051, c.sx = 1.0937855397;
+  c.tx_mm = 828.73214225, c.ty_mm = -3175.4796051, c.tz_mm = 35469.298547;
+  c.rx_rad = 2.0405458695, c.ry_rad = -0.89337703748, c.rz_rad = -0.43056124791;
+  return TsaiCamera("View_001", c);
+}
+
+tracking::BoxPx boxWithFootAt(Vec2 foot_px, double height_px) {
+  return {foot_px.x - 0.2 * height_px, foot_px.y - height_px, 0.4 * height_px, height_px};
+}
+
+TEST(PersonSize, APersonsBoxPassesAndAConeOrAGiantAtTheSamePlaceDoNot) {
+  const TsaiCamera camera = view1();
+  const PersonSizeGate gate;
+  const Vec2 foot{430, 205};
+  const auto h = expectedPersonHeightPx(camera, foot, gate.person_height_m);
+  ASSERT_TRUE(h.has_value());
+  EXPECT_GT(*h, 40.0);
+  EXPECT_TRUE(personSized(camera, boxWithFootAt(foot, *h), gate));
+  EXPECT_TRUE(personSized(camera, boxWithFootAt(foot, 0.8 * *h), gate)) << "a child or a short adult";
+  EXPECT_FALSE(personSized(camera, boxWithFootAt(foot, 0.3 * *h), gate)) << "a traffic cone";
+  EXPECT_FALSE(personSized(camera, boxWithFootAt(foot, 1.6 * *h), gate));
+  // Nearer the camera (lower in the image) a person is taller; the same pixels no longer pass.
+  const Vec2 near{430, 540};
+  EXPECT_GT(*expectedPersonHeightPx(camera, near, gate.person_height_m), 1.3 * *h);
+  EXPECT_FALSE(personSized(camera, boxWithFootAt(near, *h), gate));
+}
+
+TEST(PersonSize, AFootAboveTheHorizonIsNotAPersonAndBadGatesAreRefused) {
+  const TsaiCamera camera = view1();
+  EXPECT_FALSE(expectedPersonHeightPx(camera, {400, -2000}, 1.75).has_value());
+  EXPECT_FALSE(personSized(camera, boxWithFootAt({400, -2000}, 50), {}));
+  EXPECT_NO_THROW(checkPersonSizeGate({}));
+  EXPECT_THROW(checkPersonSizeGate({0.0, 0.35}), std::invalid_argument);
+  EXPECT_THROW(checkPersonSizeGate({1.75, 1.0}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace intent::vision
