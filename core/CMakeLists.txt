@@ -27,6 +27,7 @@ add_library(intent_core
   tracking/kclusterize.cpp
   tracking/local_tracker.cpp
   tracking/seeded_clusters.cpp
+  tracking/one_per_detection.cpp
   tracking/track_book.cpp
   tracking/global_fusion.cpp
   tracking/belief_check.cpp

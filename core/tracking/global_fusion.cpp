@@ -14,10 +14,11 @@ GlobalFusion::GlobalFusion(const GlobalFusionParams& params) : params_(params) {
   const auto probability = [](double p) { return p > 0.0 && p < 1.0; };
   if (!(params_.freshness_s >= 0) || !(params_.gate_sigma > 0) || !(params_.acceleration_noise_mps2 >= 0) ||
       !(params_.initial_speed_std_mps > 0) || params_.hits_to_confirm < 1 || !(params_.max_coast_s >= 0) ||
+      !(params_.measurement_dof >= 0) || !(params_.merge_after_s >= 0) ||
       !(params_.miss_halving_s > 0) || !(params_.occlusion_distance_m >= 0) || !(params_.max_occluded_s >= 0) ||
       !(params_.appearance_std > 0) || !(params_.appearance_learning_rate >= 0 && params_.appearance_learning_rate <= 1) || !probability(params_.existence_on_update) ||
       !probability(params_.report_existence))
-    throw std::invalid_argument("GlobalFusionParams: gate and speed std must be > 0, times and noise >= 0, "
+    throw std::invalid_argument("GlobalFusionParams: gate and speed std must be > 0, times, noise and dof >= 0, "
                                 "hits_to_confirm >= 1, miss_halving_s > 0, probabilities strictly between 0 and 1");
 }
 
@@ -48,15 +49,28 @@ int GlobalFusion::camerasSeeing(Vec2 where) const {
 
 bool GlobalFusion::confirmable(const GlobalTrack& t) const {
   if (t.hits < params_.hits_to_confirm) return false;
-  if (!params_.confirm_across_views || t.seen_by.size() >= 2) return true;
-  // Seen by one camera only: fine if no other live camera could have seen it.
+  if (!params_.confirm_across_views || t.cameras.size() >= 2) return true;
+  // Seen by one camera now: fine if no other live camera could have seen it.
   for (const int camera : last_cameras_) {
-    if (std::find(t.seen_by.begin(), t.seen_by.end(), camera) != t.seen_by.end()) continue;
+    if (std::find(t.cameras.begin(), t.cameras.end(), camera) != t.cameras.end()) continue;
     const auto fov = field_of_view_.find(camera);
     if (fov != field_of_view_.end() && insidePolygon(fov->second, t.filter.position()))
       return false;
   }
   return true;
+}
+
+void GlobalFusion::correct(GlobalTrack& t, const GaussianComponent& g) const {
+  Covariance2 r = g.covariance;
+  if (params_.measurement_dof > 0) {
+    // One step of the variational Student-t update: the measurement's covariance scaled by the
+    // expected inverse of its precision weight given how far off it is.
+    const double d2 = t.filter.mahalanobisSq(g.mean, r);
+    const double widen = (params_.measurement_dof + d2) / (params_.measurement_dof + 2.0);
+    if (widen > 1.0) r = {r.xx * widen, r.xy * widen, r.yy * widen};
+  }
+  t.filter.correct(g.mean, r);
+  t.last_measurement_m2 = g.covariance;
 }
 
 void GlobalFusion::associate(int camera, std::span<const BeliefComponent> components, double stamp_s,
@@ -99,23 +113,20 @@ void GlobalFusion::associate(int camera, std::span<const BeliefComponent> compon
       if (assign[a] < 0) continue;
       const std::size_t j = cols[static_cast<std::size_t>(assign[a])];
       GlobalTrack& t = tracks_[rows[a]];
-      t.filter.correct(components[j].gaussian.mean, components[j].gaussian.covariance);
+      correct(t, components[j].gaussian);
       if (alone[rows[a]]) blendAppearance(t.appearance, components[j].appearance, params_.appearance_learning_rate);
       t.cameras.push_back(camera);
-      if (std::find(t.seen_by.begin(), t.seen_by.end(), camera) == t.seen_by.end()) t.seen_by.push_back(camera);
       t.last_seen_s = stamp_s;
       taken[j] = true;
       updated[rows[a]] = true;
     }
   }
-  // A component left over inside a track's gate is a second piece of a person this camera
-  // already reported (a split cloud), not somebody new.
-  for (std::size_t j = 0; j < nc; ++j) {
-    if (taken[j]) continue;
-    bool explained = false;
-    for (std::size_t i = 0; i < nt && !explained; ++i) explained = updated[i] && distance[i * nc + j] <= params_.gate_sigma;
-    if (!explained) unexplained.push_back({camera, components[j]});
-  }
+  // What is left may be somebody new, even next to a track this camera just updated: the
+  // camera told them apart. (Pieces of one person's cloud are merged by the camera itself,
+  // LocalTrackerParams::one_component_per_detection; another view's ghost is not confirmed
+  // unless two cameras see it at once.)
+  for (std::size_t j = 0; j < nc; ++j)
+    if (!taken[j]) unexplained.push_back({camera, components[j]});
 }
 
 void GlobalFusion::birth(std::span<const Unexplained> unexplained, double stamp_s) {
@@ -153,10 +164,47 @@ void GlobalFusion::birth(std::span<const Unexplained> unexplained, double stamp_
     // The cameras' own velocity estimates start the track's.
     const Vec2 v = group.velocity_sum * (1.0 / static_cast<double>(group.cameras.size()));
     group.filter.x[2] = v.x, group.filter.x[3] = v.y;
-    std::vector<int> seen_by = group.cameras;
-    tracks_.push_back({next_id_++, group.filter, 1, stamp_s, stamp_s, std::move(group.cameras), std::move(seen_by), false,
+    tracks_.push_back({next_id_++, group.filter, 1, stamp_s, stamp_s, std::move(group.cameras), false,
                        0.0, false, std::move(group.appearance)});
   }
+}
+
+void GlobalFusion::mergeDuplicates(double stamp_s) {
+  if (!(params_.merge_after_s > 0)) return;
+  const double gate_sq = params_.gate_sigma * params_.gate_sigma;
+  std::vector<bool> merged(tracks_.size(), false);
+  for (std::size_t i = 0; i < tracks_.size(); ++i)
+    for (std::size_t j = i + 1; j < tracks_.size(); ++j) {
+      GlobalTrack& a = tracks_[i];
+      GlobalTrack& b = tracks_[j];
+      if (merged[i] || merged[j] || !a.confirmed || !b.confirmed) continue;
+      const auto key = std::pair{std::min(a.id, b.id), std::max(a.id, b.id)};
+      const Covariance2 spread = b.filter.positionCovariance() + a.last_measurement_m2 + b.last_measurement_m2;
+      const bool close = a.filter.mahalanobisSq(b.filter.position(), spread) <= gate_sq;
+      bool one_camera_sees_both = false;
+      for (const int c : a.cameras)
+        one_camera_sees_both = one_camera_sees_both || std::find(b.cameras.begin(), b.cameras.end(), c) != b.cameras.end();
+      if (!close || one_camera_sees_both) {
+        duplicate_since_.erase(key);
+        continue;
+      }
+      // Evidence only from steps that updated both; a step that missed one leaves the clock.
+      if (a.last_seen_s != stamp_s || b.last_seen_s != stamp_s) continue;
+      const auto since = duplicate_since_.try_emplace(key, stamp_s).first;
+      if (stamp_s - since->second < params_.merge_after_s) continue;
+      const bool a_older = a.born_s <= b.born_s;
+      GlobalTrack& keep = a_older ? a : b;
+      const GlobalTrack& gone = a_older ? b : a;
+      // The two estimates come from different cameras: fused as independent measurements.
+      keep.filter.correct(gone.filter.position(), gone.filter.positionCovariance());
+      for (const int c : gone.cameras)
+        if (std::find(keep.cameras.begin(), keep.cameras.end(), c) == keep.cameras.end()) keep.cameras.push_back(c);
+      keep.hits = std::max(keep.hits, gone.hits);
+      merged[a_older ? j : i] = true;
+      duplicate_since_.erase(since);
+    }
+  std::size_t index = 0;
+  std::erase_if(tracks_, [&](const GlobalTrack&) { return merged[index++]; });
 }
 
 std::vector<Track> GlobalFusion::update(double stamp_s) {
@@ -183,6 +231,7 @@ std::vector<Track> GlobalFusion::update(double stamp_s) {
     fused_cameras_.push_back(camera);
     associate(camera, belief.components, stamp_s, unexplained);
   }
+  mergeDuplicates(stamp_s);
   std::vector<Track> out;
   for (GlobalTrack& t : tracks_) {
     const bool seen_now = t.last_seen_s == stamp_s;
@@ -220,6 +269,13 @@ std::vector<Track> GlobalFusion::update(double stamp_s) {
   birth(unexplained, stamp_s);
   std::erase_if(tracks_, [&](const GlobalTrack& t) {
     return stamp_s - t.last_seen_s > (t.occluded ? params_.max_occluded_s : params_.max_coast_s);
+  });
+  // A pair whose track is gone is no longer a pair.
+  std::erase_if(duplicate_since_, [&](const auto& entry) {
+    const auto alive = [&](std::uint64_t id) {
+      return std::any_of(tracks_.begin(), tracks_.end(), [&](const GlobalTrack& t) { return t.id == id; });
+    };
+    return !alive(entry.first.first) || !alive(entry.first.second);
   });
   return out;
 }

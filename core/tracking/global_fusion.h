@@ -6,9 +6,12 @@
 // Each global track is a constant-velocity Kalman filter. At every update, camera by camera,
 // that camera's components are matched to the tracks (Hungarian on Mahalanobis distance, with
 // the track's and the component's covariances, gated; a camera gives a track at most one
-// component) and fused into them. Components that no track explains are grouped across cameras
-// (at most one per camera, Mahalanobis-gated) into new tentative tracks, which are confirmed
-// after hits_to_confirm updates and deleted after max_coast_s unseen.
+// component) and fused into them, as Student-t measurements: a view far off pulls less than a
+// Gaussian would. Components that no track explains are grouped across cameras (at most one per
+// camera, Mahalanobis-gated) into new tentative tracks, which are confirmed after
+// hits_to_confirm updates (where two cameras see the place, once two have seen it at the same
+// time) and deleted after max_coast_s unseen. Two tracks that the cameras share out between them
+// and no camera ever sees apart are one person twice, and are merged.
 //
 // Why not the paper's "sample the mixture, KClusterize" (SampledFusion): views disagree by up
 // to 1.5 m along their viewing rays (PETS09-S2L1, views 3 and 8), which one isotropic cluster
@@ -18,6 +21,7 @@
 #include <cstdint>
 #include <map>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "tracking/cv_kalman.h"
@@ -28,6 +32,14 @@ namespace intent::tracking {
 struct GlobalFusionParams {
   double freshness_s = 0.3;              // a belief older than this is not fused
   double gate_sigma = 3.0;               // Mahalanobis gate for component-to-track and component-to-component
+  // A view's error has a long tail: PETS09-S2L1 view 3's foot points are a median 0.37 m from
+  // the person but 1.45 m at the 90th percentile, and 5.6 % lie beyond 3 sigma of their own
+  // covariance (a Gaussian: 1.1 %). Each update therefore treats a component as Student-t with
+  // measurement_dof degrees of freedom: one d sigma from the track is fused with its covariance
+  // widened by (dof + d^2) / (dof + 2) when that is more than 1 (never narrowed), so that a view
+  // 2 m off along its ray pulls a track that another view pins down much less. 4 is the usual
+  // robust choice (Lange, Little & Taylor 1989). 0: Gaussian.
+  double measurement_dof = 4.0;
   double acceleration_noise_mps2 = 1.5;  // a walking person's manoeuvres
   double initial_speed_std_mps = 1.5;    // velocity uncertainty of a new track
   int hits_to_confirm = 2;               // delayed birth: updates before a track is reported
@@ -59,10 +71,18 @@ struct GlobalFusionParams {
   // occlusion_distance_m (a group's blob is not anyone's colours).
   double appearance_std = 0.2;
   double appearance_learning_rate = 0.1;
-  // Where two or more cameras see the floor, a new track must be seen by two of them before it
-  // is confirmed: one camera's ghost (a reflection, a false detection) is not a person. Only
-  // applies to cameras whose field of view is known (setFieldOfView).
+  // Where two or more cameras see the floor, a new track must be updated by two of them in the
+  // same fusion step before it is confirmed: one camera's ghost (a reflection, a false
+  // detection, a second component on one person) is not a person, and two cameras that each
+  // once saw something near there are not two cameras seeing it. Only applies to cameras whose
+  // field of view is known (setFieldOfView).
   bool confirm_across_views = true;
+  // Duplicates: two confirmed tracks within gate_sigma of each other (both tracks' covariances
+  // plus those of the components that last updated them, because a track fed by one view carries
+  // that view's calibration error), each updated at the same steps but never by the same camera,
+  // for merge_after_s, are one person that the views disagree about: the younger is fused into
+  // the older. One camera updating both at once shows two people. 0: never merged.
+  double merge_after_s = 0.5;
 };
 
 class GlobalFusion {
@@ -88,11 +108,11 @@ class GlobalFusion {
     int hits;
     double born_s, last_seen_s;
     std::vector<int> cameras;  // that updated it at the current stamp
-    std::vector<int> seen_by;  // every camera that ever updated it
     bool confirmed = false;
     double existence = 0.0;    // probability that the person is still there
     bool occluded = false;     // missed while next to someone who was seen
     Appearance appearance;     // learned colour histogram; empty until seen with one
+    Covariance2 last_measurement_m2{};  // covariance of the component that last updated it
   };
   // How many of the cameras fused at this stamp see `where` (all of them when a camera's field
   // of view is unknown).
@@ -107,12 +127,18 @@ class GlobalFusion {
                  std::vector<Unexplained>& unexplained);
   // New tentative tracks from what no track explained, one component per camera each.
   void birth(std::span<const Unexplained> unexplained, double stamp_s);
+  // The Kalman update with a component as a Student-t measurement (measurement_dof).
+  void correct(GlobalTrack& t, const GaussianComponent& g) const;
+  // Fuses pairs of confirmed tracks that have been one person's duplicates for merge_after_s.
+  void mergeDuplicates(double stamp_s);
 
   GlobalFusionParams params_;
   std::map<int, Belief> latest_;
   std::map<int, double> fused_stamp_;  // per camera, the stamp of the belief last fused
   std::map<int, std::vector<Vec2>> field_of_view_;
   std::vector<GlobalTrack> tracks_;
+  // Pairs of track ids (smaller first) that look like one person twice, and since when.
+  std::map<std::pair<std::uint64_t, std::uint64_t>, double> duplicate_since_;
   std::uint64_t next_id_ = 1;
   std::vector<int> last_cameras_;
   std::vector<int> fused_cameras_;  // the cameras whose beliefs were new at the last update

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "tracking/one_per_detection.h"
 #include "tracking/seeded_clusters.h"
 
 namespace intent::tracking {
@@ -80,14 +81,16 @@ void LocalTracker::clusterize(std::span<const Detection> detections) {
   std::vector<WeightedPoint> points;
   points.reserve(particles_.size());
   for (const Particle& p : particles_) points.push_back({p.position, p.weight});
-  const std::vector<GaussianComponent> comps = params_.seed_with_detections
-                                                   ? clustersAtDetections(points, detections, params_.clusters)
-                                                   : kclusterize(points, params_.clusters);
+  std::vector<GaussianComponent> comps = params_.seed_with_detections
+                                             ? clustersAtDetections(points, detections, params_.clusters)
+                                             : kclusterize(points, params_.clusters);
   belief_.clear();
   std::vector<Vec2> velocities;
   velocities.reserve(particles_.size());
   for (const Particle& p : particles_) velocities.push_back(p.velocity);
-  const std::vector<Vec2> component_velocity = componentMeans(points, velocities, comps, params_.clusters.q_m);
+  std::vector<Vec2> component_velocity = componentMeans(points, velocities, comps, params_.clusters.q_m);
+  if (params_.one_component_per_detection)
+    mergeComponentsOfOneDetection(comps, component_velocity, detections, params_.tracks.gate_m);
   const double min_weight = params_.min_component_share / static_cast<double>(std::max<std::size_t>(1, detections.size()));
   for (std::size_t c = 0; c < comps.size(); ++c) {
     if (comps[c].weight < min_weight) continue;

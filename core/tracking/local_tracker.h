@@ -6,7 +6,8 @@
 //             and manoeuvres enter the cloud);
 //   weigh     each particle by the sum of Gaussian likelihoods of the detections, plus clutter;
 //   resample  systematic (SIR);
-//   cluster   KClusterize -> a Gaussian mixture, each component's velocity from its particles;
+//   cluster   KClusterize -> a Gaussian mixture, each component's velocity from its particles,
+//             pieces of one detection's cloud merged into one component;
 //   associate components to tracks by distance to the tracks' predictions (Hungarian, gated);
 //             delayed birth, coasting, deletion.
 // The mixture is what a camera shares with the others (its Belief); the tracks are its local view.
@@ -41,6 +42,9 @@ struct LocalTrackerParams {
   // Clusters start at this step's detections (the detector has told people apart, even two
   // closer than q); KClusterize clusters only the particles no detection is near.
   bool seed_with_detections = false;
+  // Components nearest to the same detection (within the track gate) are pieces of one
+  // person's cloud and are merged into one (tracking/one_per_detection.h).
+  bool one_component_per_detection = true;
   // A component carrying less than this share of one detection's mass (1 / detections) is
   // the tail of some cloud, not a person.
   double min_component_share = 0.2;

@@ -66,12 +66,12 @@ k = json.load(open(sys.argv[1]))
 assert r["tracker"] == "ptracking" and r["mota"] > k["mota"] and r["mota"] > 76.0 and r["motp"] > 63.0, (r, k["mota"])
 print("ptracking mono:", round(r["mota"], 1), round(r["motp"], 1), "kalman:", round(k["mota"], 1))
 ' "$dir/kalman.json"
-  # Views 1, 3 and 8 fused: far better than any one of them, and (where the ground truth was
-  # annotated) better than the paper's PTracking multi row, 87.4.
+  # Views 1, 3 and 8 fused: better than the paper's PTracking multi row (87.4 / 72.2) over the
+  # issue's rectangle, which counts people that views 3 and 8 see beyond view 1 as false.
   "$eval_bin" tracking --pets "$pets" --setup multi --tracker ptracking --json | python3 -c '
 import json, sys
 r = json.load(sys.stdin)
-assert r["mota"] > 80 and r["in_view1"]["mota"] > 87.4 and r["idsw"] < 20, r
+assert r["mota"] > 87.4 and r["motp"] > 72.2 and r["in_view1"]["mota"] > 90 and r["idsw"] < 20, r
 b = r["breakdown"]
 assert sum(b[k]["total"] for k in b if k.startswith("fp_")) == r["fp"], b
 assert sum(b[k]["total"] for k in b if k.startswith("fn_")) == r["fn"], b

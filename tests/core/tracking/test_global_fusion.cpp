@@ -90,6 +90,95 @@ TEST(GlobalFusion, AGhostOnlyOneOfTwoOverlappingCamerasSeesIsNotConfirmed) {
   EXPECT_EQ(fusion.update(1.3).size(), 2u);
 }
 
+TEST(GlobalFusion, TwoCamerasThatEachSawAPlaceAtAnotherTimeDoNotConfirmIt) {
+  // A ghost at (5, 5): camera 0 reports it for four frames, then camera 1 once, never both in the
+  // same step. One camera at a time is not two cameras seeing somebody.
+  GlobalFusion fusion;
+  const std::vector<Vec2> square{{-10, -10}, {10, -10}, {10, 10}, {-10, 10}};
+  fusion.setFieldOfView(0, square);
+  fusion.setFieldOfView(1, square);
+  for (int f = 0; f < 8; ++f) {
+    const double t = f * 0.1;
+    std::vector<BeliefComponent> cam0{person({0, 0}, {})}, cam1{person({0.1, 0}, {})};
+    (f < 4 ? cam0 : cam1).push_back(person({5, 5}, {}));
+    fusion.receive(0, t, cam0);
+    fusion.receive(1, t, cam1);
+    for (const Track& track : fusion.update(t)) EXPECT_LT(norm(track.position_m), 0.2) << "frame " << f;
+  }
+}
+
+TEST(GlobalFusion, ASecondPersonBesideATrackedOneIsBornWhenTheCameraTellsThemApart) {
+  // One camera, two people 0.5 m apart (inside each other's gate): both get a track.
+  GlobalFusion fusion;
+  std::size_t tracks = 0;
+  for (int f = 0; f < 6; ++f) {
+    const double t = f / 7.0;
+    fusion.receive(0, t, std::vector<BeliefComponent>{person({0.2 * f, 0}, {1.4, 0}), person({0.2 * f, 0.5}, {1.4, 0})});
+    tracks = fusion.update(t).size();
+  }
+  EXPECT_EQ(tracks, 2u);
+}
+
+TEST(GlobalFusion, AViewFarOffPullsATrackLessThanAGaussianWould) {
+  // Camera 0 pins a person at the origin; camera 1, unsure along x, puts them 1.6 m off (inside
+  // the gate). With Student-t measurements the fused track stays nearer camera 0's view.
+  const auto fusedX = [](double dof) {
+    GlobalFusionParams params;
+    params.measurement_dof = dof;
+    GlobalFusion fusion(params);
+    double x = 0.0;
+    for (int f = 0; f < 10; ++f) {
+      const double t = f / 7.0;
+      fusion.receive(0, t, std::vector<BeliefComponent>{person({0, 0}, {}, {0.04, 0.0, 0.04})});
+      fusion.receive(1, t, std::vector<BeliefComponent>{person({1.6, 0}, {}, {0.4, 0.0, 0.04})});
+      const auto tracks = fusion.update(t);
+      if (!tracks.empty()) x = tracks.front().position_m.x;
+    }
+    return x;
+  };
+  const double gaussian = fusedX(0.0), student = fusedX(4.0);
+  EXPECT_GT(gaussian, 0.1);
+  EXPECT_LT(student, 0.75 * gaussian);
+  GlobalFusionParams bad;
+  bad.measurement_dof = -1.0;
+  EXPECT_THROW(GlobalFusion{bad}, std::invalid_argument);
+}
+
+// Camera 0 sees a person walking along x; camera 1, unsure along y (its viewing ray), sees them
+// `offset` m off along y from the fourth frame on, beyond the gate. With `second`, camera 0 also
+// sees somebody where camera 1 does. Returns the number of tracks reported per frame.
+std::vector<std::size_t> tracksPerFrame(double offset, bool second, double merge_after_s) {
+  GlobalFusionParams params;
+  params.merge_after_s = merge_after_s;
+  GlobalFusion fusion(params);
+  std::vector<std::size_t> counts;
+  for (int f = 0; f < 14; ++f) {
+    const double t = f / 7.0;
+    const Vec2 at{1.4 * t, 0.0}, off{1.4 * t, offset};
+    std::vector<BeliefComponent> cam0{person(at, {1.4, 0})};
+    if (second) cam0.push_back(person(off, {1.4, 0}));
+    const std::vector<BeliefComponent> cam1{person(f < 3 ? at : off, {1.4, 0}, {0.04, 0.0, 0.6})};
+    fusion.receive(0, t, cam0);
+    fusion.receive(1, t, cam1);
+    counts.push_back(fusion.update(t).size());
+  }
+  return counts;
+}
+
+TEST(GlobalFusion, TwoTracksThatNoCameraEverSeesApartAreMerged) {
+  // One person, camera 1 2.5 m off: a second track from frame 4 on, which without merging stays.
+  const auto unmerged = tracksPerFrame(2.5, false, 0.0);
+  for (std::size_t f = 4; f < unmerged.size(); ++f) ASSERT_EQ(unmerged[f], 2u) << "frame " << f;
+  // Merged once the two have been updated by different cameras for 0.5 s (frame 8: 4 frames at
+  // 7 Hz). Camera 1 goes on disagreeing that much, so it starts another duplicate, merged in turn.
+  const auto merged = tracksPerFrame(2.5, false, 0.5);
+  EXPECT_EQ(merged[9], 1u);
+  EXPECT_EQ(merged[10], 1u);
+  // Two people there, and camera 0 sees both at once: two tracks stay two.
+  const auto two = tracksPerFrame(2.5, true, 0.5);
+  for (std::size_t f = 4; f < two.size(); ++f) EXPECT_EQ(two[f], 2u) << "frame " << f;
+}
+
 TEST(GlobalFusion, ABeliefIsFusedOnceEvenWhenFusionRunsFasterThanTheCamera) {
   GlobalFusionParams params;
   params.hits_to_confirm = 3;
