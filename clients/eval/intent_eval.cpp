@@ -33,7 +33,7 @@ using nlohmann::json;
 constexpr const char* kUsage =
     "usage: intent-eval tracking --gt GT.txt --hyp HYP.txt [--threshold M] [--json]\n"
     "       intent-eval tracking --pets DIR --setup mono|multi|frames [--tracker kalman|ptracking|ptracking-local]\n"
-    "                            [--json] [--out HYP.txt] [--no-merge] [--no-split]\n"
+    "                            [--seed N] [--json] [--out HYP.txt] [--no-merge] [--no-split]\n"
     "       intent-eval tracking --wildtrack DIR [--drop P] [--seed N] [--json]\n"
     "       intent-eval tracking --mcap FILE.mcap --gt GT.txt [--frames-per-second F] [--threshold M] [--json]\n"
     "       intent-eval goals --data DIR [--json] [--max-goal-distance M]\n"
@@ -57,6 +57,9 @@ constexpr const char* kUsage =
     "  ground truth was annotated, cannot see. --tracker kalman: the constant-velocity Kalman\n"
     "  baseline; ptracking: a particle filter per view, their Gaussian mixtures fused into global\n"
     "  tracks (also for one view); ptracking-local: one view's filter's own tracks, unfused.\n"
+    "  --seed N: the particle filters' seed (default 1). The errors are broken down by what they\n"
+    "  are: false positives on a track following an annotated person outside the frames where\n"
+    "  that person is annotated, outside view 1's floor, duplicates, displaced tracks, ghosts.\n"
     "  --wildtrack DIR (../shared/data/wildtrack): 7 views' annotated boxes, a filter per view and\n"
     "  global fusion against all views in one Kalman tracker; --drop P drops each box with\n"
     "  probability P (seeded by --seed, default 1).\n"
@@ -243,6 +246,7 @@ int runTracking(int argc, char** argv) {
   bool as_json = false;
   intent::metrics::ClearMotParams params;
   intent::vision::BackgroundDetectorParams detector;
+  intent::eval_cli::PTrackingParams ptracking;  // the defaults, but for --seed
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
     const auto value = [&]() -> std::string {
@@ -287,7 +291,8 @@ int runTracking(int argc, char** argv) {
       usageError(e.what());
     }
   }
-  if (drop || seed) usageError("--drop and --seed go with --wildtrack");
+  if (drop) usageError("--drop goes with --wildtrack");
+  if (seed && !pets) usageError("--seed goes with --wildtrack or --pets");
   if (pets.has_value() == (gt.has_value() || hyp.has_value()))
     usageError("tracking needs either --gt and --hyp, or --pets and --setup");
   if (!pets && (!gt || !hyp)) usageError("tracking needs --gt and --hyp");
@@ -301,13 +306,19 @@ int runTracking(int argc, char** argv) {
       usageError("unknown tracker '" + tracker + "' (kalman, ptracking or ptracking-local)");
     if (tracker == "ptracking-local" && *setup == "multi") usageError("ptracking-local is one view's own tracks: not with --setup multi");
     if (!std::filesystem::is_directory(*pets)) usageError("no such folder: " + *pets);
+    if (seed) {
+      char* end = nullptr;
+      ptracking.local.seed = std::strtoull(seed->c_str(), &end, 10);
+      if (end == seed->c_str() || *end != '\0' || (*seed)[0] == '-')
+        usageError("--seed needs a non-negative integer, got '" + *seed + "'");
+    }
   }
   intent::metrics::ClearMotResult r, r_view1;
   intent::eval_cli::PetsRun run;
   intent::metrics::ErrorBreakdown breakdown;
   try {
     if (pets) {
-      run = intent::eval_cli::runPets(*pets, *setup, tracker, out_path, detector);
+      run = intent::eval_cli::runPets(*pets, *setup, tracker, out_path, detector, ptracking);
       std::vector<intent::metrics::FrameMatching> matching;
       r = intent::metrics::evaluateClearMot(run.frames, params, &matching);
       breakdown = intent::metrics::breakDownErrors(run.frames, matching, run.footprints);
@@ -335,8 +346,10 @@ int runTracking(int argc, char** argv) {
       out["tracker"] = tracker;
       out["area"] = run.area;
       out["tracker_fps"] = run.tracker_fps;
+      out["seed"] = ptracking.local.seed;
       const auto counted = [](const intent::metrics::ErrorCount& c) { return json{{"total", c.total}, {"by_views", c.by_views}}; };
-      out["breakdown"] = {{"fp_outside_view1", counted(breakdown.fp_outside_annotated)},
+      out["breakdown"] = {{"fp_unannotated_span", counted(breakdown.fp_unannotated_span)},
+                          {"fp_outside_view1", counted(breakdown.fp_outside_annotated)},
                           {"fp_duplicate", counted(breakdown.fp_duplicate)},
                           {"fp_displaced", counted(breakdown.fp_displaced)},
                           {"fp_far", counted(breakdown.fp_far)},
@@ -371,10 +384,11 @@ int runTracking(int argc, char** argv) {
       std::printf("    %-62s %5zu  (seen by 0..%zu views:%s)\n", what, c.total, c.by_views.size() - 1, views.c_str());
     };
     std::printf("  where the errors are (\"near\": within 2 m):\n");
-    row("FP outside view 1's floor (nobody annotated there)", breakdown.fp_outside_annotated);
-    row("FP in view 1, near a tracked person (duplicate)", breakdown.fp_duplicate);
-    row("FP in view 1, near an untracked person (displaced track)", breakdown.fp_displaced);
-    row("FP in view 1, near nobody (ghost or unannotated)", breakdown.fp_far);
+    row("FP following an annotated person outside their annotated frames", breakdown.fp_unannotated_span);
+    row("other FP outside view 1's floor (nobody annotated there)", breakdown.fp_outside_annotated);
+    row("other FP in view 1, near a tracked person (duplicate)", breakdown.fp_duplicate);
+    row("other FP in view 1, near an untracked person (displaced track)", breakdown.fp_displaced);
+    row("other FP in view 1, near nobody (ghost or unannotated)", breakdown.fp_far);
     row("FN with a hypothesis near (displaced track)", breakdown.fn_displaced);
     row("FN with no hypothesis near (missed)", breakdown.fn_missed);
   }

@@ -3,6 +3,11 @@
 // (PETS09-S2L1: view 1) but the tracker watches more floor than that view does.
 //
 // A false positive (a hypothesis no truth matched) is
+//   unannotated_span   on a track that follows an annotated person (the truth it is matched to in
+//                      most of its matched frames), in a frame before that person's annotation
+//                      starts or after it ends: the tracker is following somebody real whom the
+//                      ground truth does not annotate there (yet, or any more);
+// else, by where it is:
 //   outside_annotated  outside the annotated view's floor: nobody there could have been annotated,
 //                      so it may be a real person as well as a ghost;
 //   duplicate          inside, within near_m of a truth another hypothesis matched: a second
@@ -33,7 +38,7 @@ struct ErrorCount {
 };
 
 struct ErrorBreakdown {
-  ErrorCount fp_outside_annotated, fp_duplicate, fp_displaced, fp_far;
+  ErrorCount fp_unannotated_span, fp_outside_annotated, fp_duplicate, fp_displaced, fp_far;
   ErrorCount fn_displaced, fn_missed;
 };
 

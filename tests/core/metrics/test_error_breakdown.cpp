@@ -21,6 +21,7 @@ TEST(ErrorBreakdown, NamesEachFalsePositiveAndMissByWhereItIs) {
   ASSERT_EQ(r.false_positives, 4u);
   ASSERT_EQ(r.false_negatives, 2u);
   const ErrorBreakdown b = breakDownErrors(frames, matching, kFootprints);
+  EXPECT_EQ(b.fp_unannotated_span.total, 0u);
   EXPECT_EQ(b.fp_duplicate.total, 1u);
   EXPECT_EQ(b.fp_displaced.total, 1u);
   EXPECT_EQ(b.fp_far.total, 1u);
@@ -34,6 +35,22 @@ TEST(ErrorBreakdown, NamesEachFalsePositiveAndMissByWhereItIs) {
   EXPECT_EQ(b.fp_outside_annotated.by_views, (std::vector<std::size_t>{0, 1, 0}));
   EXPECT_EQ(b.fn_displaced.by_views, (std::vector<std::size_t>{0, 0, 1}));
   EXPECT_EQ(b.fn_missed.by_views, (std::vector<std::size_t>{0, 0, 1}));
+}
+
+TEST(ErrorBreakdown, ATrackFollowingSomebodyBeforeOrAfterTheirAnnotationIsNamedSo) {
+  // Hypothesis 10 follows truth 1 in frames 2 and 3; truth 1 is annotated only then. Its frames
+  // 1 and 4 are false positives on an annotated person's track, outside the annotation. The
+  // ghost 11 in frame 4 at the same distance is not.
+  const std::vector<Frame> frames{{1, {}, {{10, {1, 0}}}},
+                                  {2, {{1, {2, 0}}}, {{10, {2, 0}}}},
+                                  {3, {{1, {3, 0}}}, {{10, {3, 0}}}},
+                                  {4, {}, {{10, {4, 0}}, {11, {4, 5}}}}};
+  std::vector<FrameMatching> matching;
+  ASSERT_EQ(evaluateClearMot(frames, {}, &matching).false_positives, 3u);
+  const ErrorBreakdown b = breakDownErrors(frames, matching, kFootprints);
+  EXPECT_EQ(b.fp_unannotated_span.total, 2u);
+  EXPECT_EQ(b.fp_far.total, 1u);
+  EXPECT_EQ(b.fp_unannotated_span.by_views, (std::vector<std::size_t>{0, 2, 0}));
 }
 
 TEST(ErrorBreakdown, RefusesAMatchingThatDoesNotFit) {
