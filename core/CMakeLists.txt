@@ -13,10 +13,12 @@ add_library(intent_core
   eval/goal_evaluation.cpp
   metrics/hungarian.cpp
   metrics/clear_mot.cpp
+  metrics/error_breakdown.cpp
   vision/camera.cpp
   vision/tsai_camera.cpp
   vision/pinhole_camera.cpp
   vision/foot_uncertainty.cpp
+  vision/person_size.cpp
   vision/background_detector.cpp
   vision/colour_histogram.cpp
   tracking/kalman_tracker.cpp
@@ -25,6 +27,7 @@ add_library(intent_core
   tracking/kclusterize.cpp
   tracking/local_tracker.cpp
   tracking/seeded_clusters.cpp
+  tracking/one_per_detection.cpp
   tracking/track_book.cpp
   tracking/global_fusion.cpp
   tracking/belief_check.cpp

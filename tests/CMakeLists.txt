@@ -16,11 +16,14 @@ add_executable(intent_core_tests
   core/inference/test_goal_inference.cpp
   core/eval/test_goal_evaluation.cpp
   core/metrics/test_clear_mot.cpp
+  core/metrics/test_error_breakdown.cpp
   core/tracking/test_kalman_tracker.cpp
   core/tracking/test_kclusterize.cpp
   core/tracking/test_local_tracker.cpp
   core/tracking/test_global_fusion.cpp
+  core/tracking/test_one_per_detection.cpp
   core/vision/test_foot_uncertainty.cpp
+  core/vision/test_person_size.cpp
   core/common/test_finite_number.cpp
   core/vision/test_background_detector.cpp
   core/vision/test_colour_histogram.cpp
