@@ -32,7 +32,7 @@ using nlohmann::json;
 
 constexpr const char* kUsage =
     "usage: intent-eval tracking --gt GT.txt --hyp HYP.txt [--threshold M] [--json]\n"
-    "       intent-eval tracking --pets DIR --setup mono|multi|frames [--tracker kalman|ptracking|ptracking-local]\n"
+    "       intent-eval tracking --pets DIR --setup mono|multi|frames [--tracker ptracking|kalman|ptracking-local]\n"
     "                            [--seed N] [--json] [--out HYP.txt] [--no-merge] [--no-split]\n"
     "       intent-eval tracking --wildtrack DIR [--drop P] [--seed N] [--json]\n"
     "       intent-eval tracking --mcap FILE.mcap --gt GT.txt [--frames-per-second F] [--threshold M] [--json]\n"
@@ -54,9 +54,10 @@ constexpr const char* kUsage =
     "  at their foot point (--no-merge: keep stacked fragments apart; --no-split: keep blobs several\n"
     "  people wide whole; missing frames are gaps). Only hypotheses inside the ground truth's area\n"
     "  (its bounding rectangle plus 1 m) count; in_view1 also leaves out what view 1, where the\n"
-    "  ground truth was annotated, cannot see. --tracker kalman: the constant-velocity Kalman\n"
-    "  baseline; ptracking: a particle filter per view, their Gaussian mixtures fused into global\n"
-    "  tracks (also for one view); ptracking-local: one view's filter's own tracks, unfused.\n"
+    "  ground truth was annotated, cannot see. --tracker ptracking (the default): a particle\n"
+    "  filter per view, their Gaussian mixtures fused into global tracks (also for one view);\n"
+    "  kalman: the constant-velocity Kalman baseline; ptracking-local: one view's filter's own\n"
+    "  tracks, unfused.\n"
     "  --seed N: the particle filters' seed (default 1). The errors are broken down by what they\n"
     "  are: false positives on a track following an annotated person outside the frames where\n"
     "  that person is annotated, outside view 1's floor, duplicates, displaced tracks, ghosts.\n"
@@ -242,7 +243,7 @@ int runGoals(int argc, char** argv) {
 int runTracking(int argc, char** argv) {
   std::optional<std::string> gt, hyp, pets, setup, out_path, wildtrack, drop, seed, mcap;
   intent::eval_cli::RecordingEvalParams recording;
-  std::string tracker = "kalman";
+  std::string tracker = "ptracking";  // the product; kalman is the baseline it must beat
   bool as_json = false;
   intent::metrics::ClearMotParams params;
   intent::vision::BackgroundDetectorParams detector;

@@ -48,7 +48,7 @@ assert r["mota"] == 100.0 and r["idf1"] == 100.0 and r["frames"] == 795 and r["g
   echo "PETS ground truth against itself: MOTA 100"
   # The Kalman baseline on view 1's public detections; --out writes what was scored.
   pets=$data/pets09_s2l1
-  "$eval_bin" tracking --pets "$pets" --setup mono --out "$dir/kalman.txt" --json | python3 -c '
+  "$eval_bin" tracking --pets "$pets" --setup mono --tracker kalman --out "$dir/kalman.txt" --json | python3 -c '
 import json, sys
 r = json.load(sys.stdin)
 assert r["setup"] == "mono" and r["frames"] == 795, r
@@ -67,10 +67,12 @@ assert r["tracker"] == "ptracking" and r["mota"] > k["mota"] and r["mota"] > 76.
 print("ptracking mono:", round(r["mota"], 1), round(r["motp"], 1), "kalman:", round(k["mota"], 1))
 ' "$dir/kalman.json"
   # Views 1, 3 and 8 fused: better than the paper's PTracking multi row (87.4 / 72.2) over the
-  # issue's rectangle, which counts people that views 3 and 8 see beyond view 1 as false.
-  "$eval_bin" tracking --pets "$pets" --setup multi --tracker ptracking --json | python3 -c '
+  # issue's rectangle, which counts people that views 3 and 8 see beyond view 1 as false. The
+  # issue's own command, without --tracker: PTracking is the default.
+  "$eval_bin" tracking --pets "$pets" --setup multi --json | python3 -c '
 import json, sys
 r = json.load(sys.stdin)
+assert r["tracker"] == "ptracking", r["tracker"]
 assert r["mota"] > 87.4 and r["motp"] > 72.2 and r["in_view1"]["mota"] > 90 and r["idsw"] < 20, r
 b = r["breakdown"]
 assert sum(b[k]["total"] for k in b if k.startswith("fp_")) == r["fp"], b
