@@ -2,6 +2,7 @@
 // browsers (dashboard_scenario.mjs has the interface). Exits 77 when either is missing.
 import { existsSync } from "node:fs";
 import { requireWeb } from "../mcap/web_modules.mjs";
+import { explained, leavesMachine, watchPage } from "./page_watch.mjs";
 import { startRefusingProxy } from "./refusing_proxy.mjs";
 
 export const CHROMIUM = "/usr/bin/chromium";
@@ -40,20 +41,10 @@ export async function launchChromium() {
 
 async function openPage(browser, url) {
   const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
-  const problems = [];
-  const messages = [];
-  page.on("console", (m) => {
-    messages.push(m.text());
-    if (m.type() === "error") problems.push(`console: ${m.text()}`);
-  });
-  page.on("pageerror", (e) => problems.push(`exception: ${e.message}`));
+  const { problems, messages } = watchPage(page);
   const origin = new URL(url).host;
   await page.route("**/*", (route) => {
-    const u = new URL(route.request().url());
-    if (u.host !== origin && u.protocol !== "data:") {
-      problems.push(`off-machine request: ${u.href}`);
-      return route.abort();
-    }
+    if (leavesMachine(route.request().url(), origin, problems)) return route.abort();
     return route.continue();
   });
   await page.goto(url);
@@ -69,15 +60,4 @@ async function openPage(browser, url) {
     sleep: (ms) => page.waitForTimeout(ms),
     close: () => page.close(),
   };
-}
-
-// A wait that timed out says what the page was showing and what went wrong in it.
-async function explained(wait, page, problems) {
-  try {
-    return await wait;
-  } catch (e) {
-    const status = await page.evaluate(() => `${document.getElementById("connection")?.textContent} | ${document.getElementById("clock")?.textContent}`).catch(() => "?");
-    e.message += `\n  page status: ${status}\n  page problems: ${JSON.stringify(problems)}`;
-    throw e;
-  }
 }

@@ -7,6 +7,7 @@
 import { existsSync, mkdirSync, rmSync } from "node:fs";
 import path from "node:path";
 import { requireWeb } from "../mcap/web_modules.mjs";
+import { explained, leavesMachine, watchPage } from "./page_watch.mjs";
 import { startRefusingProxy } from "./refusing_proxy.mjs";
 import { startXvfb, XVFB } from "./xvfb.mjs";
 
@@ -128,21 +129,11 @@ export async function launchFirefox(outDir) {
 async function openPage(browser, url) {
   const page = await browser.newPage();
   await page.setViewport({ width: 1400, height: 900 });
-  const problems = [];
-  const messages = [];
-  page.on("console", (m) => {
-    messages.push(m.text());
-    if (m.type() === "error") problems.push(`console: ${m.text()}`);
-  });
-  page.on("pageerror", (e) => problems.push(`exception: ${e.message}`));
+  const { problems, messages } = watchPage(page);
   const origin = new URL(url).host;
   await page.setRequestInterception(true);
   page.on("request", (request) => {
-    const u = new URL(request.url());
-    if (u.host !== origin && u.protocol !== "data:") {
-      problems.push(`off-machine request: ${u.href}`);
-      return request.abort();
-    }
+    if (leavesMachine(request.url(), origin, problems)) return request.abort();
     return request.continue();
   });
   await page.goto(url);
@@ -158,15 +149,4 @@ async function openPage(browser, url) {
     sleep: (ms) => new Promise((r) => setTimeout(r, ms)),
     close: () => page.close(),
   };
-}
-
-// A wait that timed out says what the page was showing and what went wrong in it.
-async function explained(wait, page, problems) {
-  try {
-    return await wait;
-  } catch (e) {
-    const status = await page.evaluate(() => `${document.getElementById("connection")?.textContent} | ${document.getElementById("clock")?.textContent}`).catch(() => "?");
-    e.message += `\n  page status: ${status}\n  page problems: ${JSON.stringify(problems)}`;
-    throw e;
-  }
 }
