@@ -8,20 +8,12 @@
 #include <stdexcept>
 
 #include "vision/tsai_camera.h"
+#include "pets_view1_camera.h"
 
 namespace intent::vision {
 namespace {
 
-TsaiCamera view1() {
-  TsaiCalibration c;
-  c.width = 768, c.height = 576;
-  c.dpx_mm = 5.1273271277e-03, c.dpy_mm = 4.65e-03;
-  c.focal_mm = 5.5549183034, c.kappa1_per_mm2 = 5.1113043639e-03;
-  c.cx_px = 324.22149053, c.cy_px = 282.56650051, c.sx = 1.0937855397;
-  c.tx_mm = 828.73214225, c.ty_mm = -3175.4796051, c.tz_mm = 35469.298547;
-  c.rx_rad = 2.0405458695, c.ry_rad = -0.89337703748, c.rz_rad = -0.43056124791;
-  return TsaiCamera("View_001", c);
-}
+TsaiCamera view1() { return testing::petsView1Camera(); }
 
 tracking::BoxPx boxWithFootAt(Vec2 foot_px, double height_px) {
   return {foot_px.x - 0.2 * height_px, foot_px.y - height_px, 0.4 * height_px, height_px};
