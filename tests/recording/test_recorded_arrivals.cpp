@@ -36,6 +36,27 @@ std::vector<std::string> reprocess(const json& site, const std::vector<std::stri
   return out;
 }
 
+// Two reprocessings of the recording agree with each other and with the live outputs.
+void expectReprocessEqualsLive(const json& site, const std::vector<std::string>& recorded,
+                               const std::vector<std::string>& live_out) {
+  const auto first = reprocess(site, recorded);
+  const auto second = reprocess(site, recorded);
+  ASSERT_EQ(first.size(), live_out.size());
+  for (std::size_t i = 0; i < live_out.size(); ++i) EXPECT_EQ(first[i], live_out[i]) << "snapshot " << i + 1;
+  EXPECT_EQ(first, second);
+}
+
+// The recording with these keys taken out of every tick's inputs.
+std::vector<std::string> withoutKeys(const std::vector<std::string>& recorded, const std::vector<std::string>& keys) {
+  std::vector<std::string> stripped;
+  for (const auto& text : recorded) {
+    json j = json::parse(text);
+    for (const auto& k : keys) j.erase(k);
+    stripped.push_back(j.dump());
+  }
+  return stripped;
+}
+
 std::vector<inference::Goal> twoNewGoals() {
   return {{7, "north door", {4.0, 5.5}, 0.5}, {8, "south door", {4.0, 0.5}, 0.5}};
 }
@@ -55,20 +76,10 @@ TEST(RecordedArrivals, AGoalChangeMidwayIsReplayedAtItsTick) {
   ASSERT_EQ(live_out.size(), 50u);
   EXPECT_NE(live_out.back().find("north door"), std::string::npos) << "the new goals are served";
 
-  const auto first = reprocess(site, recorded);
-  const auto second = reprocess(site, recorded);
-  ASSERT_EQ(first.size(), live_out.size());
-  for (std::size_t i = 0; i < live_out.size(); ++i) EXPECT_EQ(first[i], live_out[i]) << "inference tick " << i + 1;
-  EXPECT_EQ(first, second);
+  expectReprocessEqualsLive(site, recorded, live_out);
 
   // Without the recorded change the reprocess goes on with the old goals.
-  std::vector<std::string> stripped;
-  for (const auto& text : recorded) {
-    json j = json::parse(text);
-    j.erase("goals");
-    stripped.push_back(j.dump());
-  }
-  const auto without = reprocess(site, stripped);
+  const auto without = reprocess(site, withoutKeys(recorded, {"goals"}));
   EXPECT_NE(without.back(), live_out.back());
   EXPECT_EQ(without.back().find("north door"), std::string::npos);
 }
@@ -132,20 +143,9 @@ TEST(RecordedArrivals, DdsBeliefsAndRobotPosesAreReplayedAtTheirTicks) {
   EXPECT_NE(live_out[20].find("\"yb\""), std::string::npos) << "the DDS robot is an agent";
   EXPECT_NE(live_out[20].find("\"p1\""), std::string::npos) << "the remote camera's people are tracked";
 
-  const auto first = reprocess(site, recorded);
-  const auto second = reprocess(site, recorded);
-  ASSERT_EQ(first.size(), live_out.size());
-  for (std::size_t i = 0; i < live_out.size(); ++i) EXPECT_EQ(first[i], live_out[i]) << "snapshot " << i + 1;
-  EXPECT_EQ(first, second);
+  expectReprocessEqualsLive(site, recorded, live_out);
 
-  std::vector<std::string> stripped;
-  for (const auto& text : recorded) {
-    json j = json::parse(text);
-    j.erase("beliefs");
-    j.erase("robot_poses");
-    stripped.push_back(j.dump());
-  }
-  const auto without = reprocess(site, stripped);
+  const auto without = reprocess(site, withoutKeys(recorded, {"beliefs", "robot_poses"}));
   EXPECT_EQ(without[20].find("\"yb\""), std::string::npos);
   EXPECT_EQ(without[20].find("\"p1\""), std::string::npos);
 }
