@@ -48,6 +48,7 @@ std::vector<RobotStatus> Api::robotStatuses() const {
         if (a.id == c.id) {
           r.position = a.position;
           r.velocity = a.velocity;
+          if (a.command) r.command = *a.command;
           r.connected = true;
         }
     out.push_back(r);

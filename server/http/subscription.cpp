@@ -7,8 +7,8 @@ namespace intent::server {
 namespace {
 
 constexpr const char* kAgentFields[] = {
-    "kind",          "position", "velocity", "covariance", "goals", "most_likely_goal", "expected_time_to_goal_s",
-    "predicted_path"};
+    "kind",  "position",         "velocity",         "command", "covariance", "goals", "most_likely_goal",
+    "expected_time_to_goal_s", "predicted_path"};
 
 }  // namespace
 

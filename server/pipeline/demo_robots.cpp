@@ -57,4 +57,10 @@ void Pipeline::driveSimulatedRobots() {
   }
 }
 
+std::optional<Vec2> Pipeline::commandTo(const std::string& robot) const {
+  for (const auto& c : commands_)
+    if (c.robot == robot) return c.velocity;
+  return std::nullopt;
+}
+
 }  // namespace intent::server

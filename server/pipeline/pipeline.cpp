@@ -262,7 +262,7 @@ TickInputs Pipeline::gatherInputs(double stamp, bool on_clock) {
     world_->step();
     for (const auto& b : world_->bodies()) {
       if (!b.robot) people.push_back(b.position);
-      else in.robots.push_back({b.index, robotId(b.index), b.position, b.velocity});
+      else in.robots.push_back({b.index, robotId(b.index), b.position, b.velocity, commandTo(robotId(b.index))});
     }
   }
   if (on_clock) robots_ = in.robots;
@@ -430,6 +430,7 @@ SnapshotPtr Pipeline::buildSnapshot(double stamp, bool inference_tick) {
     } else if (const auto r = robot_of.find(b.id); r != robot_of.end()) {
       a.position = r->second->position;
       a.velocity = r->second->velocity;
+      a.command = r->second->command;
       a.covariance = {1e-4, 0.0, 1e-4};  // a robot's own localisation, about a centimetre
     } else if (const auto e = external_of.find(b.id); e != external_of.end()) {
       a.position = e->second->position;

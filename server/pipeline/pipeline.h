@@ -139,6 +139,8 @@ class Pipeline {
   SnapshotPtr buildSnapshot(double stamp, bool inference_tick);
   void measureAccuracy(Accuracy& acc, const std::vector<AgentView>& agents);
   std::string robotId(std::size_t body) const;
+  // The velocity this tick's planner commanded the demo robot (commands_), if it gave one.
+  std::optional<Vec2> commandTo(const std::string& robot) const;
 
   struct ExternalRobot {
     std::uint64_t agent_id;  // in inference's id space

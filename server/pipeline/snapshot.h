@@ -25,6 +25,7 @@ struct AgentView {
   std::string id;  // "p<track>" for a tracked person, the configured id for a robot
   bool robot = false;
   Vec2 position, velocity;            // m, m/s
+  std::optional<Vec2> command;        // m/s, a simulated robot's planner command this tick
   inference::Covariance2 covariance;  // position, m^2
   std::vector<double> posterior;      // over Snapshot::goals, sums to 1
   int most_likely_goal = 0;           // goal id

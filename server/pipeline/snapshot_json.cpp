@@ -22,16 +22,18 @@ json agentJson(const AgentView& a, const std::vector<inference::Goal>& goals) {
     g.push_back({{"id", goals[i].id}, {"p", r6(a.posterior[i])}});
   json path = json::array();
   for (const auto& p : a.predicted_path) path.push_back(vec(p));
-  return {{"id", a.id},
-          {"kind", a.robot ? "robot" : "person"},
-          {"position", vec(a.position)},
-          {"velocity", vec(a.velocity)},
-          {"covariance", json::array({json::array({r6(a.covariance.xx), r6(a.covariance.xy)}),
-                                      json::array({r6(a.covariance.xy), r6(a.covariance.yy)})})},
-          {"goals", g},
-          {"most_likely_goal", a.most_likely_goal},
-          {"expected_time_to_goal_s", r4(a.expected_time_to_goal_s)},
-          {"predicted_path", path}};
+  json out = {{"id", a.id},
+              {"kind", a.robot ? "robot" : "person"},
+              {"position", vec(a.position)},
+              {"velocity", vec(a.velocity)},
+              {"covariance", json::array({json::array({r6(a.covariance.xx), r6(a.covariance.xy)}),
+                                          json::array({r6(a.covariance.xy), r6(a.covariance.yy)})})},
+              {"goals", g},
+              {"most_likely_goal", a.most_likely_goal},
+              {"expected_time_to_goal_s", r4(a.expected_time_to_goal_s)},
+              {"predicted_path", path}};
+  if (a.command) out["command"] = vec(*a.command);  // robots driven by the site's own planner
+  return out;
 }
 
 json agentsJson(const Snapshot& s) {

@@ -95,8 +95,11 @@ json inputsJson(const TickInputs& in, const std::vector<std::string>& camera_ids
                        {"detections", dets}});
   }
   json robots = json::array();
-  for (const auto& r : in.robots)
-    robots.push_back({{"body", r.body}, {"id", r.id}, {"position", vec(r.position)}, {"velocity", vec(r.velocity)}});
+  for (const auto& r : in.robots) {
+    json robot = {{"body", r.body}, {"id", r.id}, {"position", vec(r.position)}, {"velocity", vec(r.velocity)}};
+    if (r.command) robot["command"] = vec(*r.command);
+    robots.push_back(std::move(robot));
+  }
   json j = {{"tick", in.tick},         {"stamp", in.stamp_s},  {"on_clock", in.on_clock},
             {"arrived", in.arrived}, {"cameras", cameras}, {"robots", robots}};
   // Only when something arrived: most ticks carry none, and old readers never see the keys.
@@ -131,7 +134,8 @@ TickInputs inputsFromJson(const json& j) {
   }
   for (const auto& r : j.at("robots"))
     in.robots.push_back({r.at("body").get<std::size_t>(), r.at("id").get<std::string>(), vec(r.at("position")),
-                         vec(r.at("velocity"))});
+                         vec(r.at("velocity")),
+                         r.contains("command") ? std::optional<Vec2>(vec(r["command"])) : std::nullopt});
   if (j.contains("goals")) {
     std::vector<inference::Goal> goals;
     for (const auto& g : j["goals"])
@@ -202,6 +206,7 @@ Snapshot snapshotFromRecord(const json& j) {
     v.robot = a.at("kind").get<std::string>() == "robot";
     v.position = vec(a.at("position"));
     v.velocity = vec(a.at("velocity"));
+    if (a.contains("command")) v.command = vec(a["command"]);
     v.covariance = matrix(a.at("covariance"));
     for (const auto& g : a.at("goals")) v.posterior.push_back(g.at("p").get<double>());
     v.most_likely_goal = a.at("most_likely_goal").get<int>();

@@ -112,19 +112,24 @@ TEST(Pipeline, TheDemoRobotDrivesItsClockwiseCycleThroughThePlannerAndBase) {
   const SiteConfig site = parseSite(demoSiteDocument());
   Pipeline p(site);
   std::set<std::uint64_t> visited;
-  double fastest = 0.0;
+  double fastest = 0.0, fastest_command = 0.0;
   for (int i = 0; i < 90 * 30; ++i) {
     const auto s = p.tick();
     if (!s) continue;
     for (const auto& a : s->agents) {
       if (!a.robot) continue;
       fastest = std::max(fastest, norm(a.velocity));
+      // The planner's command travels with the robot's pose (and so into recordings).
+      ASSERT_TRUE(a.command.has_value()) << "the demo robot's agent carries its command";
+      fastest_command = std::max(fastest_command, norm(*a.command));
       for (const auto& g : site.goals)
         if (norm(a.position - g.position) < g.radius_m + 0.3) visited.insert(static_cast<std::uint64_t>(g.id));
     }
   }
   EXPECT_EQ(visited.size(), site.goals.size());
   EXPECT_LE(fastest, site.robots.front().speed_mps + 1e-9);
+  EXPECT_LE(fastest_command, site.robots.front().speed_mps + 1e-9);
+  EXPECT_GT(fastest_command, 0.3);
 }
 
 TEST(Pipeline, PostedDetectionsAreBoundedAndNewGoalsRestartInference) {

@@ -92,6 +92,8 @@ async function scenario(browser, out, intentd) {
     await page.waitFor(() => document.querySelectorAll("[data-agent-id]").length >= 3, null, 20000);
     const ids = await page.evaluate(() => [...document.querySelectorAll("[data-agent-id]")].map((e) => e.dataset.agentId));
     assert.ok(ids.includes("youbot-1"), `the robot is drawn: ${ids}`);
+    // The demo robot's planner command, drawn as its own arrow (not the velocity it reached).
+    await page.waitFor(() => /\d/.test(document.querySelector('[data-agent-id="youbot-1"] .command')?.dataset.command ?? ""), null, 10000);
     const person = ids.find((id) => id.startsWith("p"));
     await page.dispatchClick(`[data-agent-id="${person}"]`);
     await page.waitFor(() => !document.getElementById("selected").hidden, null, 5000);

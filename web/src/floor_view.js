@@ -1,6 +1,7 @@
 // The top-down view: floor, walls, camera footprints and goals drawn once from GET /v1/site;
-// agents (with trails, predicted paths, a line to their most likely goal) and robots (with
-// their velocity command) redrawn on every stream tick. Every agent is an SVG group carrying
+// agents (with trails, predicted paths, a line to their most likely goal, their velocity) and
+// robots (also with their planner's velocity command, when the site plans for them) redrawn on
+// every stream tick. Every agent is an SVG group carrying
 // data-agent-id, so it is an element of the page (screen readers, tests) and not just pixels.
 import { el, points, goalColour } from "./svg.js";
 
@@ -114,6 +115,7 @@ export class FloorView {
       el("polyline", { class: "path", fill: "none", stroke: "#ffd166", "stroke-width": 0.03, "stroke-dasharray": "0.08 0.05" }, g);
       el("line", { class: "to-goal", "stroke-width": 0.015, "stroke-dasharray": "0.04 0.06" }, g);
       el("line", { class: "velocity", stroke: "#ff6b6b", "stroke-width": 0.04 }, g);
+      if (a.kind === "robot") el("line", { class: "command", stroke: "#3a86ff", "stroke-width": 0.05, "stroke-linecap": "round" }, g);
       if (a.kind === "robot") el("rect", { class: "body", width: 0.5, height: 0.5, fill: "#ff9f1c" }, g);
       else el("circle", { class: "body", r: 0.2 }, g);
       el("title", {}, g);
@@ -130,9 +132,17 @@ export class FloorView {
       const [gx, gy] = this.flip(goal.position);
       Object.entries({ x1: x, y1: y, x2: gx, y2: gy, stroke: colour }).forEach(([k, v]) => line.setAttribute(k, v));
     }
-    // Robots: the velocity they were commanded; people: their estimated velocity (1 s ahead).
-    const [vx, vy] = this.flip([a.position[0] + a.velocity[0], a.position[1] + a.velocity[1]]);
+    // Velocity (estimated for people, reached for robots) and a robot's commanded velocity, 1 s
+    // ahead; a robot without a command (one the site does not plan for) shows none.
+    const ahead = (v) => this.flip([a.position[0] + v[0], a.position[1] + v[1]]);
+    const [vx, vy] = ahead(a.velocity);
     Object.entries({ x1: x, y1: y, x2: vx, y2: vy }).forEach(([k, v]) => g.querySelector(".velocity").setAttribute(k, v));
+    const command = g.querySelector(".command");
+    if (command) {
+      const [cx, cy] = a.command ? ahead(a.command) : [x, y];
+      Object.entries({ x1: x, y1: y, x2: cx, y2: cy }).forEach(([k, v]) => command.setAttribute(k, v));
+      command.dataset.command = a.command ? a.command.join(",") : "";
+    }
     const body = g.querySelector(".body");
     if (a.kind === "robot") {
       body.setAttribute("x", x - 0.25);
