@@ -13,14 +13,12 @@
 #include "data/data_file_error.h"
 #include "data/detections.h"
 #include "data/mot_files.h"
+#include "../test_data_dir.h"
 
 namespace intent::data {
 namespace {
 
-std::string petsDir() {
-  const char* env = std::getenv("INTENT_DATA_DIR");
-  return std::string(env ? env : "../shared/data") + "/pets09_s2l1";
-}
+std::string petsDir() { return test::dataDir() + "/pets09_s2l1"; }
 
 #define REQUIRE_PETS()                                                                  \
   if (!std::filesystem::exists(petsDir() + "/calibration_tsai/View_001.xml"))           \

@@ -18,6 +18,7 @@
 #include "data/data_file_error.h"
 #include "data/mot_files.h"
 #include "vision/background_detector.h"
+#include "../test_data_dir.h"
 
 namespace intent::data {
 namespace {
@@ -82,10 +83,7 @@ TEST(FrameFolder, NoFolderOrNoFramesIsAnError) {
   EXPECT_THROW(FrameFolder(dir.path().string()), DataFileError) << "two files for frame 7";
 }
 
-std::string petsDir() {
-  const char* env = std::getenv("INTENT_DATA_DIR");
-  return std::string(env ? env : "../shared/data") + "/pets09_s2l1";
-}
+std::string petsDir() { return test::dataDir() + "/pets09_s2l1"; }
 
 #define REQUIRE_PETS_FRAMES()                                                            \
   if (!fs::is_directory(petsDir() + "/img1"))                                            \

@@ -12,14 +12,12 @@
 
 #include "data/data_file_error.h"
 #include "data/wildtrack.h"
+#include "../test_data_dir.h"
 
 namespace intent::data {
 namespace {
 
-std::string wildtrackDir() {
-  const char* env = std::getenv("INTENT_DATA_DIR");
-  return std::string(env ? env : "../shared/data") + "/wildtrack";
-}
+std::string wildtrackDir() { return test::dataDir() + "/wildtrack"; }
 
 #define REQUIRE_WILDTRACK()                                                                    \
   if (!std::filesystem::exists(wildtrackDir() + "/calibrations/extrinsic/extr_CVLab1.xml"))    \

@@ -16,6 +16,8 @@
 #include "pipeline/frames_camera.h"
 #include "pipeline/pipeline.h"
 #include "site/site_config.h"
+#include "site_refusal.h"
+#include "../test_data_dir.h"
 
 namespace intent::server {
 namespace {
@@ -24,15 +26,6 @@ using nlohmann::json;
 
 json framesSite() {
   return json::parse(std::ifstream(std::string(INTENT_SOURCE_DIR) + "/server/sites/pets09_s2l1_frames.json"));
-}
-
-std::string refusal(const json& site) {
-  try {
-    parseSite(site);
-  } catch (const JsonError& e) {
-    return e.path() + ": " + e.reason();
-  }
-  return "accepted";
 }
 
 TEST(FramesSite, ParsesAndRefusesWhatItShould) {
@@ -63,11 +56,7 @@ TEST(FramesSite, ParsesAndRefusesWhatItShould) {
   EXPECT_EQ(refusal(j), "/cameras/0/frames: only a frames camera has frames parameters");
 }
 
-std::string dataDir() {
-  const char* data = std::getenv("INTENT_DATA_DIR");
-  if (!data || !std::ifstream(std::string(data) + "/pets09_s2l1/img1/000001.jpg")) return {};
-  return data;
-}
+std::string dataDir() { return test::dataDirWith("pets09_s2l1/img1/000001.jpg"); }
 
 TEST(FramesSite, MissingFolderIsRefusedNamingIt) {
   const std::string data = dataDir();

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "test_support.h"
+#include "../test_data_dir.h"
 
 namespace intent::test {
 namespace {
@@ -17,9 +18,8 @@ using nlohmann::json;
 std::string framesSitePath() { return sourceDir() + "/server/sites/pets09_s2l1_frames.json"; }
 
 TEST(FramesSite, TracksAndAgentsAppear) {
-  const char* data = std::getenv("INTENT_DATA_DIR");
-  if (!data || !std::ifstream(std::string(data) + "/pets09_s2l1/img1/000001.jpg"))
-    GTEST_SKIP() << "PETS09-S2L1's frames are not in INTENT_DATA_DIR";
+  const std::string data = dataDirWith("pets09_s2l1/img1/000001.jpg");
+  if (data.empty()) GTEST_SKIP() << "PETS09-S2L1's frames are not in " << dataDir();
   ServerProcess server({"--site", framesSitePath(), "--data", data, "--port", "0"});
   // MOG2 learns the background over the first second or two; people then show up.
   ASSERT_TRUE(waitUntil([&] { return !json::parse(get(server, "/v1/tracks").body)["tracks"].empty(); },
@@ -45,9 +45,8 @@ TEST(FramesSite, MissingCalibrationIsRefusedNamingThePath) {
 }
 
 TEST(FramesSite, MissingFolderIsRefusedNamingIt) {
-  const char* data = std::getenv("INTENT_DATA_DIR");
-  if (!data || !std::ifstream(std::string(data) + "/pets09_s2l1/calibration_tsai/View_001.xml"))
-    GTEST_SKIP() << "PETS09-S2L1 is not in INTENT_DATA_DIR";
+  const std::string data = dataDirWith("pets09_s2l1/calibration_tsai/View_001.xml");
+  if (data.empty()) GTEST_SKIP() << "PETS09-S2L1 is not in " << dataDir();
   json site = json::parse(std::ifstream(framesSitePath()));
   site["cameras"][0]["frames"]["folder"] = "pets09_s2l1/no-such-folder";
   char path[] = "/tmp/intent-site-XXXXXX";

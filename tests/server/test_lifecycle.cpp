@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "test_support.h"
+#include "../test_data_dir.h"
 
 namespace intent::test {
 namespace {
@@ -111,9 +112,8 @@ namespace intent::test {
 namespace {
 
 TEST(Lifecycle, PetsSiteReplaysThreeViews) {
-  const char* data = std::getenv("INTENT_DATA_DIR");
-  if (!data || !std::ifstream(std::string(data) + "/pets09_s2l1/calibration_tsai/View_001.xml"))
-    GTEST_SKIP() << "PETS09-S2L1 is not in INTENT_DATA_DIR";
+  const std::string data = dataDirWith("pets09_s2l1/calibration_tsai/View_001.xml");
+  if (data.empty()) GTEST_SKIP() << "PETS09-S2L1 is not in " << dataDir();
   ServerProcess server({"--site", sourceDir() + "/server/sites/pets09_s2l1.json", "--data", data, "--port", "0"});
   ASSERT_TRUE(waitUntil([&] { return !json::parse(get(server, "/v1/agents").body)["agents"].empty(); },
                         std::chrono::seconds(6)));
@@ -126,9 +126,8 @@ TEST(Lifecycle, PetsSiteReplaysThreeViews) {
 }
 
 TEST(Lifecycle, ImageBoxesGoThroughTheCalibration) {
-  const char* data = std::getenv("INTENT_DATA_DIR");
-  if (!data || !std::ifstream(std::string(data) + "/pets09_s2l1/calibration_tsai/View_001.xml"))
-    GTEST_SKIP() << "PETS09-S2L1 is not in INTENT_DATA_DIR";
+  const std::string data = dataDirWith("pets09_s2l1/calibration_tsai/View_001.xml");
+  if (data.empty()) GTEST_SKIP() << "PETS09-S2L1 is not in " << dataDir();
   json site = json::parse(std::ifstream(sourceDir() + "/server/sites/pets09_s2l1.json"));
   site["cameras"] = json::array(
       {{{"id", "view-001"}, {"source", "external"}, {"calibration", "pets09_s2l1/calibration_tsai/View_001.xml"}}});

@@ -10,20 +10,12 @@
 #include "pipeline/pipeline.h"
 #include "pipeline/snapshot_json.h"
 #include "site/site_config.h"
+#include "site_refusal.h"
 
 namespace intent::server {
 namespace {
 
 using nlohmann::json;
-
-std::string refusal(const json& site) {
-  try {
-    parseSite(site);
-  } catch (const JsonError& e) {
-    return e.path() + ": " + e.reason();
-  }
-  return "accepted";
-}
 
 TEST(Site, DemoParsesWithDefaults) {
   const SiteConfig s = parseSite(demoSiteDocument());
