@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (arg == "--name") {
-      if (!v || !intent::dds::isRosName(v)) return usage("--name needs 1..64 letters, digits, '_' or '-'");
+      if (!v || !intent::dds::isRosName(v)) return usage(std::string("--name needs ") + intent::dds::kRosNameRule);
       o.name = v;
     } else if (arg == "--x" || arg == "--y" || arg == "--max-speed" || arg == "--max-accel" || arg == "--watchdog" ||
                arg == "--duration") {

@@ -8,6 +8,9 @@
 
 namespace intent::dds {
 
+// The rule, as the refusals state it.
+inline constexpr const char* kRosNameRule = "1..64 letters, digits and underscores, starting with a letter";
+
 inline bool isRosName(std::string_view name) {
   if (name.empty() || name.size() > 64 || !std::isalpha(static_cast<unsigned char>(name.front()))) return false;
   for (const char c : name)

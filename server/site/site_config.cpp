@@ -179,8 +179,8 @@ SiteConfig parseSite(const json& doc) {
       if (r.source != "simulated" && r.source != "dds")
         throw JsonError(childPath(rp, "source"), "must be \"simulated\" or \"dds\"");
       if (r.source == "dds" && !dds::isRosName(r.id))
-        throw JsonError(childPath(rp, "id"), "a DDS robot's id names its topics (rt/<id>/cmd_vel): letters, digits and "
-                                             "underscores, starting with a letter");
+        throw JsonError(childPath(rp, "id"),
+                        std::string("a DDS robot's id names its topics (rt/<id>/cmd_vel): ") + dds::kRosNameRule);
       site.robots.push_back(r);
     }
   }
