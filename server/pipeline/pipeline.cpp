@@ -151,29 +151,30 @@ void Pipeline::setGoals(std::vector<inference::Goal> goals) {
 }
 
 SnapshotPtr Pipeline::tick() {
-  ++ticks_;
-  ++clock_ticks_;
   // From the count, not by adding periods: the clock's stamps are exact multiples, whatever
   // arrival ticks came between.
-  stamp_ = static_cast<double>(clock_ticks_) / site_.rates.tracking_hz;
-  const auto t0 = Clock::now();
-  inputs_taken_ = t0;
-  TickInputs in = gatherInputs(stamp_, true);
-  takeArrivals(in);
-  detections_ms_.add(msSince(t0));
-  return process(std::move(in));
+  ++clock_ticks_;
+  return liveTick(static_cast<double>(clock_ticks_) / site_.rates.tracking_hz, true);
 }
 
 SnapshotPtr Pipeline::tickOnArrival(double stamp_s) {
-  if (!std::isfinite(stamp_s) || !(stamp_s > stamp_) || !(stamp_s < nextClockStamp()))
+  if (!betweenTicks(stamp_s))
     throw std::invalid_argument("Pipeline::tickOnArrival: stamp " + std::to_string(stamp_s) +
                                 " s is not between the last tick's (" + std::to_string(stamp_) +
                                 " s) and the next clock tick's (" + std::to_string(nextClockStamp()) + " s)");
+  return liveTick(stamp_s, false);
+}
+
+bool Pipeline::betweenTicks(double stamp_s) const {
+  return std::isfinite(stamp_s) && stamp_s > stamp_ && stamp_s < nextClockStamp();
+}
+
+SnapshotPtr Pipeline::liveTick(double stamp_s, bool on_clock) {
   ++ticks_;
   stamp_ = stamp_s;
   const auto t0 = Clock::now();
   inputs_taken_ = t0;
-  TickInputs in = gatherInputs(stamp_, false);
+  TickInputs in = gatherInputs(stamp_, on_clock);
   takeArrivals(in);
   detections_ms_.add(msSince(t0));
   return process(std::move(in));
@@ -183,7 +184,7 @@ SnapshotPtr Pipeline::tick(TickInputs in) {
   double stamp = in.stamp_s;
   if (in.on_clock) {
     stamp = static_cast<double>(clock_ticks_ + 1) / site_.rates.tracking_hz;
-  } else if (!std::isfinite(stamp) || !(stamp > stamp_) || !(stamp < nextClockStamp())) {
+  } else if (!betweenTicks(stamp)) {
     throw std::invalid_argument("recorded arrival tick " + std::to_string(in.tick) + " at " + std::to_string(stamp) +
                                 " s is not between the last tick and the next clock tick");
   }

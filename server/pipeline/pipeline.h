@@ -124,6 +124,10 @@ class Pipeline {
     std::size_t last_detections = 0;
   };
 
+  // tick() and tickOnArrival() once the stamp is known: the live sources read, then process().
+  SnapshotPtr liveTick(double stamp_s, bool on_clock);
+  // An arrival tick's stamp is after the last tick's and before the next clock tick's.
+  bool betweenTicks(double stamp_s) const;
   TickInputs gatherInputs(double stamp, bool on_clock);
   // --reprocess: what arrived before the recorded tick, applied as it was live (before site time
   // advances). pipeline/tick_arrivals.cpp.
