@@ -81,14 +81,14 @@ void GlobalFusion::associate(int camera, std::span<const BeliefComponent> compon
   // it neither wins nor loses by the missing colours.
   const double inv_app = 1.0 / params_.appearance_std;
   const double gate = std::sqrt(params_.gate_sigma * params_.gate_sigma + inv_app * inv_app);
-  std::vector<double> distance(nt * nc), cost(nt * nc);
+  std::vector<double> cost(nt * nc);
   for (std::size_t i = 0; i < nt; ++i)
     for (std::size_t j = 0; j < nc; ++j) {
       const double d2 = tracks_[i].filter.mahalanobisSq(components[j].gaussian.mean, components[j].gaussian.covariance);
-      distance[i * nc + j] = std::sqrt(d2);
       const bool both = !tracks_[i].appearance.empty() && !components[j].appearance.empty();
       const double a = both ? bhattacharyyaDistance(tracks_[i].appearance, components[j].appearance) * inv_app : 1.0;
-      cost[i * nc + j] = distance[i * nc + j] <= params_.gate_sigma ? std::sqrt(d2 + a * a) : 2.0 * gate;
+      // The gate on the distance itself (not d2 against gate_sigma²), as it always was: bit for bit.
+      cost[i * nc + j] = std::sqrt(d2) <= params_.gate_sigma ? std::sqrt(d2 + a * a) : 2.0 * gate;
     }
   // Nobody else close by: this track's observation is its own, and may teach it its colours.
   std::vector<bool> alone(nt, true);
@@ -98,7 +98,7 @@ void GlobalFusion::associate(int camera, std::span<const BeliefComponent> compon
         alone[i] = false;
   // Confirmed tracks choose first, so a candidate born a moment ago cannot take the component
   // of a person it happens to stand next to.
-  std::vector<bool> taken(nc, false), updated(nt, false);
+  std::vector<bool> taken(nc, false);
   for (const bool confirmed : {true, false}) {
     std::vector<std::size_t> rows, cols;
     for (std::size_t i = 0; i < nt; ++i)
@@ -118,7 +118,6 @@ void GlobalFusion::associate(int camera, std::span<const BeliefComponent> compon
       t.cameras.push_back(camera);
       t.last_seen_s = stamp_s;
       taken[j] = true;
-      updated[rows[a]] = true;
     }
   }
   // What is left may be somebody new, even next to a track this camera just updated: the

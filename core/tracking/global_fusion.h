@@ -13,8 +13,8 @@
 // time) and deleted after max_coast_s unseen. Two tracks that the cameras share out between them
 // and no camera ever sees apart are one person twice, and are merged.
 //
-// Why not the paper's "sample the mixture, KClusterize" (SampledFusion): views disagree by up
-// to 1.5 m along their viewing rays (PETS09-S2L1, views 3 and 8), which one isotropic cluster
+// Why not the paper's "sample the mixture, KClusterize" (measured and dropped, docs/tracking.md):
+// views disagree by up to 1.5 m along their viewing rays (PETS09-S2L1, views 3 and 8), which one isotropic cluster
 // scale cannot absorb without merging neighbours. The covariances say which way each view is
 // unsure, so two views seen from different directions pin a person down between them.
 

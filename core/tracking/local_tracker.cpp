@@ -98,13 +98,10 @@ void LocalTracker::clusterize(std::span<const Detection> detections) {
     // What the camera shares includes its own error at that place: the foot-point covariance
     // of the detection that supports the component (long along the viewing ray). The cloud
     // alone says how well the filter averaged this camera's view, not how wrong the view is.
-    const Detection* nearest = nullptr;
-    double nearest_m = params_.tracks.gate_m;
-    for (const Detection& d : detections)
-      if (const double dist = norm(d.ground_m - comps[c].mean); dist < nearest_m) nearest_m = dist, nearest = &d;
-    if (nearest) {
-      belief_.back().gaussian.covariance = belief_.back().gaussian.covariance + nearest->ground_covariance_m2;
-      belief_.back().appearance = nearest->appearance;
+    if (const int d = nearestDetection(comps[c].mean, detections, params_.tracks.gate_m); d >= 0) {
+      const Detection& nearest = detections[static_cast<std::size_t>(d)];
+      belief_.back().gaussian.covariance = belief_.back().gaussian.covariance + nearest.ground_covariance_m2;
+      belief_.back().appearance = nearest.appearance;
     }
   }
 }

@@ -4,9 +4,6 @@
 
 namespace intent::tracking {
 
-namespace {
-
-// The index of the detection nearest to `where` within gate_m, or -1.
 int nearestDetection(Vec2 where, std::span<const Detection> detections, double gate_m) {
   int nearest = -1;
   double nearest_m = gate_m;
@@ -17,6 +14,8 @@ int nearestDetection(Vec2 where, std::span<const Detection> detections, double g
     }
   return nearest;
 }
+
+namespace {
 
 // into := the moment-matched union of into and from (velocities likewise, weighted).
 void absorb(GaussianComponent& into, Vec2& into_velocity, const GaussianComponent& from, Vec2 from_velocity) {

@@ -15,6 +15,10 @@
 
 namespace intent::tracking {
 
+// The index of the detection nearest to `where` (ground, m) within gate_m, or -1: the detection a
+// component belongs to.
+int nearestDetection(Vec2 where, std::span<const Detection> detections, double gate_m);
+
 // components and velocities are parallel (velocities[i] is components[i]'s, m/s) and ordered
 // heaviest first, as KClusterize returns them; both are rewritten in place.
 void mergeComponentsOfOneDetection(std::vector<GaussianComponent>& components, std::vector<Vec2>& velocities,
