@@ -32,5 +32,7 @@ print("wildtrack p 0.3 seed 7: fusion", round(a["mota"], 1), "naive", round(a["n
 $a
 $b
 JSON
-if "$eval_bin" tracking --wildtrack "$data" --drop 1.5 2>/dev/null; then echo "--drop 1.5 accepted"; exit 1; fi
+rc=0
+"$eval_bin" tracking --wildtrack "$data" --drop 1.5 2>/dev/null || rc=$?
+if [ "$rc" -ne 2 ]; then echo "--drop 1.5: exit $rc, want 2 (a usage error)"; exit 1; fi
 echo ok

@@ -59,6 +59,8 @@ TEST(RecorderCommands, TheDemoRobotsCommandsComeWithEachLiveTick) {
   EXPECT_GT(norm(p.lastCommands()[0].velocity), 0.05);
   // A reprocess has no demo world: no commands (and nothing left over from a live tick).
   Pipeline again(parseSite(demoSiteDocument()));
+  again.tick();
+  ASSERT_FALSE(again.lastCommands().empty()) << "a live tick commands the demo robot";
   again.tick(p.lastInputs());
   EXPECT_TRUE(again.lastCommands().empty());
 }

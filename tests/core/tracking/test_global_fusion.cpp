@@ -103,7 +103,12 @@ TEST(GlobalFusion, TwoCamerasThatEachSawAPlaceAtAnotherTimeDoNotConfirmIt) {
     (f < 4 ? cam0 : cam1).push_back(person({5, 5}, {}));
     fusion.receive(0, t, cam0);
     fusion.receive(1, t, cam1);
-    for (const Track& track : fusion.update(t)) EXPECT_LT(norm(track.position_m), 0.2) << "frame " << f;
+    const auto tracks = fusion.update(t);
+    // The person both cameras see is reported from the second frame on (two hits), the ghost never.
+    if (f > 0) {
+      ASSERT_EQ(tracks.size(), 1u) << "frame " << f;
+    }
+    for (const Track& track : tracks) EXPECT_LT(norm(track.position_m), 0.2) << "frame " << f;
   }
 }
 
