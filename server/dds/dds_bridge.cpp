@@ -28,16 +28,6 @@ const char* planName(planning::GoalPlan::Kind k) {
   return "stop";
 }
 
-std::vector<motion::WallSegment> wallsOf(const SiteConfig& site) {
-  std::vector<motion::WallSegment> walls = site.walls;
-  const Vec2 a = site.floor.min, c = site.floor.max, b{c.x, a.y}, d{a.x, c.y};
-  walls.push_back({a, b});
-  walls.push_back({b, c});
-  walls.push_back({c, d});
-  walls.push_back({d, a});
-  return walls;
-}
-
 }  // namespace
 
 bool siteUsesDds(const SiteConfig& site) {
@@ -63,10 +53,7 @@ DdsBridge::DdsBridge(PipelineRunner& runner, Log& log, const DdsBridgeParams& pa
     beliefs_ = std::make_unique<dds::Reader<intent_dds_Belief>>(participant_, &intent_dds_Belief_desc, "intent/beliefs",
                                                                 dds::QosKind::kBeliefs);
   for (const auto& r : site.robots) {
-    if (r.source != "dds") {
-      simulated_.push_back(r);
-      continue;
-    }
+    if (r.source != "dds") continue;  // the demo world's: the API reads them from the snapshot
     Robot robot;
     robot.config = r;
     robot.commands = std::make_unique<dds::Writer<geometry_msgs_msg_dds__Twist_>>(
@@ -198,7 +185,7 @@ void DdsBridge::publishCommands() {
   const SnapshotPtr snapshot = runner_.latest();
   const double planned_at = snapshot ? snapshot->stamp_s : 0.0;
   const SiteConfig& site = runner_.site();
-  const auto walls = wallsOf(site);
+  const auto& walls = site.walls;  // the floor's boundary included (parseSite adds it)
   planning::PlannerParams pp;
   pp.dt_s = 1.0 / params_.command_hz;
   pp.prediction_step_s = site.params.prediction_step_s;
@@ -247,30 +234,9 @@ RobotStatus DdsBridge::status(const Robot& r) const {
 
 std::vector<RobotStatus> DdsBridge::robots() const {
   std::vector<RobotStatus> out;
-  const auto snapshot = runner_.latest();
-  for (const auto& c : simulated_) {
-    RobotStatus s;
-    s.id = c.id;
-    s.source = "simulated";
-    s.plan = "cycle";  // the demo world's own goals
-    if (snapshot)
-      for (const auto& a : snapshot->agents)
-        if (a.id == c.id) {
-          s.position = a.position;
-          s.velocity = a.velocity;
-          s.connected = true;
-        }
-    out.push_back(s);
-  }
   std::lock_guard lock(mutex_);
   for (const auto& [id, r] : robots_) out.push_back(status(r));
   return out;
-}
-
-std::optional<RobotStatus> DdsBridge::robot(const std::string& id) const {
-  for (auto& s : robots())
-    if (s.id == id) return s;
-  return std::nullopt;
 }
 
 bool DdsBridge::setPlan(const std::string& id, planning::GoalPlan plan) {

@@ -64,7 +64,6 @@ class DdsBridge : public RobotControl {
   void stop();  // idempotent; joins the thread; every robot gets a last zero command
 
   std::vector<RobotStatus> robots() const override;
-  std::optional<RobotStatus> robot(const std::string& id) const override;
   bool setPlan(const std::string& id, planning::GoalPlan plan) override;
   bool stop(const std::string& id) override;
   void writeMetrics(std::ostream& out) const override;
@@ -98,7 +97,6 @@ class DdsBridge : public RobotControl {
   std::unique_ptr<dds::Reader<intent_dds_Belief>> beliefs_;
   mutable std::mutex mutex_;
   std::map<std::string, Robot> robots_;
-  std::vector<RobotConfig> simulated_;
   CommandSink sink_;
   std::atomic<bool> running_{false};
   std::thread thread_;

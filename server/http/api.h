@@ -47,6 +47,7 @@ class Api {
   Reply postDetections(const ApiRequest& request) const;
   Reply robotsRequest(const ApiRequest& request, std::string_view path) const;  // robots_api.cpp
   std::vector<RobotStatus> robotStatuses() const;
+  std::optional<RobotStatus> findRobot(const std::string& id) const;
   Reply recordings(const ApiRequest& request) const;  // http/recordings_route.cpp
   Reply recordingFile(const std::string& name) const;  // GET /v1/recordings/{name}: the file
 

@@ -28,8 +28,9 @@ struct RobotStatus {
 class RobotControl {
  public:
   virtual ~RobotControl() = default;
+  // The robots this transport commands (the site's "dds" robots); the demo world's own are the
+  // API's to describe, from the snapshot.
   virtual std::vector<RobotStatus> robots() const = 0;
-  virtual std::optional<RobotStatus> robot(const std::string& id) const = 0;
   // false when the robot does not exist or cannot be commanded (a simulated one).
   virtual bool setPlan(const std::string& id, planning::GoalPlan plan) = 0;
   // Sends a zero command at once and holds the robot there.

@@ -34,11 +34,12 @@ bool onFloor(const inference::Region& f, Vec2 p) {
 }  // namespace
 
 std::vector<RobotStatus> Api::robotStatuses() const {
-  if (robots_) return robots_->robots();
-  // No DDS: the site's robots are the demo world's bodies.
+  // The demo world's robots (and, in a replay, every recorded one) as the snapshot has them;
+  // then those the transport commands, as it knows them.
   std::vector<RobotStatus> out;
   const auto s = runner_.latest();
   for (const auto& c : runner_.site().robots) {
+    if (robots_ && c.source == "dds") continue;
     RobotStatus r;
     r.id = c.id;
     r.source = c.source;
@@ -53,7 +54,15 @@ std::vector<RobotStatus> Api::robotStatuses() const {
         }
     out.push_back(r);
   }
+  if (robots_)
+    for (auto& r : robots_->robots()) out.push_back(std::move(r));
   return out;
+}
+
+std::optional<RobotStatus> Api::findRobot(const std::string& id) const {
+  for (auto& r : robotStatuses())
+    if (r.id == id) return r;
+  return std::nullopt;
 }
 
 Reply Api::robotsRequest(const ApiRequest& req, std::string_view path) const {
@@ -70,16 +79,13 @@ Reply Api::robotsRequest(const ApiRequest& req, std::string_view path) const {
   const std::string_view action = slash == std::string_view::npos ? "" : rest.substr(slash + 1);
   if (action.empty()) {
     if (!get) return methodNotAllowed("GET, HEAD");
-    for (const auto& r : robotStatuses())
-      if (r.id == id) return Reply::json(200, robotJson(r).dump());
+    if (const auto r = findRobot(id)) return Reply::json(200, robotJson(*r).dump());
     return errorReply(404, "no robot '" + id + "'");
   }
   if (action != "goal" && action != "stop") return errorReply(404, "no such resource");
   if (req.method != "POST") return methodNotAllowed("POST");
   if (!authorised(req.authorization)) return unauthorised(token_.empty());
-  std::optional<RobotStatus> robot;
-  for (auto& r : robotStatuses())
-    if (r.id == id) robot = r;
+  const auto robot = findRobot(id);
   if (!robot) return errorReply(404, "no robot '" + id + "'");
   if (robot->source != "dds")
     return errorReply(409, "robot '" + id + "' is simulated: it walks the demo's own goals");
