@@ -14,6 +14,15 @@ namespace {
 
 json vec(Vec2 v) { return json::array({v.x, v.y}); }
 Vec2 vec(const json& j) { return {j.at(0).get<double>(), j.at(1).get<double>()}; }
+
+// The inverse of goalsJson()["goals"] (a recording's own, already checked when it was live).
+std::vector<inference::Goal> goalsFromJson(const json& goals) {
+  std::vector<inference::Goal> out;
+  for (const auto& g : goals)
+    out.push_back({g.at("id").get<int>(), g.at("name").get<std::string>(), vec(g.at("position")),
+                   g.at("radius").get<double>()});
+  return out;
+}
 json cov(const inference::Covariance2& c) { return json::array({c.xx, c.xy, c.yy}); }
 inference::Covariance2 cov(const json& j) { return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()}; }
 // The API writes covariances as a 2 x 2 matrix.
@@ -136,13 +145,7 @@ TickInputs inputsFromJson(const json& j) {
     in.robots.push_back({r.at("body").get<std::size_t>(), r.at("id").get<std::string>(), vec(r.at("position")),
                          vec(r.at("velocity")),
                          r.contains("command") ? std::optional<Vec2>(vec(r["command"])) : std::nullopt});
-  if (j.contains("goals")) {
-    std::vector<inference::Goal> goals;
-    for (const auto& g : j["goals"])
-      goals.push_back({g.at("id").get<int>(), g.at("name").get<std::string>(), vec(g.at("position")),
-                       g.at("radius").get<double>()});
-    in.goals = std::move(goals);
-  }
+  if (j.contains("goals")) in.goals = goalsFromJson(j["goals"]);
   if (j.contains("beliefs"))
     for (const auto& b : j["beliefs"]) in.beliefs.push_back(beliefFromJson(b));
   if (j.contains("robot_poses"))
@@ -172,10 +175,7 @@ server::RobotCommand commandFromJson(const json& j) {
 json snapshotRecordJson(const Snapshot& s) {
   json j = s.stream_document;  // tick, stamp, agents, tracks, cameras: exactly what clients got
   j.erase("type");
-  json goals = json::array();
-  for (const auto& g : s.goals)
-    goals.push_back({{"id", g.id}, {"name", g.name}, {"position", vec(g.position)}, {"radius", g.radius_m}});
-  j["goals"] = goals;
+  j["goals"] = server::goalsJson(s.goals)["goals"];
   json lat = json::array();
   for (const auto& l : s.latencies)
     lat.push_back({{"stage", l.stage}, {"last_ms", l.last_ms}, {"mean_ms", l.mean_ms}, {"max_ms", l.max_ms}, {"runs", l.runs}});
@@ -197,9 +197,7 @@ Snapshot snapshotFromRecord(const json& j) {
   s.stamp_s = j.at("stamp").get<double>();
   // Recordings from before arrival ticks published on inference ticks only.
   s.inference_stamp_s = j.value("inference_stamp", s.stamp_s);
-  for (const auto& g : j.at("goals"))
-    s.goals.push_back({g.at("id").get<int>(), g.at("name").get<std::string>(), vec(g.at("position")),
-                       g.at("radius").get<double>()});
+  s.goals = goalsFromJson(j.at("goals"));
   for (const auto& a : j.at("agents")) {
     server::AgentView v;
     v.id = a.at("id").get<std::string>();
