@@ -33,6 +33,7 @@
 #include "common/finite_number.h"
 #include "dds/belief_codec.h"
 #include "dds/dds_entity.h"
+#include "dds/wall_clock.h"
 #include "dds_common/stop_signals.h"
 #include "tracking/local_tracker.h"
 
@@ -167,7 +168,7 @@ int main(int argc, char** argv) {
     tracking::Belief belief;
     belief.stamp_s = stamp;
     belief.components.assign(tracker.belief().begin(), tracker.belief().end());
-    const auto wire = dds::toWire(belief, id, ++seq, clients::realtimeNs(), storage);
+    const auto wire = dds::toWire(belief, id, ++seq, dds::realtimeNs(), storage);
     if (writer.write(wire)) ++published;
     if (t >= next_report) {
       next_report += 1.0;

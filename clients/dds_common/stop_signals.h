@@ -28,12 +28,4 @@ class StopSignals {
   bool stopped_ = false;
 };
 
-// Wall-clock nanoseconds (CLOCK_REALTIME): what DDS source timestamps and our sent_ns use, so
-// latencies across processes on one host compare like with like.
-inline long long realtimeNs() {
-  timespec ts;
-  clock_gettime(CLOCK_REALTIME, &ts);
-  return static_cast<long long>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
-}
-
 }  // namespace intent::clients

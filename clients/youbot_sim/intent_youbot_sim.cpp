@@ -23,6 +23,7 @@
 #include "common/finite_number.h"
 #include "dds/ros_names.h"
 #include "dds/dds_entity.h"
+#include "dds/wall_clock.h"
 #include "dds_common/stop_signals.h"
 #include "planning/omni_base.h"
 #include "ros2_geometry.h"
@@ -134,7 +135,7 @@ int main(int argc, char** argv) {
 
     if (step % kReportEvery == 0 || tripped) {
       geometry_msgs_msg_dds__PoseWithCovarianceStamped_ pose{};
-      const long long ns = clients::realtimeNs();
+      const long long ns = dds::realtimeNs();
       pose.header.stamp.sec = static_cast<std::int32_t>(ns / 1000000000LL);
       pose.header.stamp.nanosec = static_cast<std::uint32_t>(ns % 1000000000LL);
       pose.header.frame_id = frame_id;

@@ -1,4 +1,5 @@
 #include "dds/dds_bridge.h"
+#include "dds/wall_clock.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,12 +13,6 @@ namespace intent::server {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-long long realtimeNs() {
-  timespec ts;
-  clock_gettime(CLOCK_REALTIME, &ts);
-  return static_cast<long long>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
-}
 
 const char* planName(planning::GoalPlan::Kind k) {
   switch (k) {
@@ -145,7 +140,7 @@ std::size_t DdsBridge::takeBeliefBatch() {
       return;
     }
     if (m.sent_ns > 0) {
-      const double ms = static_cast<double>(realtimeNs() - m.sent_ns) / 1e6;
+      const double ms = static_cast<double>(dds::realtimeNs() - m.sent_ns) / 1e6;
       if (ms >= 0.0) belief_latency_.add(ms);
     }
     const std::size_t index = camera->second;

@@ -30,18 +30,13 @@
 #include "belief.h"
 #include "dds/belief_codec.h"
 #include "dds/dds_entity.h"
+#include "dds/wall_clock.h"
 #include "ros2_geometry.h"
 
 namespace {
 
 using namespace intent;
 using Clock = std::chrono::steady_clock;
-
-long long nowNs() {
-  timespec ts;
-  clock_gettime(CLOCK_REALTIME, &ts);
-  return static_cast<long long>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
-}
 
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
@@ -76,7 +71,7 @@ int hostile(const dds::Entity& p, const std::string& camera, const std::string& 
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // discovery
   for (int i = 0; i < count; ++i) {
     auto b = validBelief(0.1 * i, 2);
-    auto m = dds::toWire(b, camera, static_cast<std::uint64_t>(i + 1), nowNs(), storage);
+    auto m = dds::toWire(b, camera, static_cast<std::uint64_t>(i + 1), dds::realtimeNs(), storage);
     if (kind == "nan") storage[0].mean[0] = std::nan("");
     else if (kind == "huge") storage[0].covariance[0] = storage[0].covariance[2] = 1e9;
     else if (kind == "notpd") storage[0].covariance[1] = 1.0;
@@ -116,7 +111,7 @@ int flood(const dds::Entity& p, const std::string& camera, double rate, double s
       std::snprintf(buf, sizeof buf, "cam-%03d", static_cast<int>(sent % static_cast<std::uint64_t>(cameras)));
       id = buf;
     }
-    sent += w.write(dds::toWire(b, id, sent + 1, nowNs(), storage)) ? 1 : 0;
+    sent += w.write(dds::toWire(b, id, sent + 1, dds::realtimeNs(), storage)) ? 1 : 0;
     next += period;
     std::this_thread::sleep_until(next);
   }
@@ -137,7 +132,7 @@ int beliefs(const dds::Entity& p, double seconds) {
     ddsi_serdata* data[64];
     dds_sample_info_t info[64];
     const dds_return_t n = dds_takecdr(r.handle(), data, 64, info, DDS_ANY_STATE);
-    const long long now = nowNs();
+    const long long now = dds::realtimeNs();
     for (dds_return_t i = 0; i < n; ++i) {
       const std::uint32_t size = ddsi_serdata_size(data[i]);
       intent_dds_Belief sample{};
@@ -173,7 +168,7 @@ int commands(const dds::Entity& p, const std::string& robot, double seconds) {
   const auto start = Clock::now();
   while (std::chrono::duration<double>(Clock::now() - start).count() < seconds) {
     r.take([&](const geometry_msgs_msg_dds__Twist_&, std::int64_t source_ns) {
-      latency_ms.push_back(static_cast<double>(nowNs() - source_ns) / 1e6);
+      latency_ms.push_back(static_cast<double>(dds::realtimeNs() - source_ns) / 1e6);
     });
     std::this_thread::sleep_for(std::chrono::microseconds(500));
   }
