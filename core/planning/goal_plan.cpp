@@ -12,6 +12,15 @@ GoalPlan GoalPlan::cycle(std::vector<Vec2> goals) {
   return GoalPlan(Kind::kCycle, std::move(goals));
 }
 
+const char* GoalPlan::kindName() const {
+  switch (kind_) {
+    case Kind::kStop: return "stop";
+    case Kind::kSingle: return "single";
+    case Kind::kCycle: return "cycle";
+  }
+  return "stop";
+}
+
 std::optional<Vec2> GoalPlan::current() const {
   if (kind_ == Kind::kStop || goals_.empty()) return std::nullopt;
   return goals_[index_];

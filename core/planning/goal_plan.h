@@ -22,6 +22,8 @@ class GoalPlan {
   static GoalPlan cycle(std::vector<Vec2> goals);
 
   Kind kind() const { return kind_; }
+  // "stop" | "single" | "cycle", as the API and recordings name the kind.
+  const char* kindName() const;
   // Where to head now; nullopt when stopped.
   std::optional<Vec2> current() const;
   // Within reach_radius_m of the current goal, a cycle moves to the next one (a single goal stays).

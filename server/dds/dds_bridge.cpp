@@ -14,15 +14,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-const char* planName(planning::GoalPlan::Kind k) {
-  switch (k) {
-    case planning::GoalPlan::Kind::kStop: return "stop";
-    case planning::GoalPlan::Kind::kSingle: return "single";
-    case planning::GoalPlan::Kind::kCycle: return "cycle";
-  }
-  return "stop";
-}
-
 }  // namespace
 
 bool siteUsesDds(const SiteConfig& site) {
@@ -173,7 +164,7 @@ void DdsBridge::send(Robot& r, Vec2 velocity, double planned_at_s) {
   t.linear.y = velocity.y;
   r.command = velocity;
   if (r.commands->write(t)) commands_sent_.fetch_add(1, std::memory_order_relaxed);
-  if (sink_) sink_({r.config.id, "dds", planned_at_s, r.position, velocity, planName(r.plan.kind()), r.plan.current()});
+  if (sink_) sink_({r.config.id, "dds", planned_at_s, r.position, velocity, r.plan.kindName(), r.plan.current()});
 }
 
 void DdsBridge::publishCommands() {
@@ -218,7 +209,7 @@ RobotStatus DdsBridge::status(const Robot& r) const {
   s.position = r.position;
   s.velocity = r.command;
   s.command = r.command;
-  s.plan = planName(r.plan.kind());
+  s.plan = r.plan.kindName();
   s.goal = r.plan.current();
   if (r.position) {
     s.pose_age_s = std::chrono::duration<double>(Clock::now() - r.pose_at).count();

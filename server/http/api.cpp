@@ -26,6 +26,8 @@ bool sameSecret(std::string_view a, std::string_view b) {
   return diff == 0;
 }
 
+}  // namespace
+
 std::optional<json> parseBody(std::string_view body, Reply& error) {
   json doc = json::parse(body.begin(), body.end(), nullptr, false);
   if (doc.is_discarded()) {
@@ -36,8 +38,6 @@ std::optional<json> parseBody(std::string_view body, Reply& error) {
 }
 
 Reply fromJsonError(const JsonError& e) { return errorReply(400, e.reason(), &e.path()); }
-
-}  // namespace
 
 Reply unauthorised(bool server_has_no_token) {
   Reply r = errorReply(401, server_has_no_token

@@ -19,8 +19,11 @@ Reply Api::recordings(const ApiRequest& req) const {
   }
   if (req.method != "POST") return Reply::json(200, recordings_->list().dump());
   if (!authorised(req.authorization)) return unauthorised(token_.empty());
-  const json doc = json::parse(req.body.begin(), req.body.end(), nullptr, false);
-  if (doc.is_discarded() || !doc.is_object()) return errorReply(400, "malformed JSON");
+  Reply malformed;
+  const auto body = parseBody(req.body, malformed);
+  if (!body) return malformed;
+  const json& doc = *body;
+  if (!doc.is_object()) return errorReply(400, "malformed JSON");
   const std::string action = doc.value("action", json()).is_string() ? doc["action"].get<std::string>() : "";
   try {
     if (action == "start") {

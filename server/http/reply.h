@@ -3,9 +3,15 @@
 // (GET /v1/agents hands out the snapshot's own serialised string, no copy).
 
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "json/json_check.h"
 
 namespace intent::server {
 
@@ -26,5 +32,9 @@ Reply errorReply(int status, const std::string& message, const std::string* path
 Reply unauthorised(bool server_has_no_token);
 // 405 with the Allow header listing what the resource takes.
 Reply methodNotAllowed(const char* allow);
+// A request body as JSON, or nullopt with `error` set to the 400 "malformed JSON".
+std::optional<nlohmann::json> parseBody(std::string_view body, Reply& error);
+// 400 naming the JSON path and the reason of a schema refusal.
+Reply fromJsonError(const JsonError& e);
 
 }  // namespace intent::server

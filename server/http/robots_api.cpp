@@ -95,8 +95,10 @@ Reply Api::robotsRequest(const ApiRequest& req, std::string_view path) const {
     robots_->stop(id);
     return Reply::json(202, json{{"robot", id}, {"plan", "stop"}}.dump());
   }
-  const json doc = json::parse(req.body.begin(), req.body.end(), nullptr, false);
-  if (doc.is_discarded()) return errorReply(400, "malformed JSON");
+  Reply malformed;
+  const auto body = parseBody(req.body, malformed);
+  if (!body) return malformed;
+  const json& doc = *body;
   try {
     requireObject(doc, "");
     onlyMembers(doc, {"position", "goal", "plan"}, "");
@@ -136,13 +138,11 @@ Reply Api::robotsRequest(const ApiRequest& req, std::string_view path) const {
     }
     const auto goal = plan.current();
     return Reply::json(202, json{{"robot", id},
-                                 {"plan", plan.kind() == planning::GoalPlan::Kind::kCycle    ? "cycle"
-                                          : plan.kind() == planning::GoalPlan::Kind::kSingle ? "single"
-                                                                                             : "stop"},
+                                 {"plan", plan.kindName()},
                                  {"goal", point(goal)}}
                                 .dump());
   } catch (const JsonError& e) {
-    return errorReply(400, e.reason(), &e.path());
+    return fromJsonError(e);
   }
 }
 
