@@ -95,10 +95,8 @@ bool Pipeline::receiveBelief(std::size_t camera, const tracking::Belief& belief)
   CameraState& cam = cameras_[camera];
   fusion_.receive(static_cast<int>(camera), time(), belief.components);
   cam.last_source_stamp_s = belief.stamp_s;
-  cam.last_data_s = time();
-  cam.frames_s.push_back(time());
-  while (!cam.frames_s.empty() && cam.frames_s.front() <= time() - 2.0) cam.frames_s.pop_front();
-  cam.last_detections = belief.components.size();
+  cam.noteFrame(time(), belief.components.size());
+  cam.forgetOldFrames(time());
   arrivals_.beliefs.push_back({camera, belief});
   arrived_ = true;
   return true;
@@ -213,11 +211,9 @@ SnapshotPtr Pipeline::tick(TickInputs in) {
     CameraState& cam = cameras_[c];
     if (in.cameras[c].has_frame) {
       if (in.cameras[c].source_stamp_s) cam.last_source_stamp_s = in.cameras[c].source_stamp_s;
-      cam.last_data_s = stamp;
-      cam.frames_s.push_back(stamp);
-      cam.last_detections = in.cameras[c].detections.size();
+      cam.noteFrame(stamp, in.cameras[c].detections.size());
     }
-    while (!cam.frames_s.empty() && cam.frames_s.front() <= stamp - 2.0) cam.frames_s.pop_front();
+    cam.forgetOldFrames(stamp);
   }
   detections_ms_.add(msSince(t0));
   return process(std::move(in));
@@ -237,9 +233,7 @@ void Pipeline::readFrame(std::size_t c, double stamp, CameraInput& frame) {
   frame.detections = std::move(image->detections);
   frame.has_frame = true;
   cam.last_source_stamp_s = static_cast<double>(image->number - cam.frames->first()) / config.fps;
-  cam.last_data_s = stamp;
-  cam.frames_s.push_back(stamp);
-  cam.last_detections = frame.detections.size();
+  cam.noteFrame(stamp, frame.detections.size());
   if (cam.frames_read++ % static_cast<std::uint64_t>(config.record_every) == 0)
     images_.push_back({c, stamp, image->number, std::make_shared<const std::string>(std::move(image->jpeg))});
 }
@@ -275,9 +269,7 @@ TickInputs Pipeline::gatherInputs(double stamp, bool on_clock) {
       frame.detections = cam.simulated->observe(people);
       frame.has_frame = true;
       cam.last_source_stamp_s = stamp;
-      cam.last_data_s = stamp;
-      cam.frames_s.push_back(stamp);
-      cam.last_detections = frame.detections.size();
+      cam.noteFrame(stamp, frame.detections.size());
     }
     if (on_clock && cam.replay) {
       // The recording loops; a frame is fed once, when site time reaches it.
@@ -291,9 +283,7 @@ TickInputs Pipeline::gatherInputs(double stamp, bool on_clock) {
         frame.detections = f.detections;
         frame.has_frame = true;
         cam.last_source_stamp_s = f.stamp_s;
-        cam.last_data_s = stamp;
-        cam.frames_s.push_back(stamp);
-        cam.last_detections = f.detections.size();
+        cam.noteFrame(stamp, f.detections.size());
       }
     }
     if (on_clock && cam.frames) readFrame(c, stamp, frame);
@@ -308,7 +298,7 @@ TickInputs Pipeline::gatherInputs(double stamp, bool on_clock) {
       cam.last_detections = frame.detections.size();
     }
     frame.source_stamp_s = cam.last_source_stamp_s;
-    while (!cam.frames_s.empty() && cam.frames_s.front() <= stamp - 2.0) cam.frames_s.pop_front();
+    cam.forgetOldFrames(stamp);
   }
   return in;
 }
@@ -467,7 +457,7 @@ SnapshotPtr Pipeline::buildSnapshot(double stamp, bool inference_tick) {
     v.id = site_.cameras[c].id;
     v.source = site_.cameras[c].source;
     v.live = cam.last_data_s && stamp - *cam.last_data_s <= site_.params.camera_stale_after_s;
-    const double window = std::min(2.0, stamp);
+    const double window = std::min(kRateWindow_s, stamp);
     v.rate_hz = window > 0.0 ? static_cast<double>(cam.frames_s.size()) / window : 0.0;
     v.last_stamp_s = cam.last_source_stamp_s;
     v.last_detections = cam.last_detections;

@@ -122,7 +122,20 @@ class Pipeline {
     std::optional<double> last_data_s;  // site time of the last frame with data
     std::deque<double> frames_s;        // site times of recent frames, for the rate
     std::size_t last_detections = 0;
+
+    // A frame (maybe of no detections) at site time stamp_s: what GET /v1/cameras reports
+    // (live or stale, rate, last count), the same for live sources and a reprocess.
+    void noteFrame(double stamp_s, std::size_t detections) {
+      last_data_s = stamp_s;
+      frames_s.push_back(stamp_s);
+      last_detections = detections;
+    }
+    // The rate counts the frames of the last kRateWindow_s.
+    void forgetOldFrames(double now_s) {
+      while (!frames_s.empty() && frames_s.front() <= now_s - kRateWindow_s) frames_s.pop_front();
+    }
   };
+  static constexpr double kRateWindow_s = 2.0;
 
   // tick() and tickOnArrival() once the stamp is known: the live sources read, then process().
   SnapshotPtr liveTick(double stamp_s, bool on_clock);
