@@ -28,7 +28,7 @@ inference::InferenceParams inferenceParams(const SiteConfig& site) {
 
 }  // namespace
 
-Pipeline::Pipeline(SiteConfig site) : site_(std::move(site)) {
+Pipeline::Pipeline(SiteConfig site) : site_(std::move(site)), history_(site_.params.history_length) {
   const double ratio = site_.rates.tracking_hz / site_.rates.inference_hz;
   ticks_per_inference_ = static_cast<std::uint64_t>(std::max(1.0, std::round(ratio)));
 
@@ -407,7 +407,6 @@ SnapshotPtr Pipeline::buildSnapshot(double stamp, bool inference_tick) {
   std::map<std::uint64_t, const RobotInput*> robot_of;
   for (const auto& r : robots_) robot_of[kRobotIdBase + r.body] = &r;
 
-  std::map<std::string, std::deque<HistoryEntry>> history;
   for (const auto& b : inference_->beliefs()) {
     const auto id = agent_ids_.find(b.id);
     if (id == agent_ids_.end()) continue;
@@ -435,17 +434,11 @@ SnapshotPtr Pipeline::buildSnapshot(double stamp, bool inference_tick) {
     a.expected_time_to_goal_s = b.expected_time_to_goal_s;
     if (const auto p = path_of.find(b.id); p != path_of.end()) a.predicted_path = p->second->positions;
     s->agents.push_back(a);
-
-    // The history is of posteriors: it grows when inference updates them, not when a snapshot
-    // republishes them with newer tracks.
-    if (!inference_tick) continue;
-    auto& h = history_[a.id];
-    h.push_back({stamp, b.posterior});
-    while (h.size() > site_.params.history_length) h.pop_front();
-    history[a.id] = h;
   }
-  if (inference_tick) history_ = std::move(history);  // agents gone from inference lose their history
-  for (const auto& [id, h] : history_) s->history[id] = {h.begin(), h.end()};
+  // The history is of posteriors: it grows when inference updates them, not when a snapshot
+  // republishes them with newer tracks.
+  if (inference_tick) history_.update(stamp, s->agents);
+  s->history = history_.entries();
 
   for (const auto& t : tracks_)
     s->tracks.push_back(

@@ -34,6 +34,7 @@
 #include "inference/prediction.h"
 #include "pipeline/frames_camera.h"
 #include "pipeline/latency_window.h"
+#include "pipeline/posterior_history.h"
 #include "pipeline/robot_command.h"
 #include "pipeline/snapshot.h"
 #include "pipeline/tick_inputs.h"
@@ -182,7 +183,7 @@ class Pipeline {
   std::vector<tracking::Track> tracks_;  // the last fusion's output
   std::vector<inference::PredictedPath> paths_;
   std::map<std::uint64_t, std::string> agent_ids_;  // inference id -> API id, last inference tick
-  std::map<std::string, std::deque<HistoryEntry>> history_;  // grows on inference ticks
+  PosteriorHistory history_;
   Accuracy accuracy_;                                        // measured on inference ticks
   double stamp_ = 0.0;                                       // the last tick's site time
   double inference_stamp_ = 0.0;                             // the last inference tick's

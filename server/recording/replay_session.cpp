@@ -35,7 +35,7 @@ Recording loadRecording(const std::string& path) {
 }
 
 SnapshotReplay::SnapshotReplay(const Recording& recording, std::size_t history_length)
-    : recording_(recording), history_length_(history_length) {}
+    : recording_(recording), history_(history_length) {}
 
 std::optional<server::SnapshotPtr> SnapshotReplay::next() {
   if (next_ >= recording_.ticks.size()) return std::nullopt;
@@ -47,16 +47,9 @@ std::optional<server::SnapshotPtr> SnapshotReplay::next() {
   // data carries the last update's posteriors again), and agents gone from it lose theirs.
   if (!last_inference_stamp_ || s->inference_stamp_s != *last_inference_stamp_) {
     last_inference_stamp_ = s->inference_stamp_s;
-    std::map<std::string, std::deque<server::HistoryEntry>> history;
-    for (const auto& a : s->agents) {
-      auto& h = history_[a.id];
-      h.push_back({s->inference_stamp_s, a.posterior});
-      while (h.size() > history_length_) h.pop_front();
-      history[a.id] = h;
-    }
-    history_ = std::move(history);
+    history_.update(s->inference_stamp_s, s->agents);
   }
-  for (const auto& [id, h] : history_) s->history[id] = {h.begin(), h.end()};
+  s->history = history_.entries();
   server::serialise(*s);
   return s;
 }

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "pipeline/posterior_history.h"
 #include "pipeline/snapshot.h"
 #include "pipeline/tick_inputs.h"
 
@@ -42,9 +43,8 @@ class SnapshotReplay {
 
  private:
   const Recording& recording_;
-  std::size_t history_length_;
   std::size_t next_ = 0;
-  std::map<std::string, std::deque<server::HistoryEntry>> history_;
+  server::PosteriorHistory history_;
   std::optional<double> last_inference_stamp_;
 };
 
