@@ -19,6 +19,7 @@
 #include "metrics/error_breakdown.h"
 #include "pets_eval.h"
 #include "metrics/clear_mot.h"
+#include "clear_mot_report.h"
 #include "data/trajectories.h"
 #include "eval/goal_evaluation.h"
 #include "inference/goal_discovery.h"
@@ -334,10 +335,7 @@ int runTracking(int argc, char** argv) {
     return 1;
   }
   const auto summary = [&](const intent::metrics::ClearMotResult& r) {
-    return json{{"mota", 100.0 * r.mota}, {"motp", r.motp}, {"fp", r.false_positives}, {"fn", r.false_negatives},
-                 {"idsw", r.id_switches}, {"idf1", 100.0 * r.idf1}, {"mt", r.mostly_tracked},
-                 {"ml", r.mostly_lost}, {"pt", r.partially_tracked}, {"frames", r.frames},
-                 {"gt", r.ground_truth}, {"matches", r.matches}, {"threshold_m", params.threshold_m}};
+    return intent::eval_cli::clearMotJson(r, params.threshold_m);
   };
   if (as_json) {
     json out = summary(r);
@@ -375,9 +373,7 @@ int runTracking(int argc, char** argv) {
   }
   std::printf("%zu frames, %zu ground-truth objects, %zu trajectories, gate %.2f m\n", r.frames, r.ground_truth,
               r.truth_trajectories, params.threshold_m);
-  std::printf("  MOTA %.1f %%  MOTP %.1f %%  IDF1 %.1f %%\n", 100.0 * r.mota, r.motp, 100.0 * r.idf1);
-  std::printf("  FP %zu  FN %zu  ID switches %zu  MT %zu  PT %zu  ML %zu\n", r.false_positives, r.false_negatives,
-              r.id_switches, r.mostly_tracked, r.partially_tracked, r.mostly_lost);
+  intent::eval_cli::printClearMot(r);
   if (pets) {
     const auto row = [](const char* what, const intent::metrics::ErrorCount& c) {
       std::string views;

@@ -1,5 +1,7 @@
 #include "recording_eval.h"
 
+#include "clear_mot_report.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -38,13 +40,6 @@ std::vector<metrics::FrameObject> snapshotTracks(const json& snapshot, const Are
     out.push_back({static_cast<std::int64_t>(t.at("id").get<std::uint64_t>()), {x, y}});
   }
   return out;
-}
-
-json summary(const metrics::ClearMotResult& r, double threshold_m) {
-  return json{{"mota", 100.0 * r.mota}, {"motp", r.motp}, {"fp", r.false_positives}, {"fn", r.false_negatives},
-              {"idsw", r.id_switches}, {"idf1", 100.0 * r.idf1}, {"mt", r.mostly_tracked},
-              {"ml", r.mostly_lost}, {"pt", r.partially_tracked}, {"frames", r.frames},
-              {"gt", r.ground_truth}, {"matches", r.matches}, {"threshold_m", threshold_m}};
 }
 
 }  // namespace
@@ -135,7 +130,7 @@ int reportRecordingEval(const std::string& mcap_path, const std::string& gt_path
   }
   const auto& r = run.result;
   if (as_json) {
-    json out = summary(r, params.threshold_m);
+    json out = clearMotJson(r, params.threshold_m);
     out["recording"] = mcap_path;
     out["snapshots"] = run.snapshots;
     out["duplicate_frames"] = run.duplicate_frames;
@@ -155,9 +150,7 @@ int reportRecordingEval(const std::string& mcap_path, const std::string& gt_path
   std::printf("counted area %s\n", run.area.c_str());
   std::printf("%zu frames, %zu ground-truth objects, %zu trajectories, gate %.2f m\n", r.frames, r.ground_truth,
               r.truth_trajectories, params.threshold_m);
-  std::printf("  MOTA %.1f %%  MOTP %.1f %%  IDF1 %.1f %%\n", 100.0 * r.mota, r.motp, 100.0 * r.idf1);
-  std::printf("  FP %zu  FN %zu  ID switches %zu  MT %zu  PT %zu  ML %zu\n", r.false_positives, r.false_negatives,
-              r.id_switches, r.mostly_tracked, r.partially_tracked, r.mostly_lost);
+  printClearMot(r);
   if (run.duplicate_frames > 0)
     std::printf("  %zu snapshots fell on a frame already scored and were left out\n", run.duplicate_frames);
   return 0;

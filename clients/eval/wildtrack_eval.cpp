@@ -1,5 +1,7 @@
 #include "wildtrack_eval.h"
 
+#include "clear_mot_report.h"
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -66,13 +68,6 @@ std::vector<metrics::Frame> track(const std::vector<data::WildtrackStep>& steps,
     for (const auto& person : steps[s].people) frames[s].truth.push_back({person.id, person.ground_m});
   }
   return frames;
-}
-
-nlohmann::json summary(const metrics::ClearMotResult& r, double threshold_m) {
-  return {{"mota", 100.0 * r.mota}, {"motp", r.motp}, {"fp", r.false_positives}, {"fn", r.false_negatives},
-          {"idsw", r.id_switches}, {"idf1", 100.0 * r.idf1}, {"mt", r.mostly_tracked}, {"ml", r.mostly_lost},
-          {"pt", r.partially_tracked}, {"frames", r.frames}, {"gt", r.ground_truth}, {"matches", r.matches},
-          {"threshold_m", threshold_m}};
 }
 
 }  // namespace
@@ -150,7 +145,7 @@ int reportWildtrack(const std::string& dir, const WildtrackEvalParams& params, b
     return 1;
   }
   if (as_json) {
-    nlohmann::json out = summary(run.fusion, params.threshold_m);
+    nlohmann::json out = clearMotJson(run.fusion, params.threshold_m);
     out["dataset"] = "wildtrack";
     out["tracker"] = "ptracking";
     out["tracker_fps"] = run.fusion_fps;
@@ -158,7 +153,7 @@ int reportWildtrack(const std::string& dir, const WildtrackEvalParams& params, b
     out["seed"] = params.seed;
     out["boxes_kept"] = run.boxes_kept;
     out["boxes_dropped"] = run.boxes_dropped;
-    out["naive"] = summary(run.naive, params.threshold_m);
+    out["naive"] = clearMotJson(run.naive, params.threshold_m);
     out["naive"]["tracker"] = "kalman";
     out["naive"]["tracker_fps"] = run.naive_fps;
     std::cout << out.dump() << "\n";
