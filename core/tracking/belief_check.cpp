@@ -40,7 +40,7 @@ BeliefFault checkBelief(const Belief& belief, const BeliefLimits& limits) {
     // A normalised sum may round just above 1.
     if (!(g.weight > 0.0 && g.weight <= 1.0 + 1e-6)) return BeliefFault::kWeight;
     // Positive definite: both diagonal entries and the determinant positive.
-    if (!(s.xx > 0.0 && s.yy > 0.0 && s.xx * s.yy - s.xy * s.xy > 0.0)) return BeliefFault::kCovariance;
+    if (!(s.xx > 0.0 && s.yy > 0.0 && s.determinant() > 0.0)) return BeliefFault::kCovariance;
     if (s.xx > limits.max_variance_m2 || s.yy > limits.max_variance_m2) return BeliefFault::kCovariance;
     if (std::abs(g.mean.x) > limits.max_abs_coordinate_m || std::abs(g.mean.y) > limits.max_abs_coordinate_m ||
         norm(c.velocity_mps) > limits.max_speed_mps)

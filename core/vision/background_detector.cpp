@@ -1,7 +1,5 @@
 #include "vision/background_detector.h"
 
-#include "vision/foot_uncertainty.h"
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>

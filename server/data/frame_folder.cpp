@@ -28,7 +28,7 @@ std::optional<std::int64_t> frameNumber(const std::string& name, const std::stri
 
 }  // namespace
 
-FrameFolder::FrameFolder(const std::string& dir, const std::string& extension) : dir_(dir) {
+FrameFolder::FrameFolder(const std::string& dir, const std::string& extension) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw DataFileError(dir, 0, "not a folder of frames");

@@ -32,10 +32,7 @@ class FrameFolder {
   // Throws DataFileError naming the file when it does not decode.
   std::optional<cv::Mat> read(std::int64_t frame) const;
 
-  const std::string& dir() const { return dir_; }
-
  private:
-  std::string dir_;
   std::int64_t first_ = 0;
   std::vector<std::string> paths_;  // index frame - first_; empty string for a gap
 };

@@ -160,8 +160,7 @@ def robot_scenario():
 
     wait_for("the robot to reach its goal", reached, 20)
     print("reached (%.2f, %.2f) at t=%.1f s" % (lines[-1][1]["x"], lines[-1][1]["y"], lines[-1][1]["t"]))
-    if not any(json.loads(get(url + "/v1/agents")) and a["id"] == "yb" and a["kind"] == "robot"
-               for a in json.loads(get(url + "/v1/agents"))["agents"]):
+    if not any(a["id"] == "yb" and a["kind"] == "robot" for a in json.loads(get(url + "/v1/agents"))["agents"]):
         fail("the robot must be among the agents, kind robot")
 
     # Moving again, then intentd dies without a word: the watchdog must stop the robot.
