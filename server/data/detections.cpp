@@ -22,20 +22,33 @@ std::vector<tracking::DetectionFrame> emptyFrames(std::int64_t count, double sec
   return frames;
 }
 
-// Adds a detection whose box foot lands on the ground; a box whose foot ray misses the ground
-// (above the horizon) is not a person standing on it and is dropped, and so is one that is not
-// a person's height there (params.person_size).
+// Adds the box's detection when it is a person on the ground (groundDetection).
 void addIfOnGround(tracking::DetectionFrame& frame, const vision::Camera& camera, const DetectionSourceParams& params,
                    const tracking::BoxPx& box, double score, std::optional<Vec2> file_ground) {
-  if (params.person_size && !vision::personSized(camera, box, *params.person_size)) return;
-  const Vec2 foot_px{box.left + 0.5 * box.width, box.top + box.height};
-  const auto foot = camera.imageToGround(foot_px);
-  const auto covariance = vision::footCovariance(camera, foot_px, box.height, params.foot);
-  if (!foot || !covariance) return;
-  frame.detections.push_back({params.camera, *foot, score, box, file_ground, *covariance});
+  auto d = groundDetection(camera, box, params.foot, params.person_size);
+  if (!d) return;
+  d->camera = params.camera;
+  d->score = score;
+  d->file_ground_m = file_ground;
+  frame.detections.push_back(std::move(*d));
 }
 
 }  // namespace
+
+std::optional<tracking::Detection> groundDetection(const vision::Camera& camera, const tracking::BoxPx& box,
+                                                   const vision::FootUncertaintyParams& foot,
+                                                   const std::optional<vision::PersonSizeGate>& person_size) {
+  if (person_size && !vision::personSized(camera, box, *person_size)) return std::nullopt;
+  const Vec2 foot_px{box.left + 0.5 * box.width, box.top + box.height};
+  const auto ground = camera.imageToGround(foot_px);
+  const auto covariance = vision::footCovariance(camera, foot_px, box.height, foot);
+  if (!ground || !covariance) return std::nullopt;
+  tracking::Detection d;
+  d.ground_m = *ground;
+  d.box = box;
+  d.ground_covariance_m2 = *covariance;
+  return d;
+}
 
 std::vector<tracking::DetectionFrame> readMotDetections(const std::string& path, const vision::Camera& camera,
                                                         const DetectionSourceParams& params) {

@@ -26,6 +26,14 @@ struct DetectionSourceParams {
   std::optional<vision::PersonSizeGate> person_size = vision::PersonSizeGate{};
 };
 
+// A person seen in `camera` as image box `box`: the box's foot (bottom centre) on the ground with
+// its foot-point covariance. nullopt when the foot ray misses the ground (no person stands
+// there) or, with a person_size gate, when the box is not a standing person's height there (a
+// cone, a bag, a box cut by the image border). Every box source goes through this.
+std::optional<tracking::Detection> groundDetection(const vision::Camera& camera, const tracking::BoxPx& box,
+                                                   const vision::FootUncertaintyParams& foot,
+                                                   const std::optional<vision::PersonSizeGate>& person_size);
+
 // MOTChallenge detections "frame,-1,left,top,width,height,score,x,y,z" (frames from 1).
 std::vector<tracking::DetectionFrame> readMotDetections(const std::string& path, const vision::Camera& camera,
                                                         const DetectionSourceParams& params);

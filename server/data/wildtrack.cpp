@@ -1,5 +1,7 @@
 #include "data/wildtrack.h"
 
+#include "data/detections.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -206,22 +208,12 @@ std::vector<std::vector<tracking::DetectionFrame>> wildtrackDetections(
     for (const WildtrackPerson& person : steps[s].people)
       for (const WildtrackBox& b : person.boxes) {
         if (b.view >= static_cast<int>(cameras.size())) continue;
-        const vision::Camera& camera = *cameras[static_cast<std::size_t>(b.view)];
-        const Vec2 foot_px{b.box.left + 0.5 * b.box.width, b.box.top + b.box.height};
-        const auto foot = camera.imageToGround(foot_px);
-        const auto covariance = vision::footCovariance(camera, foot_px, b.box.height, params.foot);
-        // A foot ray that misses the ground is not a person standing on it, a box not a
-        // person's height there (cut by the image border) not where their feet are.
-        if (!foot || !covariance) continue;
-        if (params.person_size && !vision::personSized(camera, b.box, *params.person_size)) continue;
-        tracking::Detection d;
-        d.camera = b.view;
-        d.ground_m = *foot;
-        d.score = 1.0;  // an annotation, not a detector's guess
-        d.box = b.box;
-        d.file_ground_m = person.ground_m;
-        d.ground_covariance_m2 = *covariance;
-        views[static_cast<std::size_t>(b.view)][s].detections.push_back(d);
+        auto d = groundDetection(*cameras[static_cast<std::size_t>(b.view)], b.box, params.foot, params.person_size);
+        if (!d) continue;
+        d->camera = b.view;
+        d->score = 1.0;  // an annotation, not a detector's guess
+        d->file_ground_m = person.ground_m;
+        views[static_cast<std::size_t>(b.view)][s].detections.push_back(std::move(*d));
       }
   return views;
 }
