@@ -11,13 +11,12 @@
 // Exit 77 (skip) without web/node_modules, without the PETS09-S2L1 data, or when DDS cannot start.
 import assert from "node:assert/strict";
 import { spawn } from "node:child_process";
-import { readFileSync, mkdirSync, rmSync, existsSync } from "node:fs";
+import { mkdirSync, rmSync, existsSync } from "node:fs";
 import path from "node:path";
-import { requireWeb, sourceDir } from "./web_modules.mjs";
+import { sourceDir } from "./web_modules.mjs";
+import { snapshotOutputs, topicJson, topicMessages } from "./recording_file.mjs";
 import { startIntentd, sleep } from "./intentd_process.mjs";
 
-const mcap = requireWeb("@mcap/core");
-const { decompress } = requireWeb("fzstd");
 const [bin, work, data] = process.argv.slice(2);
 const pets = path.join(data, "pets09_s2l1");
 if (!existsSync(pets)) {
@@ -36,21 +35,6 @@ const started = (p) => (children.push(p.child ?? p), p);
 process.on("exit", () => children.forEach((c) => c.exitCode === null && c.kill("SIGTERM")));
 let passed = 0;
 const check = (name, fn) => Promise.resolve(fn()).then(() => (passed++, console.log(`ok ${name}`)));
-
-async function messages(file, topic) {
-  const bytes = new Uint8Array(readFileSync(file));
-  const r = await mcap.McapIndexedReader.Initialize({
-    readable: { size: async () => BigInt(bytes.length), read: async (o, s) => bytes.subarray(Number(o), Number(o + s)) },
-    decompressHandlers: { zstd: (d, size) => decompress(d, new Uint8Array(Number(size))) },
-  });
-  const out = [];
-  for await (const m of r.readMessages({ topics: [topic] })) out.push({ logTime: m.logTime, data: m.data });
-  return out;
-}
-const json = (ms) => ms.map((m) => JSON.parse(new TextDecoder().decode(m.data)));
-// The outputs that matter: tracks and agents (positions, posteriors, predicted paths), goals.
-const outputs = async (file) =>
-  json(await messages(file, "/intent/snapshot")).map((s) => ({ tick: s.tick, stamp: s.stamp, agents: s.agents, tracks: s.tracks, goals: s.goals }));
 
 const live = path.join(work, "dds-live.mcap");
 rmSync(live, { force: true });
@@ -92,7 +76,7 @@ d.child.kill("SIGTERM");
 assert.equal((await d.exited).code, 0, d.stderr());
 
 await check("the live recording holds the DDS inputs, the goal change and the bridge's commands", async () => {
-  const inputs = json(await messages(live, "/intent/inputs"));
+  const inputs = await topicJson(live, "/intent/inputs");
   const beliefs = inputs.flatMap((i) => i.beliefs ?? []);
   const poses = inputs.flatMap((i) => i.robot_poses ?? []);
   const changes = inputs.filter((i) => i.goals);
@@ -103,7 +87,7 @@ await check("the live recording holds the DDS inputs, the goal change and the br
   assert.equal(changes.length, 1, "one goal change, on one tick");
   assert.deepEqual(changes[0].goals.map((g) => g.name), ["west", "east"]);
 
-  const all = json(await messages(live, "/intent/commands"));
+  const all = await topicJson(live, "/intent/commands");
   assert.ok(all.every((c) => c.source === "dds"));
   assert.deepEqual([...new Set(all.map((c) => c.robot))].sort(), ["youbot_1", "youbot_2"], "the site's two DDS robots");
   const commands = all.filter((c) => c.robot === "youbot_1");
@@ -112,7 +96,7 @@ await check("the live recording holds the DDS inputs, the goal change and the br
   assert.ok(driving.length >= 5, "commands that drive the robot to its goal");
   assert.deepEqual(driving[0].goal, [-3, -5]);
   assert.equal(commands.at(-1).plan, "stop", "intentd's clean stop sends, and records, a last zero command");
-  assert.equal((await messages(live, "/robots/commands")).length, all.length, "an arrow per command");
+  assert.equal((await topicMessages(live, "/robots/commands")).length, all.length, "an arrow per command");
 });
 
 await check("--reprocess twice equals itself and the live session", async () => {
@@ -124,9 +108,9 @@ await check("--reprocess twice equals itself and the live session", async () => 
     await p.url;
     assert.equal((await p.exited).code, 0, p.stderr());
     assert.match(p.stderr(), /DDS not started for a replay/);
-    runs.push(await outputs(f));
+    runs.push(await snapshotOutputs(f));
   }
-  const original = await outputs(live);
+  const original = await snapshotOutputs(live);
   assert.ok(original.length >= 10, `${original.length} inference ticks`);
   assert.ok(original.some((s) => s.agents.some((a) => a.id === "youbot_1")), "the DDS robot is an agent");
   assert.ok(original.some((s) => s.tracks.length > 0), "people tracked from the camera nodes");

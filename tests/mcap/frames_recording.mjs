@@ -9,6 +9,7 @@ import { readFileSync, mkdirSync, rmSync, existsSync } from "node:fs";
 import path from "node:path";
 import { requireWeb, sourceDir } from "./web_modules.mjs";
 import { startIntentd } from "./intentd_process.mjs";
+import { openRecording } from "./recording_file.mjs";
 
 const [intentd, work, data] = process.argv.slice(2);
 const img1 = path.join(data ?? "", "pets09_s2l1", "img1");
@@ -16,11 +17,8 @@ if (!data || !existsSync(path.join(img1, "000001.jpg"))) {
   console.log(`SKIP: no PETS09-S2L1 frames in ${img1}`);
   process.exit(77);
 }
-const mcap = requireWeb("@mcap/core");
 const protobuf = requireWeb("protobufjs");
 const descriptor = requireWeb("protobufjs/ext/descriptor");
-const { decompress } = requireWeb("fzstd");
-const decompressHandlers = { zstd: (d, size) => decompress(d, new Uint8Array(Number(size))) };
 
 mkdirSync(work, { recursive: true });
 const file = path.join(work, "frames.mcap");
@@ -30,11 +28,7 @@ const run = startIntentd(intentd, ["--site", site, "--data", data, "--duration",
 await run.url;
 assert.equal((await run.exited).code, 0, run.stderr());
 
-const bytes = new Uint8Array(readFileSync(file));
-const r = await mcap.McapIndexedReader.Initialize({
-  readable: { size: async () => BigInt(bytes.length), read: async (o, s) => bytes.subarray(Number(o), Number(o + s)) },
-  decompressHandlers,
-});
+const r = await openRecording(file);
 const decoded = {};
 for (const topic of ["/camera/view-001/image", "/camera/view-001/calibration"]) {
   const channel = [...r.channelsById.values()].find((c) => c.topic === topic);

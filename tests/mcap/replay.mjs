@@ -9,32 +9,15 @@
 //
 //   node replay.mjs INTENTD WORK_DIR
 import assert from "node:assert/strict";
-import { readFileSync, mkdirSync, rmSync } from "node:fs";
+import { mkdirSync, rmSync } from "node:fs";
 import path from "node:path";
-import { requireWeb } from "./web_modules.mjs";
+import { snapshotOutputs, topicJson } from "./recording_file.mjs";
 import { startIntentd, sleep } from "./intentd_process.mjs";
 
-const mcap = requireWeb("@mcap/core");
-const { decompress } = requireWeb("fzstd");
 const [intentd, work] = process.argv.slice(2);
 mkdirSync(work, { recursive: true });
 let passed = 0;
 const check = (name, fn) => Promise.resolve(fn()).then(() => (passed++, console.log(`ok ${name}`)));
-
-// The /intent/snapshot messages' outputs (tracks, agents and posteriors), in order.
-async function outputs(file) {
-  const bytes = new Uint8Array(readFileSync(file));
-  const r = await mcap.McapIndexedReader.Initialize({
-    readable: { size: async () => BigInt(bytes.length), read: async (o, s) => bytes.subarray(Number(o), Number(o + s)) },
-    decompressHandlers: { zstd: (d, size) => decompress(d, new Uint8Array(Number(size))) },
-  });
-  const out = [];
-  for await (const m of r.readMessages({ topics: ["/intent/snapshot"] })) {
-    const s = JSON.parse(new TextDecoder().decode(m.data));
-    out.push({ tick: s.tick, stamp: s.stamp, agents: s.agents, tracks: s.tracks, goals: s.goals });
-  }
-  return out;
-}
 
 async function runToEnd(args) {
   const p = startIntentd(intentd, args);
@@ -44,20 +27,9 @@ async function runToEnd(args) {
   return p.stderr();
 }
 
-async function topic(file, name) {
-  const bytes = new Uint8Array(readFileSync(file));
-  const r = await mcap.McapIndexedReader.Initialize({
-    readable: { size: async () => BigInt(bytes.length), read: async (o, s) => bytes.subarray(Number(o), Number(o + s)) },
-    decompressHandlers: { zstd: (d, size) => decompress(d, new Uint8Array(Number(size))) },
-  });
-  const out = [];
-  for await (const m of r.readMessages({ topics: [name] })) out.push(JSON.parse(new TextDecoder().decode(m.data)));
-  return out;
-}
-
 // How many recorded ticks were arrival ticks (between the clock's ticks, for posted data).
 async function arrivalTicks(file) {
-  return (await topic(file, "/intent/inputs")).filter((i) => i.on_clock === false).length;
+  return (await topicJson(file, "/intent/inputs")).filter((i) => i.on_clock === false).length;
 }
 
 // Two live sessions at once: a plain one (the replay's speed is measured on it), and one with a
@@ -95,12 +67,12 @@ const plainRun = runToEnd(["--duration", "4", "--record", plain]);
 await plainRun;
 
 await check("the goal change and the demo robot's commands are in the recording", async () => {
-  const inputs = await topic(live, "/intent/inputs");
+  const inputs = await topicJson(live, "/intent/inputs");
   const changes = inputs.filter((i) => i.goals);
   assert.equal(changes.length, 1, "one tick carries the new goal set");
   assert.deepEqual(changes[0].goals.map((g) => g.id), [5, 6]);
   const clock = inputs.filter((i) => i.on_clock !== false);
-  const commands = await topic(live, "/intent/commands");
+  const commands = await topicJson(live, "/intent/commands");
   assert.equal(commands.length, clock.length, "one command per clock tick for the demo's one robot");
   assert.ok(commands.every((c) => c.robot === "youbot-1" && c.source === "simulated" && c.plan === "cycle"));
   assert.deepEqual(commands.map((c) => c.stamp), clock.map((i) => i.stamp), "each with its clock tick's stamp");
@@ -137,9 +109,9 @@ await check("--reprocess is deterministic and reproduces the live outputs", asyn
     const f = path.join(work, name);
     rmSync(f, { force: true });
     await runToEnd(["--replay", live, "--reprocess", "--speed", "0", "--exit-at-end", "--record", f]);
-    runs.push(await outputs(f));
+    runs.push(await snapshotOutputs(f));
   }
-  const original = await outputs(live);
+  const original = await snapshotOutputs(live);
   assert.ok(original.length >= 30, `${original.length} snapshots recorded`);
   assert.ok((await arrivalTicks(live)) >= 10, "the live session had arrival ticks");
   assert.deepEqual(runs[0], runs[1], "two reprocessings of one recording agree");
