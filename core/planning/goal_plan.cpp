@@ -31,7 +31,7 @@ void GoalPlan::advance(Vec2 position, double reach_radius_m) {
   if (norm(goals_[index_] - position) <= reach_radius_m) index_ = (index_ + 1) % goals_.size();
 }
 
-std::vector<Vec2> clockwiseTour(std::span<const Vec2> points, Vec2 from) {
+std::vector<std::size_t> clockwiseOrder(std::span<const Vec2> points) {
   if (points.empty()) return {};
   Vec2 centre{};
   for (const Vec2& p : points) centre = centre + p;
@@ -40,6 +40,12 @@ std::vector<Vec2> clockwiseTour(std::span<const Vec2> points, Vec2 from) {
   std::iota(order.begin(), order.end(), 0);
   const auto angle = [&](std::size_t i) { return std::atan2(points[i].y - centre.y, points[i].x - centre.x); };
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return angle(a) > angle(b); });
+  return order;
+}
+
+std::vector<Vec2> clockwiseTour(std::span<const Vec2> points, Vec2 from) {
+  if (points.empty()) return {};
+  const std::vector<std::size_t> order = clockwiseOrder(points);
   std::size_t start = 0;
   for (std::size_t k = 1; k < order.size(); ++k)
     if (normSq(points[order[k]] - from) < normSq(points[order[start]] - from)) start = k;

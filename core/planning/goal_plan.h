@@ -37,8 +37,11 @@ class GoalPlan {
   std::size_t index_ = 0;
 };
 
-// The points ordered clockwise (decreasing angle) around their centroid, starting with the one
-// nearest to `from`. Ties in angle are kept in input order.
+// The points' indices clockwise (decreasing angle around their centroid, y up); ties in angle
+// keep input order. atan2 orders them once; it is never on the motion model's decision path.
+std::vector<std::size_t> clockwiseOrder(std::span<const Vec2> points);
+
+// The points in clockwiseOrder, starting with the one nearest to `from`.
 std::vector<Vec2> clockwiseTour(std::span<const Vec2> points, Vec2 from);
 
 }  // namespace intent::planning

@@ -1,5 +1,7 @@
 #include "sim/demo_world.h"
 
+#include "planning/goal_plan.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -39,17 +41,9 @@ DemoWorld::DemoWorld(inference::Region floor, std::vector<inference::Goal> goals
     throw std::invalid_argument("DemoWorldParams person speeds out of range");
   if (!(params_.robot_speed_mps > 0.0)) throw std::invalid_argument("DemoWorldParams.robot_speed_mps must be > 0");
 
-  // Clockwise = decreasing angle around the centroid (y up). atan2 is only used for this
-  // ordering, once, never on the motion model's decision path.
-  Vec2 centroid;
-  for (const auto& g : goals_) centroid += g.position;
-  centroid = centroid / static_cast<double>(goals_.size());
-  clockwise_.resize(goals_.size());
-  std::iota(clockwise_.begin(), clockwise_.end(), std::size_t{0});
-  std::stable_sort(clockwise_.begin(), clockwise_.end(), [&](std::size_t a, std::size_t b) {
-    const Vec2 da = goals_[a].position - centroid, db = goals_[b].position - centroid;
-    return std::atan2(da.y, da.x) > std::atan2(db.y, db.x);
-  });
+  std::vector<Vec2> goal_positions;
+  for (const auto& g : goals_) goal_positions.push_back(g.position);
+  clockwise_ = planning::clockwiseOrder(goal_positions);
 
   for (const auto& w : walls) sim_.addWall(w);
 
