@@ -35,6 +35,7 @@ add_library(intent_server
   pipeline/tick_schedule.cpp
   app/log.cpp
   app/metrics.cpp
+  app/memory_metrics.cpp
   app/service.cpp
   app/tls_setup.cpp
   http/api.cpp

@@ -57,6 +57,27 @@ void RecordingControl::onCommand(const RobotCommand& command) {
   if (auto r = active_.load()) r->onCommand(command);
 }
 
+void RecordingControl::writeMetrics(std::ostream& out) const {
+  const auto r = active_.load();
+  if (!r) return;
+  const auto q = r->queueStats();
+  out << "# HELP intent_recorder_queued_ticks Ticks waiting for the recorder thread (peak: the most since start).\n"
+         "# TYPE intent_recorder_queued_ticks gauge\n"
+      << "intent_recorder_queued_ticks{stat=\"now\"} " << q.ticks << '\n'
+      << "intent_recorder_queued_ticks{stat=\"peak\"} " << q.peak_ticks << '\n'
+      << "# HELP intent_recorder_queued_bytes Estimated input bytes those ticks hold (peak: the most since start).\n"
+         "# TYPE intent_recorder_queued_bytes gauge\n"
+      << "intent_recorder_queued_bytes{stat=\"now\"} " << q.bytes << '\n'
+      << "intent_recorder_queued_bytes{stat=\"peak\"} " << q.peak_bytes << '\n'
+      << "# HELP intent_recorder_queued_commands Robot commands waiting for the recorder thread.\n"
+         "# TYPE intent_recorder_queued_commands gauge\n"
+      << "intent_recorder_queued_commands " << q.commands << '\n'
+      << "# HELP intent_recorder_dropped_total Ticks and commands dropped because the queue was full.\n"
+         "# TYPE intent_recorder_dropped_total counter\n"
+      << "intent_recorder_dropped_total{kind=\"tick\"} " << r->dropped() << '\n'
+      << "intent_recorder_dropped_total{kind=\"command\"} " << r->droppedCommands() << '\n';
+}
+
 nlohmann::json RecordingControl::list() const {
   nlohmann::json files = nlohmann::json::array();
   std::error_code ec;

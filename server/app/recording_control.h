@@ -8,6 +8,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <ostream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -39,6 +40,9 @@ class RecordingControl {
 
   const std::string& directory() const { return directory_; }
   static bool validName(const std::string& name);
+
+  // Prometheus lines: the active recorder's queue (now and peak) and drops; nothing when none.
+  void writeMetrics(std::ostream& out) const;
 
   // {"directory", "active": path|null, "recordings": [{"name", "bytes"}]}
   nlohmann::json list() const;

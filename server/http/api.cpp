@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/memory_metrics.h"
 #include "http/static_files.h"
 #include "json/json_check.h"
 #include "pipeline/snapshot_json.h"
@@ -119,11 +120,11 @@ Reply Api::handle(const ApiRequest& req) const {
     return only_get([&] {
       const auto s = runner_.latest();
       std::string text = prometheusText(metrics_, s.get());
-      if (robots_) {
-        std::ostringstream extra;
-        robots_->writeMetrics(extra);
-        text += extra.str();
-      }
+      std::ostringstream extra;
+      if (robots_) robots_->writeMetrics(extra);
+      if (recordings_) recordings_->writeMetrics(extra);
+      writeHeapMetrics(extra);
+      text += extra.str();
       return Reply{200, "text/plain; version=0.0.4", std::make_shared<const std::string>(std::move(text)), {}};
     });
   if (path == "/openapi.json") return only_get([&] { return Reply{200, "application/json", openapi_json_, {}}; });

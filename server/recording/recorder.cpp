@@ -54,6 +54,11 @@ std::uint64_t Recorder::droppedCommands() const {
   return dropped_commands_;
 }
 
+RecorderQueueStats Recorder::queueStats() const {
+  std::lock_guard lock(mutex_);
+  return {queued_ticks_, queued_commands_, queued_bytes_, peak_ticks_, peak_bytes_};
+}
+
 void Recorder::onTick(const server::TickInputs& inputs, const server::SnapshotPtr& snapshot,
                       const std::vector<server::CameraImage>& images,
                       const std::vector<server::RobotCommand>& commands) {
@@ -70,6 +75,8 @@ void Recorder::onTick(const server::TickInputs& inputs, const server::SnapshotPt
     queue_.push_back(std::move(item));
     ++queued_ticks_;
     queued_bytes_ += size;
+    peak_ticks_ = std::max(peak_ticks_, queued_ticks_);
+    peak_bytes_ = std::max(peak_bytes_, queued_bytes_);
   }
   wake_.notify_one();
 }

@@ -36,6 +36,13 @@ struct RecorderParams {
   std::size_t max_queued_bytes = std::size_t{256} << 20;
 };
 
+// What is waiting for the recorder thread now, and the most it ever held (a backlog shows up
+// in the peak even when it has drained by the time /metrics is read).
+struct RecorderQueueStats {
+  std::size_t ticks = 0, commands = 0, bytes = 0;  // bytes: the estimate max_queued_bytes bounds
+  std::size_t peak_ticks = 0, peak_bytes = 0;
+};
+
 class Recorder {
  public:
   // Opens the file (throws McapIoError when it cannot be created); writing starts on the
@@ -61,6 +68,7 @@ class Recorder {
   bool failed() const;
   std::uint64_t dropped() const;           // ticks
   std::uint64_t droppedCommands() const;
+  RecorderQueueStats queueStats() const;
 
  private:
   // A tick (inputs, with its snapshot, images and commands) or one command from another thread.
@@ -86,6 +94,7 @@ class Recorder {
   std::condition_variable wake_;
   std::deque<Item> queue_;
   std::size_t queued_ticks_ = 0, queued_commands_ = 0, queued_bytes_ = 0;  // in queue_
+  std::size_t peak_ticks_ = 0, peak_bytes_ = 0;                              // since start
   std::uint64_t last_tick_ns_ = 0;                      // the latest tick queued
   bool stopping_ = false, failed_ = false;
   std::uint64_t dropped_ = 0, dropped_commands_ = 0;

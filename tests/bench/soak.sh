@@ -5,7 +5,8 @@
 # (intent-camera, PETS09 view 1, looping) and one intent-youbot-sim touring the goals, recorded
 # to MCAP; WS_CLIENTS WebSocket clients on /v1/stream for the whole run; wrk on GET /v1/agents
 # for WRK_SECONDS every WRK_EVERY_S (bursts, not flat out: the machine is shared). Every
-# SAMPLE_EVERY_S: intentd's RSS, open descriptors, threads, health. At the end intentd is
+# SAMPLE_EVERY_S: intentd's RSS, open descriptors, threads, health, and from /metrics the heap in use and
+# freed-but-held (glibc) and the recorder queue's depth, to tell a leak from a held high-water mark. At the end intentd is
 # stopped with SIGTERM and the recording is read back. The report (stdout, and OUT_DIR/report.txt):
 # RSS at start (after a minute's warm-up) and end, descriptors, every error seen, and whether the
 # recording holds every tick.
@@ -23,7 +24,13 @@ data=${DATA:-../shared/data}
 ws_clients=${WS_CLIENTS:-4} wrk_every=${WRK_EVERY_S:-60} wrk_seconds=${WRK_SECONDS:-10}
 wrk_connections=${WRK_CONNECTIONS:-8} sample_every=${SAMPLE_EVERY_S:-30}
 for b in intentd intent-camera intent-youbot-sim intent-mcap; do cp "${BIN:-build/bin}/$b" "$out/bin/"; done
-export CYCLONEDDS_URI=${CYCLONEDDS_URI:-file://$src/tests/dds/cyclonedds-loopback.xml}
+# A DDS domain of its own (201..230; the tests take 1..200): other tests on this host run cameras
+# (hostile ones too) and robots on the default domain, and their samples would reach this site.
+if [ -z "${CYCLONEDDS_URI:-}" ]; then
+  sed "s/<Domain Id=\"any\">/<Domain Id=\"$((201 + RANDOM % 30))\">/" "$src/tests/dds/cyclonedds-loopback.xml" \
+    >"$out/cyclonedds.xml"
+  export CYCLONEDDS_URI=file://$out/cyclonedds.xml
+fi
 export INTENT_TOKEN=soak-token
 seconds=$((minutes * 60))
 
@@ -65,15 +72,27 @@ python3 "$src/tests/bench/soak_clients.py" "$url" "$ws_clients" "$seconds" >"$ou
 ws=$!
 pids+=("$ws")
 
-sample() {  # t_s rss_kb fds threads health_status tick
-  local t=$1 rss fds threads health
+# From /metrics: the heap in use and freed-but-held (kB), the recorder's queue now and at its
+# peak (ticks), beliefs rejected so far. "-" when a value is missing.
+metric_fields='
+import re, sys
+m = dict(l.rsplit(" ", 1) for l in sys.stdin.read().splitlines() if l and not l.startswith("#") and " " in l)
+def v(k, div=1):
+    return str(int(float(m[k]) / div)) if k in m else "-"
+rejected = sum(int(float(x)) for k, x in m.items() if k.startswith("intent_dds_beliefs_rejected_total"))
+print(v("intent_heap_bytes{kind=\"in_use\"}", 1024), v("intent_heap_bytes{kind=\"free_held\"}", 1024),
+      v("intent_recorder_queued_ticks{stat=\"now\"}"), v("intent_recorder_queued_ticks{stat=\"peak\"}"), rejected)'
+sample() {  # t_s rss_kb fds threads health_status tick heap_in_use_kb heap_free_held_kb rec_queue rec_peak rejected
+  local t=$1 rss fds threads health metrics
   rss=$(awk '/^VmRSS/ {print $2}' "/proc/$intentd/status")
   fds=$(ls "/proc/$intentd/fd" | wc -l)
   threads=$(awk '/^Threads/ {print $2}' "/proc/$intentd/status")
   health=$(curl -s -m 5 "$url/v1/health" | python3 -c 'import json,sys; h=json.load(sys.stdin); print(h["status"], h["tick"])' 2>/dev/null || echo "unreachable -")
-  echo "$t $rss $fds $threads $health" >>"$out/samples.txt"
+  metrics=$(curl -s -m 5 "$url/metrics" | python3 -c "$metric_fields" 2>/dev/null || echo "- - - - -")
+  echo "$t $rss $fds $threads $health $metrics" >>"$out/samples.txt"
 }
-echo "# t_s rss_kb fds threads health tick" >"$out/samples.txt"
+echo "# t_s rss_kb fds threads health tick heap_in_use_kb heap_free_held_kb rec_queue_ticks rec_peak_ticks dds_rejected" \
+  >"$out/samples.txt"
 : >"$out/wrk.txt"
 start=$(date +%s)
 next_sample=0 next_wrk=30
@@ -113,6 +132,12 @@ print("RSS kB min/max over the run: %d / %d" % (min(int(r[1]) for r in rows), ma
 print("open fds: first %s, end %s, max %d; threads first %s, end %s" %
       (first[2], last[2], max(int(r[2]) for r in rows), first[3], last[3]))
 unhealthy = [r for r in rows if r[4] != "ok"]
+heap = [r for r in rows if len(r) > 7 and r[6] != "-"]
+if heap:
+    wh = next((r for r in heap if int(r[0]) >= 60), heap[0])
+    print("heap kB (in use / freed but held): after warm-up %s / %s, end %s / %s, max in use %d, max held %d" %
+          (wh[6], wh[7], heap[-1][6], heap[-1][7], max(int(r[6]) for r in heap), max(int(r[7]) for r in heap)))
+    print("recorder queue ticks: end %s, peak over the run %s" % (heap[-1][8], heap[-1][9]))
 print("health: %d of %d samples not ok%s" % (len(unhealthy), len(rows), (": " + str(unhealthy[:3])) if unhealthy else ""))
 wrk = open(os.path.join(out, "wrk.txt")).read()
 reqs = sum(int(m) for m in re.findall(r"(\d+) requests in", wrk))
