@@ -58,6 +58,7 @@ DdsBridge::DdsBridge(PipelineRunner& runner, Log& log, const DdsBridgeParams& pa
   if (!robots_.empty()) {
     failover_ = std::make_unique<Failover>(participant_, site.name, params_.failover, log_);
     plans_ = std::make_unique<RobotPlans>(participant_, failover_->self());
+    goals_share_ = std::make_unique<SiteGoalsShare>(participant_, site.name, failover_->self(), site.floor);
   }
 }
 
@@ -220,6 +221,21 @@ void DdsBridge::publishCommands() {
     send(r, cmd.command.velocity, planned_at);
   }
   if (driving) sharePlans();
+  if (goals_share_) shareGoals(snapshot.get(), driving);
+}
+
+void DdsBridge::shareGoals(const Snapshot* snapshot, bool driving) {
+  if (!driving) {
+    goals_share_->take([&](std::vector<inference::Goal> goals) {
+      shared_goals_ = goals;
+      runner_.setGoals(std::move(goals));
+      log_.info("goal set taken from the driving server");
+    });
+    return;
+  }
+  const auto& goals = snapshot ? snapshot->goals : runner_.site().goals;
+  if (shared_goals_ && sameGoals(*shared_goals_, goals)) return;
+  if (goals_share_->publish(goals)) shared_goals_ = goals;
 }
 
 void DdsBridge::followDriver() {
@@ -330,7 +346,10 @@ void DdsBridge::writeMetrics(std::ostream& out) const {
         << "intent_failover_takeovers_total " << f.takeovers << "\n"
         << "# HELP intent_dds_plans_rejected_total Samples on intent/robot_plans that were not a plan.\n"
            "# TYPE intent_dds_plans_rejected_total counter\n"
-        << "intent_dds_plans_rejected_total " << plans_->rejected() << "\n";
+        << "intent_dds_plans_rejected_total " << plans_->rejected() << "\n"
+        << "# HELP intent_dds_goals_rejected_total Samples on intent/site_goals that were not a goal set of this "
+           "site's floor.\n# TYPE intent_dds_goals_rejected_total counter\n"
+        << "intent_dds_goals_rejected_total " << goals_share_->rejected() << "\n";
   }
   out << "# HELP intent_dds_belief_latency_ms Camera node's write to intentd's take (CLOCK_REALTIME).\n"
          "# TYPE intent_dds_belief_latency_ms histogram\n";

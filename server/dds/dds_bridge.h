@@ -31,6 +31,7 @@
 #include "dds/dds_entity.h"
 #include "dds/failover.h"
 #include "dds/robot_plans.h"
+#include "dds/site_goals_share.h"
 #include "http/robot_control.h"
 #include "pipeline/pipeline_runner.h"
 #include "pipeline/robot_command.h"
@@ -103,6 +104,9 @@ class DdsBridge : public RobotControl {
   void followDriver();
   // Driving: every plan that changed since it was last published (mutex held).
   void sharePlans();
+  // The site's goal set: the driver publishes it when it differs from the last one shared, the
+  // others take the driver's and infer with it (mutex held).
+  void shareGoals(const Snapshot* snapshot, bool driving);
   RobotStatus status(const Robot& r) const;  // mutex held
   // mutex held; planned_at_s: site time of the snapshot the command was planned from
   void send(Robot& r, Vec2 velocity, double planned_at_s);
@@ -118,6 +122,8 @@ class DdsBridge : public RobotControl {
   std::map<std::string, Robot> robots_;
   std::unique_ptr<Failover> failover_;  // with robots: the heartbeat and who drives
   std::unique_ptr<RobotPlans> plans_;
+  std::unique_ptr<SiteGoalsShare> goals_share_;
+  std::optional<std::vector<inference::Goal>> shared_goals_;  // the set last published or taken
   CommandSink sink_;
   std::atomic<bool> running_{false};
   std::thread thread_;

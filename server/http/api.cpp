@@ -189,6 +189,10 @@ Reply Api::goals() const {
 
 Reply Api::putGoals(const ApiRequest& req) const {
   if (!authorised(req.authorization)) return unauthorised(token_.empty());
+  // A standby that does not drive takes the driver's goal set (dds/site_goals_share.h): its own
+  // would be overwritten at the driver's next change, and lost to the driver.
+  if (robots_)
+    if (const auto refusal = robots_->commandRefusal(); !refusal.empty()) return errorReply(409, refusal);
   Reply error;
   const auto doc = parseBody(req.body, error);
   if (!doc) return error;

@@ -60,9 +60,9 @@ def get(url, timeout=5):
         return json.loads(r.read())
 
 
-def post(url, body, token):
-    """(status, JSON body) of a POST with the bearer token; HTTP errors are answers, not raised."""
-    req = urllib.request.Request(url, data=json.dumps(body).encode(), method="POST",
+def post(url, body, token, method="POST"):
+    """(status, JSON body) of a POST (or PUT) with the bearer token; HTTP errors are answers, not raised."""
+    req = urllib.request.Request(url, data=json.dumps(body).encode(), method=method,
                                  headers={"Authorization": "Bearer " + token})
     try:
         with urllib.request.urlopen(req, timeout=5) as r:
