@@ -3,10 +3,12 @@
 intentd and intent-youbot-sim, each its own Cyclone participant.
 
 usage: failover_test.py BIN_DIR SOURCE_DIR DATA_DIR SCENARIO
-  SCENARIO: floor_edge  a robot started on the floor's corner (0, 0), the issue's case: steered
-                        back onto the floor, never further out, it reaches its goal (1.5, 1.0)
-            standby     intentd + intentd --standby: the goal posted to the primary reaches the
-                        standby; kill -9 the primary mid-plan; the standby drives the robot on
+  SCENARIO: floor_edge  robots started on the floor's corner (0, 0), the issue's case, and just
+                        outside the opposite corner: steered back onto the floor, never further
+                        out, they reach their goals ((1.5, 1.0) for the first), on the demo
+                        site without its walking people (quiet_demo_site says why)
+            standby     intentd + intentd --standby: the goal posted to the primary, and the goal
+                        set put to it, reach the standby; kill -9 the primary mid-plan; the standby drives the robot on
                         to that goal, its commands never older than 1 s; the standby's REST API
                         answers throughout and says its role
             standby_dds the same on the PETS09 DDS site, a camera node feeding both servers
@@ -34,6 +36,34 @@ start = PROCS.start
 
 def post(url, body):
     return dds_process.post(url, body, TOKEN)
+
+
+def put(url, body):
+    return dds_process.post(url, body, TOKEN, "PUT")
+
+
+def changed_goal_set(goals):
+    """The site's goals changed as a user would: the first renamed with a larger radius, a new one
+    between the first two (on the floor, which is a rectangle)."""
+    goals = [dict(g) for g in goals]
+    goals[0]["name"], goals[0]["radius"] = "moved by the test", goals[0]["radius"] + 0.2
+    a, b = goals[0]["position"], goals[1]["position"]
+    goals.append({"id": max(g["id"] for g in goals) + 1, "name": "added by the test",
+                  "position": [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2], "radius": 0.5})
+    return goals
+
+
+def replicate_goal_set(purl, surl):
+    """PUT /v1/goals to the primary reaches the standby; the standby refuses a PUT of its own."""
+    goals = changed_goal_set(get(purl + "/v1/goals")["goals"])
+    code, body = put(purl + "/v1/goals", {"goals": goals})
+    if code != 200:
+        fail("PUT /v1/goals refused by the primary: %d %s" % (code, body))
+    wait_for("the standby to hold the primary's goal set", lambda: get(surl + "/v1/goals")["goals"] == goals, 5)
+    code, body = put(surl + "/v1/goals", {"goals": goals[:1]})
+    if code != 409 or "standby" not in body.get("error", ""):
+        fail("a goal set put to the standby must be a 409 naming its role: %d %s" % (code, body))
+    return goals
 
 
 def intentd(args):
@@ -76,25 +106,55 @@ class Sim:
             abs(s["vx"]) + abs(s["vy"]) < 0.05
 
 
+def quiet_demo_site():
+    """The demo site's floor, walls and goals without its walking people and roaming robot: the
+    issue's goal (1.5, 1.0) lies inside the door goal's 0.6 m radius, where the demo's people
+    gather, and a robot there rightly gives way to them for as long as they keep coming; without
+    them its arrival time depends on the floor guard alone."""
+    with open(os.path.join(SRC, "server/sites/demo.json")) as f:
+        site = json.load(f)
+    site["name"] = "demo-quiet"
+    site["simulation"]["people"] = 0
+    site["robots"] = []
+    path = os.path.join(os.path.dirname(ENV["CYCLONEDDS_URI"][len("file://"):]), "demo_quiet.json")
+    with open(path, "w") as f:
+        json.dump(site, f)
+    return path
+
+
 def floor_edge_scenario():
-    d, url = intentd(["--demo", "--robot", "r"])
-    sim = Sim("r", 0, 0)
-    robot = wait_for("the pose at the corner, seen as outside", lambda: (lambda r: r["connected"] and
-                     r["floor"]["place"] == "outside" and r)(get(url + "/v1/robots/r")), 8)
-    print("at (0, 0):", robot["floor"])
-    if "steering back" not in robot["floor"]["reason"]:
-        fail("the reason must say what is done: %s" % robot["floor"])
-    goal = (1.5, 1.0)
-    code, body = post(url + "/v1/robots/r/goal", {"position": list(goal)})
-    if code != 202:
-        fail("goal refused: %d %s" % (code, body))
-    wait_for("the robot at its goal (the issue: it ended at (1.54, -0.41))", lambda: sim.at(goal), 25)
-    xs = [s["x"] for _, s in sim.lines]
-    ys = [s["y"] for _, s in sim.lines]
-    print("reached (%.2f, %.2f); lowest x %.4f, lowest y %.4f" % (xs[-1], ys[-1], min(xs), min(ys)))
+    # Two robots on opposite corners of the demo floor (0..8 x 0..6): the issue's (0, 0) on the
+    # corner, and (8.05, 6.05), outside it by 5 cm.
+    robots = {"r": ((0.0, 0.0), (1.5, 1.0)), "r2": ((8.05, 6.05), (6.5, 4.5))}
+    d, url = intentd(["--site", quiet_demo_site(), "--robot", "r", "--robot", "r2"])
+    sims = {name: Sim(name, *start_at) for name, (start_at, _) in robots.items()}
+    for name in robots:
+        robot = wait_for("%s's pose at the corner, seen as outside" % name, lambda: (lambda r: r["connected"] and
+                         r["floor"]["place"] == "outside" and r)(get(url + "/v1/robots/" + name)), 8)
+        print("%s at %s: %s" % (name, robots[name][0], robot["floor"]))
+        if "steering back" not in robot["floor"]["reason"]:
+            fail("the reason must say what is done: %s" % robot["floor"])
+    for name, (_, goal) in robots.items():
+        code, body = post(url + "/v1/robots/%s/goal" % name, {"position": list(goal)})
+        if code != 202:
+            fail("goal refused: %d %s" % (code, body))
+    posted = time.monotonic()
+    for name, (_, goal) in robots.items():
+        wait_for("%s at its goal %s (the issue: from (0, 0) it ended at (1.54, -0.41))" % (name, goal),
+                 lambda: sims[name].at(goal), 25)
+        print("%s at its goal %.1f s after the goal was posted" % (name, time.monotonic() - posted))
+    xs = [s["x"] for _, s in sims["r"].lines]
+    ys = [s["y"] for _, s in sims["r"].lines]
+    print("r reached (%.2f, %.2f); lowest x %.4f, lowest y %.4f" % (xs[-1], ys[-1], min(xs), min(ys)))
     if min(xs) < -1e-3 or min(ys) < -1e-3:
-        fail("driven further out of the floor: lowest x %.4f, y %.4f" % (min(xs), min(ys)))
-    wait_for("the robot free on the floor", lambda: get(url + "/v1/robots/r")["floor"]["place"] == "free", 3)
+        fail("r driven further out of the floor: lowest x %.4f, y %.4f" % (min(xs), min(ys)))
+    xs = [s["x"] for _, s in sims["r2"].lines]
+    ys = [s["y"] for _, s in sims["r2"].lines]
+    print("r2 reached (%.2f, %.2f); highest x %.4f, highest y %.4f" % (xs[-1], ys[-1], max(xs), max(ys)))
+    if max(xs) > 8.05 + 1e-3 or max(ys) > 6.05 + 1e-3:
+        fail("r2 driven further out of the floor: highest x %.4f, y %.4f" % (max(xs), max(ys)))
+    for name in robots:
+        wait_for("%s free on the floor" % name, lambda: get(url + "/v1/robots/" + name)["floor"]["place"] == "free", 3)
     if d.poll() is not None:
         fail("intentd exited")
 
@@ -125,6 +185,7 @@ def standby_scenario(site=("--demo", "--robot", "r"), name="r", start_at=(1.0, 1
         fail("goal refused by the primary: %d %s" % (code, body))
     wait_for("the standby to hold the primary's plan",
              lambda: (lambda r: r["plan"] == "single" and r["goal"] == goal)(get(surl + robot_url)), 3)
+    site_goals = replicate_goal_set(purl, surl)
     wait_for("the robot moving", lambda: (lambda s: s and abs(s["vx"]) + abs(s["vy"]) > 0.3)(sim.last()), 8)
     time.sleep(1.0)  # mid-plan
     sent = metric(surl, "intent_dds_commands_sent_total")
@@ -175,6 +236,13 @@ def standby_scenario(site=("--demo", "--robot", "r"), name="r", start_at=(1.0, 1
         fail("the standby sent no commands after the takeover")
     if camera and not get(surl + "/v1/tracks")["tracks"]:
         fail("the standby must go on tracking the camera node's people")
+    if get(surl + "/v1/goals")["goals"] != site_goals:
+        fail("after the takeover the standby's goal set must be the primary's last: %s" % get(surl + "/v1/goals"))
+    code, body = put(surl + "/v1/goals", {"goals": site_goals[:-1]})
+    if code != 200:
+        fail("the standby, driving now, must take a goal set: %d %s" % (code, body))
+    print("goal set: %d goals replicated to the standby, kept after the takeover; a PUT to it refused (409) "
+          "before, taken (200) after" % len(site_goals))
 
 
 def standby_dds_scenario():
