@@ -193,6 +193,17 @@ if(NOT INTENT_CORE_TESTS_ONLY)
   gtest_discover_tests(intent_dds_tests DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS dds TIMEOUT 30 ENVIRONMENT "CYCLONEDDS_URI=${INTENT_DDS_URI}")
 
+  # The heap trimmer behind /metrics' intent_heap_* (what the soak found).
+  add_executable(intent_heap_tests server/test_heap_trim.cpp)
+  target_link_libraries(intent_heap_tests PRIVATE intent_server GTest::gtest_main intent_warnings)
+  gtest_discover_tests(intent_heap_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS server TIMEOUT 30)
+
+  # intent/site_goals between two servers of a site (the standby's goal set).
+  add_executable(intent_dds_share_tests dds/test_site_goals_share.cpp)
+  target_link_libraries(intent_dds_share_tests PRIVATE intent_server GTest::gtest_main intent_warnings)
+  gtest_discover_tests(intent_dds_share_tests DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS dds TIMEOUT 30 ENVIRONMENT "CYCLONEDDS_URI=${INTENT_DDS_URI}")
+
   # rt/intent/people, intents and people_poses of the real intentd, read by a Cyclone participant.
   add_executable(intent_ros2_topics_tests dds/test_ros2_topics.cpp server/server_process.cpp)
   target_link_libraries(intent_ros2_topics_tests PRIVATE intent_dds intent_client nlohmann_json::nlohmann_json

@@ -90,6 +90,8 @@ Service::Service(ServiceOptions options, Log& log)
   }
   if (!options_.web_dir.empty()) api_->setWebRoot(options_.web_dir);
   api_->setRecordings(recordings_.get());
+  heap_trimmer_ = std::make_unique<HeapTrimmer>(io_);
+  api_->setHeapTrimmer(heap_trimmer_.get());
   tls_ = serverTlsContext(options_);
   context_ = std::make_unique<HttpContext>(HttpContext{*api_, hub_, metrics_, log_, *runner_, runner_->site().http,
                                                        tls_.get()});
@@ -132,6 +134,7 @@ void Service::run() {
   if (dds_) dds_->start();
   if (people_) people_->start();
   listener_->start();
+  heap_trimmer_->start();
   if (options_.handle_signals) {
     signals_.async_wait([this](const boost::system::error_code& ec, int signal) {
       if (ec) return;
@@ -168,6 +171,7 @@ void Service::stop() {
     boost::system::error_code ignored;
     signals_.cancel(ignored);
     duration_timer_.cancel();
+    heap_trimmer_->stop();
     if (dds_) dds_->stop();  // last zero commands to the robots, before the pipeline goes
     runner_->stop();  // joins the pipeline thread: no snapshot is broadcast after this
     if (people_) people_->stop();

@@ -89,6 +89,7 @@ class Service {
   std::unique_ptr<HttpContext> context_;
   boost::asio::io_context io_;
   std::unique_ptr<FoxgloveHub> foxglove_;  // WS /v1/foxglove; after io_, whose strand it holds
+  std::unique_ptr<HeapTrimmer> heap_trimmer_;  // a timer on io_: after it
   std::shared_ptr<Listener> listener_;
   boost::asio::signal_set signals_;
   boost::asio::steady_timer duration_timer_;

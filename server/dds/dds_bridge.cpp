@@ -192,6 +192,14 @@ void DdsBridge::publishCommands() {
   const auto now = Clock::now();
   if (failover_) failover_->beat(now);
   const bool driving = !failover_ || failover_->driving();
+  if (driving && !was_driving_) {
+    // Taking over (or starting): everything shared is published again from this server's writer,
+    // whose transient-local history is what a server started later (a primary coming back)
+    // takes before it drives.
+    for (auto& [id, r] : robots_) r.shared.reset();
+    shared_goals_.reset();
+  }
+  was_driving_ = driving;
   if (!driving) followDriver();
   for (auto& [id, r] : robots_) {
     const bool fresh =

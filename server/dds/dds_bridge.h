@@ -124,6 +124,7 @@ class DdsBridge : public RobotControl {
   std::unique_ptr<RobotPlans> plans_;
   std::unique_ptr<SiteGoalsShare> goals_share_;
   std::optional<std::vector<inference::Goal>> shared_goals_;  // the set last published or taken
+  bool was_driving_ = false;                                   // at the last command period
   CommandSink sink_;
   std::atomic<bool> running_{false};
   std::thread thread_;

@@ -5,7 +5,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/memory_metrics.h"
 #include "http/static_files.h"
 #include "json/json_check.h"
 #include "pipeline/snapshot_json.h"
@@ -123,7 +122,7 @@ Reply Api::handle(const ApiRequest& req) const {
       std::ostringstream extra;
       if (robots_) robots_->writeMetrics(extra);
       if (recordings_) recordings_->writeMetrics(extra);
-      writeHeapMetrics(extra);
+      writeHeapMetrics(extra, heap_trimmer_);
       text += extra.str();
       return Reply{200, "text/plain; version=0.0.4", std::make_shared<const std::string>(std::move(text)), {}};
     });

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "app/metrics.h"
+#include "app/memory_metrics.h"
 #include "app/recording_control.h"
 #include "http/reply.h"
 #include "http/robot_control.h"
@@ -36,6 +37,8 @@ class Api {
   void setWebRoot(std::string dir) { web_root_ = std::move(dir); }
   // GET/POST /v1/recordings; null (a plain replay): they answer 409.
   void setRecordings(RecordingControl* recordings) { recordings_ = recordings; }
+  // Its counters go to /metrics with the heap's figures (app/memory_metrics.h).
+  void setHeapTrimmer(const HeapTrimmer* trimmer) { heap_trimmer_ = trimmer; }
 
  private:
   bool authorised(std::string_view header) const;
@@ -60,6 +63,7 @@ class Api {
   RobotControl* robots_ = nullptr;
   std::string web_root_;
   RecordingControl* recordings_ = nullptr;
+  const HeapTrimmer* heap_trimmer_ = nullptr;
 };
 
 // The OpenAPI 3.0 description of everything Api serves (and WS /v1/stream).

@@ -77,6 +77,7 @@ std::string openApiDocument() {
            {{"200", jsonResponse("the accepted goals", "goals.schema.json")},
             {"400", errorResponse("malformed JSON or a schema violation (path names it)")},
             {"401", errorResponse("missing or wrong token")},
+            {"409", errorResponse("a hot standby that does not drive: it takes the driver's goal set")},
             {"413", errorResponse("body over 64 KiB")}}}}}}},
       {"/v1/detections",
        {{"post",

@@ -10,7 +10,8 @@ usage: failover_test.py BIN_DIR SOURCE_DIR DATA_DIR SCENARIO
             standby     intentd + intentd --standby: the goal posted to the primary, and the goal
                         set put to it, reach the standby; kill -9 the primary mid-plan; the standby drives the robot on
                         to that goal, its commands never older than 1 s; the standby's REST API
-                        answers throughout and says its role
+                        answers throughout and says its role; a primary started again takes the
+                        standby's goal set and plan, then the robots back
             standby_dds the same on the PETS09 DDS site, a camera node feeding both servers
 
 Sets CYCLONEDDS_URI to tests/dds/cyclonedds-loopback.xml in a random domain of its own. Exit 0 pass, 1 fail, 77 skip
@@ -243,6 +244,33 @@ def standby_scenario(site=("--demo", "--robot", "r"), name="r", start_at=(1.0, 1
         fail("the standby, driving now, must take a goal set: %d %s" % (code, body))
     print("goal set: %d goals replicated to the standby, kept after the takeover; a PUT to it refused (409) "
           "before, taken (200) after" % len(site_goals))
+    handback(site, robot_url, surl, site_goals[:-1])
+
+
+def handback(site, robot_url, surl, goals):
+    """The primary started again: it takes the standby's goal set and plans before it drives, then
+    drives (strength 100); the standby stops, and the two never drive at the same time."""
+    plan = get(surl + robot_url)
+    _, purl = intentd(list(site))
+    both = 0
+    end = time.monotonic() + 6
+    while time.monotonic() < end:
+        p, s = get(purl + "/v1/health")["failover"], get(surl + "/v1/health")["failover"]
+        both += p["driving"] and s["driving"]
+        if p["driving"] and not s["driving"]:
+            break
+        time.sleep(0.05)
+    else:
+        fail("the returning primary did not take the robots back: primary %s, standby %s" % (p, s))
+    if both:
+        fail("primary and standby both said they drive, %d times" % both)
+    if get(purl + "/v1/goals")["goals"] != goals:
+        fail("the returning primary must hold the standby's goal set: %s" % get(purl + "/v1/goals"))
+    back = get(purl + robot_url)
+    if (back["plan"], back["goal"]) != (plan["plan"], plan["goal"]):
+        fail("the returning primary must hold the standby's plan %s: %s" % (plan, back))
+    print("handback: the returning primary drives with the standby's goal set (%d goals) and plan (%s)" %
+          (len(goals), back["plan"]))
 
 
 def standby_dds_scenario():
