@@ -111,7 +111,7 @@ void McapWriter::closeChunk() {
   index.message_index_length = out.size() - index.chunk_length;
   put(out, true);  // one write: the chunk is on disk whole or (after a crash mid-write) cut, never half-indexed
 
-  chunk_indexes_.push_back(std::move(index));
+  appendChunkIndex(chunk_index_records_, index);
   ++stats_.chunk_count;
   chunk_records_.clear();
   chunk_index_.clear();
@@ -147,7 +147,7 @@ void McapWriter::finish() {
   stats_.channel_count = static_cast<std::uint32_t>(channels_.size());
   group(Op::kStatistics, [&] { appendStatistics(summary, stats_); });
   group(Op::kChunkIndex, [&] {
-    for (const auto& c : chunk_indexes_) appendChunkIndex(summary, c);
+    summary.insert(summary.end(), chunk_index_records_.begin(), chunk_index_records_.end());
   });
   const std::uint64_t summary_offset_start = summary_start + summary.size();
   for (const auto& [op, start, length] : groups) appendSummaryOffset(summary, op, start, length);

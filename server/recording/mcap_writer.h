@@ -67,7 +67,10 @@ class McapWriter {
   std::map<std::uint16_t, std::vector<std::pair<std::uint64_t, std::uint64_t>>> chunk_index_;
   std::uint64_t chunk_start_ = 0, chunk_end_ = 0;
   bool chunk_has_messages_ = false;
-  std::vector<ChunkIndex> chunk_indexes_;
+  // The summary's chunk index records, encoded as they are closed: what a long recording holds in
+  // memory until finish() (about 190 bytes a chunk; as ChunkIndex structs with their maps it was
+  // about 1 KB, the soak's slow heap growth).
+  Bytes chunk_index_records_;
   Statistics stats_;
   bool started_ = false, finished_ = false;
 };
