@@ -16,7 +16,7 @@
 #
 # What each may do (default DENY; topic names as on the wire):
 #   intentd        subscribes intent/beliefs, rt/*/amcl_pose, rt/*/cmd_vel; publishes rt/*/cmd_vel,
-#                  rt/intent/{people,intents,people_poses}; both on intent/servers, intent/robot_plans
+#                  rt/intent/{people,intents,people_poses}; both on intent/servers, intent/robot_plans, intent/site_goals
 #   camera <id>    publishes intent/beliefs
 #   robot <id>     subscribes rt/<id>/cmd_vel, publishes rt/<id>/amcl_pose, and the topics every
 #                  ROS 2 node (rmw_cyclonedds) opens: ros_discovery_info, rt/rosout, rt/parameter_events
@@ -169,7 +169,7 @@ EOF
 ros_node_topics="ros_discovery_info rt/rosout rt/parameter_events"
 # intentd: robots' commands; people and intents for ROS 2 nodes; the hot-standby pair's heartbeats
 # and plans (docs/dds.md). It also reads cmd_vel: a standby watches what the driver sends.
-server_topics="intent/servers intent/robot_plans"
+server_topics="intent/servers intent/robot_plans intent/site_goals"
 enclave intentd "rt/*/cmd_vel rt/intent/people rt/intent/intents rt/intent/people_poses $server_topics" \
   "intent/beliefs rt/*/amcl_pose rt/*/cmd_vel $server_topics"
 while IFS= read -r who; do
