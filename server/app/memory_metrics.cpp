@@ -32,9 +32,17 @@ void HeapTrimmer::schedule() {
     if (ec) return;  // cancelled: the service is stopping
     // A trim releases the pages of free chunks but leaves them in the allocator's bins (free_held
     // does not fall): trimmed again only once free_held has grown by the threshold since.
-    const std::size_t held = mallinfo2().fordblks;
+    // And only once the burst is over (the heap in use and held steady over a period): a trim
+    // during one (Cyclone reassembling oversized samples, say) takes the arenas' locks from the
+    // threads allocating and has them fault the pages in again, slowing the burst down.
+    const struct mallinfo2 m = mallinfo2();
+    const std::size_t held = m.fordblks, in_use = m.uordblks + m.hblkhd;
+    const auto moved = [](std::size_t a, std::size_t b) { return a > b ? a - b : b - a; };
+    const bool steady = moved(in_use, last_in_use_) < params_.free_held_threshold / 8 && held <= last_held_;
+    last_in_use_ = in_use;
+    last_held_ = held;
     baseline_ = std::min(baseline_, held);
-    if (held > baseline_ + params_.free_held_threshold) {
+    if (steady && held > baseline_ + params_.free_held_threshold) {
       const std::size_t before = residentBytes();
       malloc_trim(0);
       const std::size_t after = residentBytes();

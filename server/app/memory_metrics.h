@@ -26,8 +26,9 @@ struct HeapTrimParams {
 };
 
 // Every period, on one of the io_context's threads: when the free heap the allocator holds has
-// grown by more than the threshold since the last trim, malloc_trim(0) returns the free pages to
-// the system (inside arenas too). Below it nothing is done: the allocator's own reuse of a
+// grown by more than the threshold since the last trim and the heap has been steady for a
+// period (the burst is over), malloc_trim(0) returns the free pages to the system (inside
+// arenas too). Below it nothing is done: the allocator's own reuse of a
 // little free memory is cheaper than giving it back and faulting it in again.
 class HeapTrimmer {
  public:
@@ -43,6 +44,7 @@ class HeapTrimmer {
   HeapTrimParams params_;
   boost::asio::steady_timer timer_;
   std::size_t baseline_ = std::numeric_limits<std::size_t>::max();  // free_held at the last trim, or its least since (timer only)
+  std::size_t last_in_use_ = 0, last_held_ = 0;  // at the previous period (timer only)
   std::atomic<std::uint64_t> trims_{0}, released_bytes_{0};
 };
 

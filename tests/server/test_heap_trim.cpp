@@ -1,6 +1,6 @@
 // HeapTrimmer (server/app/memory_metrics.h): memory freed after a burst and held by the
-// allocator is given back once it has grown past the threshold, and not trimmed again for
-// nothing; /metrics' heap lines say what the allocator holds.
+// allocator is given back once it has grown past the threshold and the burst is over, and not
+// trimmed again for nothing; /metrics' heap lines say what the allocator holds.
 
 #include <gtest/gtest.h>
 
@@ -49,7 +49,9 @@ TEST(HeapTrimmer, GivesBackWhatABurstLeftAndOnlyOnce) {
   std::ostringstream metrics;
   writeHeapMetrics(metrics, &trimmer);
   EXPECT_NE(metrics.str().find("intent_heap_bytes{kind=\"free_held\"}"), std::string::npos);
-  periods(io, 1);
+  periods(io, 1);  // the burst seen: not trimmed while the heap is still moving
+  EXPECT_EQ(trimmer.trims(), 0u);
+  periods(io, 1);  // steady for a period: given back
   EXPECT_EQ(trimmer.trims(), 1u);
   EXPECT_GT(trimmer.releasedBytes(), std::uint64_t{32} << 20) << "RSS should fall by most of the 60 MiB freed";
   periods(io, 3);  // the free memory is still in the bins: no new trim
