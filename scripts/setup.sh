@@ -24,6 +24,7 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config git
   # libraries the code builds against
   libeigen3-dev libopencv-dev libboost-dev nlohmann-json3-dev
+  libtinyxml2-dev  # WILDTRACK's OpenCV-format XML calibrations (server/data/opencv_xml.h)
   cyclonedds-dev cyclonedds-tools
   libprotobuf-dev protobuf-compiler libzstd-dev zstd
   # TLS (intentd --tls-cert) and DDS Security (scripts/site-pki.sh)

@@ -7,12 +7,15 @@ target_link_libraries(intent_runtime PUBLIC intent_core Threads::Threads PRIVATE
 # Readers for third-party data files (trajectories, goals); errors name file and line.
 find_package(nlohmann_json 3 REQUIRED)
 add_library(intent_data data/trajectories.cpp data/goals_json.cpp data/mot_files.cpp data/calibration.cpp data/detections.cpp data/json_file.cpp data/parse_number.cpp
-  data/frame_folder.cpp data/wildtrack.cpp data/inference_params_json.cpp)
+  data/frame_folder.cpp data/wildtrack.cpp data/opencv_xml.cpp data/inference_params_json.cpp)
 target_include_directories(intent_data PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# imgcodecs only here, where frames are read from files; calib3d for WILDTRACK's FileStorage XML
-# calibrations (Rodrigues).
+# imgcodecs only here, where frames are read from files; calib3d for WILDTRACK's rotations
+# (Rodrigues); tinyxml2 for its OpenCV-format XML calibrations (data/opencv_xml.h says why not
+# cv::FileStorage).
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs calib3d)
-target_link_libraries(intent_data PUBLIC intent_core opencv_core PRIVATE opencv_imgcodecs opencv_calib3d nlohmann_json::nlohmann_json intent_warnings)
+find_package(tinyxml2 REQUIRED)
+target_link_libraries(intent_data PUBLIC intent_core opencv_core PRIVATE opencv_imgcodecs opencv_calib3d tinyxml2::tinyxml2
+                      nlohmann_json::nlohmann_json intent_warnings)
 
 # The service: site configuration, the pipeline, the HTTP/WebSocket API. Boost.Beast and Asio
 # are header-only (Boost 1.74); they come in as SYSTEM headers so -Werror applies to our code only.

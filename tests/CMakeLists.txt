@@ -59,10 +59,12 @@ if(NOT INTENT_CORE_TESTS_ONLY)
   # Tests on the real third-party data read it in place and skip, saying so, where it is not there.
   set(INTENT_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Third-party data sets (shared/data)")
 
-  add_executable(intent_data_tests data/test_trajectories.cpp data/test_cameras.cpp data/test_frame_folder.cpp data/test_wildtrack.cpp data/test_inference_params.cpp
+  add_executable(intent_data_tests data/test_trajectories.cpp data/test_cameras.cpp data/test_frame_folder.cpp data/test_wildtrack.cpp data/test_opencv_xml.cpp data/test_inference_params.cpp
   data/test_uneven_arrival.cpp)
   find_package(OpenCV REQUIRED COMPONENTS imgcodecs)
   target_link_libraries(intent_data_tests PRIVATE intent_data opencv_imgcodecs GTest::gtest_main intent_warnings)
+  # Inputs the fuzzers found, kept as regression tests (tests/fuzz/findings).
+  target_compile_definitions(intent_data_tests PRIVATE INTENT_FUZZ_FINDINGS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/findings")
   gtest_discover_tests(intent_data_tests DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS data ENVIRONMENT "INTENT_DATA_DIR=${INTENT_DATA_DIR}")
 
@@ -168,9 +170,7 @@ if(INTENT_FUZZ_TESTS AND NOT INTENT_CORE_TESTS_ONLY AND NOT INTENT_FUZZ AND INTE
   set(intent_fuzz_cmd ${CMAKE_SOURCE_DIR}/scripts/fuzz.sh --build-dir ${CMAKE_BINARY_DIR}/fuzz)
   add_test(NAME fuzz.build COMMAND ${intent_fuzz_cmd} --build-only)
   set_tests_properties(fuzz.build PROPERTIES FIXTURES_SETUP fuzz_build LABELS fuzz TIMEOUT 1800 SKIP_RETURN_CODE 77)
-  # wildtrack_calibration is left to scripts/fuzz.sh: it crashes OpenCV 4.6's FileStorage XML parser
-  # within seconds (tests/fuzz/findings/, docs/fuzzing.md), which is not ours to fix here.
-  foreach(target api site subscription belief mcap_reader mcap_repair goals_json goals_csv
+  foreach(target api site subscription belief mcap_reader mcap_repair wildtrack_calibration goals_json goals_csv
                  trajectories_csv mot_detections keypoint_detections tsai_calibration pinhole_calibration obsmat mot3d)
     add_test(NAME fuzz.${target} COMMAND ${intent_fuzz_cmd} --seconds 3 --only ${target})
     set_tests_properties(fuzz.${target} PROPERTIES FIXTURES_REQUIRED fuzz_build LABELS fuzz TIMEOUT 120

@@ -11,64 +11,14 @@
 
 #include <nlohmann/json.hpp>
 #include <opencv2/calib3d.hpp>
-#include <opencv2/core/persistence.hpp>
 
 #include "data/data_file_error.h"
 #include "data/json_file.h"
+#include "data/opencv_xml.h"
 
 namespace intent::data {
 
 namespace {
-
-// "<key>: problem", with an ostringstream: g++ 12 misreports -Wrestrict on chains of string
-// concatenations that start from a literal.
-std::string nodeProblem(const char* key, const std::string& problem) {
-  std::ostringstream out;
-  out << '<' << key << ">: " << problem;
-  return out.str();
-}
-
-// A node's numbers, as a flat list (a plain sequence or an opencv-matrix), exactly `count` of
-// them, all finite.
-std::vector<double> numbers(const cv::FileStorage& fs, const std::string& path, const char* key, std::size_t count) {
-  const cv::FileNode node = fs[key];
-  if (node.empty()) throw DataFileError(path, 0, nodeProblem(key, "missing"));
-  std::vector<double> flat;
-  try {
-    if (node.isMap()) {
-      cv::Mat m;
-      node >> m;
-      cv::Mat d;
-      m.convertTo(d, CV_64F);
-      flat.assign(d.begin<double>(), d.end<double>());
-    } else if (node.isSeq()) {
-      node >> flat;
-    } else {
-      flat.push_back(static_cast<double>(node));
-    }
-  } catch (const cv::Exception& e) {
-    throw DataFileError(path, 0, nodeProblem(key, e.what()));
-  }
-  if (flat.size() != count) {
-    std::ostringstream problem;
-    problem << "expected " << count << " numbers, found " << flat.size();
-    throw DataFileError(path, 0, nodeProblem(key, problem.str()));
-  }
-  for (double v : flat)
-    if (!std::isfinite(v)) throw DataFileError(path, 0, nodeProblem(key, "not finite"));
-  return flat;
-}
-
-cv::FileStorage openStorage(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw DataFileError(path, 0, "cannot open");
-  try {
-    cv::FileStorage fs(path, cv::FileStorage::READ);
-    if (!fs.isOpened()) throw DataFileError(path, 0, "cannot open");
-    return fs;
-  } catch (const cv::Exception& e) {
-    throw DataFileError(path, 0, std::string("not a valid OpenCV FileStorage file: ") + e.what());
-  }
-}
 
 // "00000995.json" -> 995, or nothing when the name is not all digits.
 std::optional<std::int64_t> videoFrame(const std::filesystem::path& file) {
@@ -101,15 +51,15 @@ vision::PinholeCalibration readWildtrackCalibration(const std::string& extrinsic
   c.height = params.image_height;
   c.world_unit_m = 0.01;  // WILDTRACK's extrinsics are in centimetres
   {
-    const cv::FileStorage fs = openStorage(intrinsic_path);
-    const auto k = numbers(fs, intrinsic_path, "camera_matrix", 9);
-    const auto dist = numbers(fs, intrinsic_path, "distortion_coefficients", 5);
+    const OpenCvXmlFile intrinsic(intrinsic_path);
+    const auto k = intrinsic.numbers("camera_matrix", 9);
+    const auto dist = intrinsic.numbers("distortion_coefficients", 5);
     std::copy(k.begin(), k.end(), c.k);
     std::copy(dist.begin(), dist.end(), c.dist);
   }
-  const cv::FileStorage fs = openStorage(extrinsic_path);
-  const auto rvec = numbers(fs, extrinsic_path, "rvec", 3);
-  const auto tvec = numbers(fs, extrinsic_path, "tvec", 3);
+  const OpenCvXmlFile extrinsic(extrinsic_path);
+  const auto rvec = extrinsic.numbers("rvec", 3);
+  const auto tvec = extrinsic.numbers("tvec", 3);
   cv::Mat r;
   cv::Rodrigues(cv::Mat(rvec, true), r);  // 3x3 CV_64F
   for (int i = 0; i < 9; ++i) c.r[i] = r.at<double>(i / 3, i % 3);
@@ -148,7 +98,7 @@ WildtrackStep readWildtrackAnnotation(const std::string& path, const WildtrackPa
   std::set<std::int64_t> ids;
   for (std::size_t p = 0; p < doc.size(); ++p) {
     const json& person = doc[p];
-    std::string where = "/";  // built by appending: see nodeProblem
+    std::string where = "/";  // built by appending: g++ 12 misreports -Wrestrict on literal-started concatenations
     where += std::to_string(p);
     if (!person.is_object()) throw DataFileError(path, 0, where + ": expected an object");
     WildtrackPerson out;

@@ -112,7 +112,7 @@ TEST(Wildtrack, BadCalibrationNamesFileAndNode) {
     readWildtrackCalibration("/nonexistent/extr.xml", intrinsic);
     FAIL() << "accepted a 3-number camera matrix";
   } catch (const DataFileError& e) {
-    EXPECT_NE(std::string(e.what()).find(intrinsic + ": <camera_matrix>: expected 9 numbers"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(intrinsic + ":3: <camera_matrix>: expected 9 numbers"), std::string::npos) << e.what();
   }
   std::filesystem::remove(intrinsic);
 }
