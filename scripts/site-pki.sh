@@ -15,9 +15,11 @@
 #     <who> = intentd, cameras/<id> (each "dds" camera), robots/<id> (each "dds" robot and --robot)
 #
 # What each may do (default DENY; topic names as on the wire):
-#   intentd        subscribes intent/beliefs, rt/*/amcl_pose, rt/*/cmd_vel; publishes rt/*/cmd_vel,
-#                  rt/intent/{people,intents,people_poses}; both on intent/servers, intent/robot_plans
-#   camera <id>    publishes intent/beliefs
+#   intentd        subscribes intent/beliefs in partitions intent/camera/*, rt/*/amcl_pose,
+#                  rt/*/cmd_vel; publishes rt/*/cmd_vel, rt/intent/{people,intents,people_poses};
+#                  both on intent/servers, intent/robot_plans
+#   camera <id>    publishes intent/beliefs in partition intent/camera/<id> only: intentd reads each
+#                  camera's beliefs from its partition, so one camera cannot speak for another
 #   robot <id>     subscribes rt/<id>/cmd_vel, publishes rt/<id>/amcl_pose, and the topics every
 #                  ROS 2 node (rmw_cyclonedds) opens: ros_discovery_info, rt/rosout, rt/parameter_events
 #
@@ -130,8 +132,11 @@ topics() { local t; for t in "$@"; do printf '<topic>%s</topic>' "$t"; done; }
 not_before=$(date -u -d '-1 day' +%Y-%m-%dT%H:%M:%S)
 not_after=$(date -u -d "+$days days" +%Y-%m-%dT%H:%M:%S)
 
-enclave() {  # enclave WHO PUBLISH_TOPICS SUBSCRIBE_TOPICS (space-separated)
-  local who=$1 publish=$2 subscribe=$3
+# <publish> or <subscribe> of TOPIC in PARTITION only (a DDS pattern).
+in_partition() { printf '<%s><topics><topic>%s</topic></topics><partitions><partition>%s</partition></partitions></%s>' "$1" "$2" "$3" "$1"; }
+
+enclave() {  # enclave WHO PUBLISH_TOPICS SUBSCRIBE_TOPICS [RULES] (topics space-separated; RULES: more criteria)
+  local who=$1 publish=$2 subscribe=$3 more=${4:-}
   local e="$dir/enclaves/intent/$who" cn="/intent/$who"
   local subject="/CN=${cn//\//\\/}"  # openssl -subj: a slash inside a value is escaped
   mkdir -p "$e"
@@ -148,6 +153,7 @@ enclave() {  # enclave WHO PUBLISH_TOPICS SUBSCRIBE_TOPICS (space-separated)
   [[ -n "$publish" ]] && rule+="<publish><topics>$(topics $publish)</topics></publish>"
   # shellcheck disable=SC2086
   [[ -n "$subscribe" ]] && rule+="<subscribe><topics>$(topics $subscribe)</topics></subscribe>"
+  rule+=$more
   cat >"$e/permissions.xml" <<EOF
 <?xml version="1.0" encoding="UTF-8"?>
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
@@ -171,12 +177,12 @@ ros_node_topics="ros_discovery_info rt/rosout rt/parameter_events"
 # and plans (docs/dds.md). It also reads cmd_vel: a standby watches what the driver sends.
 server_topics="intent/servers intent/robot_plans"
 enclave intentd "rt/*/cmd_vel rt/intent/people rt/intent/intents rt/intent/people_poses $server_topics" \
-  "intent/beliefs rt/*/amcl_pose rt/*/cmd_vel $server_topics"
+  "rt/*/amcl_pose rt/*/cmd_vel $server_topics" "$(in_partition subscribe intent/beliefs 'intent/camera/*')"
 while IFS= read -r who; do
   [[ -n "$who" ]] || continue
   id=${who#*/}
   case "$who" in
-    cameras/*) enclave "$who" "intent/beliefs" "" ;;
+    cameras/*) enclave "$who" "" "" "$(in_partition publish intent/beliefs "intent/camera/$id")" ;;
     robots/*) enclave "$who" "rt/$id/amcl_pose $ros_node_topics" "rt/$id/cmd_vel $ros_node_topics" ;;
   esac
 done <<<"$participants"

@@ -1,7 +1,8 @@
 // intent-camera: one camera's local estimation (PTracking's LocalTracker) in its own process,
-// publishing its belief on DDS topic "intent/beliefs" every frame (an empty belief is the
-// camera's heartbeat). intentd fuses it like an in-process camera when its site has a camera
-// with the same id and "source": "dds".
+// publishing its belief on DDS topic "intent/beliefs", in its camera's partition
+// "intent/camera/<id>" (dds/belief_partition.h), every frame (an empty belief is the camera's
+// heartbeat). intentd fuses it like an in-process camera when its site has a camera with the
+// same id and "source": "dds".
 //
 //   --pets DIR --view 1|3|8   replay a PETS09-S2L1 view's keypoint-RCNN detections (DIR is the
 //                             sequence's folder: calibration_tsai/, detections_mot3d_keypointrcnn/)
@@ -34,6 +35,7 @@
 #include "data/detections.h"
 #include "common/finite_number.h"
 #include "dds/belief_codec.h"
+#include "dds/belief_partition.h"
 #include "dds/dds_entity.h"
 #include "dds/wall_clock.h"
 #include "dds_common/stop_signals.h"
@@ -126,6 +128,7 @@ int main(int argc, char** argv) {
   } else if (detections.empty() || calibration.empty() || id.empty()) {
     return usage("give --pets DIR --view N, or --detections FILE --calibration FILE --id ID");
   }
+  if (!dds::isBeliefCameraId(id)) return usage(std::string("--id names the camera's DDS partition: ") + dds::kBeliefCameraIdRule);
 
   const double kFps = fps;
   std::vector<tracking::DetectionFrame> frames;
@@ -150,8 +153,9 @@ int main(int argc, char** argv) {
   dds::Writer<intent_dds_Belief> writer;
   try {
     participant = dds::createParticipant(enclave);
+    // In its own camera's partition: with DDS Security, the only one its identity may write in.
     writer = dds::Writer<intent_dds_Belief>(participant, &intent_dds_Belief_desc, "intent/beliefs",
-                                            dds::QosKind::kBeliefs);
+                                            dds::QosKind::kBeliefs, 0, dds::beliefPartition(id));
   } catch (const dds::DdsError& e) {
     std::cerr << "intent-camera: " << e.what() << "\n";
     return 1;

@@ -7,6 +7,7 @@
 #include <ctime>
 
 #include "dds/belief_codec.h"
+#include "dds/belief_partition.h"
 
 namespace intent::server {
 
@@ -39,9 +40,10 @@ DdsBridge::DdsBridge(PipelineRunner& runner, Log& log, const DdsBridgeParams& pa
     if (site.cameras[i].source == "dds") dds_cameras_[site.cameras[i].id] = i;
 
   participant_ = dds::createParticipant(site.dds_enclave);
-  if (!dds_cameras_.empty())
-    beliefs_ = std::make_unique<dds::Reader<intent_dds_Belief>>(participant_, &intent_dds_Belief_desc, "intent/beliefs",
-                                                                dds::QosKind::kBeliefs);
+  for (const auto& [camera, index] : dds_cameras_)
+    beliefs_.push_back({camera, index,
+                        std::make_unique<dds::Reader<intent_dds_Belief>>(participant_, &intent_dds_Belief_desc, "intent/beliefs",
+                                                                         dds::QosKind::kBeliefs, dds::beliefPartition(camera))});
   for (const auto& r : site.robots) {
     if (r.source != "dds") continue;  // the demo world's: the API reads them from the snapshot
     Robot robot;
@@ -93,7 +95,7 @@ void DdsBridge::run() {
     dds_set_status_mask(reader, DDS_DATA_AVAILABLE_STATUS);
     dds_waitset_attach(waitset.get(), reader, reader);
   };
-  if (beliefs_) attach(beliefs_->handle());
+  for (const auto& b : beliefs_) attach(b.reader->handle());
   for (auto& [id, r] : robots_) attach(r.poses->handle());
   const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / params_.command_hz));
   // Bounds how long stop() waits for this thread.
@@ -119,21 +121,24 @@ void DdsBridge::run() {
 }
 
 void DdsBridge::takeBeliefs() {
-  if (!beliefs_) return;
-  // Bounded per wake-up (kMaxBeliefBatches of kMaxBatch), and the pipeline's queue is bounded:
-  // a flood costs dropped beliefs, never memory or the commands' schedule.
+  // Bounded per wake-up (kMaxBeliefBatches of kMaxBatch per camera), and the pipeline's queue is
+  // bounded: a flood costs dropped beliefs, never memory or the commands' schedule.
   constexpr int kMaxBeliefBatches = 16;
-  for (int batch = 0; batch < kMaxBeliefBatches; ++batch)
-    if (takeBeliefBatch() < dds::Reader<intent_dds_Belief>::kMaxBatch) break;
+  for (const auto& from : beliefs_)
+    for (int batch = 0; batch < kMaxBeliefBatches; ++batch)
+      if (takeBeliefBatch(from) < dds::Reader<intent_dds_Belief>::kMaxBatch) break;
 }
 
-std::size_t DdsBridge::takeBeliefBatch() {
-  return beliefs_->take([&](const intent_dds_Belief& m, std::int64_t) {
+std::size_t DdsBridge::takeBeliefBatch(const CameraBeliefs& from) {
+  return from.reader->take([&](const intent_dds_Belief& m, std::int64_t) {
     beliefs_received_.fetch_add(1, std::memory_order_relaxed);
     // strnlen (POSIX): a hostile peer's name need not be terminated within the bound.
-    const auto camera = dds_cameras_.find(std::string(m.camera, strnlen(m.camera, sizeof(m.camera))));
-    if (camera == dds_cameras_.end()) {
-      beliefs_unknown_camera_.fetch_add(1, std::memory_order_relaxed);
+    const std::string named(m.camera, strnlen(m.camera, sizeof(m.camera)));
+    if (named != from.camera) {
+      // Whoever may write in this camera's partition (with DDS Security: only its identity)
+      // speaks for this camera only.
+      (dds_cameras_.count(named) != 0 ? beliefs_camera_mismatch_ : beliefs_unknown_camera_)
+          .fetch_add(1, std::memory_order_relaxed);
       return;
     }
     tracking::Belief belief;
@@ -146,7 +151,7 @@ std::size_t DdsBridge::takeBeliefBatch() {
       const double ms = static_cast<double>(dds::realtimeNs() - m.sent_ns) / 1e6;
       if (ms >= 0.0) belief_latency_.add(ms);
     }
-    const std::size_t index = camera->second;
+    const std::size_t index = from.index;
     const auto counts = pipeline_counts_;
     // An arrival: the pipeline ticks for it at once, so its tracks are published without waiting for the clock.
     const bool queued = runner_.postArrival([index, counts, b = std::move(belief)](Pipeline& p) {
@@ -312,6 +317,7 @@ void DdsBridge::writeMetrics(std::ostream& out) const {
   for (const auto& [reason, n] : rejected_)
     out << "intent_dds_beliefs_rejected_total{reason=\"" << reason << "\"} " << n.load() << "\n";
   out << "intent_dds_beliefs_rejected_total{reason=\"unknown_camera\"} " << beliefs_unknown_camera_.load() << "\n"
+      << "intent_dds_beliefs_rejected_total{reason=\"camera_mismatch\"} " << beliefs_camera_mismatch_.load() << "\n"
       << "intent_dds_beliefs_rejected_total{reason=\"queue_full\"} " << beliefs_queue_full_.load() << "\n"
       << "intent_dds_beliefs_rejected_total{reason=\"tick_limit\"} " << pipeline_counts_->over_tick_limit.load() << "\n"
       << "# HELP intent_dds_robot_poses_received_total Robot poses taken from rt/<robot>/amcl_pose.\n"

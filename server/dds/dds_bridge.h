@@ -1,8 +1,10 @@
 #pragma once
 // intentd's side of DDS: the site's remote cameras and external robots.
 //
-//   beliefs   intent/beliefs from camera nodes whose id is a "dds" camera of the site: checked
-//             (tracking/belief_check.h), then handed to the pipeline thread, which fuses them
+//   beliefs   intent/beliefs from camera nodes whose id is a "dds" camera of the site, one reader
+//             per camera on the camera's own partition (belief_partition.h): a belief naming
+//             another camera than its partition's is refused. Then checked
+//             (tracking/belief_check.h) and handed to the pipeline thread, which fuses them
 //             like an in-process camera's. A belief that fails is dropped and counted
 //             (intent_dds_beliefs_rejected_total{reason}), never fused.
 //   poses     rt/<robot>/amcl_pose for each "dds" robot: the robot joins the agents.
@@ -94,9 +96,15 @@ class DdsBridge : public RobotControl {
     planning::FloorCheck floor;  // at the last command: where it stood, and why not free
   };
 
+  struct CameraBeliefs {
+    std::string camera;     // the "dds" camera whose partition the reader is on
+    std::size_t index = 0;  // its site index
+    std::unique_ptr<dds::Reader<intent_dds_Belief>> reader;
+  };
+
   void run();
   void takeBeliefs();
-  std::size_t takeBeliefBatch();
+  std::size_t takeBeliefBatch(const CameraBeliefs& from);
   void takePoses();
   void publishCommands();
   // Not driving: the driver's plans and commands, taken (mutex held).
@@ -113,7 +121,7 @@ class DdsBridge : public RobotControl {
   DdsBridgeParams params_;
   std::map<std::string, std::size_t> dds_cameras_;  // camera id -> site index
   dds::Entity participant_;
-  std::unique_ptr<dds::Reader<intent_dds_Belief>> beliefs_;
+  std::vector<CameraBeliefs> beliefs_;
   mutable std::mutex mutex_;
   std::map<std::string, Robot> robots_;
   std::unique_ptr<Failover> failover_;  // with robots: the heartbeat and who drives
@@ -123,7 +131,8 @@ class DdsBridge : public RobotControl {
   std::thread thread_;
 
   // Counters (Prometheus).
-  std::atomic<std::uint64_t> beliefs_received_{0}, beliefs_unknown_camera_{0}, beliefs_queue_full_{0},
+  // unknown_camera: names no camera of the site; camera_mismatch: names another camera than its partition's.
+  std::atomic<std::uint64_t> beliefs_received_{0}, beliefs_unknown_camera_{0}, beliefs_camera_mismatch_{0}, beliefs_queue_full_{0},
       poses_received_{0}, commands_sent_{0};
   // Counted on the pipeline thread when a queued belief is taken (fused, or refused beyond
   // Pipeline::kMaxArrivalsPerTick); shared so that a queued belief never outlives its counters.

@@ -112,6 +112,15 @@ Entity createReader(const Entity& participant, const Entity& topic, QosKind kind
   return Entity(check("dds_create_reader", dds_create_reader(participant.get(), topic.get(), qos.q, nullptr)));
 }
 
+Entity createGroup(const Entity& participant, const std::string& partition, bool subscriber) {
+  if (partition.empty()) return Entity();
+  Qos qos;
+  dds_qset_partition1(qos.q, partition.c_str());
+  if (subscriber)
+    return Entity(check("dds_create_subscriber", dds_create_subscriber(participant.get(), qos.q, nullptr)));
+  return Entity(check("dds_create_publisher", dds_create_publisher(participant.get(), qos.q, nullptr)));
+}
+
 }  // namespace detail
 
 }  // namespace intent::dds

@@ -18,6 +18,10 @@
 //   kPlans     reliable, keep last 1 per robot, transient-local: the driving server's robot
 //              plans, also for a standby that joins later.
 //
+// A writer or reader may be put in one DDS partition (its own publisher or subscriber): each
+// camera's beliefs are in the camera's own (belief_partition.h), which DDS Security's
+// permissions can bind to the camera's identity. "" is the default partition.
+//
 // Errors are DdsError (the call and Cyclone's return code), never an exit.
 
 #include <cstdint>
@@ -85,8 +89,9 @@ class Writer {
  public:
   Writer() = default;
   // ownership_strength: for an EXCLUSIVE kind (kServers), this writer's strength.
+  // partition: the one partition it writes in, "" for the default.
   Writer(const Entity& participant, const dds_topic_descriptor_t* type, const std::string& topic, QosKind kind,
-         std::int32_t ownership_strength = 0);
+         std::int32_t ownership_strength = 0, const std::string& partition = "");
   // false (nothing sent) when Cyclone refuses the sample.
   bool write(const T& sample) const { return dds_write(writer_.get(), &sample) >= 0; }
   std::uint32_t matched() const { return matchedCount(writer_, false); }
@@ -94,6 +99,7 @@ class Writer {
 
  private:
   Entity topic_;
+  Entity publisher_;  // only with a partition
   Entity writer_;
 };
 
@@ -103,7 +109,9 @@ class Reader {
   static constexpr std::size_t kMaxBatch = 64;  // samples taken per call: bounded work per poll
 
   Reader() = default;
-  Reader(const Entity& participant, const dds_topic_descriptor_t* type, const std::string& topic, QosKind kind);
+  // partition: the one partition it reads (a DDS pattern: '*' and '?' match), "" for the default.
+  Reader(const Entity& participant, const dds_topic_descriptor_t* type, const std::string& topic, QosKind kind,
+         const std::string& partition = "");
   // Takes what has arrived (at most kMaxBatch samples) and calls fn(sample, source_timestamp_ns)
   // for each valid one; the samples are Cyclone's loans, valid only during the call. Returns the
   // number of samples taken.
@@ -113,24 +121,30 @@ class Reader {
 
  private:
   Entity topic_;
+  Entity subscriber_;  // only with a partition
   Entity reader_;
 };
 
 namespace detail {
 Entity createWriter(const Entity& participant, const Entity& topic, QosKind kind, std::int32_t ownership_strength);
 Entity createReader(const Entity& participant, const Entity& topic, QosKind kind);
+// A publisher (or subscriber) in that one partition; an empty Entity for "" (the participant's own).
+Entity createGroup(const Entity& participant, const std::string& partition, bool subscriber);
 }  // namespace detail
 
 template <class T>
 Writer<T>::Writer(const Entity& participant, const dds_topic_descriptor_t* type, const std::string& topic,
-                  QosKind kind, std::int32_t ownership_strength)
+                  QosKind kind, std::int32_t ownership_strength, const std::string& partition)
     : topic_(createTopic(participant, type, topic, kind)),
-      writer_(detail::createWriter(participant, topic_, kind, ownership_strength)) {}
+      publisher_(detail::createGroup(participant, partition, false)),
+      writer_(detail::createWriter(publisher_ ? publisher_ : participant, topic_, kind, ownership_strength)) {}
 
 template <class T>
 Reader<T>::Reader(const Entity& participant, const dds_topic_descriptor_t* type, const std::string& topic,
-                  QosKind kind)
-    : topic_(createTopic(participant, type, topic, kind)), reader_(detail::createReader(participant, topic_, kind)) {}
+                  QosKind kind, const std::string& partition)
+    : topic_(createTopic(participant, type, topic, kind)),
+      subscriber_(detail::createGroup(participant, partition, true)),
+      reader_(detail::createReader(subscriber_ ? subscriber_ : participant, topic_, kind)) {}
 
 template <class T>
 std::size_t Reader<T>::take(const std::function<void(const T&, std::int64_t)>& fn) const {

@@ -1,5 +1,6 @@
 #include "site/site_config.h"
 
+#include "dds/belief_partition.h"
 #include "dds/ros_names.h"
 
 #include <set>
@@ -33,6 +34,9 @@ CameraConfig camera(const json& j, const std::string& path, std::size_t index, c
       c.source != "dds")
     throw JsonError(childPath(path, "source"),
                     "must be \"simulated\", \"external\", \"replay\", \"frames\" or \"dds\"");
+  if (c.source == "dds" && !dds::isBeliefCameraId(c.id))
+    throw JsonError(childPath(path, "id"), std::string("a DDS camera's id names its partition (intent/camera/<id>): ") +
+                                               dds::kBeliefCameraIdRule);
   if (c.source == "replay") {
     const std::string rp = childPath(path, "replay");
     const json& r = member(j, "replay", path);

@@ -16,6 +16,9 @@
 //       commands); prints what it sent and how many subscribers ever matched
 //
 //   --dds-enclave DIR (any mode): join with DDS Security, this SROS2 enclave's identity.
+//   --partition P (hostile, flood, beliefs): write (read) beliefs in partition P instead of each
+//       camera's own, intent/camera/<id> (read: all of them, intent/camera/*): a camera claiming
+//       to be another in its own partition.
 //
 // One JSON line of results on stdout. Exit 0, 1 when DDS cannot start, 2 on bad arguments, 3
 // when DDS Security refuses the mode's reader or writer ({"refused": "..."} on stdout).
@@ -35,6 +38,7 @@
 
 #include "belief.h"
 #include "dds/belief_codec.h"
+#include "dds/belief_partition.h"
 #include "dds/dds_entity.h"
 #include "dds/wall_clock.h"
 #include "ros2_geometry.h"
@@ -57,6 +61,13 @@ std::string arg(int argc, char** argv, const std::string& name, const std::strin
   return fallback;
 }
 
+// --partition's value, or `fallback` when it is not given.
+std::string partitionOr(int argc, char** argv, const std::string& fallback) {
+  for (int i = 2; i + 1 < argc; ++i)
+    if (std::string(argv[i]) == "--partition") return argv[i + 1];
+  return fallback;
+}
+
 tracking::Belief validBelief(double stamp, int components) {
   tracking::Belief b;
   b.stamp_s = stamp;
@@ -69,8 +80,9 @@ tracking::Belief validBelief(double stamp, int components) {
   return b;
 }
 
-int hostile(const dds::Entity& p, const std::string& camera, const std::string& kind, int count) {
-  dds::Writer<intent_dds_Belief> w(p, &intent_dds_Belief_desc, "intent/beliefs", dds::QosKind::kBeliefs);
+int hostile(const dds::Entity& p, const std::string& camera, const std::string& partition, const std::string& kind,
+            int count) {
+  dds::Writer<intent_dds_Belief> w(p, &intent_dds_Belief_desc, "intent/beliefs", dds::QosKind::kBeliefs, 0, partition);
   std::vector<intent_dds_BeliefComponent> storage;
   std::vector<intent_dds_BeliefComponent> million;
   int sent = 0;
@@ -101,8 +113,23 @@ int hostile(const dds::Entity& p, const std::string& camera, const std::string& 
   return 0;
 }
 
-int flood(const dds::Entity& p, const std::string& camera, double rate, double seconds, int components, int cameras) {
-  dds::Writer<intent_dds_Belief> w(p, &intent_dds_Belief_desc, "intent/beliefs", dds::QosKind::kBeliefs);
+// partition: "" puts each camera's beliefs in its own partition.
+int flood(const dds::Entity& p, const std::string& camera, const std::string& partition, double rate, double seconds,
+          int components, int cameras) {
+  std::vector<std::string> ids;
+  for (int c = 0; c < std::max(cameras, 1); ++c) {
+    if (cameras <= 1) {
+      ids.push_back(camera);
+      break;
+    }
+    char buf[16];  // cam-000, cam-001, ...: each its own instance (the key)
+    std::snprintf(buf, sizeof buf, "cam-%03d", c);
+    ids.emplace_back(buf);
+  }
+  std::vector<dds::Writer<intent_dds_Belief>> writers;
+  for (const auto& id : ids)
+    writers.emplace_back(p, &intent_dds_Belief_desc, "intent/beliefs", dds::QosKind::kBeliefs, 0,
+                         partition.empty() ? dds::beliefPartition(id) : partition);
   std::vector<intent_dds_BeliefComponent> storage;
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   const auto start = Clock::now();
@@ -111,13 +138,8 @@ int flood(const dds::Entity& p, const std::string& camera, double rate, double s
   std::uint64_t sent = 0;
   while (std::chrono::duration<double>(Clock::now() - start).count() < seconds) {
     const auto b = validBelief(static_cast<double>(sent) / rate, components);
-    std::string id = camera;
-    if (cameras > 1) {  // cam-000, cam-001, ...: each its own instance (the key)
-      char buf[16];
-      std::snprintf(buf, sizeof buf, "cam-%03d", static_cast<int>(sent % static_cast<std::uint64_t>(cameras)));
-      id = buf;
-    }
-    sent += w.write(dds::toWire(b, id, sent + 1, dds::realtimeNs(), storage)) ? 1 : 0;
+    const std::size_t turn = static_cast<std::size_t>(sent % ids.size());
+    sent += writers[turn].write(dds::toWire(b, ids[turn], sent + 1, dds::realtimeNs(), storage)) ? 1 : 0;
     next += period;
     std::this_thread::sleep_until(next);
   }
@@ -126,8 +148,8 @@ int flood(const dds::Entity& p, const std::string& camera, double rate, double s
   return 0;
 }
 
-int beliefs(const dds::Entity& p, double seconds) {
-  dds::Reader<intent_dds_Belief> r(p, &intent_dds_Belief_desc, "intent/beliefs", dds::QosKind::kBeliefs);
+int beliefs(const dds::Entity& p, const std::string& partition, double seconds) {
+  dds::Reader<intent_dds_Belief> r(p, &intent_dds_Belief_desc, "intent/beliefs", dds::QosKind::kBeliefs, partition);
   struct Stats {
     std::vector<double> latency_ms;
     std::uint64_t bytes = 0;
@@ -204,14 +226,15 @@ int drive(const dds::Entity& p, const std::string& robot, double seconds) {
 
 int runMode(const std::string& mode, const dds::Entity& p, int argc, char** argv) {
   const double seconds = std::atof(arg(argc, argv, "--seconds", "5").c_str());
+  const std::string camera = arg(argc, argv, "--camera", "view-001");
   if (mode == "hostile")
-    return hostile(p, arg(argc, argv, "--camera", "view-001"), arg(argc, argv, "--kind", "nan"),
+    return hostile(p, camera, partitionOr(argc, argv, dds::beliefPartition(camera)), arg(argc, argv, "--kind", "nan"),
                    std::atoi(arg(argc, argv, "--count", "20").c_str()));
   if (mode == "flood")
-    return flood(p, arg(argc, argv, "--camera", "view-001"), std::atof(arg(argc, argv, "--rate", "100").c_str()),
-                 seconds, std::atoi(arg(argc, argv, "--components", "5").c_str()),
+    return flood(p, camera, partitionOr(argc, argv, ""), std::atof(arg(argc, argv, "--rate", "100").c_str()), seconds,
+                 std::atoi(arg(argc, argv, "--components", "5").c_str()),
                  std::atoi(arg(argc, argv, "--cameras", "1").c_str()));
-  if (mode == "beliefs") return beliefs(p, seconds);
+  if (mode == "beliefs") return beliefs(p, partitionOr(argc, argv, dds::kAllBeliefPartitions), seconds);
   if (mode == "commands") return commands(p, arg(argc, argv, "--robot", "youbot"), seconds);
   if (mode == "drive") return drive(p, arg(argc, argv, "--robot", "youbot"), seconds);
   std::fprintf(stderr, "intent-dds-probe: unknown mode %s\n", mode.c_str());

@@ -5,7 +5,8 @@ intent-dds-probe processes, each its own Cyclone participant, talking over 127.0
 usage: multiprocess_test.py BIN_DIR SOURCE_DIR DATA_DIR SCENARIO
   SCENARIO: camera (camera node -> tracks; killed -> stale, intentd serves on)
             robot  (REST goal -> youbot-sim gets there; intentd killed -> the robot stops)
-            hostile (NaN, huge covariance, too many components: refused and counted)
+            hostile (NaN, huge covariance, too many components, another camera named in a
+                     camera's partition: refused and counted)
             netns  (a camera node in its own network namespace over veth; the link cut and restored)
 
 Sets CYCLONEDDS_URI to tests/dds/cyclonedds-loopback.xml itself. Exit 0 pass, 1 fail,
@@ -200,16 +201,22 @@ def hostile_scenario():
                    capture_output=True, timeout=30)
     subprocess.run([probe, "flood", "--camera", "view-003", "--rate", "50", "--seconds", "1"], env=ENV,
                    capture_output=True, timeout=20)
+    # In view-001's partition: beliefs naming another site camera, and one the site does not have.
+    subprocess.run([probe, "flood", "--camera", "view-003", "--partition", "intent/camera/view-001", "--rate", "50",
+                    "--seconds", "1"], env=ENV, capture_output=True, timeout=20)
+    subprocess.run([probe, "hostile", "--camera", "view-099", "--partition", "intent/camera/view-001", "--kind", "nan",
+                    "--count", "10"], env=ENV, capture_output=True, timeout=20)
     time.sleep(0.5)
 
     def rejected(reason):
         return metric(url, 'intent_dds_beliefs_rejected_total{reason="%s"}' % reason)
 
-    got = {r: rejected(r) for r in ["non_finite", "covariance", "version", "components"]}
+    got = {r: rejected(r) for r in ["non_finite", "covariance", "version", "components", "camera_mismatch",
+                                    "unknown_camera"]}
     print("rejected:", got, "fused:", metric(url, "intent_dds_beliefs_fused_total"))
     # Best effort: a probe's first samples may go out before intentd's reader matched it.
     if not (8 <= got["non_finite"] <= 10 and 16 <= got["covariance"] <= 20 and 8 <= got["version"] <= 10
-            and 8 <= got["components"] <= 12):
+            and 8 <= got["components"] <= 12 and 30 <= got["camera_mismatch"] <= 50 and 8 <= got["unknown_camera"] <= 10):
         fail("hostile beliefs were not all refused and counted: %s" % got)
     # The pipeline thread fuses them as it gets to them: on a loaded machine that can take a while.
     wait_for("valid beliefs after the hostile ones to be fused",

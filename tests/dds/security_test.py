@@ -7,6 +7,9 @@ scripts/site-pki.sh: real intentd, intent-youbot-sim and intent-dds-probe partic
   - a participant without an identity cannot get beliefs fused (the camera stays stale) and
     cannot move a robot (its commands never arrive: the robot never moves);
   - a participant whose permissions do not cover the topic is refused its writer by Cyclone;
+  - a camera's identity cannot speak for another camera: its writer in the other camera's
+    partition is refused by Cyclone, and what it sends in its own partition naming the other
+    camera is refused by intentd (counted as camera_mismatch): the other camera stays stale;
   - the same attacks with an identity that is allowed do work (so the negative checks can fail);
   - a tampered permissions file is refused at start, by intentd and the clients, naming the file.
 
@@ -21,7 +24,7 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from dds_process import Processes, fail, get, own_domain_config, wait_for  # noqa: E402
+from dds_process import Processes, fail, get, metric, own_domain_config, wait_for  # noqa: E402
 import dds_process  # noqa: E402
 
 BIN, SRC, WORK = sys.argv[1:4]
@@ -154,6 +157,25 @@ def main():
                    "--seconds", "60", "--dds-enclave", enclave("cameras/cam-a")])
     wait_for("cam-a (site identity) live", lambda: cameras()["cam-a"] == "live", 30)
     print("camera with its identity: live")
+
+    # cam-a's identity speaking for cam-b. In cam-b's partition: Cyclone refuses the writer
+    # (cam-a's signed permissions grant intent/beliefs in intent/camera/cam-a only).
+    r = probe("flood", "--camera", "cam-b", "--rate", "20", "--seconds", "2", "--dds-enclave", enclave("cameras/cam-a"))
+    if r.returncode != 3 or "refused" not in r.stdout:
+        fail("cam-a's identity must not get a writer in cam-b's partition: %d %s %s" % (r.returncode, r.stdout, r.stderr))
+    print("cam-a's identity in cam-b's partition:", json.loads(r.stdout)["refused"])
+    # In its own partition, naming cam-b: delivered to intentd's cam-a reader, refused there.
+    mismatch = 'intent_dds_beliefs_rejected_total{reason="camera_mismatch"}'
+    before = metric(url, mismatch) or 0
+    r = probe("flood", "--camera", "cam-b", "--partition", "intent/camera/cam-a", "--rate", "20", "--seconds", "4",
+              "--dds-enclave", enclave("cameras/cam-a"))
+    if r.returncode != 0:
+        fail("cam-a's identity may write in its own partition: %d %s %s" % (r.returncode, r.stdout, r.stderr))
+    wait_for("intentd to count cam-a's beliefs naming cam-b", lambda: (metric(url, mismatch) or 0) - before >= 20, 10)
+    if cameras()["cam-b"] != "stale":
+        fail("cam-b went live from beliefs sent under cam-a's identity")
+    print("cam-a's identity naming cam-b in its own partition: sent", json.loads(r.stdout)["sent"], "refused",
+          (metric(url, mismatch) or 0) - before, "as camera_mismatch; cam-b stayed", cameras()["cam-b"])
 
     # No identity: its beliefs never reach fusion (no authenticated participant matches it).
     fused_before = get(url + "/v1/cameras")
