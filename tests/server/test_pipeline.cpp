@@ -44,6 +44,12 @@ TEST(Site, RefusalsNameThePathAndTheReason) {
   s = demoSiteDocument();
   s["robots"] = json::array({{{"id", "youbot-2"}, {"source", "dds"}}});
   EXPECT_EQ(refusal(s).substr(0, 14), "/robots/0/id: ");
+  // A DDS camera's id becomes its partition, where '*' would match every camera's.
+  s = demoSiteDocument();
+  s["cameras"].push_back({{"id", "cam-*"}, {"source", "dds"}});
+  EXPECT_EQ(refusal(s).rfind("/cameras/2/id: a DDS camera's id names its partition", 0), 0u) << refusal(s);
+  s["cameras"][2]["id"] = "cam-3.left_1";
+  EXPECT_EQ(refusal(s), "accepted");
   s = demoSiteDocument();
   s["rates"]["inference_hz"] = 60;
   EXPECT_EQ(refusal(s), "/rates/inference_hz: must not exceed tracking_hz");
