@@ -24,8 +24,7 @@ T take(const std::uint8_t*& data, std::size_t& size) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   intent_dds_Belief message{};
-  char camera[] = "view-001";
-  message.camera = camera;
+  std::strncpy(message.camera, "view-001", sizeof(message.camera) - 1);  // a fixed-size key field
   // The version is taken as sent half the time, so the fuzzer also gets past the version check.
   const auto version = take<std::uint32_t>(data, size);
   message.version = (version & 1u) ? intent::tracking::kBeliefVersion : version;
