@@ -52,7 +52,8 @@ constexpr const char* kUsage =
     "       intent-camera --detections FILE --calibration FILE --id ID [--format keypoint_rcnn|motchallenge]\n"
     "                     [--fps F] [--min-score S] [--speed X] [--seed N] [--duration S]\n"
     "  --dds-enclave DIR  DDS Security: join with this SROS2 enclave (scripts/site-pki.sh)\n"
-    "  publishes the view's beliefs on DDS topic intent/beliefs; CYCLONEDDS_URI configures DDS\n";
+    "  publishes the view's beliefs on DDS topic intent/beliefs, partition intent/camera/<id>;\n"
+    "  CYCLONEDDS_URI configures DDS\n";
 
 int usage(const std::string& problem) {
   std::cerr << "intent-camera: " << problem << "\n" << kUsage;
