@@ -14,9 +14,18 @@ function(intent_fuzz_target name source)
   set(intent_fuzz_targets ${intent_fuzz_targets} ${name} PARENT_SCOPE)
 endfunction()
 
+# The site file's and the stream subscription's parsers, without the rest of the server: its
+# Boost.Beast sessions take most of an hour to compile under ASan on two loaded cores, and these
+# two targets reach none of it.
+set(server_dir ${PROJECT_SOURCE_DIR}/server)
+add_library(intent_fuzz_parsers STATIC ${server_dir}/json/json_check.cpp ${server_dir}/site/site_config.cpp
+            ${server_dir}/site/site_inference_params.cpp ${server_dir}/site/demo_site.cpp ${server_dir}/http/subscription.cpp)
+target_include_directories(intent_fuzz_parsers PUBLIC ${server_dir})
+target_link_libraries(intent_fuzz_parsers PUBLIC intent_core intent_data nlohmann_json::nlohmann_json)
+
 intent_fuzz_target(fuzz_api fuzz_api.cpp intent_server)
-intent_fuzz_target(fuzz_site fuzz_site.cpp intent_server)
-intent_fuzz_target(fuzz_subscription fuzz_subscription.cpp intent_server)
+intent_fuzz_target(fuzz_site fuzz_site.cpp intent_fuzz_parsers)
+intent_fuzz_target(fuzz_subscription fuzz_subscription.cpp intent_fuzz_parsers)
 intent_fuzz_target(fuzz_belief fuzz_belief.cpp intent_dds)
 intent_fuzz_target(fuzz_mcap_reader fuzz_mcap.cpp intent_mcap)
 intent_fuzz_target(fuzz_mcap_repair fuzz_mcap.cpp intent_mcap)
