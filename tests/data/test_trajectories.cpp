@@ -125,6 +125,15 @@ TEST(GoalsJson, ReadsASitesGoalsAndNamesTheBadValueByItsPath) {
   EXPECT_THROW(readGoalsJson(broken.path()), DataFileError);
   TempFile dup(R"({"goals": [{"id": 1, "x": 0, "y": 0}, {"id": 1, "x": 0, "y": 1}]})");
   EXPECT_THROW(readGoalsJson(dup.path()), DataFileError);
+  // fuzz_goals_json's finding: a number beyond a double's range made nlohmann throw
+  // out_of_range, which escaped the reader instead of naming the file.
+  TempFile overflow(R"({"goals": [{"id": 1, "x": 4444444440000000000000000000018888888888888e88536, "y": 0}]})");
+  try {
+    readGoalsJson(overflow.path());
+    FAIL() << "accepted a number beyond a double's range";
+  } catch (const DataFileError& e) {
+    EXPECT_NE(std::string(e.what()).find(overflow.path() + ": not valid JSON: "), std::string::npos) << e.what();
+  }
 }
 
 TEST(Destinations, ReadsPoints) {

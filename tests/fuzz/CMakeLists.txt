@@ -17,6 +17,7 @@ endfunction()
 # The site file's and the stream subscription's parsers, without the rest of the server: its
 # Boost.Beast sessions take most of an hour to compile under ASan on two loaded cores, and these
 # two targets reach none of it.
+find_package(nlohmann_json 3 REQUIRED)
 set(server_dir ${PROJECT_SOURCE_DIR}/server)
 add_library(intent_fuzz_parsers STATIC ${server_dir}/json/json_check.cpp ${server_dir}/site/site_config.cpp
             ${server_dir}/site/site_inference_params.cpp ${server_dir}/site/demo_site.cpp ${server_dir}/http/subscription.cpp)
