@@ -52,6 +52,17 @@ double number(const std::map<std::string, std::string>& attrs, const std::string
   return parseFiniteNumber(it->second, path, line, "<" + tag + "> " + key);
 }
 
+// An image side in pixels: a whole number, 1..100000 (a double beyond int's range converted to
+// int is undefined behaviour: fuzz_tsai_calibration found width="5.7e12").
+int pixels(const std::map<std::string, std::string>& attrs, const std::string& key, const std::string& path,
+           std::size_t line, const std::string& tag) {
+  const double v = number(attrs, key, path, line, tag);
+  if (v != std::floor(v) || v < 1.0 || v > 100000.0)
+    throw DataFileError(path, line, "<" + tag + "> " + key + " must be a whole number of pixels in 1..100000, got '" +
+                                        attrs.at(key) + "'");
+  return static_cast<int>(v);
+}
+
 }  // namespace
 
 vision::TsaiCalibration readTsaiCalibration(const std::string& path, std::string* name) {
@@ -61,8 +72,8 @@ vision::TsaiCalibration readTsaiCalibration(const std::string& path, std::string
   if (name) *name = camera.count("name") ? camera.at("name") : path;
   vision::TsaiCalibration c;
   const auto geometry = attributes(text, path, "Geometry", line);
-  c.width = static_cast<int>(number(geometry, "width", path, line, "Geometry"));
-  c.height = static_cast<int>(number(geometry, "height", path, line, "Geometry"));
+  c.width = pixels(geometry, "width", path, line, "Geometry");
+  c.height = pixels(geometry, "height", path, line, "Geometry");
   c.dpx_mm = number(geometry, "dpx", path, line, "Geometry");
   c.dpy_mm = number(geometry, "dpy", path, line, "Geometry");
   const auto intrinsic = attributes(text, path, "Intrinsic", line);

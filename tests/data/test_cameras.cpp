@@ -163,5 +163,24 @@ TEST(Calibration, AMissingValueNamesFileLineAndField) {
   std::filesystem::remove(path);
 }
 
+// fuzz_tsai_calibration's finding: height="57422149053e+02" was cast to int (undefined
+// behaviour, UBSan stopped the run); an image side is now a whole number of pixels in range.
+TEST(Calibration, AnImageSideBeyondRangeNamesFileLineAndField) {
+  const std::string path = (std::filesystem::temp_directory_path() / ("intent_big_tsai_" + std::to_string(::getpid()) + ".xml")).string();
+  for (const char* height : {"57422149053e+02", "576.5", "0"}) {
+    std::ofstream(path) << "<Camera name=\"x\">\n<Geometry width=\"768\" height=\"" << height
+                        << "\" dpx=\"0.005\" dpy=\"0.005\"/>\n</Camera>\n";
+    try {
+      readTsaiCamera(path);
+      FAIL() << height;
+    } catch (const DataFileError& e) {
+      EXPECT_EQ(e.line(), 2u);
+      EXPECT_NE(std::string(e.what()).find("<Geometry> height must be a whole number of pixels in 1..100000"), std::string::npos)
+          << e.what();
+    }
+  }
+  std::filesystem::remove(path);
+}
+
 }  // namespace
 }  // namespace intent::data
