@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cfloat>
+#include <cstdint>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -124,11 +125,15 @@ struct OpenCvXmlFile::Parsed {
 OpenCvXmlFile::OpenCvXmlFile(const std::string& path) : path_(path), parsed_(std::make_unique<Parsed>()) {
   std::ifstream in(path, std::ios::binary);
   if (!std::filesystem::is_regular_file(path) || !in) throw DataFileError(path, 0, "cannot open");
-  std::string text;
-  text.resize(kMaxBytes + 1);
+  // Sized from the file, not a 1 MiB buffer per file: fuzz_wildtrack_calibration spent most of
+  // its time allocating and zeroing that.
+  std::error_code error;
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  if (error) throw DataFileError(path, 0, "cannot open");
+  if (size > kMaxBytes) throw DataFileError(path, 0, "larger than 1 MiB: not a calibration file");
+  std::string text(static_cast<std::size_t>(size), '\0');
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
   text.resize(static_cast<std::size_t>(in.gcount()));
-  if (text.size() > kMaxBytes) throw DataFileError(path, 0, "larger than 1 MiB: not a calibration file");
   // tinyxml2 would stop at a NUL and read the rest as missing.
   if (const std::size_t nul = text.find('\0'); nul != std::string::npos)
     throw DataFileError(path, lineAt(text, nul), "a NUL byte: not an XML text file");
