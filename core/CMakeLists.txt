@@ -23,6 +23,7 @@ add_library(intent_core
   vision/colour_histogram.cpp
   tracking/kalman_tracker.cpp
   tracking/cv_kalman.cpp
+  tracking/neighbourhood.cpp
   tracking/appearance.cpp
   tracking/kclusterize.cpp
   tracking/local_tracker.cpp

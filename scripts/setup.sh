@@ -13,6 +13,8 @@ packages=(
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   curl wrk chromium chromium-driver python3 python3-jsonschema
+  # the compact stream's CBOR (tests, the Python client) and nginx beside intentd (tests/bench/)
+  python3-cbor2 nginx-light
   # the dashboard's second browser; Xvfb gives it WebGL for Rerun's viewer (none when headless)
   firefox-esr xvfb
   # the Python client's stream(), and validating docker/*.yaml (no engine needed)

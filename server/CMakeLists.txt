@@ -37,6 +37,8 @@ add_library(intent_server
   http/openapi.cpp
   http/stream_hub.cpp
   http/subscription.cpp
+  http/stream_options.cpp
+  http/compact_stream.cpp
   http/ws_session.cpp
   http/http_session.cpp
   http/listener.cpp
@@ -48,7 +50,7 @@ add_library(intent_server
 target_include_directories(intent_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(intent_server SYSTEM PUBLIC ${Boost_INCLUDE_DIRS})
 # imgcodecs for the frames camera, which decodes the JPEG bytes it also hands to the recorder.
-target_link_libraries(intent_server PUBLIC intent_core intent_data nlohmann_json::nlohmann_json Threads::Threads
+target_link_libraries(intent_server PUBLIC intent_core intent_runtime intent_data nlohmann_json::nlohmann_json Threads::Threads
                       PRIVATE opencv_imgcodecs intent_warnings)
 
 add_subdirectory(dds)

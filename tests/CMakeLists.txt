@@ -17,11 +17,13 @@ add_executable(intent_core_tests
   core/eval/test_goal_evaluation.cpp
   core/metrics/test_clear_mot.cpp
   core/metrics/test_error_breakdown.cpp
+  core/metrics/test_gated_assignment.cpp
   core/tracking/test_kalman_tracker.cpp
   core/tracking/test_kclusterize.cpp
   core/tracking/test_local_tracker.cpp
   core/tracking/test_global_fusion.cpp
   core/tracking/test_one_per_detection.cpp
+  core/tracking/test_neighbourhood.cpp
   core/vision/test_foot_uncertainty.cpp
   core/vision/test_person_size.cpp
   core/common/test_finite_number.cpp
@@ -111,8 +113,9 @@ if(NOT INTENT_CORE_TESTS_ONLY)
   # The server's pieces in-process (site files, checks, pipeline determinism).
   add_executable(intent_server_unit_tests server/test_pipeline.cpp server/test_pipeline_dds.cpp server/test_tick_schedule.cpp
                  server/test_arrival_ticks.cpp recording/test_reprocess.cpp recording/test_recorded_arrivals.cpp
-                 recording/test_recorder_commands.cpp)
+                 recording/test_recorder_commands.cpp server/test_parallel_tick.cpp)
   target_link_libraries(intent_server_unit_tests PRIVATE intent_server GTest::gtest_main intent_warnings)
+  target_compile_definitions(intent_server_unit_tests PRIVATE INTENT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   gtest_discover_tests(intent_server_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS server)
 
   # The frames camera in-process (site checks; detections on PETS's frames when the data is there).
@@ -140,6 +143,13 @@ if(NOT INTENT_CORE_TESTS_ONLY)
                      $<TARGET_FILE:intentd> ${CMAKE_SOURCE_DIR})
     set_tests_properties(server.contract_schemas PROPERTIES LABELS "server;contract" SKIP_RETURN_CODE 77 TIMEOUT 60)
   endif()
+endif()
+
+if(NOT INTENT_CORE_TESTS_ONLY AND INTENT_PYTHON)
+  add_test(NAME server.stream_encodings
+           COMMAND ${INTENT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/server/stream_encodings_test.py
+                   $<TARGET_FILE:intentd> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(server.stream_encodings PROPERTIES LABELS server SKIP_RETURN_CODE 77 TIMEOUT 60)
 endif()
 
 if(NOT INTENT_CORE_TESTS_ONLY)

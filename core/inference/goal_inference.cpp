@@ -100,7 +100,7 @@ bool GoalInference::insideAnyGoal(Vec2 p) const {
 
 void GoalInference::expectedVelocities(const Snapshot& previous, std::size_t k,
                                        const ObservedAgent& now, double dt,
-                                       std::vector<Vec2>& out) {
+                                       std::vector<Vec2>& out, WorkerScratch& scratch) const {
   out.resize(goals_.size());
   const motion::AgentState& self = previous.agents[k];
   if (params_.model == VelocityModel::kConstantVelocity) {
@@ -111,9 +111,9 @@ void GoalInference::expectedVelocities(const Snapshot& previous, std::size_t k,
   }
   if (params_.method == CounterfactualMethod::kSharedNeighbourhood) {
     const motion::WorldView world{previous.agents, previous.preferred, {}, &previous.tree, dt};
-    decisions_.resize(goals_.size());
-    motion::decideForGoals(world, k, goal_positions_, decisions_, scratch_);
-    for (std::size_t g = 0; g < goals_.size(); ++g) out[g] = decisions_[g].velocity;
+    scratch.decisions.resize(goals_.size());
+    motion::decideForGoals(world, k, goal_positions_, scratch.decisions, scratch.decision);
+    for (std::size_t g = 0; g < goals_.size(); ++g) out[g] = scratch.decisions[g].velocity;
     return;
   }
   // The paper's literal algorithm: a copy of the whole crowd per goal, stepped once. Everyone
@@ -160,74 +160,103 @@ void GoalInference::updatePosterior(Track& track, std::span<const Vec2> expected
   for (double& v : lp) v = std::max(v - log_norm, floor);
 }
 
+void GoalInference::updateAgent(const ObservedAgent& a, AgentUpdate& u, double stamp_s, double dt,
+                                WorkerScratch& scratch) const {
+  const std::size_t n = goals_.size();
+  Track& track = u.track;
+  const bool seen_before = !track.log_posterior.empty();
+  const FittedMotion fit = track.fitted;  // as of the previous stamp
+  AgentBelief& b = u.belief;
+  b.id = a.id;
+  if (!seen_before) {
+    track.log_posterior = log_initial_;
+    track.inside_goal = insideAnyGoal(a.position);
+  } else if (u.in_last_update) {
+    expectedVelocities(snapshot_, u.previous_index, a, dt, b.expected_velocities, scratch);
+    updatePosterior(track, b.expected_velocities, a.velocity, fit, dt);
+    ++track.updates;
+    const bool inside = insideAnyGoal(a.position);
+    if (params_.reset_on_reaching_goal && inside && !track.inside_goal) {
+      track.log_posterior = log_initial_;
+      track.updates = 0;
+    }
+    track.inside_goal = inside;
+  }
+  track.fit.add(stamp_s, a.velocity);
+  track.last_seen_s = stamp_s;
+  track.fitted = track.fit.estimate();
+  b.motion = track.fitted;
+  b.updates = track.updates;
+
+  const double best = *std::max_element(track.log_posterior.begin(), track.log_posterior.end());
+  double sum = 0.0;
+  b.posterior.resize(n);
+  for (std::size_t g = 0; g < n; ++g) sum += (b.posterior[g] = std::exp(track.log_posterior[g] - best));
+  for (double& p : b.posterior) p /= sum;
+  b.most_likely =
+      static_cast<std::size_t>(std::max_element(b.posterior.begin(), b.posterior.end()) - b.posterior.begin());
+  b.expected_time_to_goal_s =
+      norm(goal_positions_[b.most_likely] - a.position) / std::max(b.motion.preferred_speed_mps, 1e-3);
+  u.state = modelState(a.position, a.velocity, b.motion);
+  u.state.goal = goal_positions_[b.most_likely];
+}
+
 void GoalInference::update(double stamp_s, std::span<const ObservedAgent> agents) {
+  SerialFor serial;
+  update(stamp_s, agents, serial);
+}
+
+void GoalInference::update(double stamp_s, std::span<const ObservedAgent> agents, ParallelFor& executor) {
   validate(stamp_s, agents);
   const double dt = started_ ? stamp_s - last_stamp_ : 0.0;
-  const std::size_t n = goals_.size();
+
+  // Take each agent's track out (ids are unique: validated), then update every agent on its own:
+  // each reads only its track and the previous update's snapshot. Past validate() nothing
+  // throws but an allocation, so the state is only ever replaced whole.
+  std::vector<AgentUpdate> work(agents.size());
+  std::unordered_map<std::uint64_t, Track> old_tracks = std::move(tracks_);
+  tracks_.clear();
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    const ObservedAgent& a = agents[i];
+    auto old = old_tracks.find(a.id);
+    AgentUpdate& u = work[i];
+    if (old != old_tracks.end()) {
+      u.track = std::move(old->second);
+      old_tracks.erase(old);
+    } else {
+      u.track = Track{MotionFit(params_.fit), {}, {}, false, 0, 0.0};
+      u.track.fitted = u.track.fit.estimate();
+    }
+    const auto k = snapshot_.index.find(a.id);
+    // The counterfactual needs this agent's state at the previous stamp.
+    u.in_last_update = !u.track.log_posterior.empty() && k != snapshot_.index.end();
+    if (u.in_last_update) u.previous_index = k->second;
+  }
+  if (scratch_.size() < executor.workerCount()) scratch_.resize(executor.workerCount());
+  executor.run(agents.size(), [&](std::size_t worker, std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) updateAgent(agents[i], work[i], stamp_s, dt, scratch_[worker]);
+  });
 
   std::unordered_map<std::uint64_t, Track> tracks;
   std::vector<AgentBelief> beliefs;
   beliefs.reserve(agents.size());
   Snapshot next;
-  for (const ObservedAgent& a : agents) {
-    auto old = tracks_.find(a.id);
-    Track track = old != tracks_.end() ? std::move(old->second) : Track{MotionFit(params_.fit), {}, {}, false, 0, 0.0};
-    if (old == tracks_.end()) track.fitted = track.fit.estimate();
-    if (old != tracks_.end()) tracks_.erase(old);
-    const bool seen_before = !track.log_posterior.empty();
-    // The counterfactual needs this agent's state at the previous stamp.
-    const bool in_last_update = seen_before && snapshot_.index.count(a.id) > 0;
-    const FittedMotion fit = track.fitted;  // as of the previous stamp
-    AgentBelief b;
-    b.id = a.id;
-    if (!seen_before) {
-      track.log_posterior = log_initial_;
-      track.inside_goal = insideAnyGoal(a.position);
-    } else if (in_last_update) {
-      const std::size_t k = snapshot_.index.at(a.id);
-      expectedVelocities(snapshot_, k, a, dt, b.expected_velocities);
-      updatePosterior(track, b.expected_velocities, a.velocity, fit, dt);
-      ++track.updates;
-      const bool inside = insideAnyGoal(a.position);
-      if (params_.reset_on_reaching_goal && inside && !track.inside_goal) {
-        track.log_posterior = log_initial_;
-        track.updates = 0;
-      }
-      track.inside_goal = inside;
-    }
-    track.fit.add(stamp_s, a.velocity);
-    track.last_seen_s = stamp_s;
-    track.fitted = track.fit.estimate();
-    b.motion = track.fitted;
-    b.updates = track.updates;
-
-    const double best = *std::max_element(track.log_posterior.begin(), track.log_posterior.end());
-    double sum = 0.0;
-    b.posterior.resize(n);
-    for (std::size_t g = 0; g < n; ++g) sum += (b.posterior[g] = std::exp(track.log_posterior[g] - best));
-    for (double& p : b.posterior) p /= sum;
-    b.most_likely = static_cast<std::size_t>(
-        std::max_element(b.posterior.begin(), b.posterior.end()) - b.posterior.begin());
-    b.expected_time_to_goal_s =
-        norm(goal_positions_[b.most_likely] - a.position) / std::max(b.motion.preferred_speed_mps, 1e-3);
-
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    const ObservedAgent& a = agents[i];
     next.index.emplace(a.id, next.ids.size());
     next.ids.push_back(a.id);
-    motion::AgentState state = modelState(a.position, a.velocity, b.motion);
-    state.goal = goal_positions_[b.most_likely];
-    next.agents.push_back(state);
+    next.agents.push_back(work[i].state);
     next.preferred.push_back(a.velocity);
-    tracks.emplace(a.id, std::move(track));
-    beliefs.push_back(std::move(b));
+    tracks.emplace(a.id, std::move(work[i].track));
+    beliefs.push_back(std::move(work[i].belief));
   }
-  // Absent agents are kept for a while; tracks_ now holds only those not seen in this update.
-  for (auto& [id, track] : tracks_)
+  // Absent agents are kept for a while; old_tracks now holds only those not seen in this update.
+  for (auto& [id, track] : old_tracks)
     if (stamp_s - track.last_seen_s <= params_.forget_after_s) tracks.emplace(id, std::move(track));
   std::vector<Vec2> positions;
   motion::positionsOf(next.agents, positions);
   next.tree = motion::KdTree(positions);
 
-  // Commit only now: a throw above leaves the previous state intact.
   tracks_ = std::move(tracks);
   snapshot_ = std::move(next);
   beliefs_ = std::move(beliefs);

@@ -22,6 +22,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "common/parallel_for.h"
 #include "inference/goal_set.h"
 #include "inference/motion_fit.h"
 #include "motion/agent.h"
@@ -98,6 +99,9 @@ class GoalInference {
   // (std::invalid_argument otherwise, and the state is left as it was). Agents missing from
   // updates for longer than params.forget_after_s are forgotten.
   void update(double stamp_s, std::span<const ObservedAgent> agents);
+  // The same, each agent's counterfactuals and posterior on the executor's workers (they only
+  // read the previous update): the result is the same whatever the worker count.
+  void update(double stamp_s, std::span<const ObservedAgent> agents, ParallelFor& executor);
 
   std::span<const Goal> goals() const { return goals_; }
   const InferenceParams& params() const { return params_; }
@@ -128,8 +132,23 @@ class GoalInference {
   };
 
   void validate(double stamp_s, std::span<const ObservedAgent> agents) const;
+  // One worker's buffers for the counterfactual decisions.
+  struct WorkerScratch {
+    motion::DecisionScratch decision;
+    std::vector<motion::Decision> decisions;
+  };
+  // One observed agent of an update: its track (taken out of tracks_), then its new belief.
+  struct AgentUpdate {
+    Track track;
+    bool in_last_update = false;
+    std::size_t previous_index = 0;  // into snapshot_, when in_last_update
+    AgentBelief belief;
+    motion::AgentState state;
+  };
+  void updateAgent(const ObservedAgent& a, AgentUpdate& u, double stamp_s, double dt_s,
+                   WorkerScratch& scratch) const;
   void expectedVelocities(const Snapshot& previous, std::size_t k, const ObservedAgent& now,
-                          double dt_s, std::vector<Vec2>& out);
+                          double dt_s, std::vector<Vec2>& out, WorkerScratch& scratch) const;
   void updatePosterior(Track& track, std::span<const Vec2> expected, Vec2 observed,
                        const FittedMotion& fit, double dt_s) const;
   bool insideAnyGoal(Vec2 p) const;
@@ -145,8 +164,7 @@ class GoalInference {
   Snapshot snapshot_;
   std::vector<AgentBelief> beliefs_;
   std::unordered_map<std::uint64_t, std::size_t> belief_index_;
-  motion::DecisionScratch scratch_;
-  std::vector<motion::Decision> decisions_;
+  std::vector<WorkerScratch> scratch_;  // one per worker
 };
 
 }  // namespace intent::inference

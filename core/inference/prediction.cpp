@@ -8,6 +8,12 @@
 namespace intent::inference {
 
 std::vector<PredictedPath> predictPaths(const GoalInference& inference, const PredictionParams& params) {
+  SerialFor serial;
+  return predictPaths(inference, params, serial);
+}
+
+std::vector<PredictedPath> predictPaths(const GoalInference& inference, const PredictionParams& params,
+                                        ParallelFor& executor) {
   if (!(params.step_s > 0.0) || !(params.horizon_s >= params.step_s))
     throw std::invalid_argument("PredictionParams: need step_s > 0 and horizon_s >= step_s");
   motion::HrvoSimulator sim({params.step_s});
@@ -16,7 +22,7 @@ std::vector<PredictedPath> predictPaths(const GoalInference& inference, const Pr
   std::vector<PredictedPath> paths;
   for (const AgentBelief& b : inference.beliefs()) paths.push_back({b.id, {}});
   for (std::size_t s = 0; s < steps; ++s) {
-    sim.step();
+    sim.step(executor);
     for (std::size_t i = 0; i < paths.size(); ++i) paths[i].positions.push_back(sim.agent(i).position);
   }
   return paths;

@@ -79,12 +79,45 @@ std::vector<int> minCostAssignment(const std::vector<double>& cost, std::size_t 
 std::vector<int> gatedAssignment(const std::vector<double>& distance, std::size_t rows, std::size_t cols,
                                  double gate) {
   assert(distance.size() == rows * cols);
-  const double forbidden = 1e6 * gate * static_cast<double>(std::min(rows, cols) + 1);
-  std::vector<double> cost(distance.size());
-  for (std::size_t k = 0; k < distance.size(); ++k) cost[k] = distance[k] <= gate ? distance[k] : forbidden;
-  std::vector<int> assign = minCostAssignment(cost, rows, cols);
+  // Pairs beyond the gate never match, so rows and columns fall apart into groups linked by no
+  // pair inside it (the gate graph's connected components), and the objective (most pairs, then
+  // least distance) adds up over the groups: each is solved on its own. A site of 1000 people
+  // whose camera sees 60 of them is then many small problems instead of one 1000 x 60.
+  std::vector<std::size_t> parent(rows + cols);
+  for (std::size_t k = 0; k < parent.size(); ++k) parent[k] = k;
+  const auto root = [&](std::size_t k) {
+    while (parent[k] != k) k = parent[k] = parent[parent[k]];
+    return k;
+  };
   for (std::size_t r = 0; r < rows; ++r)
-    if (assign[r] >= 0 && distance[r * cols + static_cast<std::size_t>(assign[r])] > gate) assign[r] = -1;
+    for (std::size_t c = 0; c < cols; ++c)
+      if (distance[r * cols + c] <= gate) {
+        const std::size_t a = root(r), b = root(rows + c);
+        if (a != b) parent[std::max(a, b)] = std::min(a, b);
+      }
+  // Members of each group, rows and columns in increasing order, groups by their first member.
+  std::vector<std::vector<std::size_t>> group_rows(rows + cols), group_cols(rows + cols);
+  for (std::size_t r = 0; r < rows; ++r) group_rows[root(r)].push_back(r);
+  for (std::size_t c = 0; c < cols; ++c) group_cols[root(rows + c)].push_back(c);
+  std::vector<int> assign(rows, -1);
+  for (std::size_t g = 0; g < rows + cols; ++g) {
+    const auto& gr = group_rows[g];
+    const auto& gc = group_cols[g];
+    if (gr.empty() || gc.empty()) continue;  // a row or column alone: nothing inside its gate
+    const double forbidden = 1e6 * gate * static_cast<double>(std::min(gr.size(), gc.size()) + 1);
+    std::vector<double> cost(gr.size() * gc.size());
+    for (std::size_t a = 0; a < gr.size(); ++a)
+      for (std::size_t b = 0; b < gc.size(); ++b) {
+        const double d = distance[gr[a] * cols + gc[b]];
+        cost[a * gc.size() + b] = d <= gate ? d : forbidden;
+      }
+    const std::vector<int> sub = minCostAssignment(cost, gr.size(), gc.size());
+    for (std::size_t a = 0; a < gr.size(); ++a) {
+      if (sub[a] < 0) continue;
+      const std::size_t c = gc[static_cast<std::size_t>(sub[a])];
+      if (distance[gr[a] * cols + c] <= gate) assign[gr[a]] = static_cast<int>(c);
+    }
+  }
   return assign;
 }
 

@@ -4,9 +4,11 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <unordered_set>
 
 #include "geometry/polygon.h"
 #include "metrics/hungarian.h"
+#include "tracking/neighbourhood.h"
 
 namespace intent::tracking {
 
@@ -81,9 +83,23 @@ void GlobalFusion::associate(int camera, std::span<const BeliefComponent> compon
   // it neither wins nor loses by the missing colours.
   const double inv_app = 1.0 / params_.appearance_std;
   const double gate = std::sqrt(params_.gate_sigma * params_.gate_sigma + inv_app * inv_app);
-  std::vector<double> cost(nt * nc);
+  std::vector<double> cost(nt * nc, 2.0 * gate);
+  // d2 >= |d|^2 / trace(P + R) (the largest eigenvalue is at most the trace): a pair twice
+  // beyond that bound is outside the gate without inverting anything. Same costs, bit for bit.
+  std::vector<Vec2> track_position(nt);
+  std::vector<double> track_trace(nt), component_trace(nc);
+  for (std::size_t i = 0; i < nt; ++i) {
+    const Covariance2 p = tracks_[i].filter.positionCovariance();
+    track_position[i] = tracks_[i].filter.position();
+    track_trace[i] = p.xx + p.yy;
+  }
+  for (std::size_t j = 0; j < nc; ++j)
+    component_trace[j] = components[j].gaussian.covariance.xx + components[j].gaussian.covariance.yy;
+  const double far_sq = 2.0 * params_.gate_sigma * params_.gate_sigma;
   for (std::size_t i = 0; i < nt; ++i)
     for (std::size_t j = 0; j < nc; ++j) {
+      const double trace = track_trace[i] + component_trace[j];
+      if (trace > 0.0 && normSq(components[j].gaussian.mean - track_position[i]) > far_sq * trace) continue;
       const double d2 = tracks_[i].filter.mahalanobisSq(components[j].gaussian.mean, components[j].gaussian.covariance);
       const bool both = !tracks_[i].appearance.empty() && !components[j].appearance.empty();
       const double a = both ? bhattacharyyaDistance(tracks_[i].appearance, components[j].appearance) * inv_app : 1.0;
@@ -91,11 +107,7 @@ void GlobalFusion::associate(int camera, std::span<const BeliefComponent> compon
       cost[i * nc + j] = std::sqrt(d2) <= params_.gate_sigma ? std::sqrt(d2 + a * a) : 2.0 * gate;
     }
   // Nobody else close by: this track's observation is its own, and may teach it its colours.
-  std::vector<bool> alone(nt, true);
-  for (std::size_t i = 0; i < nt; ++i)
-    for (std::size_t k = 0; k < nt; ++k)
-      if (k != i && norm(tracks_[i].filter.position() - tracks_[k].filter.position()) < params_.occlusion_distance_m)
-        alone[i] = false;
+  const std::vector<bool> alone = aloneWithin(track_position, params_.occlusion_distance_m);
   // Confirmed tracks choose first, so a candidate born a moment ago cannot take the component
   // of a person it happens to stand next to.
   std::vector<bool> taken(nc, false);
@@ -172,12 +184,34 @@ void GlobalFusion::mergeDuplicates(double stamp_s) {
   if (!(params_.merge_after_s > 0)) return;
   const double gate_sq = params_.gate_sigma * params_.gate_sigma;
   std::vector<bool> merged(tracks_.size(), false);
+  // All pairs, cheaply: the Mahalanobis distance is at least |d|^2 / trace of the summed
+  // covariances, so a pair twice beyond that is not close without inverting anything, and only
+  // a pair whose two tracks are both in duplicate_since_ can have an entry there to erase.
+  std::vector<Vec2> position(tracks_.size());
+  std::vector<double> trace(tracks_.size());
+  std::vector<bool> paired(tracks_.size(), false);
+  const auto measure = [&](std::size_t k) {
+    const Covariance2 p = tracks_[k].filter.positionCovariance();
+    position[k] = tracks_[k].filter.position();
+    trace[k] = p.xx + p.yy + tracks_[k].last_measurement_m2.xx + tracks_[k].last_measurement_m2.yy;
+  };
+  std::unordered_set<std::uint64_t> in_pairs;
+  for (const auto& [pair, since] : duplicate_since_) in_pairs.insert(pair.first), in_pairs.insert(pair.second);
+  for (std::size_t k = 0; k < tracks_.size(); ++k) {
+    measure(k);
+    paired[k] = in_pairs.contains(tracks_[k].id);
+  }
   for (std::size_t i = 0; i < tracks_.size(); ++i)
     for (std::size_t j = i + 1; j < tracks_.size(); ++j) {
       GlobalTrack& a = tracks_[i];
       GlobalTrack& b = tracks_[j];
       if (merged[i] || merged[j] || !a.confirmed || !b.confirmed) continue;
       const auto key = std::pair{std::min(a.id, b.id), std::max(a.id, b.id)};
+      const double spread_trace = trace[i] + trace[j];
+      if (spread_trace > 0.0 && normSq(position[j] - position[i]) > 2.0 * gate_sq * spread_trace) {
+        if (paired[i] && paired[j]) duplicate_since_.erase(key);
+        continue;
+      }
       const Covariance2 spread = b.filter.positionCovariance() + a.last_measurement_m2 + b.last_measurement_m2;
       const bool close = a.filter.mahalanobisSq(b.filter.position(), spread) <= gate_sq;
       bool one_camera_sees_both = false;
@@ -190,6 +224,7 @@ void GlobalFusion::mergeDuplicates(double stamp_s) {
       // Evidence only from steps that updated both; a step that missed one leaves the clock.
       if (a.last_seen_s != stamp_s || b.last_seen_s != stamp_s) continue;
       const auto since = duplicate_since_.try_emplace(key, stamp_s).first;
+      paired[i] = paired[j] = true;
       if (stamp_s - since->second < params_.merge_after_s) continue;
       const bool a_older = a.born_s <= b.born_s;
       GlobalTrack& keep = a_older ? a : b;
@@ -201,6 +236,7 @@ void GlobalFusion::mergeDuplicates(double stamp_s) {
       keep.hits = std::max(keep.hits, gone.hits);
       merged[a_older ? j : i] = true;
       duplicate_since_.erase(since);
+      measure(a_older ? i : j);  // the kept track moved
     }
   std::size_t index = 0;
   std::erase_if(tracks_, [&](const GlobalTrack&) { return merged[index++]; });

@@ -6,11 +6,11 @@ namespace intent::server {
 
 void LatencyHistogram::write(std::ostream& out, const char* name) const {
   std::uint64_t cumulative = 0;
-  for (std::size_t i = 0; i < kBucketsMs.size(); ++i) {
+  for (std::size_t i = 0; i < bounds_.size(); ++i) {
     cumulative += counts_[i].load();
-    out << name << "_bucket{le=\"" << kBucketsMs[i] << "\"} " << cumulative << '\n';
+    out << name << "_bucket{le=\"" << bounds_[i] << "\"} " << cumulative << '\n';
   }
-  cumulative += counts_[kBucketsMs.size()].load();
+  cumulative += counts_[bounds_.size()].load();
   out << name << "_bucket{le=\"+Inf\"} " << cumulative << '\n'
       << name << "_sum " << static_cast<double>(sum_us_.load()) / 1000.0 << '\n'
       << name << "_count " << cumulative << '\n';
@@ -32,6 +32,15 @@ std::string prometheusText(const ServerMetrics& m, const Snapshot* s) {
       << "# HELP intent_stream_messages_replaced_total Snapshots a slow client skipped (newer one replaced it).\n"
          "# TYPE intent_stream_messages_replaced_total counter\n"
       << "intent_stream_messages_replaced_total " << m.stream_messages_replaced.load() << '\n'
+      << "# HELP intent_stream_bytes_sent_total Stream message payload bytes written, all clients.\n"
+         "# TYPE intent_stream_bytes_sent_total counter\n"
+      << "intent_stream_bytes_sent_total " << m.stream_bytes_sent.load() << '\n'
+      << "# HELP intent_ticks_late_total Clock ticks that started more than one period after they were due.\n"
+         "# TYPE intent_ticks_late_total counter\n"
+      << "intent_ticks_late_total " << m.ticks_late.load() << '\n'
+      << "# HELP intent_tick_periods_dropped_total Clock periods given up after falling over a second behind.\n"
+         "# TYPE intent_tick_periods_dropped_total counter\n"
+      << "intent_tick_periods_dropped_total " << m.tick_periods_dropped.load() << '\n'
       << "# HELP intent_detections_posted_total Detection frames accepted by POST /v1/detections.\n"
          "# TYPE intent_detections_posted_total counter\n"
       << "intent_detections_posted_total " << m.detections_posted.load() << '\n'
@@ -46,6 +55,9 @@ std::string prometheusText(const ServerMetrics& m, const Snapshot* s) {
          "the first stream message carrying them written, per client.\n"
          "# TYPE intent_arrival_stream_latency_ms histogram\n";
   m.arrival_stream_latency.write(out, "intent_arrival_stream_latency_ms");
+  out << "# HELP intent_tick_duration_ms Wall time of each live pipeline tick.\n"
+         "# TYPE intent_tick_duration_ms histogram\n";
+  m.tick_duration.write(out, "intent_tick_duration_ms");
   if (!s) return out.str();
   out << "# HELP intent_pipeline_tick Snapshots published since start.\n# TYPE intent_pipeline_tick counter\n"
       << "intent_pipeline_tick " << s->tick << '\n'

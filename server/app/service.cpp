@@ -3,10 +3,12 @@
 #include <boost/asio/ip/address.hpp>
 #include <boost/asio/post.hpp>
 
+#include <cmath>
 #include <stdexcept>
 
 #include "data/json_file.h"
 #include "json/json_check.h"
+#include "runtime/thread_pool.h"
 
 namespace intent::server {
 
@@ -42,10 +44,19 @@ Service::Service(ServiceOptions options, Log& log)
       if (recordings_) recordings_->onTick(p.lastInputs(), s, p.lastImages(), p.lastCommands());
     };
   }
+  const auto period = std::chrono::nanoseconds(std::llround(1e9 / site.rates.tracking_hz));
+  run.tick_timed = [this, period](std::chrono::nanoseconds took, std::chrono::nanoseconds late, std::uint64_t dropped) {
+    metrics_.tick_duration.add(std::chrono::duration<double, std::milli>(took).count());
+    if (late > period)
+      metrics_.ticks_late.fetch_add(1, std::memory_order_relaxed);
+    metrics_.tick_periods_dropped.store(dropped, std::memory_order_relaxed);
+  };
   log_.info("site '" + site.name + "': " + std::to_string(site.cameras.size()) + " cameras, " +
             std::to_string(site.goals.size()) + " goals, " + std::to_string(site.robots.size()) + " robots" +
             (site.simulation.enabled ? ", " + std::to_string(site.simulation.people) + " simulated people" : ""));
-  runner_ = std::make_unique<PipelineRunner>(std::make_unique<Pipeline>(std::move(site)), log_, std::move(run));
+  auto pipeline = std::make_unique<Pipeline>(std::move(site));
+  pipeline->setExecutor(std::make_unique<runtime::ThreadPool>(options_.pipeline_threads));
+  runner_ = std::make_unique<PipelineRunner>(std::move(pipeline), log_, std::move(run));
   if (recordable) {
     recordings_ = std::make_unique<RecordingControl>(runner_->site(), log_, options_.recordings_dir);
     if (options_.record_file) recordings_->start(*options_.record_file);

@@ -36,6 +36,7 @@ struct ServiceOptions {
   std::optional<double> duration_s;  // run this long, then stop cleanly
   std::string token;                 // bearer token for state changes; empty: none allowed
   unsigned http_threads = 2;
+  unsigned pipeline_threads = 0;  // the tick's workers (the pipeline thread is one); 0: one per core
   std::size_t max_stream_clients = 256;
   bool handle_signals = true;  // SIGINT/SIGTERM stop the service
   // External DDS robots added to the site (intentd --robot NAME), commanded on rt/NAME/cmd_vel.

@@ -54,13 +54,21 @@ void HttpSession::onRead(const beast::error_code& ec) {
   auto request = parser_->release();
   version_ = request.version();
   if (beast::websocket::is_upgrade(request)) {
-    if (request.target() != "/v1/stream") {
+    const std::string_view target(request.target().data(), request.target().size());
+    if (target.substr(0, target.find('?')) != "/v1/stream") {
       send(errorReply(404, "WebSocket upgrades are served on /v1/stream only"), false, false);
+      return;
+    }
+    StreamOptions options;
+    try {
+      options = parseStreamQuery(target);  // the client's encoding and subscription
+    } catch (const JsonError& e) {
+      send(fromJsonError(e), false, false);
       return;
     }
     stream_.expires_never();
     auto ws = std::make_shared<WsSession>(stream_.release_socket(), context_.hub, context_.metrics, context_.log);
-    ws->start(std::move(request), context_.runner.latest());
+    ws->start(std::move(request), context_.runner.latest(), std::move(options));
     return;
   }
 

@@ -15,6 +15,10 @@ json jsonResponse(const char* description, const char* schema_file) {
 }
 
 json errorResponse(const char* description) { return jsonResponse(description, "error.schema.json"); }
+json queryParameter(const char* name, const char* description) {
+  return {{"name", name}, {"in", "query"}, {"required", false}, {"description", description},
+          {"schema", {{"type", "string"}}}};
+}
 
 }  // namespace
 
@@ -138,9 +142,18 @@ std::string openApiDocument() {
            "WebSocket: one message per inference tick and per tick for data that arrived (posted "
            "detections, a DDS belief) (stream.schema.json). The client may send "
            "a subscription (subscription.schema.json): {\"agents\": [ids], \"fields\": [names], "
-           "\"rate_hz\": r}. A slow client gets only the newest snapshot."},
+           "\"rate_hz\": r, \"region\": {\"min\", \"max\"}}, or give it in the query. A slow "
+           "client gets only the newest snapshot."},
+          {"parameters",
+           json::array({queryParameter("encoding", "json (default), cbor (the same documents, binary) or "
+                                                   "compact (CBOR deltas at fixed resolutions, docs/api.md)"),
+                        queryParameter("agents", "agent ids, comma-separated"),
+                        queryParameter("fields", "agent fields, comma-separated (subscription.schema.json)"),
+                        queryParameter("rate_hz", "at most this many messages a second"),
+                        queryParameter("region", "x0,y0,x1,y1 (m): agents inside only")})},
           {"responses",
            {{"101", {{"description", "switching to WebSocket"}}},
+            {"400", errorResponse("a bad query parameter (path names it: ?encoding, /fields/1)")},
             {"426", errorResponse("not a WebSocket upgrade")}}}}}}},
   };
   json doc = {{"openapi", "3.0.3"},

@@ -6,6 +6,8 @@ namespace intent::server {
 
 namespace {
 
+using nlohmann::json;
+
 constexpr const char* kAgentFields[] = {
     "kind",  "position",         "velocity",         "command", "covariance", "goals", "most_likely_goal",
     "expected_time_to_goal_s", "predicted_path"};
@@ -13,7 +15,7 @@ constexpr const char* kAgentFields[] = {
 }  // namespace
 
 Subscription parseSubscription(const nlohmann::json& m) {
-  onlyMembers(m, {"agents", "fields", "rate_hz"}, "");
+  onlyMembers(m, {"agents", "fields", "rate_hz", "region"}, "");
   Subscription s;
   if (m.contains("agents")) {
     const auto& a = requireArray(m["agents"], "/agents", 0, 1000);
@@ -30,14 +32,30 @@ Subscription parseSubscription(const nlohmann::json& m) {
     }
   }
   s.rate_hz = numberOr(m, "rate_hz", "", 0.0, 0.0, 1000.0);
+  if (m.contains("region")) {
+    const json& r = requireObject(m["region"], "/region");
+    onlyMembers(r, {"min", "max"}, "/region");
+    const Point2 lo = point(member(r, "min", "/region"), "/region/min");
+    const Point2 hi = point(member(r, "max", "/region"), "/region/max");
+    if (!(hi.x >= lo.x && hi.y >= lo.y)) throw JsonError("/region", "max must not be below min on either axis");
+    s.region = inference::Region{{lo.x, lo.y}, {hi.x, hi.y}};
+  }
   return s;
+}
+
+nlohmann::json Subscription::toJson() const {
+  nlohmann::json out = {{"agents", agents}, {"fields", fields}, {"rate_hz", rate_hz}, {"region", nullptr}};
+  if (region)
+    out["region"] = {{"min", {region->min.x, region->min.y}}, {"max", {region->max.x, region->max.y}}};
+  return out;
 }
 
 nlohmann::json filtered(const nlohmann::json& message, const Subscription& s) {
   nlohmann::json out = message;
   nlohmann::json agents = nlohmann::json::array();
   for (const auto& a : message["agents"]) {
-    if (!s.agents.empty() && !s.agents.contains(a["id"].get<std::string>())) continue;
+    const auto& p = a["position"];
+    if (!s.keeps(a["id"].get<std::string>(), {p[0].get<double>(), p[1].get<double>()})) continue;
     if (s.fields.empty()) {
       agents.push_back(a);
       continue;

@@ -24,8 +24,11 @@ WsSession::~WsSession() {
   if (counted_) metrics_.stream_clients.fetch_sub(1);
 }
 
-void WsSession::start(beast::http::request<beast::http::string_body> request, SnapshotPtr first) {
+void WsSession::start(beast::http::request<beast::http::string_body> request, SnapshotPtr first,
+                      StreamOptions options) {
   pending_ = std::move(first);  // a new client gets the current state at once
+  encoding_ = options.encoding;
+  subscription_ = std::move(options.subscription);
   ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
   ws_.read_message_max(kMaxIncomingBytes);
   ws_.auto_fragment(false);  // one frame per message: clients reassemble nothing
@@ -89,11 +92,11 @@ void WsSession::onRead(const beast::error_code& ec) {
   } else {
     try {
       subscription_ = parseSubscription(doc);
-      reply = {{"type", "subscribed"},
-               {"agents", subscription_.agents},
-               {"fields", subscription_.fields},
-               {"rate_hz", subscription_.rate_hz}};
+      reply = subscription_.toJson();
+      reply["type"] = "subscribed";
+      reply["encoding"] = encodingName(encoding_);
       last_sent_ = {};
+      compact_.restart();
     } catch (const JsonError& e) {
       reply = {{"type", "error"}, {"error", e.reason()}, {"path", e.path()}};
     }
@@ -124,16 +127,31 @@ void WsSession::writeNext() {
     last_sent_ = now;
     in_flight_inputs_ = s->inputs_taken;
     in_flight_arrived_ = s->arrived;
-    in_flight_ = subscription_.filters()
-                     ? std::make_shared<const std::string>(filtered(s->stream_document, subscription_).dump())
-                     : s->stream_json;
+    in_flight_ = encode(*s);
   } else {
     return;
   }
   writing_ = true;
-  ws_.text(true);
+  in_flight_bytes_ = in_flight_->size();
+  ws_.text(encoding_ == StreamEncoding::kJson || in_flight_inputs_ == std::nullopt);  // control replies are JSON text
   ws_.async_write(boost::asio::buffer(*in_flight_),
                   [self = shared_from_this()](const beast::error_code& ec, std::size_t) { self->onWrite(ec); });
+}
+
+std::shared_ptr<const std::string> WsSession::encode(const Snapshot& s) {
+  switch (encoding_) {
+    case StreamEncoding::kCompact:
+      return std::make_shared<const std::string>(compact_.next(s, subscription_));
+    case StreamEncoding::kCbor: {
+      const auto bytes = nlohmann::json::to_cbor(subscription_.filters() ? filtered(s.stream_document, subscription_)
+                                                                          : s.stream_document);
+      return std::make_shared<const std::string>(bytes.begin(), bytes.end());
+    }
+    case StreamEncoding::kJson:
+      break;
+  }
+  return subscription_.filters() ? std::make_shared<const std::string>(filtered(s.stream_document, subscription_).dump())
+                                 : s.stream_json;
 }
 
 void WsSession::onWrite(const beast::error_code& ec) {
@@ -144,6 +162,7 @@ void WsSession::onWrite(const beast::error_code& ec) {
     return;
   }
   metrics_.stream_messages_sent.fetch_add(1);
+  metrics_.stream_bytes_sent.fetch_add(in_flight_bytes_);
   const auto now = std::chrono::steady_clock::now();
   if (in_flight_inputs_)
     metrics_.stream_latency.add(std::chrono::duration<double, std::milli>(now - *in_flight_inputs_).count());

@@ -20,8 +20,9 @@
 
 #include "app/log.h"
 #include "app/metrics.h"
+#include "http/compact_stream.h"
 #include "http/stream_hub.h"
-#include "http/subscription.h"
+#include "http/stream_options.h"
 
 namespace intent::server {
 
@@ -30,7 +31,8 @@ class WsSession final : public StreamClient, public std::enable_shared_from_this
   WsSession(boost::asio::ip::tcp::socket&& socket, StreamHub& hub, ServerMetrics& metrics, Log& log);
   ~WsSession() override;
 
-  void start(boost::beast::http::request<boost::beast::http::string_body> request, SnapshotPtr first);
+  void start(boost::beast::http::request<boost::beast::http::string_body> request, SnapshotPtr first,
+             StreamOptions options = {});
   void offer(const SnapshotPtr& snapshot) override;
   void close() override;
 
@@ -40,6 +42,8 @@ class WsSession final : public StreamClient, public std::enable_shared_from_this
   void onRead(const boost::beast::error_code& ec);
   void take(const SnapshotPtr& snapshot);
   void writeNext();
+  // The snapshot in the client's encoding and subscription (http/stream_options.h).
+  std::shared_ptr<const std::string> encode(const Snapshot& s);
   void onWrite(const boost::beast::error_code& ec);
 
   boost::beast::websocket::stream<boost::beast::tcp_stream> ws_;
@@ -50,12 +54,15 @@ class WsSession final : public StreamClient, public std::enable_shared_from_this
   SnapshotPtr pending_;                                     // the one waiting snapshot
   std::deque<std::shared_ptr<const std::string>> control_;  // replies to subscriptions, bounded
   std::shared_ptr<const std::string> in_flight_;
+  std::size_t in_flight_bytes_ = 0;  // its payload, for the bytes-sent counter
   std::optional<std::chrono::steady_clock::time_point> in_flight_inputs_;  // a snapshot's, not a control message's
   std::optional<std::chrono::steady_clock::time_point> in_flight_arrived_;  // when its outside data arrived
   bool writing_ = false;
   bool open_ = false;
   bool counted_ = false;
   Subscription subscription_;
+  StreamEncoding encoding_ = StreamEncoding::kJson;
+  CompactStream compact_;  // what a compact client holds
   std::chrono::steady_clock::time_point last_sent_{};
   std::uint64_t last_tick_ = 0;
 };

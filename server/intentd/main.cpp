@@ -17,7 +17,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: intentd [--demo | --site FILE] [--port P] [--bind ADDR] [--data DIR] [--duration S]\n"
-    "               [--threads N] [--log-level debug|info|warn|error] [--robot NAME]... [--web DIR]\n"
+    "               [--threads N] [--pipeline-threads N] [--log-level debug|info|warn|error] [--robot NAME]... [--web DIR]\n"
     "               [--record FILE.mcap] [--replay FILE.mcap [--reprocess] [--speed X] [--exit-at-end]]\n"
     "  --demo        the built-in demo site (default)\n"
     "  --site FILE   a site file (schemas/site.schema.json)\n"
@@ -26,6 +26,8 @@ constexpr const char* kUsage =
     "  --data DIR    data root that site files' data paths are relative to (default ../shared/data)\n"
     "  --duration S  stop cleanly after S seconds\n"
     "  --threads N   HTTP I/O threads (default 2)\n"
+    "  --pipeline-threads N  workers for the tick's independent work (per camera, per agent);\n"
+    "                0: one per core (default); results are the same for any N\n"
     "  --robot NAME  add an external DDS robot NAME (rt/NAME/cmd_vel, rt/NAME/amcl_pose); repeatable\n"
     "  --web DIR     the dashboard's files, served at / (default: the source tree's web/; '' none)\n"
     "  --record FILE record every tick to an MCAP file (Foxglove/Rerun channels and replayable inputs)\n"
@@ -75,7 +77,7 @@ int main(int argc, char** argv) {
       const char* v = value();
       if (!v) return usage("--bind needs an address");
       options.bind = v;
-    } else if (arg == "--port" || arg == "--duration" || arg == "--threads") {
+    } else if (arg == "--port" || arg == "--duration" || arg == "--threads" || arg == "--pipeline-threads") {
       const char* v = value();
       if (!v) return usage(arg + " needs a number");
       const auto parsed = intent::finiteNumber(v);
@@ -88,6 +90,10 @@ int main(int argc, char** argv) {
       } else if (arg == "--threads") {
         if (n < 1 || n > 64) return usage("--threads must be 1..64");
         options.http_threads = static_cast<unsigned>(n);
+      } else if (arg == "--pipeline-threads") {
+        if (n > 64 || n != static_cast<double>(static_cast<int>(n)))
+          return usage("--pipeline-threads must be an integer 0..64");
+        options.pipeline_threads = static_cast<unsigned>(n);
       } else {
         options.duration_s = n;
       }

@@ -67,6 +67,9 @@ Pipeline::Pipeline(SiteConfig site) : site_(std::move(site)), history_(site_.par
       fusion_.setFieldOfView(static_cast<int>(c), {v.min, {v.max.x, v.min.y}, v.max, {v.min.x, v.max.y}});
     } else if (cam.model) {
       fusion_.setFieldOfView(static_cast<int>(c), cam.model->groundFootprint());
+    } else if (cam.field_of_view) {
+      const auto& v = *cam.field_of_view;
+      fusion_.setFieldOfView(static_cast<int>(c), {v.min, {v.max.x, v.min.y}, v.max, {v.min.x, v.max.y}});
     }
   }
 
@@ -262,11 +265,16 @@ TickInputs Pipeline::gatherInputs(double stamp, bool on_clock) {
   }
   if (on_clock) robots_ = in.robots;
   in.cameras.resize(cameras_.size());
+  // Each simulated camera draws from its own generator: their frames are independent.
+  if (on_clock)
+    executor_->run(cameras_.size(), [&](std::size_t, std::size_t begin, std::size_t end) {
+      for (std::size_t c = begin; c < end; ++c)
+        if (cameras_[c].simulated) in.cameras[c].detections = cameras_[c].simulated->observe(people);
+    });
   for (std::size_t c = 0; c < cameras_.size(); ++c) {
     CameraState& cam = cameras_[c];
     CameraInput& frame = in.cameras[c];
     if (on_clock && cam.simulated) {
-      frame.detections = cam.simulated->observe(people);
       frame.has_frame = true;
       cam.last_source_stamp_s = stamp;
       cam.noteFrame(stamp, frame.detections.size());
@@ -307,11 +315,13 @@ SnapshotPtr Pipeline::process(TickInputs in) {
   inputs_ = std::move(in);
   const double stamp = inputs_.stamp_s;
   auto t0 = Clock::now();
-  for (std::size_t c = 0; c < cameras_.size(); ++c) {
-    if (!inputs_.cameras[c].has_frame) continue;
-    cameras_[c].tracker.update(stamp, inputs_.cameras[c].detections);
-    fusion_.receive(static_cast<int>(c), stamp, cameras_[c].tracker.belief());
-  }
+  // Each camera's filter has its own particles and generator: in parallel, fused in camera order.
+  executor_->run(cameras_.size(), [&](std::size_t, std::size_t begin, std::size_t end) {
+    for (std::size_t c = begin; c < end; ++c)
+      if (inputs_.cameras[c].has_frame) cameras_[c].tracker.update(stamp, inputs_.cameras[c].detections);
+  });
+  for (std::size_t c = 0; c < cameras_.size(); ++c)
+    if (inputs_.cameras[c].has_frame) fusion_.receive(static_cast<int>(c), stamp, cameras_[c].tracker.belief());
   local_ms_.add(msSince(t0));
 
   t0 = Clock::now();
@@ -372,7 +382,7 @@ void Pipeline::runInference(double stamp) {
   // Inputs come from our own tracker, so a refusal would be a bug upstream; it must still not
   // take the service down: this tick then has no new beliefs.
   try {
-    inference_->update(stamp, observed);
+    inference_->update(stamp, observed, *executor_);
   } catch (const std::invalid_argument&) {
   }
   inference_ms_.add(msSince(t0));
@@ -382,7 +392,7 @@ void Pipeline::runInference(double stamp) {
   if (site_.params.prediction_horizon_s > 0.0 && !inference_->beliefs().empty()) {
     inference::PredictionParams pp{site_.params.prediction_horizon_s, site_.params.prediction_step_s};
     try {
-      paths_ = inference::predictPaths(*inference_, pp);
+      paths_ = inference::predictPaths(*inference_, pp, *executor_);
     } catch (const std::invalid_argument&) {
     }
   }
@@ -464,7 +474,7 @@ SnapshotPtr Pipeline::buildSnapshot(double stamp, bool inference_tick) {
   // inference once (the world does not move between clock ticks anyway).
   if (inference_tick) measureAccuracy(accuracy_, s->agents);
   s->accuracy = accuracy_;
-  serialise(*s);
+  serialise(*s, *executor_);
   return s;
 }
 

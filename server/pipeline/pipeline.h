@@ -30,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include "common/parallel_for.h"
 #include "inference/goal_inference.h"
 #include "inference/prediction.h"
 #include "pipeline/frames_camera.h"
@@ -103,6 +104,11 @@ class Pipeline {
   // Each of these is also kept for the next tick's inputs (TickInputs::beliefs, robot_poses,
   // goals), so that a recording replays them.
 
+  // Where the tick runs its independent work (each camera's frame and filter, each agent's
+  // inference and prediction, each agent's JSON): serial until set. Results are the same, bit for
+  // bit, whatever the executor (tests/server/test_parallel_tick.cpp).
+  void setExecutor(std::unique_ptr<ParallelFor> executor) { executor_ = std::move(executor); }
+
   const SiteConfig& site() const { return site_; }
   double time() const { return stamp_; }  // the last tick's site time, s (0 before the first)
   double nextClockStamp() const { return static_cast<double>(clock_ticks_ + 1) / site_.rates.tracking_hz; }
@@ -169,6 +175,7 @@ class Pipeline {
   bool robotFresh(const ExternalRobot& r) const;
 
   SiteConfig site_;
+  std::unique_ptr<ParallelFor> executor_ = std::make_unique<SerialFor>();
   std::map<std::string, ExternalRobot> external_robots_;
   std::optional<sim::DemoWorld> world_;
   std::vector<CameraState> cameras_;

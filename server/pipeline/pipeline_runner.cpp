@@ -84,6 +84,8 @@ void PipelineRunner::wake() {
 }
 
 void PipelineRunner::runLive(TickSchedule::Kind kind, Clock::time_point now) {
+  const auto late = kind == TickSchedule::Kind::kClock ? std::max(now - schedule_->clockDue(), Clock::duration{0})
+                                                       : Clock::duration{0};
   SnapshotPtr snapshot;
   try {
     if (kind == TickSchedule::Kind::kClock)
@@ -94,6 +96,7 @@ void PipelineRunner::runLive(TickSchedule::Kind kind, Clock::time_point now) {
     log_.error(std::string("pipeline tick failed: ") + e.what());
   }
   schedule_->ticked(kind, now);
+  if (options_.tick_timed) options_.tick_timed(Clock::now() - now, late, schedule_->droppedPeriods());
   publish(snapshot);
 }
 

@@ -41,6 +41,9 @@ struct RunnerOptions {
   std::function<void()> finished;  // pipeline thread, once, after step returned nullopt
   // Pipeline thread, after every tick (the recorder); must not block.
   std::function<void(const Pipeline&, const SnapshotPtr&)> after_tick;
+  // Pipeline thread, after every live tick: its wall time, how late a clock tick started after
+  // it was due (0 for an arrival tick), and the clock periods the schedule has given up so far.
+  std::function<void(std::chrono::nanoseconds took, std::chrono::nanoseconds late, std::uint64_t dropped)> tick_timed;
 };
 
 class PipelineRunner {

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <deque>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -20,10 +21,10 @@ class PosteriorHistory {
 
   // An inference update at site time stamp_s: each agent's posterior joins its history.
   void update(double stamp_s, const std::vector<AgentView>& agents) {
-    std::map<std::string, std::deque<HistoryEntry>> kept;
+    std::map<std::string, std::deque<std::shared_ptr<const HistoryEntry>>> kept;
     for (const auto& a : agents) {
       auto& h = by_agent_[a.id];
-      h.push_back({stamp_s, a.posterior});
+      h.push_back(std::make_shared<const HistoryEntry>(HistoryEntry{stamp_s, a.posterior}));
       while (h.size() > length_) h.pop_front();
       kept[a.id] = std::move(h);
     }
@@ -31,15 +32,15 @@ class PosteriorHistory {
   }
   void clear() { by_agent_.clear(); }
   // What a snapshot carries (Snapshot::history).
-  std::map<std::string, std::vector<HistoryEntry>> entries() const {
-    std::map<std::string, std::vector<HistoryEntry>> out;
+  std::map<std::string, std::vector<std::shared_ptr<const HistoryEntry>>> entries() const {
+    std::map<std::string, std::vector<std::shared_ptr<const HistoryEntry>>> out;
     for (const auto& [id, h] : by_agent_) out[id] = {h.begin(), h.end()};
     return out;
   }
 
  private:
   std::size_t length_;
-  std::map<std::string, std::deque<HistoryEntry>> by_agent_;
+  std::map<std::string, std::deque<std::shared_ptr<const HistoryEntry>>> by_agent_;
 };
 
 }  // namespace intent::server

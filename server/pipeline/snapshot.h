@@ -89,7 +89,9 @@ struct Snapshot {
   std::vector<CameraView> cameras;
   std::vector<StageLatency> latencies;
   Accuracy accuracy;
-  std::map<std::string, std::vector<HistoryEntry>> history;  // per agent id, oldest first
+  // Per agent id, oldest first. Entries are shared with the pipeline's history and with other
+  // snapshots (immutable once made): publishing copies pointers, not every posterior again.
+  std::map<std::string, std::vector<std::shared_ptr<const HistoryEntry>>> history;
 
   // Serialised once per tick.
   std::shared_ptr<const std::string> agents_json;  // GET /v1/agents

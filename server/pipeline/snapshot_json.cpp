@@ -14,6 +14,15 @@ double r4(double v) { return std::round(v * 1e4) / 1e4; }
 double r6(double v) { return std::round(v * 1e6) / 1e6; }
 json vec(Vec2 v) { return json::array({r4(v.x), r4(v.y)}); }
 
+json trackJson(const TrackView& t) {
+  return {{"id", t.id},
+          {"position", vec(t.position)},
+          {"velocity", vec(t.velocity)},
+          {"covariance", json::array({json::array({r6(t.covariance.xx), r6(t.covariance.xy)}),
+                                      json::array({r6(t.covariance.xy), r6(t.covariance.yy)})})},
+          {"age_s", r4(t.age_s)}};
+}
+
 }  // namespace
 
 json agentJson(const AgentView& a, const std::vector<inference::Goal>& goals) {
@@ -44,13 +53,7 @@ json agentsJson(const Snapshot& s) {
 
 json tracksJson(const Snapshot& s) {
   json list = json::array();
-  for (const auto& t : s.tracks)
-    list.push_back({{"id", t.id},
-                    {"position", vec(t.position)},
-                    {"velocity", vec(t.velocity)},
-                    {"covariance", json::array({json::array({r6(t.covariance.xx), r6(t.covariance.xy)}),
-                                                json::array({r6(t.covariance.xy), r6(t.covariance.yy)})})},
-                    {"age_s", r4(t.age_s)}});
+  for (const auto& t : s.tracks) list.push_back(trackJson(t));
   return {{"stamp", r4(s.stamp_s)}, {"tracks", list}};
 }
 
@@ -87,8 +90,8 @@ json agentDetailJson(const Snapshot& s, const std::string& id) {
     if (it != s.history.end()) {
       for (const auto& h : it->second) {
         json p = json::array();
-        for (double v : h.posterior) p.push_back(r6(v));
-        history.push_back({{"stamp", r4(h.stamp_s)}, {"p", p}});
+        for (double v : h->posterior) p.push_back(r6(v));
+        history.push_back({{"stamp", r4(h->stamp_s)}, {"p", p}});
       }
     }
     json goal_ids = json::array();
@@ -100,17 +103,82 @@ json agentDetailJson(const Snapshot& s, const std::string& id) {
   return nullptr;
 }
 
+namespace {
+
+// Already-written JSON values joined as dump() joins them (no spaces): an array of them, and an
+// object of members given in the order dump() writes them (sorted by key).
+std::string arrayOf(const std::vector<std::string>& items) {
+  std::size_t size = 2;
+  for (const auto& item : items) size += item.size() + 1;
+  std::string out;
+  out.reserve(size);
+  out += '[';
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (i) out += ',';
+    out += items[i];
+  }
+  out += ']';
+  return out;
+}
+
+std::string objectOf(const std::vector<std::pair<std::string, const std::string*>>& sorted_members) {
+  std::string out = "{";
+  for (std::size_t i = 0; i < sorted_members.size(); ++i) {
+    if (i) out += ',';
+    out += json(sorted_members[i].first).dump();
+    out += ':';
+    out += *sorted_members[i].second;
+  }
+  out += '}';
+  return out;
+}
+
+}  // namespace
+
 void serialise(Snapshot& s) {
-  // Each document is built once: the stream message reuses the agents and tracks trees.
-  json agents = agentsJson(s);
-  json tracks = tracksJson(s);
-  s.agents_json = std::make_shared<const std::string>(agents.dump());
-  s.tracks_json = std::make_shared<const std::string>(tracks.dump());
-  agents["type"] = "tick";
-  agents["tracks"] = std::move(tracks["tracks"]);
-  agents["cameras"] = camerasJson(s)["cameras"];
-  s.stream_document = std::move(agents);
-  s.stream_json = std::make_shared<const std::string>(s.stream_document.dump());
+  SerialFor serial;
+  serialise(s, serial);
+}
+
+void serialise(Snapshot& s, ParallelFor& executor) {
+  // Every agent's and track's tree and text once, on the workers; the documents are joined here
+  // from the texts, in the member order dump() uses, so the bytes are dump()'s.
+  const std::size_t na = s.agents.size(), nt = s.tracks.size();
+  std::vector<json> agents(na), tracks(nt);
+  std::vector<std::string> agent_text(na), track_text(nt);
+  executor.run(na + nt, [&](std::size_t, std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      if (i < na) {
+        agents[i] = agentJson(s.agents[i], s.goals);
+        agent_text[i] = agents[i].dump();
+      } else {
+        tracks[i - na] = trackJson(s.tracks[i - na]);
+        track_text[i - na] = tracks[i - na].dump();
+      }
+    }
+  });
+  const std::string agent_list = arrayOf(agent_text), track_list = arrayOf(track_text);
+  json cameras = camerasJson(s)["cameras"];
+  const std::string stamp = json(r4(s.stamp_s)).dump(), tick = json(s.tick).dump(),
+                    inference_stamp = json(r4(s.inference_stamp_s)).dump(), camera_list = cameras.dump(),
+                    type = "\"tick\"";
+  s.agents_json = std::make_shared<const std::string>(
+      objectOf({{"agents", &agent_list}, {"inference_stamp", &inference_stamp}, {"stamp", &stamp}, {"tick", &tick}}));
+  s.tracks_json = std::make_shared<const std::string>(objectOf({{"stamp", &stamp}, {"tracks", &track_list}}));
+  s.stream_json = std::make_shared<const std::string>(objectOf({{"agents", &agent_list},
+                                                                {"cameras", &camera_list},
+                                                                {"inference_stamp", &inference_stamp},
+                                                                {"stamp", &stamp},
+                                                                {"tick", &tick},
+                                                                {"tracks", &track_list},
+                                                                {"type", &type}}));
+  s.stream_document = {{"stamp", r4(s.stamp_s)},
+                       {"tick", s.tick},
+                       {"inference_stamp", r4(s.inference_stamp_s)},
+                       {"agents", std::move(agents)},
+                       {"tracks", std::move(tracks)},
+                       {"cameras", std::move(cameras)},
+                       {"type", "tick"}};
 }
 
 }  // namespace intent::server

@@ -41,7 +41,10 @@ void TickSchedule::ticked(Kind kind, Time now) {
   clock_due_ += period_;
   // Far behind (a stalled machine, a debugger): do not race through the backlog, resume the
   // rate from now. Site time still advances one period per clock tick.
-  if (now - clock_due_ > params_.max_lag) clock_due_ = now;
+  if (now - clock_due_ > params_.max_lag) {
+    dropped_periods_ += static_cast<std::uint64_t>((now - clock_due_) / period_);
+    clock_due_ = now;
+  }
 }
 
 }  // namespace intent::server

@@ -17,6 +17,7 @@
 // No clock of its own: every call is told `now` (tests use made-up times).
 
 #include <chrono>
+#include <cstdint>
 #include <optional>
 
 namespace intent::server {
@@ -52,6 +53,8 @@ class TickSchedule {
   void ticked(Kind kind, Time now);
 
   Time clockDue() const { return clock_due_; }
+  // Clock periods abandoned so far by resuming from now after falling behind by over max_lag.
+  std::uint64_t droppedPeriods() const { return dropped_periods_; }
   std::chrono::nanoseconds period() const { return period_; }
 
  private:
@@ -59,6 +62,7 @@ class TickSchedule {
   std::chrono::nanoseconds period_;
   Time clock_due_;
   std::optional<Time> last_tick_;
+  std::uint64_t dropped_periods_ = 0;
 };
 
 }  // namespace intent::server

@@ -25,7 +25,7 @@ bool inside(const inference::Region& r, Vec2 p) {
 }
 
 CameraConfig camera(const json& j, const std::string& path, std::size_t index, const inference::Region& floor) {
-  onlyMembers(j, {"id", "source", "rate_hz", "simulated", "replay", "frames", "calibration"}, path);
+  onlyMembers(j, {"id", "source", "rate_hz", "simulated", "replay", "frames", "calibration", "field_of_view"}, path);
   CameraConfig c;
   c.id = string(member(j, "id", path), childPath(path, "id"), 64);
   c.source = string(member(j, "source", path), childPath(path, "source"));
@@ -65,6 +65,12 @@ CameraConfig camera(const json& j, const std::string& path, std::size_t index, c
       throw JsonError(childPath(path, "calibration"),
                       "only an external, frames or dds camera has a calibration here (a replay camera's is in replay)");
     c.calibration = string(j["calibration"], childPath(path, "calibration"), 1024);
+  }
+  if (j.contains("field_of_view")) {
+    if (c.source != "external" && c.source != "dds")
+      throw JsonError(childPath(path, "field_of_view"),
+                      "only an external or dds camera has a field_of_view here (a simulated camera's is in simulated)");
+    c.field_of_view = region(j["field_of_view"], childPath(path, "field_of_view"));
   }
   c.expected_rate_hz = numberOr(j, "rate_hz", path, 30.0, 0.1, 1000.0);
   if (c.source == "simulated") {
@@ -189,7 +195,7 @@ SiteConfig parseSite(const json& doc) {
     const json& s = doc["simulation"];
     onlyMembers(s, {"people", "seed"}, "/simulation");
     if (s.contains("people"))
-      site.simulation.people = static_cast<std::size_t>(integer(s["people"], "/simulation/people", 0, 200));
+      site.simulation.people = static_cast<std::size_t>(integer(s["people"], "/simulation/people", 0, 1000));
     if (s.contains("seed"))
       site.simulation.seed = static_cast<std::uint64_t>(integer(s["seed"], "/simulation/seed", 0, 1LL << 62));
   }

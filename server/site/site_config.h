@@ -65,6 +65,10 @@ struct CameraConfig {
   // and the foot points need it). Loaded by loadSiteData().
   std::string calibration;
   std::shared_ptr<const vision::Camera> model;  // immutable once loaded: safe to share between threads
+  // Optional for an external or dds camera without a calibration: the floor it sees (m), so
+  // that fusion weighs its misses only there and confirms across views (a calibration's
+  // footprint wins when both are given).
+  std::optional<inference::Region> field_of_view;
   double expected_rate_hz = 30.0;               // what the camera should deliver
 };
 

@@ -7,7 +7,7 @@ add_test(NAME bench.lists COMMAND $<TARGET_FILE:intent-bench> --benchmark_list_t
 set_tests_properties(bench.lists PROPERTIES LABELS bench PASS_REGULAR_EXPRESSION "BM_HrvoStep/")
 
 # intentd's pipeline in-process (needs the server library and the site files of the tree).
-add_executable(intent-bench-pipeline bench_pipeline.cpp)
+add_executable(intent-bench-pipeline bench_pipeline.cpp bench_central_tick.cpp)
 target_link_libraries(intent-bench-pipeline PRIVATE intent_server benchmark::benchmark_main intent_warnings)
 target_compile_definitions(intent-bench-pipeline PRIVATE INTENT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_test(NAME bench.pipeline_lists COMMAND $<TARGET_FILE:intent-bench-pipeline> --benchmark_list_tests)

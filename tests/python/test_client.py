@@ -172,17 +172,30 @@ class StreamTest(ServerTest):
 
     def test_subscription_narrows_the_stream(self):
         first = next(a["id"] for a in self.client().agents() if a["kind"] == "robot")
-        seen = set()
         stream = self.client().stream({"agents": [first], "fields": ["position"], "rate_hz": 5})
-        for message in stream:
-            seen.add(message["type"])
-            if message["type"] == "tick" and "subscribed" in seen:
-                self.assertLessEqual({a["id"] for a in message["agents"]}, {first})
-                self.assertNotIn("tracks", message)
-                break
+        message = next(stream)  # sent in the connection's query: the first message is narrowed already
         stream.close()
-        self.assertIn("subscribed", seen)
+        self.assertEqual(message["type"], "tick")
+        self.assertLessEqual({a["id"] for a in message["agents"]}, {first})
+        self.assertTrue(all(set(a) <= {"id", "position"} for a in message["agents"]))
+        self.assertNotIn("tracks", message)
 
+    def test_compact_stream_gives_agents_in_metres(self):
+        try:
+            import cbor2  # noqa: F401
+        except ImportError:
+            self.skipTest("python3-cbor2 is not installed")
+        known = {a["id"]: a for a in self.client().agents()}
+        stream = self.client().stream(encoding="compact", region=(-100, -100, 100, 100))
+        ticks = [next(stream) for _ in range(3)]
+        stream.close()
+        self.assertTrue(all(m["type"] == "tick" for m in ticks))
+        agents = ticks[-1]["agents"]
+        self.assertTrue(agents)
+        self.assertTrue(known.keys() & {a["id"] for a in agents})
+        for a in agents:
+            self.assertEqual(len(a["position"]), 2)
+            self.assertAlmostEqual(sum(g["p"] for g in a["goals"]), 1.0, delta=0.05)
 
 if __name__ == "__main__":
     if PART == "stream":

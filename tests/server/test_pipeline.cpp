@@ -52,7 +52,7 @@ TEST(Site, RefusalsNameThePathAndTheReason) {
   EXPECT_EQ(refusal(s), "/cameras: is required");
   s = demoSiteDocument();
   s["simulation"]["people"] = -1;
-  EXPECT_EQ(refusal(s), "/simulation/people: must be in [0, 200], got -1");
+  EXPECT_EQ(refusal(s), "/simulation/people: must be in [0, 1000], got -1");
   EXPECT_EQ(refusal(json::array()), ": must be an object");
 }
 

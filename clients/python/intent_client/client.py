@@ -98,16 +98,35 @@ class IntentClient:
         return self._call("POST", f"/v1/robots/{urllib.parse.quote(robot, safe='')}/stop", {})
 
     # --- live feed -----------------------------------------------------------------------
-    def stream(self, subscription: Optional[Json] = None, timeout_s: float = 10.0) -> Iterator[Json]:
+    def stream(self, subscription: Optional[Json] = None, timeout_s: float = 10.0, encoding: str = "json",
+               region: Optional[Sequence[float]] = None) -> Iterator[Json]:
         """WS /v1/stream: yields each message (a "tick" per inference tick, 10 Hz on the demo, and
         one per posted detection frame as soon as it is tracked).
 
-        subscription, e.g. {"agents": ["p1"], "fields": ["position", "goals"], "rate_hz": 2},
-        narrows the feed. Needs the websockets package (Debian: python3-websockets); without it
-        the first next() raises ImportError saying so.
+        subscription, e.g. {"agents": ["p1"], "fields": ["position", "goals"], "rate_hz": 2,
+        "region": {"min": [0, 0], "max": [10, 5]}}, narrows the feed; it is sent in the
+        connection's query, so the first message is already narrowed. encoding: "json" (default),
+        "cbor" (the same documents, binary) or "compact" (changes at fixed resolutions, about a
+        tenth of the JSON's bytes on a large site; yielded as ticks with the agents the client
+        holds). region=(x0, y0, x1, y1) is a shorthand for the subscription's region. Needs the
+        websockets package (Debian: python3-websockets), and cbor2 (python3-cbor2) for cbor and
+        compact; without them the first next() raises ImportError saying so.
         """
-        ws_url = "ws" + self.url[len("http"):] + "/v1/stream"
-        return stream_messages(ws_url, subscription, timeout_s)
+        if encoding not in ("json", "cbor", "compact"):
+            raise ValueError(f"encoding must be json, cbor or compact, got {encoding!r}")
+        sub = dict(subscription or {})
+        if region is not None:
+            x0, y0, x1, y1 = (float(v) for v in region)
+            sub["region"] = {"min": [x0, y0], "max": [x1, y1]}
+        query: List[str] = [] if encoding == "json" else ["encoding=" + encoding]
+        for key, value in sub.items():
+            if key in ("agents", "fields"):
+                value = ",".join(str(v) for v in value)
+            elif key == "region":
+                value = ",".join(repr(float(v)) for v in [*value["min"], *value["max"]])
+            query.append(f"{urllib.parse.quote(key)}={urllib.parse.quote(str(value), safe=',')}")
+        ws_url = "ws" + self.url[len("http"):] + "/v1/stream" + ("?" + "&".join(query) if query else "")
+        return stream_messages(ws_url, None, timeout_s, encoding)
 
     # --- transport -----------------------------------------------------------------------
     def _call(self, method: str, path: str, body: Optional[Json] = None) -> Json:

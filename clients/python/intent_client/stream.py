@@ -9,6 +9,7 @@ import asyncio
 import json
 from typing import Any, Dict, Iterator, Optional
 
+from .compact import CompactState
 from .errors import IntentError
 
 
@@ -23,10 +24,23 @@ def _websockets() -> Any:
     return websockets
 
 
+def _cbor() -> Any:
+    try:
+        import cbor2
+    except ImportError as e:
+        raise ImportError(
+            "IntentClient.stream(encoding='cbor' or 'compact') needs the 'cbor2' package: on "
+            "Debian 12 `apt-get install python3-cbor2` (scripts/setup.sh installs it)") from e
+    return cbor2
+
+
 def stream_messages(ws_url: str, subscription: Optional[Dict[str, Any]],
-                    timeout_s: float) -> Iterator[Dict[str, Any]]:
-    """Yields each message of ws_url parsed as JSON until the server closes the stream."""
+                    timeout_s: float, encoding: str = "json") -> Iterator[Dict[str, Any]]:
+    """Yields each message of ws_url until the server closes the stream: JSON text parsed,
+    CBOR decoded, compact messages applied to the agents held (CompactState)."""
     websockets = _websockets()
+    cbor2 = _cbor() if encoding != "json" else None
+    compact = CompactState() if encoding == "compact" else None
     loop = asyncio.new_event_loop()
 
     def run(coro: Any) -> Any:
@@ -53,7 +67,12 @@ def stream_messages(ws_url: str, subscription: Optional[Dict[str, Any]],
                 return
             except (asyncio.TimeoutError, websockets.exceptions.WebSocketException) as e:
                 raise IntentError(None, f"WebSocket stream failed: {e!r}", method="GET", url=ws_url) from e
-            yield json.loads(text)
+            if isinstance(text, str):  # JSON: ticks of the json encoding, and every control reply
+                yield json.loads(text)
+            elif compact is not None:
+                yield compact.apply(cbor2.loads(text))
+            else:
+                yield cbor2.loads(text)
     finally:
         if ws is not None:
             try:

@@ -1,0 +1,78 @@
+// gatedAssignment solves each group of rows and columns linked by pairs inside the gate on its
+// own: it must find what one assignment over the whole matrix finds (as many pairs inside the
+// gate, the same least total), on matrices with many small groups as on one big one.
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "metrics/hungarian.h"
+
+namespace intent::metrics {
+namespace {
+
+struct Outcome {
+  int pairs = 0;
+  double total = 0.0;
+};
+
+Outcome outcome(const std::vector<int>& assign, const std::vector<double>& d, std::size_t cols, double gate) {
+  Outcome o;
+  std::vector<bool> used(cols, false);
+  for (std::size_t r = 0; r < assign.size(); ++r) {
+    if (assign[r] < 0) continue;
+    const auto c = static_cast<std::size_t>(assign[r]);
+    EXPECT_FALSE(used[c]) << "column " << c << " used twice";
+    used[c] = true;
+    EXPECT_LE(d[r * cols + c], gate);
+    ++o.pairs;
+    o.total += d[r * cols + c];
+  }
+  return o;
+}
+
+// The whole matrix at once, as gatedAssignment did before it split the groups.
+std::vector<int> whole(const std::vector<double>& d, std::size_t rows, std::size_t cols, double gate) {
+  const double forbidden = 1e6 * gate * static_cast<double>(std::min(rows, cols) + 1);
+  std::vector<double> cost(d.size());
+  for (std::size_t k = 0; k < d.size(); ++k) cost[k] = d[k] <= gate ? d[k] : forbidden;
+  auto assign = minCostAssignment(cost, rows, cols);
+  for (std::size_t r = 0; r < rows; ++r)
+    if (assign[r] >= 0 && d[r * cols + static_cast<std::size_t>(assign[r])] > gate) assign[r] = -1;
+  return assign;
+}
+
+TEST(GatedAssignment, GroupsGiveTheWholeMatrixOptimum) {
+  std::mt19937_64 rng(18);
+  std::uniform_real_distribution<double> coord(0.0, 40.0), noise(-0.6, 0.6);
+  for (int trial = 0; trial < 40; ++trial) {
+    // Tracks on a floor, detections near some of them and a few alone: many small groups.
+    const std::size_t rows = 30 + trial * 5, cols = rows / 3 + 2;
+    std::vector<double> tx(rows), ty(rows), cx(cols), cy(cols);
+    for (std::size_t r = 0; r < rows; ++r) tx[r] = coord(rng), ty[r] = coord(rng);
+    for (std::size_t c = 0; c < cols; ++c) {
+      const std::size_t near = (c * 7) % rows;
+      cx[c] = c % 5 == 4 ? coord(rng) : tx[near] + noise(rng);
+      cy[c] = c % 5 == 4 ? coord(rng) : ty[near] + noise(rng);
+    }
+    std::vector<double> d(rows * cols);
+    for (std::size_t r = 0; r < rows; ++r)
+      for (std::size_t c = 0; c < cols; ++c) d[r * cols + c] = std::hypot(tx[r] - cx[c], ty[r] - cy[c]);
+    const double gate = 1.0;
+    const Outcome split = outcome(gatedAssignment(d, rows, cols, gate), d, cols, gate);
+    const Outcome all = outcome(whole(d, rows, cols, gate), d, cols, gate);
+    EXPECT_EQ(split.pairs, all.pairs) << "trial " << trial;
+    EXPECT_NEAR(split.total, all.total, 1e-9) << "trial " << trial;
+    EXPECT_GT(split.pairs, 0);
+  }
+}
+
+TEST(GatedAssignment, NothingInsideTheGateMatchesNothing) {
+  const std::vector<double> d = {5, 6, 7, 8};
+  EXPECT_EQ(gatedAssignment(d, 2, 2, 1.0), (std::vector<int>{-1, -1}));
+  EXPECT_TRUE(gatedAssignment({}, 0, 3, 1.0).empty());
+  EXPECT_EQ(gatedAssignment({}, 2, 0, 1.0), (std::vector<int>{-1, -1}));
+}
+
+}  // namespace
+}  // namespace intent::metrics
