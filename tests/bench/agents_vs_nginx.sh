@@ -38,6 +38,7 @@ done
 sleep 5  # inference under way on everyone
 mkdir -p "$work/root/v1"
 curl -s "$url/v1/agents" -o "$work/root/v1/agents"
+chmod -R a+rX "$work"  # nginx's workers drop root for nobody: they must be able to read the file
 port=$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
 cat >"$work/nginx.conf" <<CONF
 daemon off;
@@ -66,6 +67,7 @@ CONF
 "$nginx_bin" -c "$work/nginx.conf" -p "$work" 2>"$work/nginx.err" &
 nginx_pid=$!
 for _ in $(seq 50); do curl -sf "http://127.0.0.1:$port/v1/agents" -o /dev/null && break; sleep 0.1; done
+cmp -s <(curl -s "http://127.0.0.1:$port/v1/agents") "$work/root/v1/agents" || { echo "nginx does not serve the file"; exit 1; }
 bytes=$(wc -c <"$work/root/v1/agents")
 agents=$(python3 -c 'import json,sys; print(len(json.load(open(sys.argv[1]))["agents"]))' "$work/root/v1/agents")
 echo "site $site: $agents agents, GET /v1/agents is $bytes bytes; nginx serves that file"
