@@ -53,7 +53,7 @@ for schema in store.values():
     jsonschema.Draft7Validator.check_schema(schema)
 
 for site in ("server/sites/demo.json", "server/sites/pets09_s2l1.json", "tests/server/sites/crowd.json",
-             "tests/bench/sites/hall100.json"):
+             "tests/bench/sites/hall100.json", "tests/bench/sites/concourse1000.json"):
     with open(os.path.join(source, site)) as f:
         check(json.load(f), "site.schema.json", site)
 
