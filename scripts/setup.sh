@@ -38,6 +38,8 @@ if ((!build_only)); then
     firefox-esr xvfb
     # the Python client's stream(), and validating docker/*.yaml (no engine needed)
     python3-websockets docker-compose
+    # the compact stream's CBOR (tests, the Python client) and nginx beside intentd (tests/bench/)
+    python3-cbor2 nginx-light
     # ROS 2's own .msg -> IDL converter and parser, to check schemas/ros2/intent_msgs (tests/dds)
     python3-rosidl python3-empy
   )

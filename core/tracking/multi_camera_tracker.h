@@ -18,6 +18,7 @@
 #include <string_view>
 #include <vector>
 
+#include "common/parallel_for.h"
 #include "tracking/camera_clock.h"
 #include "tracking/detection.h"
 #include "tracking/global_fusion.h"
@@ -36,6 +37,13 @@ struct TrackedCamera {
   std::vector<Vec2> field_of_view;   // the floor it sees, m (ground polygon); empty: unknown
 };
 
+// One frame of one camera, for addFrames.
+struct CameraFrame {
+  std::size_t camera = 0;                // index into the tracker's camera list
+  double stamp_s = 0.0;                  // site time of the frame's data, s
+  std::span<const Detection> detections;
+};
+
 // The seed of camera `id`'s filter in a site seeded `seed` (FNV-1a of the id, mixed in).
 std::uint64_t cameraSeed(std::uint64_t seed, std::string_view id);
 
@@ -48,6 +56,11 @@ class MultiCameraTracker {
   // One frame of camera `camera` (index into the constructor's list), its data stamped stamp_s
   // (site time, increasing per camera): the camera's filter steps and its belief goes to fusion.
   void addDetections(std::size_t camera, double stamp_s, std::span<const Detection> detections);
+  // The same for several frames of distinct cameras: their filters step on the executor's
+  // workers (each has its own particles and generator), then go to fusion in the order given.
+  // The result is addDetections called in that order, whatever the executor. Throws
+  // std::invalid_argument for a camera out of range or named twice.
+  void addFrames(std::span<const CameraFrame> frames, ParallelFor& executor);
   // A camera node's belief, its data already stamped in site time.
   void addBelief(std::size_t camera, double stamp_s, std::span<const BeliefComponent> components);
   // The same, stamped on the camera's own clock: placed in site time by the camera's CameraClock
@@ -69,6 +82,7 @@ class MultiCameraTracker {
     CameraClock clock;
   };
   Camera& at(std::size_t camera);
+  LocalTracker& localOf(Camera& cam);
 
   MultiCameraTrackerParams params_;
   std::vector<Camera> cameras_;
