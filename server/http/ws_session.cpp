@@ -3,6 +3,7 @@
 #include <boost/asio/post.hpp>
 
 #include "json/json_check.h"
+#include "pipeline/snapshot_json.h"
 
 namespace intent::server {
 
@@ -143,14 +144,14 @@ std::shared_ptr<const std::string> WsSession::encode(const Snapshot& s) {
     case StreamEncoding::kCompact:
       return std::make_shared<const std::string>(compact_.next(s, subscription_));
     case StreamEncoding::kCbor: {
-      const auto bytes = nlohmann::json::to_cbor(subscription_.filters() ? filtered(s.stream_document, subscription_)
-                                                                          : s.stream_document);
+      const auto bytes = nlohmann::json::to_cbor(subscription_.filters() ? filtered(streamDocument(s), subscription_)
+                                                                          : streamDocument(s));
       return std::make_shared<const std::string>(bytes.begin(), bytes.end());
     }
     case StreamEncoding::kJson:
       break;
   }
-  return subscription_.filters() ? std::make_shared<const std::string>(filtered(s.stream_document, subscription_).dump())
+  return subscription_.filters() ? std::make_shared<const std::string>(filtered(streamDocument(s), subscription_).dump())
                                  : s.stream_json;
 }
 

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -97,7 +98,14 @@ struct Snapshot {
   std::shared_ptr<const std::string> agents_json;  // GET /v1/agents
   std::shared_ptr<const std::string> tracks_json;  // GET /v1/tracks
   std::shared_ptr<const std::string> stream_json;  // one WS /v1/stream message, unfiltered
-  nlohmann::json stream_document;                  // the same, for filtered subscriptions
+  // The stream message as a tree, for filtered and CBOR subscriptions and the recorder: built
+  // the first time one of them asks (streamDocument(), pipeline/snapshot_json.h), not by the
+  // tick; at 1000 agents building and freeing it was a fifth of the tick.
+  struct LazyDocument {
+    std::once_flag once;
+    nlohmann::json document;
+  };
+  std::shared_ptr<LazyDocument> stream_tree = std::make_shared<LazyDocument>();
 };
 
 using SnapshotPtr = std::shared_ptr<const Snapshot>;

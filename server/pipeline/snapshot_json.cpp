@@ -1,6 +1,9 @@
 #include "pipeline/snapshot_json.h"
 
 #include <cmath>
+#include <mutex>
+
+#include "pipeline/json_text.h"
 
 namespace intent::server {
 
@@ -122,7 +125,11 @@ std::string arrayOf(const std::vector<std::string>& items) {
 }
 
 std::string objectOf(const std::vector<std::pair<std::string, const std::string*>>& sorted_members) {
-  std::string out = "{";
+  std::size_t size = 2;
+  for (const auto& [name, text] : sorted_members) size += name.size() + text->size() + 4;
+  std::string out;
+  out.reserve(size);
+  out += '{';
   for (std::size_t i = 0; i < sorted_members.size(); ++i) {
     if (i) out += ',';
     out += json(sorted_members[i].first).dump();
@@ -133,6 +140,94 @@ std::string objectOf(const std::vector<std::pair<std::string, const std::string*
   return out;
 }
 
+// agentJson(a, goals).dump() and trackJson(t).dump(), written directly (keys in sorted order).
+void writeVec(std::string& out, Vec2 v) {
+  out += '[';
+  json_text::number(out, r4(v.x));
+  out += ',';
+  json_text::number(out, r4(v.y));
+  out += ']';
+}
+
+void writeCovariance(std::string& out, const inference::Covariance2& c) {
+  out += "[[";
+  json_text::number(out, r6(c.xx));
+  out += ',';
+  json_text::number(out, r6(c.xy));
+  out += "],[";
+  json_text::number(out, r6(c.xy));
+  out += ',';
+  json_text::number(out, r6(c.yy));
+  out += "]]";
+}
+
+void writeAgent(std::string& out, const AgentView& a, const std::vector<inference::Goal>& goals) {
+  out.reserve(200 + 24 * a.posterior.size() + 20 * a.predicted_path.size());
+  out += '{';
+  if (a.command) {
+    json_text::key(out, "command");
+    writeVec(out, *a.command);
+    out += ',';
+  }
+  json_text::key(out, "covariance");
+  writeCovariance(out, a.covariance);
+  out += ',';
+  json_text::key(out, "expected_time_to_goal_s");
+  json_text::number(out, r4(a.expected_time_to_goal_s));
+  out += ',';
+  json_text::key(out, "goals");
+  out += '[';
+  for (std::size_t i = 0; i < goals.size() && i < a.posterior.size(); ++i) {
+    if (i) out += ',';
+    out += "{\"id\":";
+    json_text::integer(out, goals[i].id);
+    out += ",\"p\":";
+    json_text::number(out, r6(a.posterior[i]));
+    out += '}';
+  }
+  out += "],";
+  json_text::key(out, "id");
+  json_text::string(out, a.id);
+  out += ',';
+  json_text::key(out, "kind");
+  out += a.robot ? "\"robot\"," : "\"person\",";
+  json_text::key(out, "most_likely_goal");
+  json_text::integer(out, a.most_likely_goal);
+  out += ',';
+  json_text::key(out, "position");
+  writeVec(out, a.position);
+  out += ',';
+  json_text::key(out, "predicted_path");
+  out += '[';
+  for (std::size_t i = 0; i < a.predicted_path.size(); ++i) {
+    if (i) out += ',';
+    writeVec(out, a.predicted_path[i]);
+  }
+  out += "],";
+  json_text::key(out, "velocity");
+  writeVec(out, a.velocity);
+  out += '}';
+}
+
+void writeTrack(std::string& out, const TrackView& t) {
+  out += '{';
+  json_text::key(out, "age_s");
+  json_text::number(out, r4(t.age_s));
+  out += ',';
+  json_text::key(out, "covariance");
+  writeCovariance(out, t.covariance);
+  out += ',';
+  json_text::key(out, "id");
+  json_text::integer(out, t.id);
+  out += ',';
+  json_text::key(out, "position");
+  writeVec(out, t.position);
+  out += ',';
+  json_text::key(out, "velocity");
+  writeVec(out, t.velocity);
+  out += '}';
+}
+
 }  // namespace
 
 void serialise(Snapshot& s) {
@@ -141,27 +236,25 @@ void serialise(Snapshot& s) {
 }
 
 void serialise(Snapshot& s, ParallelFor& executor) {
-  // Every agent's and track's tree and text once, on the workers; the documents are joined here
-  // from the texts, in the member order dump() uses, so the bytes are dump()'s.
+  // Every agent's and track's text once, on the workers, written as dump() writes agentJson()
+  // and trackJson() (json_text.h); the documents are joined here from the texts, in the member
+  // order dump() uses, so the bytes are dump()'s. No tree: streamDocument() builds one when a
+  // reader needs it.
   const std::size_t na = s.agents.size(), nt = s.tracks.size();
-  std::vector<json> agents(na), tracks(nt);
   std::vector<std::string> agent_text(na), track_text(nt);
   executor.run(na + nt, [&](std::size_t, std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
       if (i < na) {
-        agents[i] = agentJson(s.agents[i], s.goals);
-        agent_text[i] = agents[i].dump();
+        writeAgent(agent_text[i], s.agents[i], s.goals);
       } else {
-        tracks[i - na] = trackJson(s.tracks[i - na]);
-        track_text[i - na] = tracks[i - na].dump();
+        writeTrack(track_text[i - na], s.tracks[i - na]);
       }
     }
   });
   const std::string agent_list = arrayOf(agent_text), track_list = arrayOf(track_text);
-  json cameras = camerasJson(s)["cameras"];
   const std::string stamp = json(r4(s.stamp_s)).dump(), tick = json(s.tick).dump(),
-                    inference_stamp = json(r4(s.inference_stamp_s)).dump(), camera_list = cameras.dump(),
-                    type = "\"tick\"";
+                    inference_stamp = json(r4(s.inference_stamp_s)).dump(),
+                    camera_list = camerasJson(s)["cameras"].dump(), type = "\"tick\"";
   s.agents_json = std::make_shared<const std::string>(
       objectOf({{"agents", &agent_list}, {"inference_stamp", &inference_stamp}, {"stamp", &stamp}, {"tick", &tick}}));
   s.tracks_json = std::make_shared<const std::string>(objectOf({{"stamp", &stamp}, {"tracks", &track_list}}));
@@ -172,13 +265,11 @@ void serialise(Snapshot& s, ParallelFor& executor) {
                                                                 {"tick", &tick},
                                                                 {"tracks", &track_list},
                                                                 {"type", &type}}));
-  s.stream_document = {{"stamp", r4(s.stamp_s)},
-                       {"tick", s.tick},
-                       {"inference_stamp", r4(s.inference_stamp_s)},
-                       {"agents", std::move(agents)},
-                       {"tracks", std::move(tracks)},
-                       {"cameras", std::move(cameras)},
-                       {"type", "tick"}};
+}
+
+const nlohmann::json& streamDocument(const Snapshot& s) {
+  std::call_once(s.stream_tree->once, [&] { s.stream_tree->document = streamJson(s); });
+  return s.stream_tree->document;
 }
 
 }  // namespace intent::server

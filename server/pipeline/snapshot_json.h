@@ -16,7 +16,10 @@ nlohmann::json camerasJson(const Snapshot& s);
 nlohmann::json streamJson(const Snapshot& s);
 // One agent with its recent posterior history; nullopt-like null json when unknown.
 nlohmann::json agentDetailJson(const Snapshot& s, const std::string& id);
-// Fills the serialised strings and the stream document of a snapshot being built. With an
+// The stream message of s as a tree (streamJson(s)), built once per snapshot on first use, by
+// whichever thread asks first; safe to call from several threads.
+const nlohmann::json& streamDocument(const Snapshot& s);
+// Fills the serialised strings of a snapshot being built. With an
 // executor, each agent's and track's JSON is built and written on its workers, then joined:
 // the bytes are the same as the serial form's.
 void serialise(Snapshot& s);

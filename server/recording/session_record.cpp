@@ -173,7 +173,7 @@ server::RobotCommand commandFromJson(const json& j) {
 }
 
 json snapshotRecordJson(const Snapshot& s) {
-  json j = s.stream_document;  // tick, stamp, agents, tracks, cameras: exactly what clients got
+  json j = server::streamDocument(s);  // tick, stamp, agents, tracks, cameras: exactly what clients got
   j.erase("type");
   j["goals"] = server::goalsJson(s.goals)["goals"];
   json lat = json::array();

@@ -55,7 +55,7 @@ TEST(ParallelTick, JoinedDocumentsAreTheDocumentsDumped) {
   EXPECT_EQ(*s->agents_json, agentsJson(*s).dump());
   EXPECT_EQ(*s->tracks_json, tracksJson(*s).dump());
   EXPECT_EQ(*s->stream_json, streamJson(*s).dump());
-  EXPECT_EQ(s->stream_document, streamJson(*s));
+  EXPECT_EQ(streamDocument(*s), streamJson(*s));
 }
 
 TEST(Site, FieldOfViewOnlyForExternalAndDdsCameras) {

@@ -161,7 +161,7 @@ TEST(Snapshot, SerialisedOnceMatchesTheDocuments) {
   EXPECT_EQ(nlohmann::json::parse(*s->agents_json), agentsJson(*s));
   EXPECT_EQ(nlohmann::json::parse(*s->tracks_json), tracksJson(*s));
   EXPECT_EQ(nlohmann::json::parse(*s->stream_json), streamJson(*s));
-  EXPECT_EQ(s->stream_document, streamJson(*s));
+  EXPECT_EQ(streamDocument(*s), streamJson(*s));
 }
 
 }  // namespace
