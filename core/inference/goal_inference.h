@@ -22,6 +22,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "common/parallel_for.h"
 #include "inference/goal_set.h"
 #include "inference/motion_fit.h"
 #include "motion/agent.h"
@@ -122,6 +123,9 @@ class GoalInference {
   // (std::invalid_argument otherwise, and the state is left as it was). Agents missing from
   // updates for longer than params.forget_after_s are forgotten.
   void update(double stamp_s, std::span<const ObservedAgent> agents);
+  // The same, each agent's counterfactuals and posterior on the executor's workers (they only
+  // read the previous update): the result is the same whatever the worker count.
+  void update(double stamp_s, std::span<const ObservedAgent> agents, ParallelFor& executor);
 
   std::span<const Goal> goals() const { return goals_; }
   const InferenceParams& params() const { return params_; }
@@ -152,11 +156,31 @@ class GoalInference {
     motion::KdTree tree;                     // over agents' positions
   };
 
+  // One worker's buffers for the counterfactual decisions.
+  struct WorkerScratch {
+    motion::DecisionScratch decision;
+    std::vector<motion::Decision> decisions;
+    // The walker's relevant neighbours (companion and horizon rules), rebuilt per agent.
+    std::vector<motion::NeighbourHit> hits;
+    std::vector<motion::AgentState> local_agents;
+    std::vector<Vec2> local_preferred, local_positions;
+  };
+  // One observed agent of an update: its track (taken out of tracks_), then its new belief.
+  struct AgentUpdate {
+    Track track;
+    bool in_last_update = false;
+    std::size_t previous_index = 0;  // into snapshot_, when in_last_update
+    AgentBelief belief;
+    motion::AgentState state;
+  };
+
   void validate(double stamp_s, std::span<const ObservedAgent> agents) const;
+  void updateAgent(const ObservedAgent& a, AgentUpdate& u, double stamp_s, double dt_s,
+                   WorkerScratch& scratch) const;
   void expectedVelocities(const Snapshot& previous, std::size_t k, const ObservedAgent& now,
-                          double dt_s, std::vector<Vec2>& out);
-  // expectedVelocities' HRVO decisions among k's relevant neighbours only, into decisions_.
-  void decideAmongRelevant(const Snapshot& previous, std::size_t k, double dt_s);
+                          double dt_s, std::vector<Vec2>& out, WorkerScratch& scratch) const;
+  // expectedVelocities' HRVO decisions among k's relevant neighbours only, into scratch.decisions.
+  void decideAmongRelevant(const Snapshot& previous, std::size_t k, double dt_s, WorkerScratch& scratch) const;
   void updatePosterior(Track& track, std::span<const Vec2> expected, Vec2 observed,
                        const FittedMotion& fit, double dt_s) const;
   bool insideAnyGoal(Vec2 p) const;
@@ -172,12 +196,7 @@ class GoalInference {
   Snapshot snapshot_;
   std::vector<AgentBelief> beliefs_;
   std::unordered_map<std::uint64_t, std::size_t> belief_index_;
-  motion::DecisionScratch scratch_;
-  // The walker's relevant neighbours (companion and horizon rules), rebuilt per agent.
-  std::vector<motion::NeighbourHit> hits_;
-  std::vector<motion::AgentState> local_agents_;
-  std::vector<Vec2> local_preferred_, local_positions_;
-  std::vector<motion::Decision> decisions_;
+  std::vector<WorkerScratch> scratch_;  // one per worker
 };
 
 }  // namespace intent::inference

@@ -31,15 +31,33 @@ MultiCameraTracker::Camera& MultiCameraTracker::at(std::size_t camera) {
   return cameras_[camera];
 }
 
-void MultiCameraTracker::addDetections(std::size_t camera, double stamp_s, std::span<const Detection> detections) {
-  Camera& cam = at(camera);
+LocalTracker& MultiCameraTracker::localOf(Camera& cam) {
   if (!cam.local) {
     LocalTrackerParams lp = params_.local;
     lp.seed = cameraSeed(params_.local.seed, cam.spec.id);
     cam.local.emplace(lp);
   }
-  cam.local->update(stamp_s, detections);
+  return *cam.local;
+}
+
+void MultiCameraTracker::addDetections(std::size_t camera, double stamp_s, std::span<const Detection> detections) {
+  Camera& cam = at(camera);
+  localOf(cam).update(stamp_s, detections);
   fusion_.receive(static_cast<int>(camera), stamp_s, cam.local->belief());
+}
+
+void MultiCameraTracker::addFrames(std::span<const CameraFrame> frames, ParallelFor& executor) {
+  std::vector<bool> named(cameras_.size(), false);
+  for (const CameraFrame& f : frames) {
+    localOf(at(f.camera));  // created here, serially: the workers below only step them
+    if (named[f.camera])
+      throw std::invalid_argument("MultiCameraTracker: camera " + std::to_string(f.camera) + " given twice");
+    named[f.camera] = true;
+  }
+  executor.run(frames.size(), [&](std::size_t, std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) cameras_[frames[i].camera].local->update(frames[i].stamp_s, frames[i].detections);
+  });
+  for (const CameraFrame& f : frames) fusion_.receive(static_cast<int>(f.camera), f.stamp_s, cameras_[f.camera].local->belief());
 }
 
 void MultiCameraTracker::addBelief(std::size_t camera, double stamp_s, std::span<const BeliefComponent> components) {

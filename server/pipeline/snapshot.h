@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -89,13 +90,22 @@ struct Snapshot {
   std::vector<CameraView> cameras;
   std::vector<StageLatency> latencies;
   Accuracy accuracy;
-  std::map<std::string, std::vector<HistoryEntry>> history;  // per agent id, oldest first
+  // Per agent id, oldest first. Entries are shared with the pipeline's history and with other
+  // snapshots (immutable once made): publishing copies pointers, not every posterior again.
+  std::map<std::string, std::vector<std::shared_ptr<const HistoryEntry>>> history;
 
   // Serialised once per tick.
   std::shared_ptr<const std::string> agents_json;  // GET /v1/agents
   std::shared_ptr<const std::string> tracks_json;  // GET /v1/tracks
   std::shared_ptr<const std::string> stream_json;  // one WS /v1/stream message, unfiltered
-  nlohmann::json stream_document;                  // the same, for filtered subscriptions
+  // The stream message as a tree, for filtered and CBOR subscriptions and the recorder: built
+  // the first time one of them asks (streamDocument(), pipeline/snapshot_json.h), not by the
+  // tick; at 1000 agents building and freeing it was a fifth of the tick.
+  struct LazyDocument {
+    std::once_flag once;
+    nlohmann::json document;
+  };
+  std::shared_ptr<LazyDocument> stream_tree = std::make_shared<LazyDocument>();
 };
 
 using SnapshotPtr = std::shared_ptr<const Snapshot>;

@@ -58,7 +58,7 @@ TEST(Site, RefusalsNameThePathAndTheReason) {
   EXPECT_EQ(refusal(s), "/cameras: is required");
   s = demoSiteDocument();
   s["simulation"]["people"] = -1;
-  EXPECT_EQ(refusal(s), "/simulation/people: must be in [0, 200], got -1");
+  EXPECT_EQ(refusal(s), "/simulation/people: must be in [0, 1000], got -1");
   EXPECT_EQ(refusal(json::array()), ": must be an object");
 }
 
@@ -167,7 +167,7 @@ TEST(Snapshot, SerialisedOnceMatchesTheDocuments) {
   EXPECT_EQ(nlohmann::json::parse(*s->agents_json), agentsJson(*s));
   EXPECT_EQ(nlohmann::json::parse(*s->tracks_json), tracksJson(*s));
   EXPECT_EQ(nlohmann::json::parse(*s->stream_json), streamJson(*s));
-  EXPECT_EQ(s->stream_document, streamJson(*s));
+  EXPECT_EQ(streamDocument(*s), streamJson(*s));
 }
 
 }  // namespace
