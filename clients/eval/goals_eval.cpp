@@ -27,9 +27,9 @@ using nlohmann::json;
 
 constexpr const char* kGoalsUsage =
     "usage: intent-eval goals --data DIR [--protocol leave-one-scene-out|as-is] [--params P.json] [--json]\n"
-    "                         [--max-goal-distance M]\n"
+    "                         [--max-goal-distance M] [--posteriors OUT.csv]\n"
     "       intent-eval goals --trajectories F.csv (--goals G.csv | --discover-goals) [--dedupe]\n"
-    "                         [--params P.json] [--json]\n"
+    "                         [--params P.json] [--json] [--posteriors OUT.csv]\n"
     "       intent-eval fit --data DIR --out P.json\n"
     "  --data DIR           the ETH/UCY folder (../shared/data/eth_ucy): eth, hotel, univ, zara01, zara02\n"
     "  --protocol           leave-one-scene-out (default with --data): the product's parameters of each\n"
@@ -40,7 +40,10 @@ constexpr const char* kGoalsUsage =
     "  --goals F            CSV id,x,y,radius (metres), or JSON {\"goals\": [{\"id\", \"x\", \"y\", \"radius\"}]}\n"
     "  --discover-goals     goals from track endpoints of the first half; score the second half\n"
     "  --max-goal-distance  skip trajectories ending farther than this from every goal (default 6 m)\n"
-    "  --json               one JSON object instead of tables\n";
+    "  --json               one JSON object instead of tables\n"
+    "  --posteriors OUT     also write every scored trajectory's posterior at each fraction, per method,\n"
+    "                       as CSV scene,method,id,fraction,true_goal,interacting,posterior (p per goal,\n"
+    "                       ';'-separated, in goal order)\n";
 
 [[noreturn]] void usage(const std::string& problem) {
   std::fprintf(stderr, "intent-eval: %s\n%s", problem.c_str(), kGoalsUsage);
@@ -63,7 +66,7 @@ json fitJson(const eval::FitResult& fit) {
 }  // namespace
 
 int runGoals(int argc, char** argv) {
-  std::optional<std::string> data_dir, trajectories, goals_file, params_file, protocol;
+  std::optional<std::string> data_dir, trajectories, goals_file, params_file, protocol, posteriors_file;
   bool discover = false, as_json = false, dedupe = false;
   eval::GoalEvalParams params;
   for (int i = 2; i < argc; ++i) {
@@ -77,6 +80,7 @@ int runGoals(int argc, char** argv) {
     else if (arg == "--goals") goals_file = value();
     else if (arg == "--params") params_file = value();
     else if (arg == "--protocol") protocol = value();
+    else if (arg == "--posteriors") posteriors_file = value();
     else if (arg == "--discover-goals") discover = true;
     else if (arg == "--dedupe") dedupe = true;
     else if (arg == "--json") as_json = true;
@@ -125,6 +129,16 @@ int runGoals(int argc, char** argv) {
     return 1;
   }
 
+  std::ofstream posteriors;
+  if (posteriors_file) {
+    posteriors.open(*posteriors_file);
+    if (!posteriors) {
+      std::fprintf(stderr, "intent-eval: cannot write %s\n", posteriors_file->c_str());
+      return 1;
+    }
+    params.keep_posteriors = true;
+    writePosteriorsHeader(posteriors);
+  }
   const auto started = std::chrono::steady_clock::now();
   std::vector<eval::SceneResult> results;
   out["protocol"] = chosen;
@@ -143,6 +157,7 @@ int runGoals(int argc, char** argv) {
       block["fit"] = fitJson(fit);
     }
     results.push_back(eval::evaluateGoals(scene.samples, scene.goals, scene.scored, eval::standardMethods(used), params));
+    if (posteriors_file) writePosteriors(posteriors, scene.name, results.back(), params.observed_fractions);
     const json scored = goalResultJson(results.back(), params.observed_fractions);
     for (const auto& [k, v] : scored.items()) block[k] = v;
     block["goals"] = scene.goal_source;
@@ -152,6 +167,13 @@ int runGoals(int argc, char** argv) {
   const json pooled = goalResultJson(total, params.observed_fractions);
   for (const auto& [k, v] : pooled.items()) out[k] = v;
   out["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  if (posteriors_file) {
+    posteriors.flush();
+    if (!posteriors) {
+      std::fprintf(stderr, "intent-eval: cannot write %s\n", posteriors_file->c_str());
+      return 1;
+    }
+  }
 
   if (as_json) {
     std::cout << out.dump() << "\n";

@@ -88,4 +88,22 @@ void printGoalTable(const std::string& title, const eval::SceneResult& r, const 
   }
 }
 
+void writePosteriorsHeader(std::ostream& out) { out << "scene,method,id,fraction,true_goal,interacting,posterior\n"; }
+
+void writePosteriors(std::ostream& out, const std::string& scene, const eval::SceneResult& r,
+                     const std::vector<double>& fractions) {
+  char number[32];
+  for (const auto& [method, trajectories] : r.posteriors)
+    for (const eval::TrajectoryPosteriors& t : trajectories)
+      for (std::size_t f = 0; f < fractions.size(); ++f) {
+        out << scene << ',' << method << ',' << t.id << ',' << fractions[f] << ',' << t.true_goal << ','
+            << (t.interacting[f] ? 1 : 0) << ',';
+        for (std::size_t g = 0; g < t.posterior[f].size(); ++g) {
+          std::snprintf(number, sizeof number, "%.17g", t.posterior[f][g]);
+          out << (g > 0 ? ";" : "") << number;
+        }
+        out << '\n';
+      }
+}
+
 }  // namespace intent::eval_cli

@@ -36,7 +36,7 @@ constexpr const char* kUsage =
     "usage: intent-eval tracking --gt GT.txt --hyp HYP.txt [--threshold M] [--json]\n"
     "       intent-eval tracking --pets DIR --setup mono|multi|frames [--tracker ptracking|kalman|ptracking-local]\n"
     "                            [--seed N] [--frames A:B] [--json] [--out HYP.txt] [--no-merge] [--no-split]\n"
-    "       intent-eval tracking --wildtrack DIR [--drop P] [--seed N] [--json]\n"
+    "       intent-eval tracking --wildtrack DIR [--drop P] [--seed N] [--json] [--out HYP.txt]\n"
     "       intent-eval tracking --mcap FILE.mcap --gt GT.txt [--frames-per-second F] [--threshold M] [--json]\n"
     "       intent-eval goals ... | intent-eval fit ... | intent-eval paths ...  (see intent-eval goals --help,\n"
     "                            intent-eval paths --help)\n"
@@ -125,7 +125,8 @@ int runTracking(int argc, char** argv) {
     if (pets || gt || hyp) usageError("--wildtrack goes alone, without --pets, --gt or --hyp");
     if (!std::filesystem::is_directory(*wildtrack)) usageError("no such folder: " + *wildtrack);
     try {
-      return intent::eval_cli::reportWildtrack(*wildtrack, intent::eval_cli::wildtrackParams(drop, seed, params.threshold_m), as_json);
+      return intent::eval_cli::reportWildtrack(*wildtrack, intent::eval_cli::wildtrackParams(drop, seed, params.threshold_m), as_json,
+                                               out_path);
     } catch (const std::invalid_argument& e) {
       usageError(e.what());
     }

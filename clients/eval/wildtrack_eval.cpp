@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <functional>
 #include <iostream>
 #include <random>
@@ -104,7 +105,8 @@ WildtrackRun runWildtrack(const std::string& dir, const WildtrackEvalParams& par
       out.push_back({t.id, t.position_m, t.velocity_mps, t.covariance_m2.xx, t.covariance_m2.xy, t.covariance_m2.yy, t.age_s});
     return out;
   };
-  run.fusion = metrics::evaluateClearMot(track(steps, area, fused, run.fusion_fps), mot);
+  run.fusion_frames = track(steps, area, fused, run.fusion_fps);
+  run.fusion = metrics::evaluateClearMot(run.fusion_frames, mot);
 
   // The baseline: every view's foot points in one Kalman tracker.
   tracking::KalmanTracker kalman;
@@ -137,10 +139,19 @@ WildtrackEvalParams wildtrackParams(const std::optional<std::string>& drop, cons
   return p;
 }
 
-int reportWildtrack(const std::string& dir, const WildtrackEvalParams& params, bool as_json) {
+int reportWildtrack(const std::string& dir, const WildtrackEvalParams& params, bool as_json,
+                    const std::optional<std::string>& out_path) {
   WildtrackRun run;
   try {
     run = runWildtrack(dir, params);
+    if (out_path) {
+      std::ofstream out(*out_path);
+      for (const auto& frame : run.fusion_frames)
+        for (const auto& h : frame.hypotheses)
+          out << frame.number << ',' << h.id << ",-1,-1,-1,-1,1," << h.position.x << ',' << h.position.y << ",0\n";
+      out.flush();
+      if (!out) throw data::DataFileError(*out_path, 0, "cannot write");
+    }
   } catch (const data::DataFileError& e) {
     std::fprintf(stderr, "intent-eval: %s\n", e.what());
     return 1;

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "metrics/clear_mot.h"
 #include "ptracking_params.h"
@@ -29,6 +30,7 @@ struct WildtrackRun {
   metrics::ClearMotResult fusion, naive;
   double fusion_fps = 0.0, naive_fps = 0.0;  // steps per second, tracking alone
   std::size_t steps = 0, boxes_kept = 0, boxes_dropped = 0;
+  std::vector<metrics::Frame> fusion_frames;  // what was scored: the fused tracks inside the area
 };
 
 // Throws intent::data::DataFileError for a bad or missing file.
@@ -39,7 +41,10 @@ WildtrackRun runWildtrack(const std::string& dir, const WildtrackEvalParams& par
 WildtrackEvalParams wildtrackParams(const std::optional<std::string>& drop, const std::optional<std::string>& seed,
                                     double threshold_m);
 
-// Runs and prints (a table, or one JSON object); the exit status: 0, or 1 for a bad data file.
-int reportWildtrack(const std::string& dir, const WildtrackEvalParams& params, bool as_json);
+// Runs and prints (a table, or one JSON object); the exit status: 0, or 1 for a bad data file or
+// an unwritable out_path. out_path: the fused tracks as MOTChallenge 3D rows
+// (frame,id,-1,-1,-1,-1,1,x,y,0), as --pets --out writes them.
+int reportWildtrack(const std::string& dir, const WildtrackEvalParams& params, bool as_json,
+                    const std::optional<std::string>& out_path = std::nullopt);
 
 }  // namespace intent::eval_cli

@@ -194,6 +194,15 @@ SceneResult evaluateGoals(const std::vector<TrajectorySample>& samples,
       }
     result.methods[method.name] = all;
     result.interacting_methods[method.name] = inter;
+    if (params.keep_posteriors) {
+      auto& kept = result.posteriors[method.name];
+      for (const auto& [id, s] : scored) {
+        TrajectoryPosteriors t{id, s.true_goal, {}, at_checkpoint[id]};
+        for (std::size_t f = 0; f < fractions; ++f) t.interacting.push_back(s.first_interaction <= s.checkpoints[f]);
+        kept.push_back(std::move(t));
+      }
+      std::sort(kept.begin(), kept.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+    }
   }
   return result;
 }

@@ -21,6 +21,9 @@ struct GoalEvalParams {
   // approach comes under interaction_distance_m within interaction_horizon_s.
   double interaction_distance_m = 1.0;
   double interaction_horizon_s = 4.0;
+  // Keep every scored trajectory's posterior at each fraction in SceneResult::posteriors
+  // (intent-eval goals --posteriors, tests/golden); off, only the sums are kept.
+  bool keep_posteriors = false;
 };
 
 struct Method {
@@ -38,6 +41,14 @@ std::vector<Method> standardMethods(const inference::InferenceParams& product = 
 // The paper's literal algorithm's parameters (the `paper` method).
 inference::InferenceParams paperParams();
 
+// One scored trajectory's posteriors over the goals, one per observed fraction.
+struct TrajectoryPosteriors {
+  std::uint64_t id = 0;
+  std::size_t true_goal = 0;                   // index into the goals
+  std::vector<bool> interacting;               // per fraction
+  std::vector<std::vector<double>> posterior;  // per fraction, per goal
+};
+
 struct SceneResult {
   std::size_t trajectories = 0;           // scored
   std::size_t skipped_far_from_goal = 0;  // ended farther than max_goal_distance from every goal
@@ -45,6 +56,8 @@ struct SceneResult {
   std::vector<std::size_t> interacting;   // per fraction: scored and interacting by then
   std::map<std::string, Scores> methods;              // all scored trajectories
   std::map<std::string, Scores> interacting_methods;  // the interacting subset, per fraction
+  // Per method, in id order; filled only with GoalEvalParams::keep_posteriors, not pooled.
+  std::map<std::string, std::vector<TrajectoryPosteriors>> posteriors;
 };
 
 // samples: sorted by (t, id). scored_ids says which trajectories count (others are still
