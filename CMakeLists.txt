@@ -58,6 +58,7 @@ endif()
 
 add_subdirectory(core)
 if(NOT INTENT_CORE_TESTS_ONLY)
+  add_subdirectory(libs)
   add_subdirectory(server)
   add_subdirectory(clients)
 endif()

@@ -16,3 +16,7 @@ target_link_libraries(intent-youbot-sim PRIVATE intent_dds intent_core intent_wa
 add_executable(intent-camera camera/intent_camera.cpp)
 target_include_directories(intent-camera PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(intent-camera PRIVATE intent_dds intent_data intent_core intent_warnings)
+
+# intent-mcap: info, check and repair of MCAP files (the container library alone).
+add_executable(intent-mcap mcap/intent_mcap_main.cpp)
+target_link_libraries(intent-mcap PRIVATE intent_mcap intent_warnings)

@@ -1,18 +1,5 @@
 find_package(Threads REQUIRED)
-
-add_library(intent_runtime runtime/thread_pool.cpp)
-target_include_directories(intent_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(intent_runtime PUBLIC intent_core Threads::Threads PRIVATE intent_warnings)
-
-# Readers for third-party data files (trajectories, goals); errors name file and line.
 find_package(nlohmann_json 3 REQUIRED)
-add_library(intent_data data/trajectories.cpp data/goals_json.cpp data/mot_files.cpp data/calibration.cpp data/detections.cpp data/json_file.cpp data/parse_number.cpp
-  data/frame_folder.cpp data/wildtrack.cpp data/inference_params_json.cpp)
-target_include_directories(intent_data PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# imgcodecs only here, where frames are read from files; calib3d for WILDTRACK's FileStorage XML
-# calibrations (Rodrigues).
-find_package(OpenCV REQUIRED COMPONENTS core imgcodecs calib3d)
-target_link_libraries(intent_data PUBLIC intent_core opencv_core PRIVATE opencv_imgcodecs opencv_calib3d nlohmann_json::nlohmann_json intent_warnings)
 
 # The service: site configuration, the pipeline, the HTTP/WebSocket API. Boost.Beast and Asio
 # are header-only (Boost 1.74); they come in as SYSTEM headers so -Werror applies to our code only.
@@ -33,8 +20,6 @@ add_library(intent_server
   pipeline/snapshot_json.cpp
   pipeline/pipeline_runner.cpp
   pipeline/tick_schedule.cpp
-  app/log.cpp
-  app/metrics.cpp
   app/service.cpp
   app/tls_setup.cpp
   http/api.cpp
@@ -47,13 +32,14 @@ add_library(intent_server
   http/listener.cpp
   http/static_files.cpp
   app/playback.cpp
-  app/recording_control.cpp
+  recording/recording_control.cpp
+  http/prometheus_text.cpp
   http/recordings_route.cpp
 )
 target_include_directories(intent_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(intent_server SYSTEM PUBLIC ${Boost_INCLUDE_DIRS})
 # imgcodecs for the frames camera, which decodes the JPEG bytes it also hands to the recorder.
-target_link_libraries(intent_server PUBLIC intent_core intent_data nlohmann_json::nlohmann_json Threads::Threads
+target_link_libraries(intent_server PUBLIC intent_core intent_data intent_observability nlohmann_json::nlohmann_json Threads::Threads
                       OpenSSL::SSL OpenSSL::Crypto
                       PRIVATE opencv_imgcodecs intent_warnings)
 
@@ -69,8 +55,3 @@ target_link_libraries(intentd PRIVATE intent_server intent_warnings)
 set(INTENT_WEB_DIR "${PROJECT_SOURCE_DIR}/web" CACHE PATH "intentd's default --web folder")
 target_compile_definitions(intentd PRIVATE INTENT_WEB_DIR="${INTENT_WEB_DIR}")
 
-# Blocking HTTP/WebSocket client for intentctl and the integration tests.
-add_library(intent_client client/http_client.cpp)
-target_include_directories(intent_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_include_directories(intent_client SYSTEM PUBLIC ${Boost_INCLUDE_DIRS})
-target_link_libraries(intent_client PUBLIC Threads::Threads PRIVATE intent_warnings)

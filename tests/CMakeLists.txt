@@ -185,6 +185,7 @@ if(NOT INTENT_CORE_TESTS_ONLY)
   add_subdirectory(docker)
   add_subdirectory(docs)
   add_subdirectory(golden)
+  add_subdirectory(layers)
 
   # DDS: the wire layout, and the processes talking to each other over loopback (they set
   # CYCLONEDDS_URI to tests/dds/cyclonedds-loopback.xml themselves).

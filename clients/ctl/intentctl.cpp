@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "client/http_client.h"
+#include "intent/client/http_client.h"
 
 namespace {
 

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "data/trajectories.h"
+#include "intent/data/trajectories.h"
 #include "eval/goal_evaluation.h"
 #include "inference/goal_discovery.h"
 

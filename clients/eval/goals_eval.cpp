@@ -12,9 +12,9 @@
 #include <nlohmann/json.hpp>
 
 #include "common/finite_number.h"
-#include "data/data_file_error.h"
-#include "data/inference_params_json.h"
-#include "data/trajectories.h"
+#include "intent/data/data_file_error.h"
+#include "intent/data/inference_params_json.h"
+#include "intent/data/trajectories.h"
 #include "eval/goal_fit.h"
 #include "goal_scenes.h"
 #include "goals_report.h"

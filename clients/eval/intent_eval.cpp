@@ -16,13 +16,13 @@
 #include <nlohmann/json.hpp>
 
 #include "common/finite_number.h"
-#include "data/data_file_error.h"
-#include "data/mot_files.h"
+#include "intent/data/data_file_error.h"
+#include "intent/data/mot_files.h"
 #include "metrics/error_breakdown.h"
 #include "pets_eval.h"
 #include "metrics/clear_mot.h"
 #include "clear_mot_report.h"
-#include "data/trajectories.h"
+#include "intent/data/trajectories.h"
 #include "goals_eval.h"
 #include "paths_eval.h"
 #include "wildtrack_eval.h"

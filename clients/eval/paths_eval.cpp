@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "data/data_file_error.h"
-#include "data/inference_params_json.h"
+#include "intent/data/data_file_error.h"
+#include "intent/data/inference_params_json.h"
 #include "eval/goal_evaluation.h"
 #include "eval/goal_fit.h"
 #include "eval/path_evaluation.h"

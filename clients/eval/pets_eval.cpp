@@ -8,8 +8,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "data/data_file_error.h"
-#include "data/mot_files.h"
+#include "intent/data/data_file_error.h"
+#include "intent/data/mot_files.h"
 #include "geometry/polygon.h"
 #include "pets_sources.h"
 #include "tracking/kalman_tracker.h"

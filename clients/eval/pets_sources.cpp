@@ -7,10 +7,10 @@
 
 #include <opencv2/core/utility.hpp>
 
-#include "data/calibration.h"
-#include "data/data_file_error.h"
-#include "data/detections.h"
-#include "data/frame_folder.h"
+#include "intent/data/calibration.h"
+#include "intent/data/data_file_error.h"
+#include "intent/data/detections.h"
+#include "intent/data/frame_folder.h"
 #include "vision/colour_histogram.h"
 
 namespace intent::eval_cli {

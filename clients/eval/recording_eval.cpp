@@ -11,10 +11,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "data/data_file_error.h"
-#include "data/mot_files.h"
-#include "recording/mcap_reader.h"
-#include "recording/session_record.h"
+#include "intent/data/data_file_error.h"
+#include "intent/data/mot_files.h"
+#include "intent/mcap/intent_topics.h"
+#include "intent/mcap/mcap_reader.h"
 
 namespace intent::eval_cli {
 
@@ -22,7 +22,7 @@ namespace {
 
 using nlohmann::json;
 
-using recording::kSnapshotTopic;  // only the name: this tool links the container, not the pipeline
+using recording::kSnapshotTopic;
 
 struct Area {
   double min_x = 1e18, max_x = -1e18, min_y = 1e18, max_y = -1e18;

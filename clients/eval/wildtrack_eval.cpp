@@ -15,8 +15,8 @@
 #include <nlohmann/json.hpp>
 
 #include "common/finite_number.h"
-#include "data/data_file_error.h"
-#include "data/wildtrack.h"
+#include "intent/data/data_file_error.h"
+#include "intent/data/wildtrack.h"
 #include "tracking/kalman_tracker.h"
 #include "tracking/multi_camera_tracker.h"
 

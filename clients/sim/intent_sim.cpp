@@ -9,7 +9,7 @@
 #include <string>
 #include <string_view>
 
-#include "runtime/thread_pool.h"
+#include "intent/runtime/thread_pool.h"
 #include "sim/run_summary.h"
 #include "sim/scenarios.h"
 

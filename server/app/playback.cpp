@@ -4,7 +4,7 @@
 
 namespace intent::server {
 
-Playback::Playback(PlaybackOptions options, Log& log)
+Playback::Playback(PlaybackOptions options, observability::Log& log)
     : options_(std::move(options)), log_(log), recording_(recording::loadRecording(options_.file)) {
   log_.info("replaying " + options_.file + ": " + std::to_string(recording_.ticks.size()) + " ticks" +
             (recording_.truncated ? " (the file has no summary: cut short, read up to its last whole chunk)" : "") +

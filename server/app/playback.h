@@ -12,7 +12,7 @@
 #include <optional>
 #include <string>
 
-#include "app/log.h"
+#include "intent/observability/log.h"
 #include "pipeline/pipeline_runner.h"
 #include "recording/replay_session.h"
 #include "site/site_config.h"
@@ -28,7 +28,7 @@ struct PlaybackOptions {
 
 class Playback {
  public:
-  Playback(PlaybackOptions options, Log& log);  // reads the file; throws on an unreadable one
+  Playback(PlaybackOptions options, observability::Log& log);  // reads the file; throws on an unreadable one
   // The recorded site (with its data files when reprocessing and they are there).
   SiteConfig site() const;
   // finished runs on the pipeline thread when the last tick has been played.
@@ -36,7 +36,7 @@ class Playback {
 
  private:
   PlaybackOptions options_;
-  Log& log_;
+  observability::Log& log_;
   recording::Recording recording_;
   std::unique_ptr<recording::SnapshotReplay> replay_;
   std::size_t next_ = 0;  // reprocess: the next recorded tick

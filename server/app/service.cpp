@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "data/inference_params_json.h"
-#include "data/json_file.h"
+#include "intent/data/inference_params_json.h"
+#include "intent/data/json_file.h"
 #include "app/tls_setup.h"
 #include "json/json_check.h"
 
@@ -35,7 +35,7 @@ SiteConfig loadSite(const ServiceOptions& options) {
   return site;
 }
 
-Service::Service(ServiceOptions options, Log& log)
+Service::Service(ServiceOptions options, observability::Log& log)
     : options_(std::move(options)), log_(log), hub_(options_.max_stream_clients), signals_(io_), duration_timer_(io_) {
   RunnerOptions run;
   SiteConfig site;

@@ -16,12 +16,12 @@
 #include <boost/asio/ssl/context.hpp>
 #include <boost/asio/steady_timer.hpp>
 
-#include "app/log.h"
-#include "app/metrics.h"
+#include "intent/observability/log.h"
+#include "intent/observability/metrics.h"
 #include "dds/dds_bridge.h"
 #include "dds/people_publisher.h"
 #include "app/playback.h"
-#include "app/recording_control.h"
+#include "recording/recording_control.h"
 #include "http/api.h"
 #include "http/foxglove_hub.h"
 #include "http/http_session.h"
@@ -66,7 +66,7 @@ SiteConfig loadSite(const ServiceOptions& options);
 
 class Service {
  public:
-  Service(ServiceOptions options, Log& log);  // loads the site, binds; throws on failure
+  Service(ServiceOptions options, observability::Log& log);  // loads the site, binds; throws on failure
   ~Service();
 
   std::string url() const;  // http://ADDR:PORT or https://ADDR:PORT as bound
@@ -76,8 +76,8 @@ class Service {
 
  private:
   ServiceOptions options_;
-  Log& log_;
-  ServerMetrics metrics_;
+  observability::Log& log_;
+  observability::ServerMetrics metrics_;
   std::unique_ptr<Playback> playback_;
   std::unique_ptr<RecordingControl> recordings_;  // stopped after the runner: no tick after close
   std::unique_ptr<PipelineRunner> runner_;

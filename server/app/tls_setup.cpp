@@ -44,7 +44,7 @@ std::unique_ptr<ssl::context> serverTlsContext(const ServiceOptions& options) {
   return context;
 }
 
-void warnIfExposed(const boost::asio::ip::address& bound, bool tls, Log& log) {
+void warnIfExposed(const boost::asio::ip::address& bound, bool tls, observability::Log& log) {
   if (tls || bound.is_loopback()) return;
   log.warn("serving plain HTTP on " + bound.to_string() +
            ", beyond loopback: the bearer token and all data cross the network in clear; use --tls-cert and "

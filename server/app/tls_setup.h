@@ -9,7 +9,7 @@
 #include <boost/asio/ip/address.hpp>
 #include <boost/asio/ssl/context.hpp>
 
-#include "app/log.h"
+#include "intent/observability/log.h"
 
 namespace intent::server {
 
@@ -22,6 +22,6 @@ std::unique_ptr<boost::asio::ssl::context> serverTlsContext(const ServiceOptions
 
 // Logs a warning when a plain-HTTP listener is bound to anything but a loopback address: the
 // bearer token would cross the network in clear.
-void warnIfExposed(const boost::asio::ip::address& bound, bool tls, Log& log);
+void warnIfExposed(const boost::asio::ip::address& bound, bool tls, observability::Log& log);
 
 }  // namespace intent::server

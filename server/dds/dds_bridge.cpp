@@ -1,12 +1,12 @@
 #include "dds/dds_bridge.h"
-#include "dds/wall_clock.h"
+#include "intent/dds/wall_clock.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <ctime>
 
-#include "dds/belief_codec.h"
+#include "intent/dds/belief_codec.h"
 
 namespace intent::server {
 
@@ -28,7 +28,7 @@ bool hasDdsRobot(const SiteConfig& site) {
   return false;
 }
 
-DdsBridge::DdsBridge(PipelineRunner& runner, Log& log, const DdsBridgeParams& params)
+DdsBridge::DdsBridge(PipelineRunner& runner, observability::Log& log, const DdsBridgeParams& params)
     : runner_(runner), log_(log), params_(params) {
   for (const auto fault : {tracking::BeliefFault::kVersion, tracking::BeliefFault::kTooManyComponents,
                            tracking::BeliefFault::kNonFinite, tracking::BeliefFault::kWeight,

@@ -26,12 +26,12 @@
 #include <thread>
 #include <vector>
 
-#include "app/log.h"
-#include "app/metrics.h"
-#include "dds/dds_entity.h"
+#include "intent/observability/log.h"
+#include "intent/observability/metrics.h"
+#include "intent/dds/dds_entity.h"
 #include "dds/failover.h"
 #include "dds/robot_plans.h"
-#include "http/robot_control.h"
+#include "robots/robot_control.h"
 #include "pipeline/pipeline_runner.h"
 #include "pipeline/robot_command.h"
 #include "planning/floor_guard.h"
@@ -58,7 +58,7 @@ bool hasDdsRobot(const SiteConfig& site);
 class DdsBridge : public RobotControl {
  public:
   // Creates the participant, readers and writers; throws dds::DdsError when DDS cannot start.
-  DdsBridge(PipelineRunner& runner, Log& log, const DdsBridgeParams& params = {});
+  DdsBridge(PipelineRunner& runner, observability::Log& log, const DdsBridgeParams& params = {});
   ~DdsBridge() override;
 
   // Where every command sent is reported (the recorder); set before start(). Called with the
@@ -109,7 +109,7 @@ class DdsBridge : public RobotControl {
   double latestStamp() const;  // the latest snapshot's site time, 0 before the first
 
   PipelineRunner& runner_;
-  Log& log_;
+  observability::Log& log_;
   DdsBridgeParams params_;
   std::map<std::string, std::size_t> dds_cameras_;  // camera id -> site index
   dds::Entity participant_;
@@ -132,7 +132,7 @@ class DdsBridge : public RobotControl {
   };
   std::shared_ptr<PipelineCounts> pipeline_counts_ = std::make_shared<PipelineCounts>();
   std::map<std::string, std::atomic<std::uint64_t>> rejected_;  // by fault name, fixed at construction
-  LatencyHistogram belief_latency_;                              // camera's write -> taken here
+  observability::LatencyHistogram belief_latency_;                              // camera's write -> taken here
 };
 
 }  // namespace intent::server

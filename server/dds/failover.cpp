@@ -24,7 +24,7 @@ void copyBounded(char (&to)[N], const std::string& from) {
 
 }  // namespace
 
-Failover::Failover(const dds::Entity& participant, const std::string& site, const FailoverParams& params, Log& log)
+Failover::Failover(const dds::Entity& participant, const std::string& site, const FailoverParams& params, observability::Log& log)
     : params_(params),
       log_(log),
       site_(site.substr(0, 64)),

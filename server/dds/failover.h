@@ -25,10 +25,10 @@
 #include <mutex>
 #include <string>
 
-#include "app/log.h"
-#include "dds/dds_entity.h"
+#include "intent/observability/log.h"
+#include "intent/dds/dds_entity.h"
 #include "standby.h"  // idlc-generated from schemas/idl/standby.idl
-#include "http/robot_control.h"
+#include "robots/robot_control.h"
 
 namespace intent::server {
 
@@ -47,7 +47,7 @@ class Failover {
   using Clock = std::chrono::steady_clock;
 
   // Throws dds::DdsError when the topic cannot be created.
-  Failover(const dds::Entity& participant, const std::string& site, const FailoverParams& params, Log& log);
+  Failover(const dds::Entity& participant, const std::string& site, const FailoverParams& params, observability::Log& log);
 
   // Writes this server's heartbeat and reads the owner's; once per command period.
   void beat(Clock::time_point now);
@@ -58,7 +58,7 @@ class Failover {
 
  private:
   FailoverParams params_;
-  Log& log_;
+  observability::Log& log_;
   std::string site_, self_;
   Clock::time_point owner_seen_{};
   dds::Writer<intent_dds_ServerHeartbeat> writer_;

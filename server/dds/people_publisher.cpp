@@ -40,7 +40,7 @@ std::uint64_t trackId(const std::string& agent_id) {
 
 }  // namespace
 
-PeoplePublisher::PeoplePublisher(const dds::Entity& participant, Log& log)
+PeoplePublisher::PeoplePublisher(const dds::Entity& participant, observability::Log& log)
     : log_(log),
       people_(participant, &intent_msgs_msg_dds__People__desc, kPeopleTopic, dds::QosKind::kCommands),
       intents_(participant, &intent_msgs_msg_dds__Intents__desc, kIntentsTopic, dds::QosKind::kCommands),

@@ -24,8 +24,8 @@
 #include <mutex>
 #include <thread>
 
-#include "app/log.h"
-#include "dds/dds_entity.h"
+#include "intent/observability/log.h"
+#include "intent/dds/dds_entity.h"
 #include "intent_msgs.h"  // idlc-generated
 #include "pipeline/snapshot.h"
 #include "ros2_geometry.h"
@@ -41,7 +41,7 @@ class PeoplePublisher {
  public:
   // Creates its writers on participant (the DDS bridge's: one participant per process, which
   // keeps discovery small); throws dds::DdsError when DDS refuses them.
-  PeoplePublisher(const dds::Entity& participant, Log& log);
+  PeoplePublisher(const dds::Entity& participant, observability::Log& log);
   ~PeoplePublisher();  // stop()
   PeoplePublisher(const PeoplePublisher&) = delete;
   PeoplePublisher& operator=(const PeoplePublisher&) = delete;
@@ -57,7 +57,7 @@ class PeoplePublisher {
   void run();
   void publish(const Snapshot& s);
 
-  Log& log_;
+  observability::Log& log_;
   dds::Writer<intent_msgs_msg_dds__People_> people_;
   dds::Writer<intent_msgs_msg_dds__Intents_> intents_;
   dds::Writer<geometry_msgs_msg_dds__PoseArray_> poses_;

@@ -11,7 +11,7 @@
 #include <functional>
 #include <string>
 
-#include "dds/dds_entity.h"
+#include "intent/dds/dds_entity.h"
 #include "planning/goal_plan.h"
 #include "standby.h"  // idlc-generated
 

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "http/prometheus_text.h"
 #include "http/static_files.h"
 #include "json/json_check.h"
 #include "pipeline/snapshot_json.h"
@@ -60,7 +61,7 @@ Reply errorReply(int status, const std::string& message, const std::string* path
   return Reply::json(status, body.dump(-1, ' ', false, json::error_handler_t::replace));
 }
 
-Api::Api(PipelineRunner& runner, ServerMetrics& metrics, std::string token)
+Api::Api(PipelineRunner& runner, observability::ServerMetrics& metrics, std::string token)
     : runner_(runner),
       metrics_(metrics),
       token_(std::move(token)),

@@ -7,10 +7,10 @@
 #include <string>
 #include <string_view>
 
-#include "app/metrics.h"
-#include "app/recording_control.h"
+#include "intent/observability/metrics.h"
+#include "recording/recording_control.h"
 #include "http/reply.h"
-#include "http/robot_control.h"
+#include "robots/robot_control.h"
 #include "pipeline/pipeline_runner.h"
 
 namespace intent::server {
@@ -26,7 +26,7 @@ struct ApiRequest {
 class Api {
  public:
   // token: what "Authorization: Bearer <token>" must carry; empty refuses every state change.
-  Api(PipelineRunner& runner, ServerMetrics& metrics, std::string token);
+  Api(PipelineRunner& runner, observability::ServerMetrics& metrics, std::string token);
 
   Reply handle(const ApiRequest& request) const;
   // The transport that commands the site's robots (DDS); without one, robots are listed only.
@@ -52,7 +52,7 @@ class Api {
   Reply recordingFile(const std::string& name) const;  // GET /v1/recordings/{name}: the file
 
   PipelineRunner& runner_;
-  ServerMetrics& metrics_;
+  observability::ServerMetrics& metrics_;
   std::string token_;
   std::shared_ptr<const std::string> site_json_;
   std::shared_ptr<const std::string> openapi_json_;

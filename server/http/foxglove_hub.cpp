@@ -21,7 +21,7 @@ std::string sessionId() {
 
 }  // namespace
 
-FoxgloveHub::FoxgloveHub(const SiteConfig& site, boost::asio::io_context& io, std::size_t max_clients, Log& log)
+FoxgloveHub::FoxgloveHub(const SiteConfig& site, boost::asio::io_context& io, std::size_t max_clients, observability::Log& log)
     : channels_(foxgloveChannels(recording::sessionChannels(site))),
       server_info_(serverInfoMessage(site.name, sessionId()).dump()),
       advertise_(advertiseMessage(channels_).dump()),

@@ -21,7 +21,7 @@
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/strand.hpp>
 
-#include "app/log.h"
+#include "intent/observability/log.h"
 #include "http/foxglove_protocol.h"
 #include "pipeline/frames_camera.h"
 #include "pipeline/robot_command.h"
@@ -63,7 +63,7 @@ class FoxgloveHub {
  public:
   static constexpr std::size_t kMaxEncodesWaiting = 8;
 
-  FoxgloveHub(const SiteConfig& site, boost::asio::io_context& io, std::size_t max_clients, Log& log);
+  FoxgloveHub(const SiteConfig& site, boost::asio::io_context& io, std::size_t max_clients, observability::Log& log);
 
   std::uint32_t channelId(const std::string& topic) const;  // 0 when not advertised
   bool hasChannel(std::uint32_t id) const { return id >= 1 && id <= channels_.size(); }
@@ -110,7 +110,7 @@ class FoxgloveHub {
   FoxgloveCounters counters_;
 
   std::size_t max_clients_;
-  Log& log_;
+  observability::Log& log_;
   std::mutex mutex_;
   std::vector<std::weak_ptr<FoxgloveClient>> clients_;
 };

@@ -19,7 +19,7 @@ constexpr std::size_t kMaxOneOff = 4;
 constexpr int kSendBufferBytes = 256 * 1024;  // a tick of every channel is tens of kB
 }  // namespace
 
-FoxgloveSession::FoxgloveSession(SessionStream&& stream, FoxgloveHub& hub, Log& log)
+FoxgloveSession::FoxgloveSession(SessionStream&& stream, FoxgloveHub& hub, observability::Log& log)
     : ws_(std::move(stream)), hub_(hub), log_(log) {}
 
 void FoxgloveSession::start(beast::http::request<beast::http::string_body> request) {
@@ -45,7 +45,7 @@ void FoxgloveSession::onAccept(const beast::error_code& ec) {
     return;
   }
   open_ = true;
-  if (log_.enabled(LogLevel::kDebug)) log_.debug("Foxglove client connected");
+  if (log_.enabled(observability::LogLevel::kDebug)) log_.debug("Foxglove client connected");
   control_.push_back(std::make_shared<const std::string>(hub_.serverInfo()));
   control_.push_back(std::make_shared<const std::string>(hub_.advertise()));
   doRead();

@@ -20,7 +20,7 @@
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
 
-#include "app/log.h"
+#include "intent/observability/log.h"
 #include "http/foxglove_hub.h"
 #include "http/session_stream.h"
 
@@ -28,7 +28,7 @@ namespace intent::server {
 
 class FoxgloveSession final : public FoxgloveClient, public std::enable_shared_from_this<FoxgloveSession> {
  public:
-  FoxgloveSession(SessionStream&& stream, FoxgloveHub& hub, Log& log);
+  FoxgloveSession(SessionStream&& stream, FoxgloveHub& hub, observability::Log& log);
 
   // The upgrade request must offer the subprotocol (http_session checks before handing over).
   void start(boost::beast::http::request<boost::beast::http::string_body> request);
@@ -55,7 +55,7 @@ class FoxgloveSession final : public FoxgloveClient, public std::enable_shared_f
 
   boost::beast::websocket::stream<SessionStream> ws_;
   FoxgloveHub& hub_;
-  Log& log_;
+  observability::Log& log_;
   boost::beast::flat_buffer in_;
   std::map<std::uint32_t, std::uint32_t> subscriptions_;  // subscription id -> channel id
   std::deque<std::shared_ptr<const std::string>> control_;  // serverInfo, advertise, status; bounded

@@ -25,7 +25,7 @@ void HttpSession::run() {
     self->stream_.expires_after(self->context_.limits.request_timeout);
     self->stream_.tls().async_handshake(boost::asio::ssl::stream_base::server,
                                         [self](const beast::error_code& ec) {
-                                          if (ec && self->context_.log.enabled(LogLevel::kDebug))
+                                          if (ec && self->context_.log.enabled(observability::LogLevel::kDebug))
                                             self->context_.log.debug("TLS handshake failed: " + ec.message());
                                           if (!ec) self->doRead();
                                         });
@@ -106,7 +106,7 @@ void HttpSession::onRead(const beast::error_code& ec) {
   if (reply.status >= 500)
     context_.log.error("answered " + std::to_string(reply.status) + " to " + std::string(api_request.method) + " " +
                        std::string(api_request.target));
-  else if (context_.log.enabled(LogLevel::kDebug))
+  else if (context_.log.enabled(observability::LogLevel::kDebug))
     context_.log.debug(std::string(api_request.method) + " " + std::string(api_request.target) + " -> " +
                        std::to_string(reply.status));
   send(std::move(reply), request.keep_alive(), request.method() == http::verb::head);

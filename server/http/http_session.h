@@ -13,10 +13,10 @@
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 
-#include "app/log.h"
-#include "app/metrics.h"
+#include "intent/observability/log.h"
+#include "intent/observability/metrics.h"
 #include "http/api.h"
-#include "http/http_limits.h"
+#include "site/http_limits.h"
 #include "http/session_stream.h"
 #include "http/stream_hub.h"
 
@@ -27,8 +27,8 @@ class FoxgloveHub;
 struct HttpContext {
   const Api& api;
   StreamHub& hub;
-  ServerMetrics& metrics;
-  Log& log;
+  observability::ServerMetrics& metrics;
+  observability::Log& log;
   const PipelineRunner& runner;
   HttpLimits limits;
   boost::asio::ssl::context* tls = nullptr;  // set: every connection is TLS (HTTPS, WSS)

@@ -6,7 +6,7 @@
 
 #include "http/api.h"
 #include "http/static_files.h"
-#include "recording/mcap_writer.h"
+#include "intent/mcap/mcap_writer.h"
 
 namespace intent::server {
 

@@ -17,7 +17,7 @@ constexpr std::size_t kMaxIncomingBytes = 4096;
 constexpr int kSendBufferBytes = 64 * 1024;
 }  // namespace
 
-WsSession::WsSession(SessionStream&& stream, StreamHub& hub, ServerMetrics& metrics, Log& log)
+WsSession::WsSession(SessionStream&& stream, StreamHub& hub, observability::ServerMetrics& metrics, observability::Log& log)
     : ws_(std::move(stream)), hub_(hub), metrics_(metrics), log_(log) {}
 
 WsSession::~WsSession() {
@@ -45,7 +45,7 @@ void WsSession::onAccept(const beast::error_code& ec) {
   }
   open_ = true;
   counted_ = true;
-  if (log_.enabled(LogLevel::kDebug)) log_.debug("stream client connected");
+  if (log_.enabled(observability::LogLevel::kDebug)) log_.debug("stream client connected");
   metrics_.stream_clients.fetch_add(1);
   metrics_.countResponse(101);
   doRead();

@@ -18,8 +18,8 @@
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
 
-#include "app/log.h"
-#include "app/metrics.h"
+#include "intent/observability/log.h"
+#include "intent/observability/metrics.h"
 #include "http/session_stream.h"
 #include "http/stream_hub.h"
 #include "http/subscription.h"
@@ -28,7 +28,7 @@ namespace intent::server {
 
 class WsSession final : public StreamClient, public std::enable_shared_from_this<WsSession> {
  public:
-  WsSession(SessionStream&& stream, StreamHub& hub, ServerMetrics& metrics, Log& log);
+  WsSession(SessionStream&& stream, StreamHub& hub, observability::ServerMetrics& metrics, observability::Log& log);
   ~WsSession() override;
 
   void start(boost::beast::http::request<boost::beast::http::string_body> request, SnapshotPtr first);
@@ -45,8 +45,8 @@ class WsSession final : public StreamClient, public std::enable_shared_from_this
 
   boost::beast::websocket::stream<SessionStream> ws_;
   StreamHub& hub_;
-  ServerMetrics& metrics_;
-  Log& log_;
+  observability::ServerMetrics& metrics_;
+  observability::Log& log_;
   boost::beast::flat_buffer in_;
   SnapshotPtr pending_;                                     // the one waiting snapshot
   std::deque<std::shared_ptr<const std::string>> control_;  // replies to subscriptions, bounded

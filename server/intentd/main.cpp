@@ -10,7 +10,7 @@
 
 #include "common/finite_number.h"
 #include "app/service.h"
-#include "data/data_file_error.h"
+#include "intent/data/data_file_error.h"
 #include "json/json_check.h"
 
 namespace {
@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
   std::optional<std::string> replay;
   bool reprocess = false;
   double speed = 1.0;
-  intent::server::LogLevel level = intent::server::LogLevel::kInfo;
+  intent::observability::LogLevel level = intent::observability::LogLevel::kInfo;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
@@ -130,13 +130,13 @@ int main(int argc, char** argv) {
       const char* v = value();
       const std::string l = v ? v : "";
       if (l == "debug")
-        level = intent::server::LogLevel::kDebug;
+        level = intent::observability::LogLevel::kDebug;
       else if (l == "info")
-        level = intent::server::LogLevel::kInfo;
+        level = intent::observability::LogLevel::kInfo;
       else if (l == "warn")
-        level = intent::server::LogLevel::kWarn;
+        level = intent::observability::LogLevel::kWarn;
       else if (l == "error")
-        level = intent::server::LogLevel::kError;
+        level = intent::observability::LogLevel::kError;
       else
         return usage("--log-level must be debug, info, warn or error");
     } else {
@@ -152,7 +152,7 @@ int main(int argc, char** argv) {
     return usage("--reprocess, --speed and --exit-at-end need --replay");
   }
 
-  intent::server::Log log(level);
+  intent::observability::Log log(level);
   try {
     intent::server::Service service(options, log);
     std::cout << "intentd: listening on " << service.url() << std::endl;

@@ -6,7 +6,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "data/data_file_error.h"
+#include "intent/data/data_file_error.h"
 #include "vision/colour_histogram.h"
 
 namespace intent::server {

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "data/frame_folder.h"
+#include "intent/data/frame_folder.h"
 #include "tracking/detection.h"
 #include "vision/background_detector.h"
 #include "vision/camera.h"

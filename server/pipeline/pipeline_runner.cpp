@@ -7,7 +7,7 @@
 
 namespace intent::server {
 
-PipelineRunner::PipelineRunner(std::unique_ptr<Pipeline> pipeline, Log& log, RunnerOptions options)
+PipelineRunner::PipelineRunner(std::unique_ptr<Pipeline> pipeline, observability::Log& log, RunnerOptions options)
     : pipeline_(std::move(pipeline)),
       site_(pipeline_->site()),
       log_(log),

@@ -21,7 +21,7 @@
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/steady_timer.hpp>
 
-#include "app/log.h"
+#include "intent/observability/log.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/tick_schedule.h"
 
@@ -48,7 +48,7 @@ class PipelineRunner {
   using Listener = std::function<void(const SnapshotPtr&)>;
   static constexpr std::size_t kMaxQueuedPosts = 256;  // POST /v1/detections waiting for the pipeline
 
-  PipelineRunner(std::unique_ptr<Pipeline> pipeline, Log& log, RunnerOptions options = {});
+  PipelineRunner(std::unique_ptr<Pipeline> pipeline, observability::Log& log, RunnerOptions options = {});
   ~PipelineRunner();
 
   // Called on the pipeline thread with every new snapshot; must not block (post elsewhere).
@@ -85,7 +85,7 @@ class PipelineRunner {
 
   std::unique_ptr<Pipeline> pipeline_;
   const SiteConfig site_;
-  Log& log_;
+  observability::Log& log_;
   RunnerOptions options_;
   Listener listener_;
   boost::asio::io_context io_;

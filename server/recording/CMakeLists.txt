@@ -1,13 +1,6 @@
-# Recording and playback: the MCAP container (hand-written, spec-exact), Foxglove Protobuf
-# messages, the recorder, and the replay of a recorded session.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+# Recording and playback: Foxglove Protobuf messages, the recorder, and the replay of a recorded
+# session, in MCAP (libs/mcap).
 find_package(Protobuf REQUIRED)
-
-# The container alone: no protobuf, no pipeline (intent-mcap and the format tests need only this).
-add_library(intent_mcap crc32.cpp mcap_records.cpp mcap_writer.cpp mcap_reader.cpp)
-target_include_directories(intent_mcap PUBLIC ${PROJECT_SOURCE_DIR}/server)
-target_link_libraries(intent_mcap PUBLIC PkgConfig::ZSTD PRIVATE intent_warnings)
 
 # Foxglove's .proto files come from the npm package @foxglove/schemas (web/node_modules, installed
 # by scripts/setup.sh), copied into the build tree and compiled with Debian's protoc.
@@ -56,6 +49,3 @@ target_sources(intent_server PRIVATE foxglove_messages.cpp camera_messages.cpp s
                                      replay_session.cpp)
 target_link_libraries(intent_server PUBLIC intent_mcap PRIVATE intent_foxglove_proto)
 target_include_directories(intent_server PRIVATE "${INTENT_SCHEMA_GEN}")
-
-add_executable(intent-mcap intent_mcap_main.cpp)
-target_link_libraries(intent-mcap PRIVATE intent_mcap intent_warnings)

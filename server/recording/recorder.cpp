@@ -32,7 +32,7 @@ std::size_t approxBytes(const server::TickInputs& in, const std::vector<server::
 
 }  // namespace
 
-Recorder::Recorder(RecorderParams params, const server::SiteConfig& site, server::Log& log)
+Recorder::Recorder(RecorderParams params, const server::SiteConfig& site, observability::Log& log)
     : params_(std::move(params)), site_(site), log_(log), writer_(params_.path, params_.mcap), encoder_(site_) {
   thread_ = std::thread([this] { run(); });
 }

@@ -15,12 +15,12 @@
 #include <string>
 #include <thread>
 
-#include "app/log.h"
+#include "intent/observability/log.h"
 #include "pipeline/frames_camera.h"
 #include "pipeline/robot_command.h"
 #include "pipeline/snapshot.h"
 #include "pipeline/tick_inputs.h"
-#include "recording/mcap_writer.h"
+#include "intent/mcap/mcap_writer.h"
 #include "recording/session_messages.h"
 #include "site/site_config.h"
 
@@ -40,7 +40,7 @@ class Recorder {
  public:
   // Opens the file (throws McapIoError when it cannot be created); writing starts on the
   // recorder thread.
-  Recorder(RecorderParams params, const server::SiteConfig& site, server::Log& log);
+  Recorder(RecorderParams params, const server::SiteConfig& site, observability::Log& log);
   ~Recorder();  // stop()
   Recorder(const Recorder&) = delete;
   Recorder& operator=(const Recorder&) = delete;
@@ -77,7 +77,7 @@ class Recorder {
 
   RecorderParams params_;
   const server::SiteConfig& site_;
-  server::Log& log_;
+  observability::Log& log_;
   McapWriter writer_;
   SessionEncoder encoder_;                         // recorder thread only
   std::map<std::string, std::uint16_t> channel_;  // topic -> channel id

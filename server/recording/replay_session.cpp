@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "pipeline/snapshot_json.h"
-#include "recording/mcap_reader.h"
+#include "intent/mcap/mcap_reader.h"
 #include "recording/session_record.h"
 
 namespace intent::recording {

@@ -17,16 +17,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "intent/mcap/intent_topics.h"
 #include "pipeline/robot_command.h"
 #include "pipeline/snapshot.h"
 #include "pipeline/tick_inputs.h"
 
 namespace intent::recording {
-
-inline constexpr const char* kSiteTopic = "/intent/site";
-inline constexpr const char* kInputsTopic = "/intent/inputs";
-inline constexpr const char* kSnapshotTopic = "/intent/snapshot";
-inline constexpr const char* kCommandsTopic = "/intent/commands";
 
 nlohmann::json inputsJson(const server::TickInputs& in, const std::vector<std::string>& camera_ids);
 // Recordings older than goals / beliefs / robot_poses read as having none.

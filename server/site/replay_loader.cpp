@@ -1,8 +1,8 @@
 #include <filesystem>
 
-#include "data/calibration.h"
-#include "data/detections.h"
-#include "data/frame_folder.h"
+#include "intent/data/calibration.h"
+#include "intent/data/detections.h"
+#include "intent/data/frame_folder.h"
 #include "site/site_config.h"
 
 namespace intent::server {

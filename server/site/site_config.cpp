@@ -1,6 +1,6 @@
 #include "site/site_config.h"
 
-#include "dds/ros_names.h"
+#include "intent/dds/ros_names.h"
 
 #include <set>
 

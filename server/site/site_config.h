@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "http/http_limits.h"
+#include "site/http_limits.h"
 #include "inference/goal_set.h"
 #include "site/site_inference_params.h"
 #include "motion/agent.h"

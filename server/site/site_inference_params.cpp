@@ -2,8 +2,8 @@
 
 #include <filesystem>
 
-#include "data/data_file_error.h"
-#include "data/inference_params_json.h"
+#include "intent/data/data_file_error.h"
+#include "intent/data/inference_params_json.h"
 #include "json/json_check.h"
 
 namespace intent::server {

@@ -10,7 +10,7 @@
 #include <optional>
 #include <vector>
 
-#include "runtime/thread_pool.h"
+#include "intent/runtime/thread_pool.h"
 #include "sim/scenarios.h"
 
 namespace {

@@ -11,7 +11,7 @@
 
 #include <string>
 
-#include "data/json_file.h"
+#include "intent/data/json_file.h"
 #include "pipeline/pipeline.h"
 #include "site/site_config.h"
 

@@ -9,10 +9,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include "data/calibration.h"
-#include "data/data_file_error.h"
-#include "data/detections.h"
-#include "data/mot_files.h"
+#include "intent/data/calibration.h"
+#include "intent/data/data_file_error.h"
+#include "intent/data/detections.h"
+#include "intent/data/mot_files.h"
 #include "../test_data_dir.h"
 
 namespace intent::data {

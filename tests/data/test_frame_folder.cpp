@@ -1,7 +1,7 @@
 // FrameFolder on a made-up folder (gaps, stray files, a file that does not decode) and, where
 // the data is there, PETS09-S2L1's view 1 frames through the background detector.
 
-#include "data/frame_folder.h"
+#include "intent/data/frame_folder.h"
 
 #include <gtest/gtest.h>
 
@@ -14,9 +14,9 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "data/calibration.h"
-#include "data/data_file_error.h"
-#include "data/mot_files.h"
+#include "intent/data/calibration.h"
+#include "intent/data/data_file_error.h"
+#include "intent/data/mot_files.h"
 #include "vision/background_detector.h"
 #include "../test_data_dir.h"
 

@@ -1,8 +1,8 @@
-#include "data/inference_params_json.h"
+#include "intent/data/inference_params_json.h"
 
 #include <gtest/gtest.h>
 
-#include "data/data_file_error.h"
+#include "intent/data/data_file_error.h"
 
 namespace intent::data {
 namespace {

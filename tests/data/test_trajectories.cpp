@@ -1,4 +1,4 @@
-#include "data/trajectories.h"
+#include "intent/data/trajectories.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "data/data_file_error.h"
+#include "intent/data/data_file_error.h"
 
 namespace intent::data {
 namespace {

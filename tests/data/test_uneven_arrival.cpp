@@ -11,9 +11,9 @@
 #include <filesystem>
 #include <random>
 
-#include "data/calibration.h"
-#include "data/detections.h"
-#include "data/mot_files.h"
+#include "intent/data/calibration.h"
+#include "intent/data/detections.h"
+#include "intent/data/mot_files.h"
 #include "metrics/clear_mot.h"
 #include "tracking/multi_camera_tracker.h"
 #include "../test_data_dir.h"

@@ -10,8 +10,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "data/data_file_error.h"
-#include "data/wildtrack.h"
+#include "intent/data/data_file_error.h"
+#include "intent/data/wildtrack.h"
 #include "../test_data_dir.h"
 
 namespace intent::data {

@@ -34,9 +34,9 @@
 #include <dds/ddsi/ddsi_serdata.h>
 
 #include "belief.h"
-#include "dds/belief_codec.h"
-#include "dds/dds_entity.h"
-#include "dds/wall_clock.h"
+#include "intent/dds/belief_codec.h"
+#include "intent/dds/dds_entity.h"
+#include "intent/dds/wall_clock.h"
 #include "ros2_geometry.h"
 
 namespace {

@@ -12,7 +12,7 @@
 #include <string>
 #include <thread>
 
-#include "dds/dds_entity.h"
+#include "intent/dds/dds_entity.h"
 #include "ros2_geometry.h"
 #include "standby.h"
 

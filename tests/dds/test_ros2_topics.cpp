@@ -22,8 +22,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "client/http_client.h"
-#include "dds/dds_entity.h"
+#include "intent/client/http_client.h"
+#include "intent/dds/dds_entity.h"
 #include "intent_msgs.h"
 #include "ros2_geometry.h"
 #include "../server/server_process.h"

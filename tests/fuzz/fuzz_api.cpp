@@ -5,8 +5,8 @@
 // finding (it means an exception escaped a handler), and so is a crash or a sanitizer report.
 #include <memory>
 
-#include "app/log.h"
-#include "app/metrics.h"
+#include "intent/observability/log.h"
+#include "intent/observability/metrics.h"
 #include "fuzz_input.h"
 #include "http/api.h"
 #include "pipeline/pipeline.h"
@@ -20,8 +20,8 @@ using namespace intent::server;
 // The fuzz fixture, built once per process: a pipeline that is never started (posted data only
 // fills its bounded queues), and the Api over it.
 struct Fixture {
-  Log log{LogLevel::kError};
-  ServerMetrics metrics;
+  observability::Log log{observability::LogLevel::kError};
+  observability::ServerMetrics metrics;
   std::unique_ptr<PipelineRunner> runner =
       std::make_unique<PipelineRunner>(std::make_unique<Pipeline>(parseSite(demoSiteDocument())), log);
   Api api{*runner, metrics, "fuzz-token"};

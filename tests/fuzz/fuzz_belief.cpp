@@ -5,7 +5,7 @@
 #include <cstring>
 #include <vector>
 
-#include "dds/belief_codec.h"
+#include "intent/dds/belief_codec.h"
 #include "fuzz_input.h"
 
 namespace {

@@ -1,8 +1,8 @@
 // MCAP: the reader on any bytes (INTENT_FUZZ_MCAP_REPAIR 0), or intent-mcap repair's rewrite
 // followed by a read of what it wrote, which must then be a complete file (1).
 #include "fuzz_input.h"
-#include "recording/mcap_reader.h"
-#include "recording/mcap_records.h"
+#include "intent/mcap/mcap_reader.h"
+#include "intent/mcap/mcap_records.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   intent::fuzz::InputFile in("mcap-in", ".mcap");

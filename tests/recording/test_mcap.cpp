@@ -10,9 +10,9 @@
 #include <iterator>
 #include <string>
 
-#include "recording/crc32.h"
-#include "recording/mcap_reader.h"
-#include "recording/mcap_writer.h"
+#include "intent/mcap/crc32.h"
+#include "intent/mcap/mcap_reader.h"
+#include "intent/mcap/mcap_writer.h"
 
 namespace intent::recording {
 namespace {

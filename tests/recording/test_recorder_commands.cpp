@@ -14,9 +14,9 @@
 #include <thread>
 #include <vector>
 
-#include "app/log.h"
+#include "intent/observability/log.h"
 #include "pipeline/pipeline.h"
-#include "recording/mcap_reader.h"
+#include "intent/mcap/mcap_reader.h"
 #include "recording/recorder.h"
 #include "recording/session_record.h"
 #include "site/site_config.h"
@@ -67,7 +67,7 @@ TEST(RecorderCommands, TheDemoRobotsCommandsComeWithEachLiveTick) {
 
 TEST(RecorderCommands, CommandsFromTicksAndAnotherThreadAreAllRecordedInTimeOrder) {
   const std::string file = tempFile("commands");
-  Log log(LogLevel::kWarn);
+  observability::Log log(observability::LogLevel::kWarn);
   Pipeline p(parseSite(demoSiteDocument()));
   std::size_t demo_commands = 0;
   constexpr int kBridgeCommands = 400;
@@ -130,7 +130,7 @@ TEST(RecorderCommands, CommandsFromTicksAndAnotherThreadAreAllRecordedInTimeOrde
 
 TEST(RecorderCommands, ACommandFloodIsBoundedAndCounted) {
   const std::string file = tempFile("flood");
-  Log log(LogLevel::kError);
+  observability::Log log(observability::LogLevel::kError);
   Pipeline p(parseSite(demoSiteDocument()));
   recording::RecorderParams params{file};
   params.max_queued_commands = 4;

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "runtime/thread_pool.h"
+#include "intent/runtime/thread_pool.h"
 #include "sim/scenarios.h"
 
 namespace intent {

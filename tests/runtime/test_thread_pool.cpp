@@ -1,4 +1,4 @@
-#include "runtime/thread_pool.h"
+#include "intent/runtime/thread_pool.h"
 
 #include <gtest/gtest.h>
 

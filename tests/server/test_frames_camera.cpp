@@ -9,9 +9,9 @@
 
 #include <gtest/gtest.h>
 
-#include "data/calibration.h"
-#include "data/data_file_error.h"
-#include "data/frame_folder.h"
+#include "intent/data/calibration.h"
+#include "intent/data/data_file_error.h"
+#include "intent/data/frame_folder.h"
 #include "json/json_check.h"
 #include "pipeline/frames_camera.h"
 #include "pipeline/pipeline.h"

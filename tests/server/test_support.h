@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "client/http_client.h"
+#include "intent/client/http_client.h"
 #include "server_process.h"
 
 namespace intent::test {

@@ -1,0 +1,17 @@
+# What the programs share, one library per folder, each with its own include root
+# (libs/<lib>/include, spelled "intent/<lib>/x.h"). A library sees only the headers of the
+# libraries it links, so an include of a higher layer is a build error here; server/'s own
+# folders are checked by tests/layers (docs/architecture.md lists the layers).
+#
+#   observability  log, counters, histograms            (leaf: everyone may use it)
+#   runtime        the thread pool                       core
+#   data           third-party data file readers         core
+#   mcap           the MCAP container                    (leaf)
+#   dds            Cyclone DDS transport, IDL types      core
+#   client         blocking HTTP/WebSocket client        (leaf)
+add_subdirectory(observability)
+add_subdirectory(runtime)
+add_subdirectory(data)
+add_subdirectory(mcap)
+add_subdirectory(dds)
+add_subdirectory(client)

@@ -1,0 +1,9 @@
+# Readers for third-party data files (trajectories, goals); errors name file and line.
+find_package(nlohmann_json 3 REQUIRED)
+add_library(intent_data src/trajectories.cpp src/goals_json.cpp src/mot_files.cpp src/calibration.cpp src/detections.cpp
+  src/json_file.cpp src/parse_number.cpp src/frame_folder.cpp src/wildtrack.cpp src/inference_params_json.cpp)
+target_include_directories(intent_data PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# imgcodecs only here, where frames are read from files; calib3d for WILDTRACK's FileStorage XML
+# calibrations (Rodrigues).
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs calib3d)
+target_link_libraries(intent_data PUBLIC intent_core opencv_core PRIVATE opencv_imgcodecs opencv_calib3d nlohmann_json::nlohmann_json intent_warnings)

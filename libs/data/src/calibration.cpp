@@ -1,0 +1,131 @@
+#include "intent/data/calibration.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "intent/data/data_file_error.h"
+#include "intent/data/parse_number.h"
+#include "intent/data/json_file.h"
+
+namespace intent::data {
+
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw DataFileError(path, 0, "cannot open");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::size_t lineOf(const std::string& text, std::size_t offset) {
+  return 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+}
+
+// The attributes of the first <tag .../> element.
+std::map<std::string, std::string> attributes(const std::string& text, const std::string& path, const std::string& tag,
+                                              std::size_t& line) {
+  const std::size_t at = text.find("<" + tag);
+  if (at == std::string::npos) throw DataFileError(path, 0, "no <" + tag + "> element");
+  const std::size_t end = text.find('>', at);
+  if (end == std::string::npos) throw DataFileError(path, lineOf(text, at), "<" + tag + "> is not closed");
+  line = lineOf(text, at);
+  const std::string element = text.substr(at, end - at);
+  std::map<std::string, std::string> out;
+  const std::regex attribute(R"re((\w+)\s*=\s*"([^"]*)")re");
+  for (auto it = std::sregex_iterator(element.begin(), element.end(), attribute); it != std::sregex_iterator(); ++it)
+    out[(*it)[1].str()] = (*it)[2].str();
+  return out;
+}
+
+double number(const std::map<std::string, std::string>& attrs, const std::string& key, const std::string& path,
+              std::size_t line, const std::string& tag) {
+  const auto it = attrs.find(key);
+  if (it == attrs.end()) throw DataFileError(path, line, "<" + tag + "> has no " + key);
+  return parseFiniteNumber(it->second, path, line, "<" + tag + "> " + key);
+}
+
+}  // namespace
+
+vision::TsaiCalibration readTsaiCalibration(const std::string& path, std::string* name) {
+  const std::string text = slurp(path);
+  std::size_t line = 0;
+  const auto camera = attributes(text, path, "Camera", line);
+  if (name) *name = camera.count("name") ? camera.at("name") : path;
+  vision::TsaiCalibration c;
+  const auto geometry = attributes(text, path, "Geometry", line);
+  c.width = static_cast<int>(number(geometry, "width", path, line, "Geometry"));
+  c.height = static_cast<int>(number(geometry, "height", path, line, "Geometry"));
+  c.dpx_mm = number(geometry, "dpx", path, line, "Geometry");
+  c.dpy_mm = number(geometry, "dpy", path, line, "Geometry");
+  const auto intrinsic = attributes(text, path, "Intrinsic", line);
+  c.focal_mm = number(intrinsic, "focal", path, line, "Intrinsic");
+  c.kappa1_per_mm2 = number(intrinsic, "kappa1", path, line, "Intrinsic");
+  c.cx_px = number(intrinsic, "cx", path, line, "Intrinsic");
+  c.cy_px = number(intrinsic, "cy", path, line, "Intrinsic");
+  c.sx = number(intrinsic, "sx", path, line, "Intrinsic");
+  const auto extrinsic = attributes(text, path, "Extrinsic", line);
+  c.tx_mm = number(extrinsic, "tx", path, line, "Extrinsic");
+  c.ty_mm = number(extrinsic, "ty", path, line, "Extrinsic");
+  c.tz_mm = number(extrinsic, "tz", path, line, "Extrinsic");
+  c.rx_rad = number(extrinsic, "rx", path, line, "Extrinsic");
+  c.ry_rad = number(extrinsic, "ry", path, line, "Extrinsic");
+  c.rz_rad = number(extrinsic, "rz", path, line, "Extrinsic");
+  return c;
+}
+
+std::unique_ptr<vision::TsaiCamera> readTsaiCamera(const std::string& path) {
+  std::string name;
+  const vision::TsaiCalibration c = readTsaiCalibration(path, &name);
+  try {
+    return std::make_unique<vision::TsaiCamera>(name, c);
+  } catch (const std::invalid_argument& e) {
+    throw DataFileError(path, 0, e.what());
+  }
+}
+
+vision::PinholeCalibration readPinholeCalibration(const std::string& path, const std::string& view, int width,
+                                                  int height) {
+  using nlohmann::json;
+  const json doc = readJsonFile(path);
+  if (!doc.contains(view)) throw DataFileError(path, 0, "/" + view + ": no such camera");
+  const json& cam = doc[view];
+  const auto numbers = [&](const char* key, std::size_t count, double* out) {
+    const std::string where = "/" + view + "/" + key;
+    if (!cam.contains(key)) throw DataFileError(path, 0, where + ": missing");
+    std::vector<double> flat;
+    const json& j = cam[key];
+    const auto take = [&](const json& v) {
+      if (!v.is_number()) throw DataFileError(path, 0, where + ": expected numbers");
+      flat.push_back(v.get<double>());
+    };
+    for (const json& row : j) {
+      if (row.is_array()) for (const json& v : row) take(v);
+      else take(row);
+    }
+    if (flat.size() != count)
+      throw DataFileError(path, 0, where + ": expected " + std::to_string(count) + " numbers, found " + std::to_string(flat.size()));
+    for (std::size_t i = 0; i < count; ++i) {
+      if (!std::isfinite(flat[i])) throw DataFileError(path, 0, where + ": not finite");
+      out[i] = flat[i];
+    }
+  };
+  vision::PinholeCalibration c;
+  c.width = width;
+  c.height = height;
+  numbers("K", 9, c.k);
+  numbers("dist", 5, c.dist);
+  numbers("R", 9, c.r);
+  numbers("t", 3, c.t);
+  c.world_unit_m = 0.001;
+  return c;
+}
+
+}  // namespace intent::data

@@ -1,0 +1,16 @@
+#pragma once
+// GET /metrics: the HTTP side's counters and the latest snapshot's pipeline figures in the
+// Prometheus text exposition format 0.0.4. Hand-written rather than prometheus-cpp
+// (libprometheus-cpp-dev): the figures already live in observability::ServerMetrics' atomics and the snapshot,
+// so a registry would be a second copy of them to keep in step, for one page of text.
+
+#include <string>
+
+#include "intent/observability/metrics.h"
+#include "pipeline/snapshot.h"
+
+namespace intent::server {
+
+std::string prometheusText(const observability::ServerMetrics& m, const Snapshot* latest);
+
+}  // namespace intent::server
