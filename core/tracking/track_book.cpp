@@ -42,14 +42,15 @@ std::vector<TrackEstimate> TrackBook::update(double stamp_s, std::span<const Tra
   for (std::size_t c = 0; c < n; ++c) {
     const TrackObservation& o = observations[c];
     if (track_of[c] < 0) {
-      tracks_.push_back({next_id_++, o.position_m, o.velocity_mps, 1, stamp_s, stamp_s});
-      continue;
+      tracks_.push_back({next_id_++, o.position_m, o.velocity_mps, 0, stamp_s, stamp_s});
+      track_of[c] = static_cast<int>(tracks_.size() - 1);
     }
     BookTrack& t = tracks_[static_cast<std::size_t>(track_of[c])];
     t.position = o.position_m;
     t.velocity = o.velocity_mps;
     ++t.hits;
     t.last_seen_s = stamp_s;
+    // A track born here counts too: with hits_to_confirm = 1 it is confirmed at birth.
     if (t.hits >= params_.hits_to_confirm)
       out.push_back({t.id, t.position, t.velocity, o.covariance_xx, o.covariance_xy, o.covariance_yy, stamp_s - t.born_s});
   }
