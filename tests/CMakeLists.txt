@@ -28,6 +28,7 @@ add_executable(intent_core_tests
   core/tracking/test_track_book.cpp
   core/tracking/test_seeded_clusters.cpp
   core/tracking/test_cv_kalman.cpp
+  core/tracking/test_appearance.cpp
   core/vision/test_foot_uncertainty.cpp
   core/vision/test_person_size.cpp
   core/common/test_finite_number.cpp

@@ -15,7 +15,7 @@ using Appearance = std::vector<double>;  // sums to 1; empty when unknown
 double bhattacharyyaDistance(std::span<const double> a, std::span<const double> b);
 
 // a <- (1 - rate) a + rate b: a track's appearance following slow changes (light, pose). An
-// empty a becomes b.
+// empty a, or one of another size (not comparable), becomes b; an empty b changes nothing.
 void blendAppearance(Appearance& a, std::span<const double> b, double rate);
 
 }  // namespace intent::tracking
