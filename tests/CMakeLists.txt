@@ -8,6 +8,7 @@ add_executable(intent_core_tests
   core/motion/test_velocity_obstacle.cpp
   core/motion/test_velocity_selection.cpp
   core/motion/test_counterfactual.cpp
+  core/motion/test_hrvo_decision.cpp
   core/motion/test_walls.cpp
   core/sim/test_scenarios.cpp
   core/sim/test_demo_world.cpp
