@@ -8,6 +8,7 @@ add_executable(intent_core_tests
   core/motion/test_velocity_obstacle.cpp
   core/motion/test_velocity_selection.cpp
   core/motion/test_counterfactual.cpp
+  core/motion/test_hrvo_decision.cpp
   core/motion/test_walls.cpp
   core/sim/test_scenarios.cpp
   core/sim/test_demo_world.cpp
@@ -27,6 +28,10 @@ add_executable(intent_core_tests
   core/tracking/test_camera_clock.cpp
   core/tracking/test_one_per_detection.cpp
   core/tracking/test_neighbourhood.cpp
+  core/tracking/test_track_book.cpp
+  core/tracking/test_seeded_clusters.cpp
+  core/tracking/test_cv_kalman.cpp
+  core/tracking/test_appearance.cpp
   core/vision/test_foot_uncertainty.cpp
   core/vision/test_person_size.cpp
   core/common/test_finite_number.cpp
@@ -195,6 +200,8 @@ if(NOT INTENT_CORE_TESTS_ONLY)
   add_subdirectory(transport)
   add_subdirectory(docker)
   add_subdirectory(docs)
+  add_subdirectory(golden)
+  add_subdirectory(layers)
 
   # DDS: the wire layout, and the processes talking to each other over loopback (they set
   # CYCLONEDDS_URI to tests/dds/cyclonedds-loopback.xml themselves).

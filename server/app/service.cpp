@@ -7,11 +7,11 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "data/inference_params_json.h"
-#include "data/json_file.h"
+#include "intent/data/inference_params_json.h"
+#include "intent/data/json_file.h"
 #include "app/tls_setup.h"
 #include "json/json_check.h"
-#include "runtime/thread_pool.h"
+#include "intent/runtime/thread_pool.h"
 
 namespace intent::server {
 
@@ -37,7 +37,7 @@ SiteConfig loadSite(const ServiceOptions& options) {
   return site;
 }
 
-Service::Service(ServiceOptions options, Log& log)
+Service::Service(ServiceOptions options, observability::Log& log)
     : options_(std::move(options)), log_(log), hub_(options_.max_stream_clients), signals_(io_), duration_timer_(io_) {
   RunnerOptions run;
   SiteConfig site;
@@ -101,7 +101,7 @@ Service::Service(ServiceOptions options, Log& log)
   }
   if (!options_.web_dir.empty()) api_->setWebRoot(options_.web_dir);
   api_->setRecordings(recordings_.get());
-  heap_trimmer_ = std::make_unique<HeapTrimmer>(io_);
+  heap_trimmer_ = std::make_unique<observability::HeapTrimmer>(io_);
   api_->setHeapTrimmer(heap_trimmer_.get());
   tls_ = serverTlsContext(options_);
   context_ = std::make_unique<HttpContext>(HttpContext{*api_, hub_, metrics_, log_, *runner_, runner_->site().http,

@@ -16,12 +16,12 @@
 #include <boost/asio/ssl/context.hpp>
 #include <boost/asio/steady_timer.hpp>
 
-#include "app/log.h"
-#include "app/metrics.h"
+#include "intent/observability/log.h"
+#include "intent/observability/metrics.h"
 #include "dds/dds_bridge.h"
 #include "dds/people_publisher.h"
 #include "app/playback.h"
-#include "app/recording_control.h"
+#include "recording/recording_control.h"
 #include "http/api.h"
 #include "http/foxglove_hub.h"
 #include "http/http_session.h"
@@ -67,7 +67,7 @@ SiteConfig loadSite(const ServiceOptions& options);
 
 class Service {
  public:
-  Service(ServiceOptions options, Log& log);  // loads the site, binds; throws on failure
+  Service(ServiceOptions options, observability::Log& log);  // loads the site, binds; throws on failure
   ~Service();
 
   std::string url() const;  // http://ADDR:PORT or https://ADDR:PORT as bound
@@ -77,8 +77,8 @@ class Service {
 
  private:
   ServiceOptions options_;
-  Log& log_;
-  ServerMetrics metrics_;
+  observability::Log& log_;
+  observability::ServerMetrics metrics_;
   std::unique_ptr<Playback> playback_;
   std::unique_ptr<RecordingControl> recordings_;  // stopped after the runner: no tick after close
   std::unique_ptr<PipelineRunner> runner_;
@@ -90,7 +90,7 @@ class Service {
   std::unique_ptr<HttpContext> context_;
   boost::asio::io_context io_;
   std::unique_ptr<FoxgloveHub> foxglove_;  // WS /v1/foxglove; after io_, whose strand it holds
-  std::unique_ptr<HeapTrimmer> heap_trimmer_;  // a timer on io_: after it
+  std::unique_ptr<observability::HeapTrimmer> heap_trimmer_;  // a timer on io_: after it
   std::shared_ptr<Listener> listener_;
   boost::asio::signal_set signals_;
   boost::asio::steady_timer duration_timer_;

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "dds/dds_entity.h"
+#include "intent/dds/dds_entity.h"
 #include "inference/goal_set.h"
 #include "standby.h"  // idlc-generated
 

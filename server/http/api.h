@@ -7,11 +7,11 @@
 #include <string>
 #include <string_view>
 
-#include "app/metrics.h"
-#include "app/memory_metrics.h"
-#include "app/recording_control.h"
+#include "intent/observability/metrics.h"
+#include "intent/observability/memory_metrics.h"
+#include "recording/recording_control.h"
 #include "http/reply.h"
-#include "http/robot_control.h"
+#include "robots/robot_control.h"
 #include "pipeline/pipeline_runner.h"
 
 namespace intent::server {
@@ -27,7 +27,7 @@ struct ApiRequest {
 class Api {
  public:
   // token: what "Authorization: Bearer <token>" must carry; empty refuses every state change.
-  Api(PipelineRunner& runner, ServerMetrics& metrics, std::string token);
+  Api(PipelineRunner& runner, observability::ServerMetrics& metrics, std::string token);
 
   Reply handle(const ApiRequest& request) const;
   // The transport that commands the site's robots (DDS); without one, robots are listed only.
@@ -37,8 +37,8 @@ class Api {
   void setWebRoot(std::string dir) { web_root_ = std::move(dir); }
   // GET/POST /v1/recordings; null (a plain replay): they answer 409.
   void setRecordings(RecordingControl* recordings) { recordings_ = recordings; }
-  // Its counters go to /metrics with the heap's figures (app/memory_metrics.h).
-  void setHeapTrimmer(const HeapTrimmer* trimmer) { heap_trimmer_ = trimmer; }
+  // Its counters go to /metrics with the heap's figures (intent/observability/memory_metrics.h).
+  void setHeapTrimmer(const observability::HeapTrimmer* trimmer) { heap_trimmer_ = trimmer; }
 
  private:
   bool authorised(std::string_view header) const;
@@ -55,7 +55,7 @@ class Api {
   Reply recordingFile(const std::string& name) const;  // GET /v1/recordings/{name}: the file
 
   PipelineRunner& runner_;
-  ServerMetrics& metrics_;
+  observability::ServerMetrics& metrics_;
   std::string token_;
   std::shared_ptr<const std::string> site_json_;
   std::shared_ptr<const std::string> openapi_json_;
@@ -63,7 +63,7 @@ class Api {
   RobotControl* robots_ = nullptr;
   std::string web_root_;
   RecordingControl* recordings_ = nullptr;
-  const HeapTrimmer* heap_trimmer_ = nullptr;
+  const observability::HeapTrimmer* heap_trimmer_ = nullptr;
 };
 
 // The OpenAPI 3.0 description of everything Api serves (and WS /v1/stream).

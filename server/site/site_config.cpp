@@ -1,7 +1,7 @@
 #include "site/site_config.h"
 
-#include "dds/belief_partition.h"
-#include "dds/ros_names.h"
+#include "intent/dds/belief_partition.h"
+#include "intent/dds/ros_names.h"
 
 #include <set>
 

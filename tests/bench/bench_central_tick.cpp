@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "data/json_file.h"
+#include "intent/data/json_file.h"
 #include "pipeline/pipeline.h"
-#include "runtime/thread_pool.h"
+#include "intent/runtime/thread_pool.h"
 #include "sim/demo_world.h"
 #include "sim/simulated_camera.h"
 #include "site/site_config.h"

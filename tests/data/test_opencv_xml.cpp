@@ -10,9 +10,9 @@
 #include <iterator>
 #include <string>
 
-#include "data/data_file_error.h"
-#include "data/opencv_xml.h"
-#include "data/wildtrack.h"
+#include "intent/data/data_file_error.h"
+#include "intent/data/opencv_xml.h"
+#include "intent/data/wildtrack.h"
 
 namespace intent::data {
 namespace {

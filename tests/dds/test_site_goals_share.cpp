@@ -13,7 +13,7 @@
 
 #include <unistd.h>
 
-#include "dds/dds_entity.h"
+#include "intent/dds/dds_entity.h"
 #include "dds/site_goals_share.h"
 #include "standby.h"
 

@@ -9,7 +9,7 @@
 
 #include "pipeline/pipeline.h"
 #include "pipeline/snapshot_json.h"
-#include "runtime/thread_pool.h"
+#include "intent/runtime/thread_pool.h"
 #include "site/site_config.h"
 
 namespace intent::server {
