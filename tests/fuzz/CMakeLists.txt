@@ -22,7 +22,7 @@ set(server_dir ${PROJECT_SOURCE_DIR}/server)
 add_library(intent_fuzz_parsers STATIC ${server_dir}/json/json_check.cpp ${server_dir}/site/site_config.cpp
             ${server_dir}/site/site_inference_params.cpp ${server_dir}/site/site_network.cpp ${server_dir}/site/demo_site.cpp ${server_dir}/http/subscription.cpp)
 target_include_directories(intent_fuzz_parsers PUBLIC ${server_dir})
-target_link_libraries(intent_fuzz_parsers PUBLIC intent_core intent_data nlohmann_json::nlohmann_json)
+target_link_libraries(intent_fuzz_parsers PUBLIC intent_core intent_data intent_dds nlohmann_json::nlohmann_json)
 
 intent_fuzz_target(fuzz_api fuzz_api.cpp intent_server)
 intent_fuzz_target(fuzz_site fuzz_site.cpp intent_fuzz_parsers)
