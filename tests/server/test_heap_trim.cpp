@@ -1,4 +1,4 @@
-// HeapTrimmer (server/app/memory_metrics.h): memory freed after a burst and held by the
+// HeapTrimmer (libs/observability memory_metrics.h): memory freed after a burst and held by the
 // allocator is given back once it has grown past the threshold and the burst is over, and not
 // trimmed again for nothing; /metrics' heap lines say what the allocator holds.
 
@@ -13,11 +13,11 @@
 
 #include <boost/asio/io_context.hpp>
 
-#include "app/memory_metrics.h"
+#include "intent/observability/memory_metrics.h"
 
 namespace {
 
-using namespace intent::server;
+using namespace intent::observability;
 
 // 64 MiB in 64 KiB blocks (below the mmap threshold: from the arena), touched so that they are
 // resident, then 15 of every 16 freed: the ones kept alive between them (returned) hold the heap
