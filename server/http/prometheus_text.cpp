@@ -53,6 +53,10 @@ std::string prometheusText(const observability::ServerMetrics& m, const Snapshot
       << "intent_pipeline_tick " << s->tick << '\n'
       << "# HELP intent_site_time_seconds Site time of the latest snapshot.\n# TYPE intent_site_time_seconds gauge\n"
       << "intent_site_time_seconds " << s->stamp_s << '\n';
+  out << "# HELP intent_pipeline_refusals_total Inference updates and path predictions refused (the tick went on "
+         "without them).\n# TYPE intent_pipeline_refusals_total counter\n"
+      << "intent_pipeline_refusals_total{stage=\"inference\"} " << s->inference_refusals << '\n'
+      << "intent_pipeline_refusals_total{stage=\"prediction\"} " << s->prediction_refusals << '\n';
   out << "# HELP intent_stage_latency_ms Pipeline stage run time (last, mean and max over the last 100 runs).\n"
          "# TYPE intent_stage_latency_ms gauge\n";
   for (const auto& l : s->latencies) {

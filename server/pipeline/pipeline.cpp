@@ -386,10 +386,11 @@ void Pipeline::runInference(double stamp) {
   }
   inference_stamp_ = stamp;
   // Inputs come from our own tracker, so a refusal would be a bug upstream; it must still not
-  // take the service down: this tick then has no new beliefs.
+  // take the service down: this tick then has no new beliefs, and the refusal is counted.
   try {
     inference_->update(stamp, observed, *executor_);
   } catch (const std::invalid_argument&) {
+    ++inference_refusals_;
   }
   inference_ms_.add(msSince(t0));
 
@@ -400,6 +401,7 @@ void Pipeline::runInference(double stamp) {
     try {
       paths_ = inference::predictPaths(*inference_, pp, *executor_);
     } catch (const std::invalid_argument&) {
+      ++prediction_refusals_;
     }
   }
   prediction_ms_.add(msSince(t0));
@@ -476,6 +478,8 @@ SnapshotPtr Pipeline::buildSnapshot(double stamp, bool inference_tick) {
   s->latencies = {detections_ms_.summary("detections"), local_ms_.summary("local_tracking"),
                   fusion_ms_.summary("fusion"),         inference_ms_.summary("inference"),
                   prediction_ms_.summary("prediction"), snapshot_ms_.summary("snapshot")};
+  s->inference_refusals = inference_refusals_;
+  s->prediction_refusals = prediction_refusals_;
   // Against the truth as it is at inference ticks, so that the cumulative figure counts each
   // inference once (the world does not move between clock ticks anyway).
   if (inference_tick) measureAccuracy(accuracy_, s->agents);

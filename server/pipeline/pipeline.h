@@ -204,6 +204,9 @@ class Pipeline {
   std::optional<std::chrono::steady_clock::time_point> tick_arrived_at_;  // the current tick's
   std::chrono::steady_clock::time_point inputs_taken_{};                  // of the current tick
   LatencyWindow detections_ms_, local_ms_, fusion_ms_, inference_ms_, prediction_ms_, snapshot_ms_;
+  // Inference or prediction updates refused (std::invalid_argument): the tick goes on with the
+  // last beliefs or no paths, and /metrics shows the count (intent_pipeline_refusals_total).
+  std::uint64_t inference_refusals_ = 0, prediction_refusals_ = 0;
 };
 
 }  // namespace intent::server

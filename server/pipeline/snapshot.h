@@ -89,6 +89,8 @@ struct Snapshot {
   std::vector<TrackView> tracks;
   std::vector<CameraView> cameras;
   std::vector<StageLatency> latencies;
+  std::uint64_t inference_refusals = 0;   // inference updates refused since start (pipeline.h)
+  std::uint64_t prediction_refusals = 0;  // path predictions refused since start
   Accuracy accuracy;
   // Per agent id, oldest first. Entries are shared with the pipeline's history and with other
   // snapshots (immutable once made): publishing copies pointers, not every posterior again.

@@ -103,6 +103,9 @@ TEST_F(Api, CamerasTracksSiteGoalsOpenApiAndMetrics) {
   const auto m = get(*server_, "/metrics");
   EXPECT_EQ(m.status, 200);
   EXPECT_NE(m.body.find("intent_stage_latency_ms{stage=\"inference\",stat=\"mean\"}"), std::string::npos);
+  // Refused inference or prediction updates are counted, not swallowed: none on the demo site.
+  EXPECT_NE(m.body.find("intent_pipeline_refusals_total{stage=\"inference\"} 0"), std::string::npos);
+  EXPECT_NE(m.body.find("intent_pipeline_refusals_total{stage=\"prediction\"} 0"), std::string::npos);
   EXPECT_NE(m.body.find("intent_agents{kind=\"person\"}"), std::string::npos);
   EXPECT_NE(m.body.find("intent_camera_live{camera=\"cam-west\"} 1"), std::string::npos);
   EXPECT_NE(m.body.find("intent_http_responses_total{code=\"200\"}"), std::string::npos);
