@@ -1,5 +1,4 @@
 #include "dds/dds_bridge.h"
-#include "intent/dds/wall_clock.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,6 +7,8 @@
 
 #include "intent/dds/belief_codec.h"
 #include "intent/dds/belief_partition.h"
+#include "intent/dds/bounded_string.h"
+#include "intent/dds/wall_clock.h"
 
 namespace intent::server {
 
@@ -133,8 +134,7 @@ void DdsBridge::takeBeliefs() {
 std::size_t DdsBridge::takeBeliefBatch(const CameraBeliefs& from) {
   return from.reader->take([&](const intent_dds_Belief& m, std::int64_t) {
     beliefs_received_.fetch_add(1, std::memory_order_relaxed);
-    // strnlen (POSIX): a hostile peer's name need not be terminated within the bound.
-    const std::string named(m.camera, strnlen(m.camera, sizeof(m.camera)));
+    const std::string named = dds::fromBounded(m.camera);  // a hostile peer's need not be terminated
     if (named != from.camera) {
       // Whoever may write in this camera's partition (with DDS Security: only its identity)
       // speaks for this camera only.

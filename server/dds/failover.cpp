@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cstring>
 
+#include "intent/dds/bounded_string.h"
+
 namespace intent::server {
 
 namespace {
@@ -13,13 +15,6 @@ std::string hostAndPid() {
   char host[64] = {};
   if (gethostname(host, sizeof host - 1) != 0) std::strcpy(host, "host");
   return std::string(host) + "/" + std::to_string(getpid());
-}
-
-template <std::size_t N>
-void copyBounded(char (&to)[N], const std::string& from) {
-  const std::size_t n = std::min(from.size(), N - 1);
-  std::memcpy(to, from.data(), n);
-  to[n] = '\0';
 }
 
 }  // namespace
@@ -35,9 +30,9 @@ Failover::Failover(const dds::Entity& participant, const std::string& site, cons
 
 void Failover::beat(Clock::time_point now) {
   intent_dds_ServerHeartbeat hb{};
-  copyBounded(hb.site, site_);
-  copyBounded(hb.server, self_);
-  copyBounded(hb.role, role());
+  dds::copyBounded(hb.site, site_);
+  dds::copyBounded(hb.server, self_);
+  dds::copyBounded(hb.role, role());
   hb.strength = params_.standby ? params_.standby_strength : params_.primary_strength;
   hb.seq = ++seq_;
   writer_.write(hb);  // also asserts this writer's liveliness (MANUAL_BY_TOPIC)
@@ -47,8 +42,8 @@ void Failover::beat(Clock::time_point now) {
   // Exclusive ownership: only the owner's samples of an instance reach the reader. Another
   // site's servers (a different key) on the same domain are someone else's business.
   while (reader_.take([&](const intent_dds_ServerHeartbeat& m, std::int64_t) {
-    if (std::string(m.site, strnlen(m.site, sizeof m.site)) != site_) return;
-    owner.assign(m.server, strnlen(m.server, sizeof m.server));
+    if (dds::fromBounded(m.site) != site_) return;
+    owner = dds::fromBounded(m.server);
     owner_seq = m.seq;
   }) > 0) {
   }

@@ -6,21 +6,11 @@
 #include <stdexcept>
 #include <vector>
 
+#include "intent/dds/bounded_string.h"
+
 namespace intent::server {
 
 namespace {
-
-template <std::size_t N>
-void copyBounded(char (&to)[N], const std::string& from) {
-  const std::size_t n = std::min(from.size(), N - 1);
-  std::memcpy(to, from.data(), n);
-  to[n] = '\0';
-}
-
-template <std::size_t N>
-std::string bounded(const char (&from)[N]) {
-  return std::string(from, strnlen(from, N));
-}
 
 constexpr std::uint32_t kMaxGoals = 64;  // the IDL's bound
 
@@ -36,8 +26,8 @@ bool RobotPlans::publish(const std::string& robot, const planning::GoalPlan& pla
   std::vector<intent_dds_PlanGoal> goals;
   for (const Vec2 g : plan.goals()) goals.push_back({g.x, g.y});
   intent_dds_RobotPlan m{};
-  copyBounded(m.robot, robot);
-  copyBounded(m.server, self_);
+  dds::copyBounded(m.robot, robot);
+  dds::copyBounded(m.server, self_);
   m.kind = static_cast<std::uint8_t>(plan.kind());
   m.goals._maximum = m.goals._length = static_cast<std::uint32_t>(goals.size());
   m.goals._buffer = goals.data();
@@ -49,7 +39,7 @@ bool RobotPlans::publish(const std::string& robot, const planning::GoalPlan& pla
 
 void RobotPlans::take(const std::function<void(const std::string&, planning::GoalPlan)>& apply) {
   while (reader_.take([&](const intent_dds_RobotPlan& m, std::int64_t) {
-    if (bounded(m.server) == self_) return;
+    if (dds::fromBounded(m.server) == self_) return;
     try {
       if (m.kind > static_cast<std::uint8_t>(planning::GoalPlan::Kind::kCycle) || m.goals._length > kMaxGoals)
         throw std::invalid_argument("kind or goals out of range");
@@ -59,7 +49,7 @@ void RobotPlans::take(const std::function<void(const std::string&, planning::Goa
         if (!std::isfinite(g.x) || !std::isfinite(g.y)) throw std::invalid_argument("a goal is not finite");
         goals.push_back(g);
       }
-      apply(bounded(m.robot),
+      apply(dds::fromBounded(m.robot),
             planning::GoalPlan::restored(static_cast<planning::GoalPlan::Kind>(m.kind), std::move(goals), m.index));
     } catch (const std::invalid_argument&) {
       ++rejected_;  // not a plan: counted (intent_dds_plans_rejected_total), never applied

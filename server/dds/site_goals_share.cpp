@@ -5,26 +5,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "intent/dds/bounded_string.h"
 #include "json/json_check.h"
 #include "site/site_config.h"
 
 namespace intent::server {
-
-namespace {
-
-template <std::size_t N>
-void copyBounded(char (&to)[N], const std::string& from) {
-  const std::size_t n = std::min(from.size(), N - 1);
-  std::memcpy(to, from.data(), n);
-  to[n] = '\0';
-}
-
-template <std::size_t N>
-std::string bounded(const char (&from)[N]) {
-  return std::string(from, strnlen(from, N));
-}
-
-}  // namespace
 
 bool sameGoals(const std::vector<inference::Goal>& a, const std::vector<inference::Goal>& b) {
   return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const inference::Goal& x, const inference::Goal& y) {
@@ -45,8 +30,8 @@ bool SiteGoalsShare::publish(const std::vector<inference::Goal>& goals) {
   std::string document = goalsJson(goals).dump();
   if (document.size() > kMaxDocumentBytes) return false;
   intent_dds_SiteGoals m{};
-  copyBounded(m.site, site_);
-  copyBounded(m.server, self_);
+  dds::copyBounded(m.site, site_);
+  dds::copyBounded(m.server, self_);
   m.goals_json = document.data();  // ours: Cyclone only reads it during the write
   m.seq = ++seq_;
   return writer_.write(m);
@@ -54,7 +39,7 @@ bool SiteGoalsShare::publish(const std::vector<inference::Goal>& goals) {
 
 void SiteGoalsShare::take(const std::function<void(std::vector<inference::Goal>)>& apply) {
   while (reader_.take([&](const intent_dds_SiteGoals& m, std::int64_t) {
-    if (bounded(m.server) == self_ || bounded(m.site) != site_) return;  // its own, or another site's
+    if (dds::fromBounded(m.server) == self_ || dds::fromBounded(m.site) != site_) return;  // its own, or another site's
     const std::size_t size = m.goals_json ? strnlen(m.goals_json, kMaxDocumentBytes + 1) : 0;
     if (size == 0 || size > kMaxDocumentBytes) {
       ++rejected_;

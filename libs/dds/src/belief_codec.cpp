@@ -3,14 +3,14 @@
 #include <algorithm>
 #include <cstring>
 
+#include "intent/dds/bounded_string.h"
+
 namespace intent::dds {
 
 intent_dds_Belief toWire(const tracking::Belief& belief, const std::string& camera, std::uint64_t seq,
                          std::int64_t sent_ns, std::vector<intent_dds_BeliefComponent>& storage) {
   intent_dds_Belief m{};
-  const std::size_t n = std::min(camera.size(), sizeof(m.camera) - 1);
-  std::memcpy(m.camera, camera.data(), n);
-  m.camera[n] = '\0';
+  copyBounded(m.camera, camera);
   m.version = belief.version;
   m.seq = seq;
   m.stamp_s = belief.stamp_s;
