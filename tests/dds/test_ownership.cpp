@@ -12,6 +12,8 @@
 #include <string>
 #include <thread>
 
+#include "dds_participant_test.h"
+#include "intent/dds/bounded_string.h"
 #include "intent/dds/dds_entity.h"
 #include "ros2_geometry.h"
 #include "standby.h"
@@ -20,18 +22,7 @@ namespace {
 
 using namespace intent;
 
-class DdsOwnership : public ::testing::Test {
- protected:
-  void SetUp() override {
-    if (!std::getenv("CYCLONEDDS_URI")) GTEST_SKIP() << "CYCLONEDDS_URI is not set (tests/dds/cyclonedds-loopback.xml)";
-    try {
-      participant_ = dds::createParticipant();
-    } catch (const dds::DdsError& e) {
-      GTEST_SKIP() << "DDS cannot start here: " << e.what();
-    }
-  }
-  dds::Entity participant_;
-};
+class DdsOwnership : public dds_test::ParticipantTest {};
 
 TEST_F(DdsOwnership, ExclusiveWriterDoesNotReachASharedReader) {
   // The robot's side: our cmd_vel reader QoS, which is ROS 2's (no ownership policy: SHARED).
@@ -75,9 +66,13 @@ TEST_F(DdsOwnership, HeartbeatsOfTheStrongestLiveServerOnly) {
     std::strcpy(hb.server, name);
     w.write(hb);
   };
+  // This site's heartbeats only: an intentd another test runs on the domain beats for its own
+  // site (another key, another owner), which is how Failover reads them too.
   const auto owners = [&] {
     std::string seen;
-    reader.take([&](const intent_dds_ServerHeartbeat& m, std::int64_t) { seen += std::string(m.server) + " "; });
+    reader.take([&](const intent_dds_ServerHeartbeat& m, std::int64_t) {
+      if (dds::fromBounded(m.site) == "owntest") seen += dds::fromBounded(m.server) + " ";
+    });
     return seen;
   };
   beat(*primary, "primary");

@@ -13,6 +13,7 @@
 
 #include <unistd.h>
 
+#include "dds_participant_test.h"
 #include "intent/dds/dds_entity.h"
 #include "dds/site_goals_share.h"
 #include "standby.h"
@@ -22,16 +23,8 @@ namespace {
 using namespace intent;
 using inference::Goal;
 
-class SiteGoalsShareTest : public ::testing::Test {
+class SiteGoalsShareTest : public dds_test::ParticipantTest {
  protected:
-  void SetUp() override {
-    if (!std::getenv("CYCLONEDDS_URI")) GTEST_SKIP() << "CYCLONEDDS_URI is not set (tests/dds/cyclonedds-loopback.xml)";
-    try {
-      participant_ = dds::createParticipant();
-    } catch (const dds::DdsError& e) {
-      GTEST_SKIP() << "DDS cannot start here: " << e.what();
-    }
-  }
   // A site name no other test process on this domain uses (the topic is transient-local).
   std::string site(const char* what) const { return std::string(what) + "-" + std::to_string(getpid()); }
 
@@ -48,7 +41,6 @@ class SiteGoalsShareTest : public ::testing::Test {
 
   const inference::Region floor_{{0, 0}, {8, 6}};
   const std::vector<Goal> goals_{{1, "door", {1, 1}, 0.6}, {7, "window", {7.5, 5.25}, 0.4}};
-  dds::Entity participant_;
 };
 
 TEST_F(SiteGoalsShareTest, TheDriversSetReachesTheOtherServerAndNotItself) {

@@ -15,6 +15,7 @@
 
 #include "belief.h"
 #include "intent/dds/belief_codec.h"
+#include "dds_participant_test.h"
 #include "intent/dds/dds_entity.h"
 #include "ros2_geometry.h"
 
@@ -51,18 +52,7 @@ std::vector<unsigned char> takeCdr(dds_entity_t reader) {
   return {};
 }
 
-class DdsLoopback : public ::testing::Test {
- protected:
-  void SetUp() override {
-    if (!std::getenv("CYCLONEDDS_URI")) GTEST_SKIP() << "CYCLONEDDS_URI is not set (tests/dds/cyclonedds-loopback.xml)";
-    try {
-      participant_ = dds::createParticipant();
-    } catch (const dds::DdsError& e) {
-      GTEST_SKIP() << "DDS cannot start here: " << e.what();
-    }
-  }
-  dds::Entity participant_;
-};
+class DdsLoopback : public dds_test::ParticipantTest {};
 
 TEST_F(DdsLoopback, TwistCdrBytesAreRos2s) {
   dds::Writer<geometry_msgs_msg_dds__Twist_> writer(participant_, &geometry_msgs_msg_dds__Twist__desc,
