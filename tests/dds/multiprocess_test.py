@@ -19,29 +19,22 @@ import signal
 import subprocess
 import sys
 import time
-import urllib.error
-import urllib.request
+
+from dds_process import Processes, fail, get, metric, own_domain_config, post as post_with_token, wait_for
 
 BIN, SRC, DATA, SCENARIO = sys.argv[1:5]
-ENV = dict(os.environ, CYCLONEDDS_URI="file://" + os.path.join(SRC, "tests/dds/cyclonedds-loopback.xml"),
-           INTENT_TOKEN="dds-test-token")
-PROCS = []
-
-
-def fail(msg):
-    print("FAIL:", msg)
-    sys.exit(1)
+TOKEN = "dds-test-token"
+# A domain of its own (dds_process.py says why): the hostile scenario's beliefs must not reach
+# other tests' servers, nor theirs this one.
+ENV = dict(os.environ, CYCLONEDDS_URI="file://" + own_domain_config(SRC, "intent-multiprocess-"),
+           INTENT_TOKEN=TOKEN)
+PROCS = Processes(ENV)
+start = PROCS.start
 
 
 def skip(msg):
     print("SKIP:", msg)
     sys.exit(77)
-
-
-def start(args, **kw):
-    p = subprocess.Popen(args, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, bufsize=1, **kw)
-    PROCS.append(p)
-    return p
 
 
 def intentd(args):
@@ -56,36 +49,8 @@ def intentd(args):
     return p, line.split("listening on ")[1].strip()
 
 
-def get(url):
-    with urllib.request.urlopen(url, timeout=5) as r:
-        return r.read().decode()
-
-
 def post(url, body):
-    req = urllib.request.Request(url, data=json.dumps(body).encode(), method="POST",
-                                 headers={"Authorization": "Bearer dds-test-token"})
-    try:
-        with urllib.request.urlopen(req, timeout=5) as r:
-            return r.status, json.loads(r.read())
-    except urllib.error.HTTPError as e:
-        return e.code, json.loads(e.read())
-
-
-def wait_for(what, pred, timeout):
-    end = time.monotonic() + timeout
-    while time.monotonic() < end:
-        v = pred()
-        if v:
-            return v
-        time.sleep(0.1)
-    fail("timed out waiting for " + what)
-
-
-def metric(url, name):
-    for line in get(url + "/metrics").splitlines():
-        if line.startswith(name + " "):
-            return float(line.split()[-1])
-    return None
+    return post_with_token(url, body, TOKEN)
 
 
 def camera_scenario():
@@ -96,10 +61,10 @@ def camera_scenario():
     cams = [start([os.path.join(BIN, "intent-camera"), "--pets", pets, "--view", v, "--speed", "1"]) for v in "13"]
 
     def cameras():
-        return {c["id"]: c["status"] for c in json.loads(get(url + "/v1/cameras"))["cameras"]}
+        return {c["id"]: c["status"] for c in get(url + "/v1/cameras")["cameras"]}
 
     wait_for("both camera nodes live", lambda: cameras()["view-001"] == "live" and cameras()["view-003"] == "live", 10)
-    n = wait_for("tracks from the camera nodes", lambda: len(json.loads(get(url + "/v1/tracks"))["tracks"]), 8)
+    n = wait_for("tracks from the camera nodes", lambda: len(get(url + "/v1/tracks")["tracks"]), 8)
     print("tracks from remote cameras:", n)
     if cameras()["view-008"] != "stale":
         fail("view-008 has no node and must be stale")
@@ -110,9 +75,9 @@ def camera_scenario():
     time.sleep(1.0)
     if cameras()["view-003"] != "live":
         fail("view-003 must stay live")
-    if not json.loads(get(url + "/v1/tracks"))["tracks"]:
+    if not get(url + "/v1/tracks")["tracks"]:
         fail("tracking must go on with view-003 alone")
-    if json.loads(get(url + "/v1/health"))["status"] != "ok":
+    if get(url + "/v1/health")["status"] != "ok":
         fail("intentd unhealthy")
     if d.poll() is not None:
         fail("intentd exited")
@@ -138,7 +103,7 @@ def robot_scenario():
             timeout = 0
 
     def robot():
-        return json.loads(get(url + "/v1/robots/yb"))
+        return get(url + "/v1/robots/yb")
 
     wait_for("intentd to hear the robot's pose", lambda: robot()["connected"], 8)
     code, body = post(url + "/v1/robots/yb/goal", {"position": [60, 1]})
@@ -161,7 +126,7 @@ def robot_scenario():
 
     wait_for("the robot to reach its goal", reached, 20)
     print("reached (%.2f, %.2f) at t=%.1f s" % (lines[-1][1]["x"], lines[-1][1]["y"], lines[-1][1]["t"]))
-    if not any(a["id"] == "yb" and a["kind"] == "robot" for a in json.loads(get(url + "/v1/agents"))["agents"]):
+    if not any(a["id"] == "yb" and a["kind"] == "robot" for a in get(url + "/v1/agents")["agents"]):
         fail("the robot must be among the agents, kind robot")
 
     # Moving again, then intentd dies without a word: the watchdog must stop the robot.
@@ -221,10 +186,10 @@ def hostile_scenario():
     # The pipeline thread fuses them as it gets to them: on a loaded machine that can take a while.
     wait_for("valid beliefs after the hostile ones to be fused",
              lambda: (metric(url, "intent_dds_beliefs_fused_total") or 0) >= 30, 10)
-    if json.loads(get(url + "/v1/health"))["status"] != "ok" or d.poll() is not None:
+    if get(url + "/v1/health")["status"] != "ok" or d.poll() is not None:
         fail("intentd did not survive")
     # The view the hostile probe claimed to be never fed fusion.
-    if json.loads(get(url + "/v1/cameras"))["cameras"][0]["status"] != "stale":
+    if get(url + "/v1/cameras")["cameras"][0]["status"] != "stale":
         fail("view-001 only ever sent refused beliefs and must not be live")
 
 
@@ -274,17 +239,17 @@ def netns_scenario():
     cam_env = dict(ENV, CYCLONEDDS_URI=config(ns_if, net + ".1"))
     cam = subprocess.Popen(["ip", "netns", "exec", ns, os.path.join(BIN, "intent-camera"), "--pets", pets, "--view", "1"],
                            env=cam_env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-    PROCS.append(cam)
+    PROCS.started.append(cam)
 
     def status():
-        return json.loads(get(url + "/v1/cameras"))["cameras"][0]["status"]
+        return get(url + "/v1/cameras")["cameras"][0]["status"]
 
     wait_for("the camera in namespace %s live over the veth" % ns, lambda: status() == "live", 10)
     sh("ip", "link", "set", host_if, "down")
     cut = time.monotonic()
     wait_for("the cut-off camera stale", lambda: status() == "stale", 4)
     print("camera behind the veth stale %.2f s after the link was cut" % (time.monotonic() - cut))
-    if json.loads(get(url + "/v1/health"))["status"] != "ok":
+    if get(url + "/v1/health")["status"] != "ok":
         fail("intentd unhealthy after the cut")
     sh("ip", "link", "set", host_if, "up")
     wait_for("the camera live again after the link came back", lambda: status() == "live", 15)
@@ -295,13 +260,7 @@ try:
      "netns": netns_scenario}[SCENARIO]()
     print("PASS")
 finally:
-    for p in PROCS:
-        if p.poll() is None:
-            p.terminate()
-            try:
-                p.wait(3)
-            except subprocess.TimeoutExpired:
-                p.kill()
+    PROCS.stop_all()
     for undo in reversed(NETNS_CLEANUP):
         try:
             undo()
