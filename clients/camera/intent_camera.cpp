@@ -30,15 +30,15 @@
 #include <vector>
 
 #include "belief.h"
+#include "common/finite_number.h"
+#include "dds_common/stop_signals.h"
 #include "intent/data/calibration.h"
 #include "intent/data/data_file_error.h"
 #include "intent/data/detections.h"
-#include "common/finite_number.h"
 #include "intent/dds/belief_codec.h"
 #include "intent/dds/belief_partition.h"
 #include "intent/dds/dds_entity.h"
 #include "intent/dds/wall_clock.h"
-#include "dds_common/stop_signals.h"
 #include "tracking/local_tracker.h"
 #include "tracking/multi_camera_tracker.h"
 

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 
-#include "intent/data/trajectories.h"
 #include "eval/goal_evaluation.h"
 #include "inference/goal_discovery.h"
+#include "intent/data/trajectories.h"
 
 namespace intent::eval_cli {
 

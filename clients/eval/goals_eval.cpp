@@ -12,12 +12,12 @@
 #include <nlohmann/json.hpp>
 
 #include "common/finite_number.h"
-#include "intent/data/data_file_error.h"
-#include "intent/data/inference_params_json.h"
-#include "intent/data/trajectories.h"
 #include "eval/goal_fit.h"
 #include "goal_scenes.h"
 #include "goals_report.h"
+#include "intent/data/data_file_error.h"
+#include "intent/data/inference_params_json.h"
+#include "intent/data/trajectories.h"
 
 namespace intent::eval_cli {
 

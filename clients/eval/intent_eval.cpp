@@ -15,18 +15,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include "clear_mot_report.h"
 #include "common/finite_number.h"
+#include "goals_eval.h"
 #include "intent/data/data_file_error.h"
 #include "intent/data/mot_files.h"
-#include "metrics/error_breakdown.h"
-#include "pets_eval.h"
-#include "metrics/clear_mot.h"
-#include "clear_mot_report.h"
 #include "intent/data/trajectories.h"
-#include "goals_eval.h"
+#include "metrics/clear_mot.h"
+#include "metrics/error_breakdown.h"
 #include "paths_eval.h"
-#include "wildtrack_eval.h"
+#include "pets_eval.h"
 #include "recording_eval.h"
+#include "wildtrack_eval.h"
 
 namespace {
 

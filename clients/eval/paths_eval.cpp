@@ -9,13 +9,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "intent/data/data_file_error.h"
-#include "intent/data/inference_params_json.h"
 #include "eval/goal_evaluation.h"
 #include "eval/goal_fit.h"
 #include "eval/path_evaluation.h"
 #include "goal_scenes.h"
 #include "inference/goal_discovery.h"
+#include "intent/data/data_file_error.h"
+#include "intent/data/inference_params_json.h"
 
 namespace intent::eval_cli {
 

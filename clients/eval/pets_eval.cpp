@@ -8,9 +8,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "geometry/polygon.h"
 #include "intent/data/data_file_error.h"
 #include "intent/data/mot_files.h"
-#include "geometry/polygon.h"
 #include "pets_sources.h"
 #include "tracking/kalman_tracker.h"
 #include "tracking/multi_camera_tracker.h"

@@ -21,10 +21,10 @@
 #include <thread>
 
 #include "common/finite_number.h"
-#include "intent/dds/ros_names.h"
-#include "intent/dds/dds_entity.h"
-#include "intent/dds/wall_clock.h"
 #include "dds_common/stop_signals.h"
+#include "intent/dds/dds_entity.h"
+#include "intent/dds/ros_names.h"
+#include "intent/dds/wall_clock.h"
 #include "planning/omni_base.h"
 #include "ros2_geometry.h"
 

@@ -7,11 +7,11 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "app/tls_setup.h"
 #include "intent/data/inference_params_json.h"
 #include "intent/data/json_file.h"
-#include "app/tls_setup.h"
-#include "json/json_check.h"
 #include "intent/runtime/thread_pool.h"
+#include "json/json_check.h"
 
 namespace intent::server {
 

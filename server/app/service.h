@@ -16,18 +16,18 @@
 #include <boost/asio/ssl/context.hpp>
 #include <boost/asio/steady_timer.hpp>
 
-#include "intent/observability/log.h"
-#include "intent/observability/metrics.h"
+#include "app/playback.h"
 #include "dds/dds_bridge.h"
 #include "dds/people_publisher.h"
-#include "app/playback.h"
-#include "recording/recording_control.h"
 #include "http/api.h"
 #include "http/foxglove_hub.h"
 #include "http/http_session.h"
 #include "http/listener.h"
 #include "http/stream_hub.h"
+#include "intent/observability/log.h"
+#include "intent/observability/metrics.h"
 #include "pipeline/pipeline_runner.h"
+#include "recording/recording_control.h"
 
 namespace intent::server {
 

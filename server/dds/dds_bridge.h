@@ -28,21 +28,21 @@
 #include <thread>
 #include <vector>
 
-#include "intent/observability/log.h"
-#include "intent/observability/metrics.h"
-#include "intent/dds/dds_entity.h"
 #include "dds/failover.h"
 #include "dds/robot_plans.h"
 #include "dds/site_goals_share.h"
-#include "robots/robot_control.h"
+#include "intent/dds/dds_entity.h"
+#include "intent/observability/log.h"
+#include "intent/observability/metrics.h"
 #include "pipeline/pipeline_runner.h"
 #include "pipeline/robot_command.h"
 #include "planning/floor_guard.h"
 #include "planning/goal_plan.h"
 #include "planning/robot_planner.h"
+#include "robots/robot_control.h"
 #include "belief.h"  // idlc-generated
-#include "tracking/belief_check.h"
 #include "ros2_geometry.h"
+#include "tracking/belief_check.h"
 
 namespace intent::server {
 

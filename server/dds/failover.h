@@ -25,8 +25,8 @@
 #include <mutex>
 #include <string>
 
-#include "intent/observability/log.h"
 #include "intent/dds/dds_entity.h"
+#include "intent/observability/log.h"
 #include "standby.h"  // idlc-generated from schemas/idl/standby.idl
 #include "robots/robot_control.h"
 

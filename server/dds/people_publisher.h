@@ -24,8 +24,8 @@
 #include <mutex>
 #include <thread>
 
-#include "intent/observability/log.h"
 #include "intent/dds/dds_entity.h"
+#include "intent/observability/log.h"
 #include "intent_msgs.h"  // idlc-generated
 #include "pipeline/snapshot.h"
 #include "ros2_geometry.h"

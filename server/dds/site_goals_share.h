@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "intent/dds/dds_entity.h"
 #include "inference/goal_set.h"
+#include "intent/dds/dds_entity.h"
 #include "standby.h"  // idlc-generated
 
 namespace intent::server {

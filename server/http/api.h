@@ -7,12 +7,12 @@
 #include <string>
 #include <string_view>
 
-#include "intent/observability/metrics.h"
-#include "intent/observability/memory_metrics.h"
-#include "recording/recording_control.h"
 #include "http/reply.h"
-#include "robots/robot_control.h"
+#include "intent/observability/memory_metrics.h"
+#include "intent/observability/metrics.h"
 #include "pipeline/pipeline_runner.h"
+#include "recording/recording_control.h"
+#include "robots/robot_control.h"
 
 namespace intent::server {
 

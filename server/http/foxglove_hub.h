@@ -21,8 +21,8 @@
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/strand.hpp>
 
-#include "intent/observability/log.h"
 #include "http/foxglove_protocol.h"
+#include "intent/observability/log.h"
 #include "pipeline/frames_camera.h"
 #include "pipeline/robot_command.h"
 #include "pipeline/snapshot.h"

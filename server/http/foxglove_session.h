@@ -20,9 +20,9 @@
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
 
-#include "intent/observability/log.h"
 #include "http/foxglove_hub.h"
 #include "http/session_stream.h"
+#include "intent/observability/log.h"
 
 namespace intent::server {
 

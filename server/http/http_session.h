@@ -13,12 +13,12 @@
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 
-#include "intent/observability/log.h"
-#include "intent/observability/metrics.h"
 #include "http/api.h"
-#include "site/http_limits.h"
 #include "http/session_stream.h"
 #include "http/stream_hub.h"
+#include "intent/observability/log.h"
+#include "intent/observability/metrics.h"
+#include "site/http_limits.h"
 
 namespace intent::server {
 

@@ -18,12 +18,12 @@
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
 
-#include "intent/observability/log.h"
-#include "intent/observability/metrics.h"
 #include "http/compact_stream.h"
 #include "http/session_stream.h"
 #include "http/stream_hub.h"
 #include "http/stream_options.h"
+#include "intent/observability/log.h"
+#include "intent/observability/metrics.h"
 
 namespace intent::server {
 

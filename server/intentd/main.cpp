@@ -8,8 +8,8 @@
 #include <optional>
 #include <string>
 
-#include "common/finite_number.h"
 #include "app/service.h"
+#include "common/finite_number.h"
 #include "intent/data/data_file_error.h"
 #include "json/json_check.h"
 

@@ -15,12 +15,12 @@
 #include <string>
 #include <thread>
 
+#include "intent/mcap/mcap_writer.h"
 #include "intent/observability/log.h"
 #include "pipeline/frames_camera.h"
 #include "pipeline/robot_command.h"
 #include "pipeline/snapshot.h"
 #include "pipeline/tick_inputs.h"
-#include "intent/mcap/mcap_writer.h"
 #include "recording/session_messages.h"
 #include "site/site_config.h"
 

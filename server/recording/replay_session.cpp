@@ -3,8 +3,8 @@
 #include <chrono>
 #include <stdexcept>
 
-#include "pipeline/snapshot_json.h"
 #include "intent/mcap/mcap_reader.h"
+#include "pipeline/snapshot_json.h"
 #include "recording/session_record.h"
 
 namespace intent::recording {

@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "intent/data/json_file.h"
-#include "pipeline/pipeline.h"
 #include "intent/runtime/thread_pool.h"
+#include "pipeline/pipeline.h"
 #include "sim/demo_world.h"
 #include "sim/simulated_camera.h"
 #include "site/site_config.h"

@@ -9,11 +9,11 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../test_data_dir.h"
 #include "intent/data/calibration.h"
 #include "intent/data/data_file_error.h"
 #include "intent/data/detections.h"
 #include "intent/data/mot_files.h"
-#include "../test_data_dir.h"
 
 namespace intent::data {
 namespace {

@@ -14,11 +14,11 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "../test_data_dir.h"
 #include "intent/data/calibration.h"
 #include "intent/data/data_file_error.h"
 #include "intent/data/mot_files.h"
 #include "vision/background_detector.h"
-#include "../test_data_dir.h"
 
 namespace intent::data {
 namespace {

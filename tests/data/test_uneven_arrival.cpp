@@ -11,12 +11,12 @@
 #include <filesystem>
 #include <random>
 
+#include "../test_data_dir.h"
 #include "intent/data/calibration.h"
 #include "intent/data/detections.h"
 #include "intent/data/mot_files.h"
 #include "metrics/clear_mot.h"
 #include "tracking/multi_camera_tracker.h"
-#include "../test_data_dir.h"
 
 namespace intent::tracking {
 namespace {

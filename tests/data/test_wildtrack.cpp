@@ -10,9 +10,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../test_data_dir.h"
 #include "intent/data/data_file_error.h"
 #include "intent/data/wildtrack.h"
-#include "../test_data_dir.h"
 
 namespace intent::data {
 namespace {

@@ -22,11 +22,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../server/server_process.h"
 #include "intent/client/http_client.h"
 #include "intent/dds/dds_entity.h"
 #include "intent_msgs.h"
 #include "ros2_geometry.h"
-#include "../server/server_process.h"
 
 namespace {
 

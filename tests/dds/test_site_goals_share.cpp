@@ -13,9 +13,9 @@
 
 #include <unistd.h>
 
+#include "dds/site_goals_share.h"
 #include "dds_participant_test.h"
 #include "intent/dds/dds_entity.h"
-#include "dds/site_goals_share.h"
 #include "standby.h"
 
 namespace {

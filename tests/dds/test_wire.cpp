@@ -14,8 +14,8 @@
 #include <dds/ddsi/ddsi_serdata.h>
 
 #include "belief.h"
-#include "intent/dds/belief_codec.h"
 #include "dds_participant_test.h"
+#include "intent/dds/belief_codec.h"
 #include "intent/dds/dds_entity.h"
 #include "ros2_geometry.h"
 

@@ -5,10 +5,10 @@
 // finding (it means an exception escaped a handler), and so is a crash or a sanitizer report.
 #include <memory>
 
-#include "intent/observability/log.h"
-#include "intent/observability/metrics.h"
 #include "fuzz_input.h"
 #include "http/api.h"
+#include "intent/observability/log.h"
+#include "intent/observability/metrics.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/pipeline_runner.h"
 #include "site/site_config.h"

@@ -5,8 +5,8 @@
 #include <cstring>
 #include <vector>
 
-#include "intent/dds/belief_codec.h"
 #include "fuzz_input.h"
+#include "intent/dds/belief_codec.h"
 
 namespace {
 

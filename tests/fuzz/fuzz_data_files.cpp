@@ -2,12 +2,12 @@
 // JSON and CSV, trajectories CSV, MOTChallenge and keypoint detection files (through PETS view
 // 1's camera), the Tsai XML and pinhole JSON calibrations, ETH/UCY obsmat, mot3d ground truth.
 // DataFileError (file and line) is the expected refusal.
+#include "fuzz_input.h"
 #include "intent/data/calibration.h"
 #include "intent/data/data_file_error.h"
 #include "intent/data/detections.h"
 #include "intent/data/mot_files.h"
 #include "intent/data/trajectories.h"
-#include "fuzz_input.h"
 #include "vision/tsai_camera.h"
 
 namespace {

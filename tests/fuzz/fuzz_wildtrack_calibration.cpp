@@ -1,8 +1,8 @@
 // WILDTRACK's calibration pair (OpenCV FileStorage XML): the input is split at the first NUL
 // into the extrinsic and the intrinsic file. DataFileError is the expected refusal.
+#include "fuzz_input.h"
 #include "intent/data/data_file_error.h"
 #include "intent/data/wildtrack.h"
-#include "fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view all = intent::fuzz::text(data, size);

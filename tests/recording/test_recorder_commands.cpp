@@ -14,9 +14,9 @@
 #include <thread>
 #include <vector>
 
+#include "intent/mcap/mcap_reader.h"
 #include "intent/observability/log.h"
 #include "pipeline/pipeline.h"
-#include "intent/mcap/mcap_reader.h"
 #include "recording/recorder.h"
 #include "recording/session_record.h"
 #include "site/site_config.h"

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../test_data_dir.h"
 #include "intent/data/calibration.h"
 #include "intent/data/data_file_error.h"
 #include "intent/data/frame_folder.h"
@@ -17,7 +18,6 @@
 #include "pipeline/pipeline.h"
 #include "site/site_config.h"
 #include "site_refusal.h"
-#include "../test_data_dir.h"
 
 namespace intent::server {
 namespace {

@@ -7,9 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include "intent/runtime/thread_pool.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/snapshot_json.h"
-#include "intent/runtime/thread_pool.h"
 #include "site/site_config.h"
 
 namespace intent::server {

@@ -10,8 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "intent/data/data_file_error.h"
-#include "intent/data/parse_number.h"
 #include "intent/data/json_file.h"
+#include "intent/data/parse_number.h"
 
 namespace intent::data {
 

@@ -2,9 +2,9 @@
 
 #include <cmath>
 
+#include "eval/goal_fit.h"
 #include "intent/data/data_file_error.h"
 #include "intent/data/json_file.h"
-#include "eval/goal_fit.h"
 
 namespace intent::data {
 
