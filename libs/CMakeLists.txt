@@ -4,12 +4,14 @@
 # folders are checked by tests/layers (docs/architecture.md lists the layers).
 #
 #   observability  log, counters, histograms            (leaf: everyone may use it)
+#   json           checks of untrusted JSON              (leaf: everyone may use it)
 #   runtime        the thread pool                       core
-#   data           third-party data file readers         core
+#   data           data file readers, the goals form     core, json
 #   mcap           the MCAP container                    (leaf)
 #   dds            Cyclone DDS transport, IDL types      core
 #   client         blocking HTTP/WebSocket client        (leaf)
 add_subdirectory(observability)
+add_subdirectory(json)
 add_subdirectory(runtime)
 add_subdirectory(data)
 add_subdirectory(mcap)

@@ -7,7 +7,6 @@ find_package(Boost 1.74 REQUIRED)
 # TLS for HTTPS/WSS (intentd --tls-cert/--tls-key): Asio SSL over Debian's OpenSSL 3.
 find_package(OpenSSL REQUIRED)
 add_library(intent_server
-  json/json_check.cpp
   site/site_config.cpp
   site/site_network.cpp
   site/site_inference_params.cpp
@@ -41,7 +40,7 @@ add_library(intent_server
 target_include_directories(intent_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(intent_server SYSTEM PUBLIC ${Boost_INCLUDE_DIRS})
 # imgcodecs for the frames camera, which decodes the JPEG bytes it also hands to the recorder.
-target_link_libraries(intent_server PUBLIC intent_core intent_runtime intent_data intent_observability nlohmann_json::nlohmann_json Threads::Threads
+target_link_libraries(intent_server PUBLIC intent_core intent_runtime intent_data intent_json intent_observability nlohmann_json::nlohmann_json Threads::Threads
                       OpenSSL::SSL OpenSSL::Crypto
                       PRIVATE opencv_imgcodecs intent_warnings)
 

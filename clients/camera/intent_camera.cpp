@@ -61,7 +61,7 @@ int usage(const std::string& problem) {
 }
 
 std::optional<double> positive(const char* v) {
-  const auto d = v ? finiteNumber(v) : std::nullopt;
+  const auto d = v ? toFiniteNumber(v) : std::nullopt;
   return d && *d > 0.0 ? d : std::nullopt;
 }
 
@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
       seed = std::strtoull(v, &end, 10);
       if (end == v || *end != '\0' || v[0] == '-') return usage("--seed needs a non-negative integer");
     } else if (arg == "--min-score") {
-      const auto n = finiteNumber(v);
+      const auto n = toFiniteNumber(v);
       if (!n) return usage("--min-score needs a number");
       min_score = *n;
     } else if (arg == "--speed" || arg == "--duration" || arg == "--fps") {

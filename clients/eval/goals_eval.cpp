@@ -85,7 +85,7 @@ int runGoals(int argc, char** argv) {
     else if (arg == "--dedupe") dedupe = true;
     else if (arg == "--json") as_json = true;
     else if (arg == "--max-goal-distance") {
-      const auto v = finiteNumber(value());
+      const auto v = toFiniteNumber(value());
       if (!v || !(*v > 0.0)) usage("--max-goal-distance needs a positive number of metres");
       params.max_goal_distance_m = *v;
     } else if (arg == "--help" || arg == "-h") {

@@ -72,7 +72,7 @@ constexpr const char* kUsage =
 
 // An option's value that must be a positive number (unit named in the message).
 double positiveOption(const std::string& option, const std::string& text, const char* unit) {
-  const auto v = intent::finiteNumber(text);
+  const auto v = intent::toFiniteNumber(text);
   if (!v || !(*v > 0.0)) usageError(option + " needs a positive number" + unit + ", got '" + text + "'");
   return *v;
 }

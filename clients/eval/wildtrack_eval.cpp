@@ -125,7 +125,7 @@ WildtrackEvalParams wildtrackParams(const std::optional<std::string>& drop, cons
   WildtrackEvalParams p;
   p.threshold_m = threshold_m;
   if (drop) {
-    const auto v = finiteNumber(*drop);
+    const auto v = toFiniteNumber(*drop);
     p.drop_probability = v.value_or(-1.0);
     if (!(p.drop_probability >= 0.0 && p.drop_probability <= 1.0))
       throw std::invalid_argument("--drop needs a probability 0..1, got '" + *drop + "'");

@@ -52,7 +52,7 @@ int usage(const std::string& problem) {
   return 2;
 }
 
-std::optional<double> number(const char* v) { return v ? finiteNumber(v) : std::nullopt; }
+std::optional<double> number(const char* v) { return v ? toFiniteNumber(v) : std::nullopt; }
 
 }  // namespace
 

@@ -10,7 +10,7 @@
 
 namespace intent {
 
-inline std::optional<double> finiteNumber(std::string_view text) {
+inline std::optional<double> toFiniteNumber(std::string_view text) {
   const std::size_t b = text.find_first_not_of(" \t\r"), e = text.find_last_not_of(" \t\r");
   if (b == std::string_view::npos) return std::nullopt;
   std::string_view t = text.substr(b, e - b + 1);

@@ -8,5 +8,5 @@ target_include_directories(intent_data PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
 # cv::FileStorage).
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs calib3d)
 find_package(tinyxml2 REQUIRED)
-target_link_libraries(intent_data PUBLIC intent_core opencv_core PRIVATE opencv_imgcodecs opencv_calib3d tinyxml2::tinyxml2
+target_link_libraries(intent_data PUBLIC intent_core intent_json opencv_core PRIVATE opencv_imgcodecs opencv_calib3d tinyxml2::tinyxml2
                       nlohmann_json::nlohmann_json intent_warnings)

@@ -11,9 +11,11 @@
 #include "intent/data/inference_params_json.h"
 #include "intent/data/json_file.h"
 #include "intent/runtime/thread_pool.h"
-#include "json/json_check.h"
+#include "intent/json/json_check.h"
 
 namespace intent::server {
+
+using namespace json_check;  // checks of untrusted JSON, naming the JSON Pointer
 
 SiteConfig loadSite(const ServiceOptions& options) {
   nlohmann::json doc = options.site_file ? data::readJsonFile(*options.site_file) : demoSiteDocument();

@@ -6,10 +6,13 @@
 #include <nlohmann/json.hpp>
 
 #include "intent/dds/bounded_string.h"
-#include "json/json_check.h"
+#include "intent/data/goals_json.h"
+#include "intent/json/json_check.h"
 #include "site/site_config.h"
 
 namespace intent::server {
+
+using namespace json_check;  // checks of untrusted JSON, naming the JSON Pointer
 
 bool sameGoals(const std::vector<inference::Goal>& a, const std::vector<inference::Goal>& b) {
   return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const inference::Goal& x, const inference::Goal& y) {
@@ -27,7 +30,7 @@ SiteGoalsShare::SiteGoalsShare(const dds::Entity& participant, std::string site,
       reader_(participant, &intent_dds_SiteGoals_desc, "intent/site_goals", dds::QosKind::kPlans) {}
 
 bool SiteGoalsShare::publish(const std::vector<inference::Goal>& goals) {
-  std::string document = goalsJson(goals).dump();
+  std::string document = data::goalsJson(goals).dump();
   if (document.size() > kMaxDocumentBytes) return false;
   intent_dds_SiteGoals m{};
   dds::copyBounded(m.site, site_);

@@ -7,10 +7,13 @@
 
 #include "http/prometheus_text.h"
 #include "http/static_files.h"
-#include "json/json_check.h"
+#include "intent/data/goals_json.h"
+#include "intent/json/json_check.h"
 #include "pipeline/snapshot_json.h"
 
 namespace intent::server {
+
+using namespace json_check;  // checks of untrusted JSON, naming the JSON Pointer
 
 namespace {
 
@@ -184,7 +187,7 @@ Reply Api::agent(const std::string& id) const {
 
 Reply Api::goals() const {
   const auto s = runner_.latest();
-  return Reply::json(200, goalsJson(s ? s->goals : runner_.site().goals).dump());
+  return Reply::json(200, data::goalsJson(s ? s->goals : runner_.site().goals).dump());
 }
 
 Reply Api::putGoals(const ApiRequest& req) const {
@@ -199,7 +202,7 @@ Reply Api::putGoals(const ApiRequest& req) const {
   try {
     onlyMembers(*doc, {"goals"}, "");
     auto goals = parseGoals(member(*doc, "goals", ""), "/goals", runner_.site().floor);
-    json accepted = goalsJson(goals);
+    json accepted = data::goalsJson(goals);
     runner_.setGoals(std::move(goals));
     return Reply::json(200, accepted.dump());
   } catch (const JsonError& e) {

@@ -1,8 +1,10 @@
 #include "http/foxglove_protocol.h"
 
-#include "json/json_check.h"
+#include "intent/json/json_check.h"
 
 namespace intent::server {
+
+using namespace json_check;  // checks of untrusted JSON, naming the JSON Pointer
 
 namespace {
 

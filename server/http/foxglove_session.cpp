@@ -4,9 +4,11 @@
 
 #include <boost/asio/post.hpp>
 
-#include "json/json_check.h"
+#include "intent/json/json_check.h"
 
 namespace intent::server {
+
+using namespace json_check;  // checks of untrusted JSON, naming the JSON Pointer
 
 namespace beast = boost::beast;
 namespace websocket = beast::websocket;

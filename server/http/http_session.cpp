@@ -87,7 +87,7 @@ void HttpSession::onRead(const beast::error_code& ec) {
     StreamOptions options;
     try {
       options = parseStreamQuery(target);  // the client's encoding and subscription
-    } catch (const JsonError& e) {
+    } catch (const json_check::JsonError& e) {
       send(fromJsonError(e), false, false);
       return;
     }

@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "json/json_check.h"
+#include "intent/json/json_check.h"
 
 namespace intent::server {
 
@@ -35,6 +35,6 @@ Reply methodNotAllowed(const char* allow);
 // A request body as JSON, or nullopt with `error` set to the 400 "malformed JSON".
 std::optional<nlohmann::json> parseBody(std::string_view body, Reply& error);
 // 400 naming the JSON path and the reason of a schema refusal.
-Reply fromJsonError(const JsonError& e);
+Reply fromJsonError(const json_check::JsonError& e);
 
 }  // namespace intent::server

@@ -5,10 +5,12 @@
 #include <nlohmann/json.hpp>
 
 #include "http/api.h"
-#include "json/json_check.h"
+#include "intent/json/json_check.h"
 #include "planning/floor_guard.h"
 
 namespace intent::server {
+
+using namespace json_check;  // checks of untrusted JSON, naming the JSON Pointer
 
 namespace {
 

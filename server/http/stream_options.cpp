@@ -3,10 +3,12 @@
 #include <string>
 #include <vector>
 
-#include "json/json_check.h"
+#include "intent/json/json_check.h"
 #include "common/finite_number.h"
 
 namespace intent::server {
+
+using namespace json_check;  // checks of untrusted JSON, naming the JSON Pointer
 
 namespace {
 
@@ -47,7 +49,7 @@ std::vector<std::string> commaList(const std::string& s) {
 }
 
 double number(const std::string& s, const std::string& name) {
-  const auto v = intent::finiteNumber(std::string_view(s));  // not json_check's (a json)
+  const auto v = intent::toFiniteNumber(std::string_view(s));
   if (!v) throw JsonError("?" + name, "'" + s + "' is not a finite number");
   return *v;
 }

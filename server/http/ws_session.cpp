@@ -2,10 +2,12 @@
 
 #include <boost/asio/post.hpp>
 
-#include "json/json_check.h"
+#include "intent/json/json_check.h"
 #include "pipeline/snapshot_json.h"
 
 namespace intent::server {
+
+using namespace json_check;  // checks of untrusted JSON, naming the JSON Pointer
 
 namespace beast = boost::beast;
 namespace websocket = beast::websocket;

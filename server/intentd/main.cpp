@@ -11,7 +11,7 @@
 #include "app/service.h"
 #include "common/finite_number.h"
 #include "intent/data/data_file_error.h"
-#include "json/json_check.h"
+#include "intent/json/json_check.h"
 
 namespace {
 
@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
     } else if (arg == "--port" || arg == "--duration" || arg == "--threads" || arg == "--pipeline-threads") {
       const char* v = value();
       if (!v) return usage(arg + " needs a number");
-      const auto parsed = intent::finiteNumber(v);
+      const auto parsed = intent::toFiniteNumber(v);
       if (!parsed || !(*parsed >= 0.0)) return usage(arg + " needs a non-negative number, got '" + v + "'");
       const double n = *parsed;
       if (arg == "--port") {
@@ -129,7 +129,7 @@ int main(int argc, char** argv) {
       options.exit_at_end = true;
     } else if (arg == "--speed") {
       const char* v = value();
-      const auto n = v ? intent::finiteNumber(v) : std::nullopt;
+      const auto n = v ? intent::toFiniteNumber(v) : std::nullopt;
       if (!n || !(*n >= 0.0) || *n > 1e9) return usage("--speed needs a number >= 0");
       speed = *n;
     } else if (arg == "--log-level") {
@@ -164,7 +164,7 @@ int main(int argc, char** argv) {
     std::cout << "intentd: listening on " << service.url() << std::endl;
     log.info("listening on " + service.url());
     service.run();
-  } catch (const intent::server::JsonError& e) {
+  } catch (const intent::json_check::JsonError& e) {
     log.error("site refused: " + std::string(e.what()));
     std::cerr << "intentd: site " << (options.site_file ? *options.site_file : "demo") << " refused at "
               << (e.path().empty() ? "/" : e.path()) << ": " << e.reason() << "\n";

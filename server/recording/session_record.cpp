@@ -1,5 +1,6 @@
 #include "recording/session_record.h"
 
+#include "intent/data/goals_json.h"
 #include "pipeline/snapshot_json.h"
 #include "recording/channel_schemas.h"
 #include "site/site_config.h"
@@ -15,7 +16,7 @@ namespace {
 json vec(Vec2 v) { return json::array({v.x, v.y}); }
 Vec2 vec(const json& j) { return {j.at(0).get<double>(), j.at(1).get<double>()}; }
 
-// The inverse of goalsJson()["goals"] (a recording's own, already checked when it was live).
+// The inverse of data::goalsJson()["goals"] (a recording's own, already checked when it was live).
 std::vector<inference::Goal> goalsFromJson(const json& goals) {
   std::vector<inference::Goal> out;
   for (const auto& g : goals)
@@ -112,7 +113,7 @@ json inputsJson(const TickInputs& in, const std::vector<std::string>& camera_ids
   json j = {{"tick", in.tick},         {"stamp", in.stamp_s},  {"on_clock", in.on_clock},
             {"arrived", in.arrived}, {"cameras", cameras}, {"robots", robots}};
   // Only when something arrived: most ticks carry none, and old readers never see the keys.
-  if (in.goals) j["goals"] = server::goalsJson(*in.goals)["goals"];
+  if (in.goals) j["goals"] = data::goalsJson(*in.goals)["goals"];
   if (!in.beliefs.empty()) {
     json beliefs = json::array();
     for (const auto& b : in.beliefs) beliefs.push_back(beliefJson(b, camera_ids));
@@ -175,7 +176,7 @@ server::RobotCommand commandFromJson(const json& j) {
 json snapshotRecordJson(const Snapshot& s) {
   json j = server::streamDocument(s);  // tick, stamp, agents, tracks, cameras: exactly what clients got
   j.erase("type");
-  j["goals"] = server::goalsJson(s.goals)["goals"];
+  j["goals"] = data::goalsJson(s.goals)["goals"];
   json lat = json::array();
   for (const auto& l : s.latencies)
     lat.push_back({{"stage", l.stage}, {"last_ms", l.last_ms}, {"mean_ms", l.mean_ms}, {"max_ms", l.max_ms}, {"runs", l.runs}});

@@ -5,9 +5,12 @@
 
 #include <set>
 
-#include "json/json_check.h"
+#include "intent/data/goals_json.h"
+#include "intent/json/json_check.h"
 
 namespace intent::server {
+
+using namespace json_check;  // checks of untrusted JSON, naming the JSON Pointer
 
 namespace {
 
@@ -104,33 +107,11 @@ CameraConfig camera(const json& j, const std::string& path, std::size_t index, c
 }  // namespace
 
 std::vector<inference::Goal> parseGoals(const json& goals, const std::string& path, const inference::Region& floor) {
-  requireArray(goals, path, 1, 1000);
-  std::vector<inference::Goal> out;
-  std::set<long long> ids;
-  for (std::size_t i = 0; i < goals.size(); ++i) {
-    const std::string gp = childPath(path, i);
-    const json& g = goals[i];
-    onlyMembers(g, {"id", "name", "position", "radius"}, gp);
-    inference::Goal goal;
-    const long long id = integer(member(g, "id", gp), childPath(gp, "id"), 0, 1'000'000'000);
-    if (!ids.insert(id).second) throw JsonError(childPath(gp, "id"), "duplicate goal id " + std::to_string(id));
-    goal.id = static_cast<int>(id);
-    goal.name = g.contains("name") ? string(g["name"], childPath(gp, "name"), 64) : "goal " + std::to_string(id);
-    const Point2 p = point(member(g, "position", gp), childPath(gp, "position"));
-    goal.position = {p.x, p.y};
-    if (!inside(floor, goal.position)) throw JsonError(childPath(gp, "position"), "must be on the floor");
-    goal.radius_m = numberOr(g, "radius", gp, 0.5, 0.05, 10.0);
-    out.push_back(goal);
-  }
+  std::vector<inference::Goal> out = data::parseGoals(goals, path);
+  for (std::size_t i = 0; i < out.size(); ++i)
+    if (!inside(floor, out[i].position))
+      throw JsonError(childPath(childPath(path, i), "position"), "must be on the floor");
   return out;
-}
-
-json goalsJson(const std::vector<inference::Goal>& goals) {
-  json list = json::array();
-  for (const auto& g : goals)
-    list.push_back(
-        {{"id", g.id}, {"name", g.name}, {"position", {g.position.x, g.position.y}}, {"radius", g.radius_m}});
-  return {{"goals", list}};
 }
 
 std::size_t simulatedRobots(const SiteConfig& site) {

@@ -143,10 +143,10 @@ HttpLimits parseHttpLimits(const nlohmann::json& j, const std::string& path);
 // The site file's "dds" object: its security enclave as written ("" without one); throws JsonError.
 std::string parseDdsEnclave(const nlohmann::json& j, const std::string& path);
 
-// Goals in their API form: {"goals": [{"id", "name", "position", "radius"}]}; throws JsonError.
+// Goals in their API form (intent/data/goals_json.h, whose goalsJson writes it), each inside the
+// floor; throws JsonError.
 std::vector<inference::Goal> parseGoals(const nlohmann::json& goals, const std::string& path,
                                         const inference::Region& floor);
-nlohmann::json goalsJson(const std::vector<inference::Goal>& goals);
 
 // The built-in demo site (also shipped as server/sites/demo.json).
 nlohmann::json demoSiteDocument();

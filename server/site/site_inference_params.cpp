@@ -4,9 +4,11 @@
 
 #include "intent/data/data_file_error.h"
 #include "intent/data/inference_params_json.h"
-#include "json/json_check.h"
+#include "intent/json/json_check.h"
 
 namespace intent::server {
+
+using namespace json_check;  // checks of untrusted JSON, naming the JSON Pointer
 
 SiteInferenceParams parseSiteInferenceParams(const nlohmann::json& doc) {
   SiteInferenceParams out;

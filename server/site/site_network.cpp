@@ -3,9 +3,11 @@
 
 #include "site/site_config.h"
 
-#include "json/json_check.h"
+#include "intent/json/json_check.h"
 
 namespace intent::server {
+
+using namespace json_check;  // checks of untrusted JSON, naming the JSON Pointer
 
 namespace {
 

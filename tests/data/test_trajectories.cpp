@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "intent/data/data_file_error.h"
+#include "intent/data/goals_json.h"
 
 namespace intent::data {
 namespace {
@@ -103,9 +104,9 @@ TEST(GoalsCsv, ReadsGoalsAndNamesTheBadLine) {
   }
 }
 
-TEST(GoalsJson, ReadsASitesGoalsAndNamesTheBadValueByItsPath) {
-  TempFile ok(R"({"goals": [{"id": 1, "name": "door", "x": 2.0, "y": 3.5, "radius": 0.8},
-                            {"id": 2, "x": -1, "y": 0}]})");
+TEST(GoalsJson, ReadsTheApisGoalFormAndNamesTheBadValueByItsPath) {
+  TempFile ok(R"({"goals": [{"id": 1, "name": "door", "position": [2.0, 3.5], "radius": 0.8},
+                            {"id": 2, "position": [-1, 0]}]})");
   const std::string json_path = ok.path() + ".json";
   std::filesystem::copy_file(ok.path(), json_path, std::filesystem::copy_options::overwrite_existing);
   const auto goals = readGoals(json_path);
@@ -113,21 +114,35 @@ TEST(GoalsJson, ReadsASitesGoalsAndNamesTheBadValueByItsPath) {
   ASSERT_EQ(goals.size(), 2u);
   EXPECT_EQ(goals[0].name, "door");
   EXPECT_DOUBLE_EQ(goals[0].radius_m, 0.8);
-  EXPECT_DOUBLE_EQ(goals[1].radius_m, 1.0);
-  TempFile bad(R"({"goals": [{"id": 1, "x": 0, "y": 0}, {"id": 2, "x": 0, "y": 1, "radius": -2}]})");
+  EXPECT_DOUBLE_EQ(goals[0].position.y, 3.5);
+  EXPECT_EQ(goals[1].name, "goal 2");
+  EXPECT_DOUBLE_EQ(goals[1].radius_m, 0.5);  // the site's default
+  // What GET /v1/goals answers reads back as the same goals.
+  EXPECT_EQ(parseGoals(goalsJson(goals)["goals"], "/goals")[0].name, "door");
+  TempFile bad(R"({"goals": [{"id": 1, "position": [0, 0]}, {"id": 2, "position": [0, 1], "radius": -2}]})");
   try {
     readGoalsJson(bad.path());
     FAIL();
   } catch (const DataFileError& e) {
-    EXPECT_NE(std::string(e.what()).find("/goals/1/radius: must be > 0"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(bad.path() + ": /goals/1/radius: must be in [0.05, 10], got -2"),
+              std::string::npos)
+        << e.what();
+  }
+  // The old form (x and y beside each other) is refused by name, not read as something else.
+  TempFile old_form(R"({"goals": [{"id": 1, "x": 0, "y": 0}]})");
+  try {
+    readGoalsJson(old_form.path());
+    FAIL();
+  } catch (const DataFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("/goals/0/x: is not a known member"), std::string::npos) << e.what();
   }
   TempFile broken("{\"goals\": [");
   EXPECT_THROW(readGoalsJson(broken.path()), DataFileError);
-  TempFile dup(R"({"goals": [{"id": 1, "x": 0, "y": 0}, {"id": 1, "x": 0, "y": 1}]})");
+  TempFile dup(R"({"goals": [{"id": 1, "position": [0, 0]}, {"id": 1, "position": [0, 1]}]})");
   EXPECT_THROW(readGoalsJson(dup.path()), DataFileError);
   // fuzz_goals_json's finding: a number beyond a double's range made nlohmann throw
   // out_of_range, which escaped the reader instead of naming the file.
-  TempFile overflow(R"({"goals": [{"id": 1, "x": 4444444440000000000000000000018888888888888e88536, "y": 0}]})");
+  TempFile overflow(R"({"goals": [{"id": 1, "position": [4444444440000000000000000000018888888888888e88536, 0]}]})");
   try {
     readGoalsJson(overflow.path());
     FAIL() << "accepted a number beyond a double's range";

@@ -1,7 +1,7 @@
 // The site file: any bytes, parsed as JSON, then checked by parseSite. A JSON syntax error or a
 // JsonError (path and reason) is the expected refusal.
 #include "fuzz_input.h"
-#include "json/json_check.h"
+#include "intent/json/json_check.h"
 #include "site/site_config.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -9,7 +9,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (doc.is_discarded()) return 0;
   try {
     intent::server::parseSite(doc);
-  } catch (const intent::server::JsonError&) {
+  } catch (const intent::json_check::JsonError&) {
   }
   return 0;
 }

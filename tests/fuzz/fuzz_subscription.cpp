@@ -2,7 +2,7 @@
 // applied to a small stream message (what WsSession does with an accepted subscription).
 #include "fuzz_input.h"
 #include "http/subscription.h"
-#include "json/json_check.h"
+#include "intent/json/json_check.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const auto doc = nlohmann::json::parse(intent::fuzz::text(data, size), nullptr, false);
@@ -15,7 +15,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         {"agents", {{{"id", "p1"}, {"position", {1.0, 2.0}}, {"goals", nlohmann::json::array()}}}},
         {"tracks", nlohmann::json::array()}};
     intent::server::filtered(message, subscription);
-  } catch (const intent::server::JsonError&) {
+  } catch (const intent::json_check::JsonError&) {
   }
   return 0;
 }

@@ -17,9 +17,10 @@ import tempfile
 
 # Lower first. Within a tier, a folder may include the folders listed before it.
 CORE = ["common", "geometry", "metrics", "motion", "inference", "tracking", "vision", "eval", "planning", "sim"]
-# libs: each may use core and observability; none another library.
-LIBS = ["observability", "runtime", "data", "mcap", "dds", "client"]
-SERVER = ["json", "site", "pipeline", "robots", "recording", "dds", "http", "app", "intentd"]
+# libs: each may use core, observability and json; none another library.
+LIBS = ["observability", "json", "runtime", "data", "mcap", "dds", "client"]
+SERVER = ["site", "pipeline", "robots", "recording", "dds", "http", "app", "intentd"]
+LEAF_LIBS = ("observability", "json")
 # Headers idlc generates from schemas/idl (libs/dds), and protoc from Foxglove's schemas.
 GENERATED = {"belief.h": "libs/dds", "ros2_geometry.h": "libs/dds", "standby.h": "libs/dds",
              "intent_msgs.h": "libs/dds"}
@@ -33,7 +34,7 @@ def rank(unit):
     if tier == "core":
         return (0, CORE.index(folder))
     if tier == "libs":
-        return (1, 0 if folder == "observability" else 1)
+        return (1, 0 if folder in LEAF_LIBS else 1)
     if tier == "server":
         return (2, SERVER.index(folder))
     return (3, 0)
@@ -71,7 +72,7 @@ def allowed(src, dst):
         return True
     s_tier, d_tier = src.split("/")[0], dst.split("/")[0]
     if s_tier == "libs" and d_tier == "libs":
-        return dst == "libs/observability"  # libraries stand side by side, on observability
+        return dst.split("/")[1] in LEAF_LIBS  # libraries stand side by side, on the leaves
     if s_tier == "clients" and d_tier == "server":
         return False  # programs use core and libs; the service is intentd's
     return rank(dst) < rank(src)

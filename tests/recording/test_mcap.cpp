@@ -128,6 +128,37 @@ TEST(Mcap, CorruptionIsCaughtByTheCrcs) {
   std::filesystem::remove(path);
 }
 
+// A long recording: every chunk's index reaches the summary from the scratch file (more than
+// one 64 KiB block of them), the summary CRC holds, and no scratch file is left beside it.
+TEST(Mcap, ChunkIndexesOfALongRecordingComeBackFromTheScratchFile) {
+  const std::filesystem::path dir = tempPath("long_dir");
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "long.mcap").string();
+  {
+    McapWriterParams params;
+    params.chunk_duration_ns = 1'000'000;  // 1 ms: a chunk a message
+    McapWriter w(path, params);
+    const auto schema = w.addSchema("test.Thing", "jsonschema", Bytes{'{', '}'});
+    const auto a = w.addChannel(schema, "/a", "json");
+    for (std::uint64_t i = 0; i < 1200; ++i) w.write(a, i * 1'000'000, i * 1'000'000, payload(i));
+    EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 1) << "the scratch file is unlinked";
+    w.finish();
+  }
+  const McapContents c = readMcap(path);
+  EXPECT_FALSE(c.truncated);
+  EXPECT_TRUE(c.has_summary);
+  ASSERT_EQ(c.chunk_indexes.size(), 1200u);
+  EXPECT_EQ(c.chunks, 1200u);
+  for (std::uint64_t i = 0; i < 1200; ++i) {
+    EXPECT_EQ(c.chunk_indexes[i].message_start_time, i * 1'000'000) << i;
+    EXPECT_EQ(c.chunk_indexes[i].message_index_offsets.size(), 1u) << i;
+  }
+  ASSERT_EQ(c.messages.size(), 1200u);
+  EXPECT_EQ(c.messages[1199].data, payload(1199));
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 1);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Mcap, WriteErrorsAreReported) {
   McapWriter w("/dev/full");
   EXPECT_THROW(w.start(), McapIoError);

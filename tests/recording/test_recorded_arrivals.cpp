@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "intent/data/goals_json.h"
 #include "pipeline/pipeline.h"
 #include "recording/session_record.h"
 #include "site/site_config.h"
@@ -24,7 +25,7 @@ std::vector<std::string> cameraIds(const Pipeline& p) {
 }
 
 std::string outputs(const SnapshotPtr& s) {
-  return *s->stream_json + goalsJson(s->goals).dump();  // agents, tracks, cameras; goals
+  return *s->stream_json + data::goalsJson(s->goals).dump();  // agents, tracks, cameras; goals
 }
 
 // Reprocesses recorded inputs (JSON text, one per tick) through a fresh pipeline on site.

@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "json/json_check.h"
+#include "intent/json/json_check.h"
 #include "site/site_config.h"
 
 namespace intent::server {
@@ -14,7 +14,7 @@ namespace intent::server {
 inline std::string refusal(const nlohmann::json& site) {
   try {
     parseSite(site);
-  } catch (const JsonError& e) {
+  } catch (const json_check::JsonError& e) {
     return e.path() + ": " + e.reason();
   }
   return "accepted";

@@ -13,13 +13,15 @@
 #include "intent/data/calibration.h"
 #include "intent/data/data_file_error.h"
 #include "intent/data/frame_folder.h"
-#include "json/json_check.h"
+#include "intent/json/json_check.h"
 #include "pipeline/frames_camera.h"
 #include "pipeline/pipeline.h"
 #include "site/site_config.h"
 #include "site_refusal.h"
 
 namespace intent::server {
+
+using namespace json_check;  // checks of untrusted JSON, naming the JSON Pointer
 namespace {
 
 using nlohmann::json;

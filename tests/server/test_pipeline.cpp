@@ -6,13 +6,15 @@
 #include <gtest/gtest.h>
 
 #include "http/subscription.h"
-#include "json/json_check.h"
+#include "intent/json/json_check.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/snapshot_json.h"
 #include "site/site_config.h"
 #include "site_refusal.h"
 
 namespace intent::server {
+
+using namespace json_check;  // checks of untrusted JSON, naming the JSON Pointer
 namespace {
 
 using nlohmann::json;

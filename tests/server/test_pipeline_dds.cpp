@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "json/json_check.h"
+#include "intent/json/json_check.h"
 #include "pipeline/pipeline.h"
 #include "site/site_config.h"
 
@@ -12,6 +12,7 @@ namespace {
 
 using namespace intent;
 using namespace intent::server;
+using intent::json_check::JsonError;
 
 nlohmann::json ddsSite() {
   return {{"name", "dds"},

@@ -8,10 +8,12 @@
 
 #include <gtest/gtest.h>
 
-#include "json/json_check.h"
+#include "intent/json/json_check.h"
 #include "site/site_config.h"
 
 namespace intent::server {
+
+using namespace json_check;  // checks of untrusted JSON, naming the JSON Pointer
 namespace {
 
 using nlohmann::json;

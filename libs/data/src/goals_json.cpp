@@ -1,55 +1,54 @@
-#include <cmath>
-#include <fstream>
+#include "intent/data/goals_json.h"
+
 #include <set>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "intent/data/data_file_error.h"
 #include "intent/data/json_file.h"
 #include "intent/data/trajectories.h"
+#include "intent/json/json_check.h"
 
 namespace intent::data {
 
-namespace {
-
 using nlohmann::json;
+using namespace json_check;  // checks of untrusted JSON, naming the JSON Pointer
 
-double finiteNumber(const json& j, const std::string& path, const std::string& where) {
-  if (!j.is_number()) throw DataFileError(path, 0, where + ": must be a number, got " + j.dump());
-  const double v = j.get<double>();
-  if (!std::isfinite(v)) throw DataFileError(path, 0, where + ": must be finite");
-  return v;
+std::vector<inference::Goal> parseGoals(const json& goals, const std::string& path) {
+  requireArray(goals, path, 1, 1000);
+  std::vector<inference::Goal> out;
+  std::set<long long> ids;
+  for (std::size_t i = 0; i < goals.size(); ++i) {
+    const std::string gp = childPath(path, i);
+    const json& g = goals[i];
+    onlyMembers(g, {"id", "name", "position", "radius"}, gp);
+    inference::Goal goal;
+    const long long id = integer(member(g, "id", gp), childPath(gp, "id"), 0, 1'000'000'000);
+    if (!ids.insert(id).second) throw JsonError(childPath(gp, "id"), "duplicate goal id " + std::to_string(id));
+    goal.id = static_cast<int>(id);
+    goal.name = g.contains("name") ? string(g["name"], childPath(gp, "name"), 64) : "goal " + std::to_string(id);
+    const Point2 p = point(member(g, "position", gp), childPath(gp, "position"));
+    goal.position = {p.x, p.y};
+    goal.radius_m = numberOr(g, "radius", gp, 0.5, 0.05, 10.0);
+    out.push_back(goal);
+  }
+  return out;
 }
 
-}  // namespace
+json goalsJson(const std::vector<inference::Goal>& goals) {
+  json list = json::array();
+  for (const auto& g : goals)
+    list.push_back(
+        {{"id", g.id}, {"name", g.name}, {"position", {g.position.x, g.position.y}}, {"radius", g.radius_m}});
+  return {{"goals", list}};
+}
 
 std::vector<inference::Goal> readGoalsJson(const std::string& path) {
   const json doc = readJsonFile(path);
-  if (!doc.is_object() || !doc.contains("goals") || !doc["goals"].is_array())
-    throw DataFileError(path, 0, "/goals: expected an array of goals");
-  std::vector<inference::Goal> goals;
-  std::set<int> ids;
-  const json& list = doc["goals"];
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const std::string where = "/goals/" + std::to_string(i);
-    const json& g = list[i];
-    if (!g.is_object()) throw DataFileError(path, 0, where + ": expected an object");
-    for (const char* key : {"id", "x", "y"})
-      if (!g.contains(key)) throw DataFileError(path, 0, where + ": missing \"" + key + "\"");
-    if (!g["id"].is_number_integer()) throw DataFileError(path, 0, where + "/id: must be an integer");
-    const int id = g["id"].get<int>();
-    if (!ids.insert(id).second) throw DataFileError(path, 0, where + "/id: duplicate id " + std::to_string(id));
-    inference::Goal goal;
-    goal.id = id;
-    goal.name = g.contains("name") && g["name"].is_string() ? g["name"].get<std::string>() : "goal " + std::to_string(id);
-    goal.position = {finiteNumber(g["x"], path, where + "/x"), finiteNumber(g["y"], path, where + "/y")};
-    goal.radius_m = g.contains("radius") ? finiteNumber(g["radius"], path, where + "/radius") : 1.0;
-    if (!(goal.radius_m > 0.0)) throw DataFileError(path, 0, where + "/radius: must be > 0");
-    goals.push_back(std::move(goal));
+  try {
+    return parseGoals(member(doc, "goals", ""), "/goals");
+  } catch (const JsonError& e) {
+    throw DataFileError(path, 0, e.what());  // the same refusal, with the file it is about
   }
-  if (goals.empty()) throw DataFileError(path, 0, "/goals: no goals");
-  return goals;
 }
 
 std::vector<inference::Goal> readGoals(const std::string& path) {

@@ -8,7 +8,7 @@
 namespace intent::data {
 
 double parseFiniteNumber(std::string_view text, const std::string& path, std::size_t line, const std::string& what) {
-  if (const auto value = finiteNumber(text)) return *value;
+  if (const auto value = toFiniteNumber(text)) return *value;
   const std::size_t b = text.find_first_not_of(" \t\r"), e = text.find_last_not_of(" \t\r");
   const std::string_view t = b == std::string_view::npos ? std::string_view() : text.substr(b, e - b + 1);
   throw DataFileError(path, line, what + " is not a finite number: '" + std::string(t) + "'");

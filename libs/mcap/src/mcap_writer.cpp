@@ -4,8 +4,11 @@
 #include <unistd.h>
 #include <zstd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
+#include <tuple>
 
 #include "intent/mcap/crc32.h"
 
@@ -18,21 +21,64 @@ McapWriter::McapWriter(const std::string& path, McapWriterParams params) : param
 
 McapWriter::~McapWriter() {
   if (fd_ >= 0) ::close(fd_);
+  if (index_fd_ >= 0) ::close(index_fd_);
+}
+
+namespace {
+
+void writeAll(int fd, const std::uint8_t* data, std::size_t size, const std::string& what) {
+  std::size_t done = 0;
+  while (done < size) {
+    const ssize_t n = ::write(fd, data + done, size - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw McapIoError("cannot write " + what + ": " + (n < 0 ? std::strerror(errno) : "nothing written"));
+    done += static_cast<std::size_t>(n);
+  }
+}
+
+}  // namespace
+
+void McapWriter::spillChunkIndex(const ChunkIndex& index) {
+  if (index_fd_ < 0) {
+    // Beside the recording (same disk, same permissions), unlinked at once: nothing to clean up
+    // after a crash, and repairMcap() rebuilds the indexes from the chunks anyway.
+    std::string scratch = path_ + ".index-XXXXXX";
+    index_fd_ = ::mkostemp(scratch.data(), O_CLOEXEC);
+    if (index_fd_ < 0) throw McapIoError("cannot create " + scratch + ": " + std::strerror(errno));
+    ::unlink(scratch.c_str());
+  }
+  Bytes record;
+  appendChunkIndex(record, index);
+  writeAll(index_fd_, record.data(), record.size(), path_ + "'s chunk index scratch file");
+  index_bytes_ += record.size();
+}
+
+void McapWriter::putSpilledChunkIndexes(std::uint32_t& summary_crc) {
+  if (index_bytes_ == 0) return;
+  Bytes block(64 * 1024);
+  std::uint64_t at = 0;
+  while (at < index_bytes_) {
+    const ssize_t n = ::pread(index_fd_, block.data(), std::min<std::uint64_t>(block.size(), index_bytes_ - at),
+                              static_cast<off_t>(at));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw McapIoError("cannot read back " + path_ + "'s chunk indexes: " +
+                                  (n < 0 ? std::strerror(errno) : "the scratch file is short"));
+    block.resize(static_cast<std::size_t>(n));
+    summary_crc = crc32Update(summary_crc, block);
+    put(block, false);
+    at += static_cast<std::uint64_t>(n);
+    block.resize(64 * 1024);
+  }
 }
 
 void McapWriter::put(const Bytes& bytes, bool data_section) {
   if (fd_ < 0) throw McapIoError(path_ + ": the recording is closed");
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const std::string why = n < 0 ? std::strerror(errno) : "nothing written";
-      ::close(fd_);
-      fd_ = -1;
-      throw McapIoError("cannot write " + path_ + ": " + why);
-    }
-    done += static_cast<std::size_t>(n);
+  try {
+    writeAll(fd_, bytes.data(), bytes.size(), path_);
+  } catch (const McapIoError&) {
+    ::close(fd_);  // a failed write leaves the file as far as it got, and closed
+    fd_ = -1;
+    throw;
   }
   offset_ += bytes.size();
   if (data_section) data_crc_ = crc32Update(data_crc_, bytes);
@@ -111,7 +157,7 @@ void McapWriter::closeChunk() {
   index.message_index_length = out.size() - index.chunk_length;
   put(out, true);  // one write: the chunk is on disk whole or (after a crash mid-write) cut, never half-indexed
 
-  appendChunkIndex(chunk_index_records_, index);
+  spillChunkIndex(index);
   ++stats_.chunk_count;
   chunk_records_.clear();
   chunk_index_.clear();
@@ -128,7 +174,9 @@ void McapWriter::finish() {
   appendDataEnd(data_end, data_crc_);
   put(data_end, false);
 
-  // Summary: one group per record type, each located by a summary offset record.
+  // Summary: one group per record type, each located by a summary offset record. Written in
+  // three parts: schemas, channels and statistics; the chunk indexes, copied from the scratch
+  // file; the summary offsets and the footer. The summary CRC runs over all three.
   const std::uint64_t summary_start = offset_;
   Bytes summary;
   std::vector<std::tuple<Op, std::uint64_t, std::uint64_t>> groups;
@@ -146,26 +194,30 @@ void McapWriter::finish() {
   stats_.schema_count = static_cast<std::uint16_t>(schemas_.size());
   stats_.channel_count = static_cast<std::uint32_t>(channels_.size());
   group(Op::kStatistics, [&] { appendStatistics(summary, stats_); });
-  group(Op::kChunkIndex, [&] {
-    summary.insert(summary.end(), chunk_index_records_.begin(), chunk_index_records_.end());
-  });
-  const std::uint64_t summary_offset_start = summary_start + summary.size();
-  for (const auto& [op, start, length] : groups) appendSummaryOffset(summary, op, start, length);
+  std::uint32_t crc = crc32Update(0, summary);
+  put(summary, false);
+  if (index_bytes_ > 0) groups.emplace_back(Op::kChunkIndex, offset_, index_bytes_);
+  putSpilledChunkIndexes(crc);
 
+  Bytes tail;
+  const std::uint64_t summary_offset_start = offset_;
+  for (const auto& [op, start, length] : groups) appendSummaryOffset(tail, op, start, length);
   // Footer: the summary CRC covers the summary, the summary offsets and the footer up to itself.
   RecordBuilder footer;
   footer.u8(static_cast<std::uint8_t>(Op::kFooter));
   footer.u64(8 + 8 + 4);
   footer.u64(summary_start);
   footer.u64(summary_offset_start);
-  std::uint32_t crc = crc32Update(0, summary);
+  crc = crc32Update(crc, tail);
   crc = crc32Update(crc, footer.buffer());
   footer.u32(crc);
-  summary.insert(summary.end(), footer.buffer().begin(), footer.buffer().end());
-  summary.insert(summary.end(), std::begin(kMagic), std::end(kMagic));
-  put(summary, false);
+  tail.insert(tail.end(), footer.buffer().begin(), footer.buffer().end());
+  tail.insert(tail.end(), std::begin(kMagic), std::end(kMagic));
+  put(tail, false);
   ::close(fd_);
   fd_ = -1;
+  if (index_fd_ >= 0) ::close(index_fd_);
+  index_fd_ = -1;
 }
 
 }  // namespace intent::recording

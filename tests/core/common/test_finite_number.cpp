@@ -6,10 +6,10 @@ namespace intent {
 namespace {
 
 TEST(FiniteNumber, TakesAWholeFiniteNumberAndNothingElse) {
-  EXPECT_EQ(finiteNumber("1.5"), 1.5);
-  EXPECT_EQ(finiteNumber(" -2 "), -2.0);
-  EXPECT_EQ(finiteNumber("+3"), 3.0);
-  for (const char* bad : {"", " ", "1.5m", "nan", "inf", "+", "1 2", "0x10"}) EXPECT_FALSE(finiteNumber(bad)) << bad;
+  EXPECT_EQ(toFiniteNumber("1.5"), 1.5);
+  EXPECT_EQ(toFiniteNumber(" -2 "), -2.0);
+  EXPECT_EQ(toFiniteNumber("+3"), 3.0);
+  for (const char* bad : {"", " ", "1.5m", "nan", "inf", "+", "1 2", "0x10"}) EXPECT_FALSE(toFiniteNumber(bad)) << bad;
 }
 
 }  // namespace

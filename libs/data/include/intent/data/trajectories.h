@@ -38,9 +38,8 @@ std::vector<inference::Goal> readDestinations(const std::string& path, double ra
 // CSV "id,x,y,radius" (metres); optional header.
 std::vector<inference::Goal> readGoalsCsv(const std::string& path);
 
-// A site's goals as JSON: {"goals": [{"id": 1, "name": "door", "x": 2.0, "y": 3.5,
-// "radius": 0.8}, ...]} (metres; name optional, radius optional with default 1). Errors name
-// the file and the JSON path of the bad value, e.g. "site.json: /goals/2/radius: must be > 0".
+// A goals file in the API's form (goals_json.h). Errors name the file and the JSON path of the
+// bad value, e.g. "goals.json: /goals/2/radius: must be in [0.05, 10], got 0".
 std::vector<inference::Goal> readGoalsJson(const std::string& path);
 
 // By extension: .json or .csv.

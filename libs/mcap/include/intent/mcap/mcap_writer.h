@@ -4,7 +4,9 @@
 // end a summary section (schemas, channels, statistics, chunk indexes) with summary offsets and
 // a footer. Crash-safe by construction: a chunk reaches the file in one write() once it spans
 // chunk_duration_ns of log time (or chunk_bytes), so after kill -9 everything up to the last
-// closed chunk is on disk; repairMcap() rebuilds the missing summary.
+// closed chunk is on disk; repairMcap() rebuilds the missing summary. Memory stays flat however
+// long the recording: the summary's chunk indexes wait in an unlinked scratch file beside the
+// recording (gone with the process, whatever way it ends), not in memory.
 
 #include <cstdint>
 #include <map>
@@ -53,6 +55,8 @@ class McapWriter {
 
  private:
   void put(const Bytes& bytes, bool data_section);
+  void spillChunkIndex(const ChunkIndex& index);
+  void putSpilledChunkIndexes(std::uint32_t& summary_crc);
 
   McapWriterParams params_;
   std::string path_;
@@ -67,10 +71,11 @@ class McapWriter {
   std::map<std::uint16_t, std::vector<std::pair<std::uint64_t, std::uint64_t>>> chunk_index_;
   std::uint64_t chunk_start_ = 0, chunk_end_ = 0;
   bool chunk_has_messages_ = false;
-  // The summary's chunk index records, encoded as they are closed: what a long recording holds in
-  // memory until finish() (about 190 bytes a chunk; as ChunkIndex structs with their maps it was
-  // about 1 KB, the soak's slow heap growth).
-  Bytes chunk_index_records_;
+  // The summary's chunk index records, encoded as chunks close (about 210 bytes a chunk, 0.75 MB an
+  // hour at one chunk a second: in memory that was the soak's slow heap growth) and appended to
+  // an unlinked scratch file (index_fd_, opened with the first chunk) until finish() copies them.
+  int index_fd_ = -1;
+  std::uint64_t index_bytes_ = 0;
   Statistics stats_;
   bool started_ = false, finished_ = false;
 };

@@ -1,9 +1,9 @@
-#include "json/json_check.h"
+#include "intent/json/json_check.h"
 
 #include <cmath>
 #include <sstream>
 
-namespace intent::server {
+namespace intent::json_check {
 
 namespace {
 
@@ -101,4 +101,4 @@ Point2 point(const nlohmann::json& j, const std::string& path) {
   return {finiteNumber(j[0], childPath(path, std::size_t{0})), finiteNumber(j[1], childPath(path, std::size_t{1}))};
 }
 
-}  // namespace intent::server
+}  // namespace intent::json_check

@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace intent::server {
+namespace intent::json_check {
 
 class JsonError : public std::runtime_error {
  public:
@@ -45,4 +45,4 @@ struct Point2 {
 };
 Point2 point(const nlohmann::json& j, const std::string& path);
 
-}  // namespace intent::server
+}  // namespace intent::json_check
