@@ -10,6 +10,7 @@
 #   mcap           the MCAP container                    (leaf)
 #   dds            Cyclone DDS transport, IDL types      core
 #   client         blocking HTTP/WebSocket client        (leaf)
+#   cli            every program's command line (CLI11)   core
 add_subdirectory(observability)
 add_subdirectory(json)
 add_subdirectory(runtime)
@@ -17,3 +18,4 @@ add_subdirectory(data)
 add_subdirectory(mcap)
 add_subdirectory(dds)
 add_subdirectory(client)
+add_subdirectory(cli)

@@ -24,7 +24,8 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config git
   # libraries the code builds against
   libeigen3-dev libopencv-dev libboost-dev nlohmann-json3-dev
-  libtinyxml2-dev  # WILDTRACK's OpenCV-format XML calibrations (server/data/opencv_xml.h)
+  libtinyxml2-dev  # WILDTRACK's OpenCV-format XML calibrations (libs/data opencv_xml.h)
+  libcli11-dev     # every program's command line (libs/cli)
   cyclonedds-dev cyclonedds-tools
   libprotobuf-dev protobuf-compiler libzstd-dev zstd
   # TLS (intentd --tls-cert) and DDS Security (scripts/site-pki.sh)

@@ -50,7 +50,7 @@ add_subdirectory(recording)
 target_sources(intent_server PRIVATE http/foxglove_protocol.cpp http/foxglove_hub.cpp http/foxglove_session.cpp)
 
 add_executable(intentd intentd/main.cpp)
-target_link_libraries(intentd PRIVATE intent_server intent_warnings)
+target_link_libraries(intentd PRIVATE intent_server intent_cli intent_warnings)
 # The dashboard is served from the source tree unless --web says otherwise; an installed image
 # sets where its copy is (docker/Dockerfile: /opt/intent/web).
 set(INTENT_WEB_DIR "${PROJECT_SOURCE_DIR}/web" CACHE PATH "intentd's default --web folder")

@@ -30,8 +30,8 @@
 #include <vector>
 
 #include "belief.h"
-#include "common/finite_number.h"
 #include "dds_common/stop_signals.h"
+#include "intent/cli/cli.h"
 #include "intent/data/calibration.h"
 #include "intent/data/data_file_error.h"
 #include "intent/data/detections.h"
@@ -47,24 +47,6 @@ namespace {
 using namespace intent;
 using Clock = std::chrono::steady_clock;
 
-constexpr const char* kUsage =
-    "usage: intent-camera --pets DIR --view 1|3|8 [--speed X] [--id ID] [--seed N] [--duration S]\n"
-    "       intent-camera --detections FILE --calibration FILE --id ID [--format keypoint_rcnn|motchallenge]\n"
-    "                     [--fps F] [--min-score S] [--speed X] [--seed N] [--duration S]\n"
-    "  --dds-enclave DIR  DDS Security: join with this SROS2 enclave (scripts/site-pki.sh)\n"
-    "  publishes the view's beliefs on DDS topic intent/beliefs, partition intent/camera/<id>;\n"
-    "  CYCLONEDDS_URI configures DDS\n";
-
-int usage(const std::string& problem) {
-  std::cerr << "intent-camera: " << problem << "\n" << kUsage;
-  return 2;
-}
-
-std::optional<double> positive(const char* v) {
-  const auto d = v ? toFiniteNumber(v) : std::nullopt;
-  return d && *d > 0.0 ? d : std::nullopt;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -72,60 +54,44 @@ int main(int argc, char** argv) {
   double speed = 1.0, fps = 7.0, min_score = 0.5;
   std::optional<double> duration_s;
   std::uint64_t seed = 1;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    const char* v = i + 1 < argc ? argv[i + 1] : nullptr;
-    if (arg == "--help" || arg == "-h") {
-      std::cout << kUsage;
-      return 0;
-    }
-    if (!v) return usage(arg + " needs a value");
-    if (arg == "--pets") {
-      pets = v;
-    } else if (arg == "--view") {
-      view = v;
-      if (view != "1" && view != "3" && view != "8") return usage("--view must be 1, 3 or 8");
-    } else if (arg == "--id") {
-      id = v;
-      if (id.empty() || id.size() > 64) return usage("--id must be 1..64 characters");
-    } else if (arg == "--dds-enclave") {
-      enclave = v;
-    } else if (arg == "--detections") {
-      detections = v;
-    } else if (arg == "--calibration") {
-      calibration = v;
-    } else if (arg == "--format") {
-      format = v;
-      if (format != "keypoint_rcnn" && format != "motchallenge") return usage("--format must be keypoint_rcnn or motchallenge");
-    } else if (arg == "--seed") {
-      char* end = nullptr;
-      seed = std::strtoull(v, &end, 10);
-      if (end == v || *end != '\0' || v[0] == '-') return usage("--seed needs a non-negative integer");
-    } else if (arg == "--min-score") {
-      const auto n = toFiniteNumber(v);
-      if (!n) return usage("--min-score needs a number");
-      min_score = *n;
-    } else if (arg == "--speed" || arg == "--duration" || arg == "--fps") {
-      const auto n = positive(v);
-      if (!n) return usage(arg + " needs a positive number");
-      (arg == "--speed" ? speed : arg == "--fps" ? fps : duration_s.emplace()) = *n;
-    } else {
-      return usage("unknown argument '" + arg + "'");
-    }
-    ++i;
-  }
+  CLI::App app{"intent-camera: one camera's local tracking in its own process; publishes its beliefs on DDS\n"
+               "topic intent/beliefs, partition intent/camera/<id>. CYCLONEDDS_URI configures DDS.",
+               "intent-camera"};
+  const auto path = intent::cli::nonEmpty();
+  auto* pets_opt = app.add_option("--pets", pets, "a PETS09-S2L1 folder: replay one view's keypoint-RCNN detections")
+                       ->check(path);
+  app.add_option("--view", view, "the PETS view")->check(CLI::IsMember({"1", "3", "8"}))->needs(pets_opt);
+  auto* detections_opt = app.add_option("--detections", detections, "any recorded detection file (with --calibration, --id)")
+                             ->check(path)->excludes(pets_opt);
+  app.add_option("--calibration", calibration, "its Tsai calibration")->check(path)->needs(detections_opt);
+  app.add_option("--format", format, "the detection file's format")->capture_default_str()
+      ->check(CLI::IsMember({"keypoint_rcnn", "motchallenge"}))->needs(detections_opt);
+  app.add_option("--fps", fps, "the detection file's frame rate")->capture_default_str()
+      ->check(intent::cli::positive())->needs(detections_opt);
+  app.add_option("--min-score", min_score, "detections below this score are dropped")->capture_default_str()
+      ->check(intent::cli::finite())->needs(detections_opt);
+  app.add_option("--id", id, "the camera id in the site (PETS: view-00N)")->check(CLI::Validator(
+      [](std::string& v) { return !v.empty() && v.size() <= 64 ? std::string() : "must be 1..64 characters"; }, "ID"));
+  app.add_option("--speed", speed, "times real time")->capture_default_str()->check(intent::cli::positive());
+  app.add_option("--seed", seed, "the site's seed: the filter is seeded from it and the id, as intentd seeds it")
+      ->capture_default_str()->check(intent::cli::digits());
+  app.add_option("--duration", duration_s, "stop after S seconds (default: loop the recording for ever)")
+      ->check(intent::cli::positive());
+  app.add_option("--dds-enclave", enclave, "DDS Security: join with this SROS2 enclave (scripts/site-pki.sh)")
+      ->check(path);
+  if (const auto exit_code = intent::cli::parse(app, argc, argv)) return *exit_code;
+  const auto usage = [&](const std::string& problem) {
+    std::cerr << "intent-camera: " << problem << "\nRun with --help for more information.\n";
+    return 2;
+  };
   if (!pets.empty()) {
     if (view.empty()) return usage("--pets needs --view");
-    if (!detections.empty() || !calibration.empty()) return usage("--pets or --detections, not both");
     const std::string v3 = "00" + view;
     if (id.empty()) id = "view-" + v3;
     const std::filesystem::path dir(pets);
     calibration = (dir / ("calibration_tsai/View_" + v3 + ".xml")).string();
     detections =
         (dir / ("detections_mot3d_keypointrcnn/keypointsrcnn_resnet50_fpn_View_" + v3 + "_finetuned_2.json")).string();
-    format = "keypoint_rcnn";
-    fps = 7.0;  // PETS09-S2L1
-    min_score = 0.5;
   } else if (detections.empty() || calibration.empty() || id.empty()) {
     return usage("give --pets DIR --view N, or --detections FILE --calibration FILE --id ID");
   }

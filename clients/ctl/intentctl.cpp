@@ -12,27 +12,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "intent/cli/cli.h"
 #include "intent/client/http_client.h"
 
 namespace {
 
 using nlohmann::json;
-
-constexpr const char* kUsage =
-    "usage: intentctl [--url URL] COMMAND [--json]\n"
-    "  agents        every agent: position, velocity, most likely goal and its probability\n"
-    "  agent ID      one agent with its recent posterior history\n"
-    "  goals         the goal set\n"
-    "  cameras       each camera's status, rate and last stamp\n"
-    "  watch         follow WS /v1/stream: a line whenever an agent appears, leaves or changes its\n"
-    "                most likely goal (--duration S stops after S seconds)\n"
-    "  --url URL     the server (default $INTENT_URL or http://127.0.0.1:8080)\n"
-    "  --json        print the server's JSON instead of a table\n";
-
-int usage(const std::string& problem) {
-  std::cerr << "intentctl: " << problem << "\n" << kUsage;
-  return 2;
-}
 
 std::string fixed(double v, int decimals = 2) {
   char buf[64];
@@ -175,34 +160,27 @@ int watch(const intent::client::Endpoint& endpoint, bool as_json, std::optional<
 
 int main(int argc, char** argv) {
   std::string url = std::getenv("INTENT_URL") ? std::getenv("INTENT_URL") : "http://127.0.0.1:8080";
-  std::string command, id;
+  std::string id;
   bool as_json = false;
   std::optional<double> duration_s;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--help" || arg == "-h") {
-      std::cout << kUsage;
-      return 0;
-    } else if (arg == "--url") {
-      if (i + 1 >= argc) return usage("--url needs a value");
-      url = argv[++i];
-    } else if (arg == "--json") {
-      as_json = true;
-    } else if (arg == "--duration") {
-      if (i + 1 >= argc) return usage("--duration needs seconds");
-      char* end = nullptr;
-      duration_s = std::strtod(argv[++i], &end);
-      if (*end != '\0' || !(*duration_s > 0.0)) return usage("--duration needs a positive number of seconds");
-    } else if (command.empty()) {
-      command = arg;
-    } else if (command == "agent" && id.empty()) {
-      id = arg;
-    } else {
-      return usage("unexpected argument '" + arg + "'");
-    }
-  }
-  if (command.empty()) return usage("which command?");
-  if (command == "agent" && id.empty()) return usage("agent needs an ID");
+  CLI::App app{"intentctl: what a running intentd knows, as tables (or its JSON).", "intentctl"};
+  app.require_subcommand(1);
+  app.fallthrough();  // --url and --json also after the command
+  app.add_option("--url", url, "the server (default $INTENT_URL or http://127.0.0.1:8080)");
+  app.add_flag("--json", as_json, "print the server's JSON instead of a table");
+  app.add_subcommand("agents", "every agent: position, velocity, most likely goal and its probability");
+  app.add_subcommand("agent", "one agent with its recent posterior history")->add_option("ID", id, "the agent")->required();
+  app.add_subcommand("goals", "the goal set");
+  app.add_subcommand("cameras", "each camera's status, rate and last stamp");
+  app.add_subcommand("watch", "follow WS /v1/stream: a line whenever an agent appears, leaves or changes its most "
+                              "likely goal")
+      ->add_option("--duration", duration_s, "stop after S seconds")->check(intent::cli::positive());
+  if (const auto exit_code = intent::cli::parse(app, argc, argv)) return *exit_code;
+  const std::string command = app.get_subcommands().front()->get_name();
+  const auto usage = [](const std::string& problem) {
+    std::cerr << "intentctl: " << problem << "\nRun with --help for more information.\n";
+    return 2;
+  };
 
   try {
     const auto endpoint = intent::client::parseUrl(url);
@@ -214,10 +192,8 @@ int main(int argc, char** argv) {
       target = "/v1/agents/" + id;
     else if (command == "goals")
       target = "/v1/goals";
-    else if (command == "cameras")
+    else  // cameras: require_subcommand(1) lets no other through
       target = "/v1/cameras";
-    else
-      return usage("unknown command '" + command + "'");
     intent::client::HttpRequest request;
     request.target = target;
     const auto r = intent::client::fetch(endpoint, request);

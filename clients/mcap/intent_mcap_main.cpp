@@ -10,12 +10,10 @@
 #include <map>
 #include <string>
 
+#include "intent/cli/cli.h"
 #include "intent/mcap/mcap_reader.h"
 
 namespace {
-
-constexpr const char* kUsage =
-    "usage: intent-mcap info FILE | intent-mcap repair FILE [OUT] | intent-mcap cat FILE TOPIC\n";
 
 int info(const std::string& path) {
   using namespace intent::recording;
@@ -56,25 +54,28 @@ int cat(const std::string& path, const std::string& topic) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 3) {
-    std::cerr << kUsage;
-    return 2;
-  }
-  const std::string command = argv[1];
+  CLI::App app{"intent-mcap: look into and repair MCAP recordings.", "intent-mcap"};
+  app.require_subcommand(1);
+  std::string file, topic, out;
+  auto* info_cmd = app.add_subcommand("info", "one line per channel (topic, schema, encoding, messages), then totals");
+  info_cmd->add_option("FILE", file, "the recording")->required();
+  auto* repair_cmd = app.add_subcommand("repair", "rewrite a file cut short (kill -9, power loss) with its summary");
+  repair_cmd->add_option("FILE", file, "the recording")->required();
+  repair_cmd->add_option("OUT", out, "where to write it (default: in place)");
+  auto* cat_cmd = app.add_subcommand("cat", "a JSON channel's messages, one a line, in file order");
+  cat_cmd->add_option("FILE", file, "the recording")->required();
+  cat_cmd->add_option("TOPIC", topic, "the channel, e.g. /intent/commands")->required();
+  if (const auto exit_code = intent::cli::parse(app, argc, argv)) return *exit_code;
   try {
-    if (command == "info" && argc == 3) return info(argv[2]);
-    if (command == "cat" && argc == 4) return cat(argv[2], argv[3]);
-    if (command == "repair" && (argc == 3 || argc == 4)) {
-      const std::string out = argc == 4 ? argv[3] : argv[2];
-      const auto r = intent::recording::repairMcap(argv[2], out);
-      std::cout << "repaired " << out << ": " << r.messages << " messages from " << r.chunks_before << " chunks"
-                << (r.was_truncated ? " (the file had been cut short)" : " (the file was complete)") << "\n";
-      return 0;
-    }
+    if (*info_cmd) return info(file);
+    if (*cat_cmd) return cat(file, topic);
+    if (out.empty()) out = file;
+    const auto r = intent::recording::repairMcap(file, out);
+    std::cout << "repaired " << out << ": " << r.messages << " messages from " << r.chunks_before << " chunks"
+              << (r.was_truncated ? " (the file had been cut short)" : " (the file was complete)") << "\n";
+    return 0;
   } catch (const std::exception& e) {
     std::cerr << "intent-mcap: " << e.what() << "\n";
     return 1;
   }
-  std::cerr << kUsage;
-  return 2;
 }

@@ -1,6 +1,5 @@
 // intent-sim: runs one of the standard HRVO crowd scenarios to the end and reports how it went.
 
-#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -9,21 +8,12 @@
 #include <string>
 #include <string_view>
 
+#include "intent/cli/cli.h"
 #include "intent/runtime/thread_pool.h"
 #include "sim/run_summary.h"
 #include "sim/scenarios.h"
 
 namespace {
-
-constexpr const char* kUsage =
-    "usage: intent-sim --scenario swap|circle|lattice [--agents N] [--threads T]\n"
-    "                  [--max-steps S] [--json]\n"
-    "  --scenario   swap: two agents head on; circle: N agents to their antipodes;\n"
-    "               lattice: N agents on a 4 m grid crossing the centre\n"
-    "  --agents     number of agents for circle and lattice (default 100, 1..1000000)\n"
-    "  --threads    worker threads (default 1; 0 = one per core)\n"
-    "  --max-steps  stop after this many steps (default: 10x the longest straight walk + 1000)\n"
-    "  --json       print one JSON object instead of text\n";
 
 struct Options {
   intent::sim::Scenario scenario = intent::sim::Scenario::kCircle;
@@ -33,60 +23,26 @@ struct Options {
   bool json = false;
 };
 
-[[noreturn]] void usageError(const std::string& problem) {
-  std::fprintf(stderr, "intent-sim: %s\n%s", problem.c_str(), kUsage);
-  std::exit(2);
-}
-
-std::size_t parseCount(std::string_view flag, const char* text, std::size_t min, std::size_t max) {
-  char* end = nullptr;
-  errno = 0;
-  const long long value = std::strtoll(text, &end, 10);
-  if (errno != 0 || end == text || *end != '\0' || value < static_cast<long long>(min) ||
-      value > static_cast<long long>(max))
-    usageError(std::string(flag) + " needs an integer in [" + std::to_string(min) + ", " +
-               std::to_string(max) + "], got '" + text + "'");
-  return static_cast<std::size_t>(value);
-}
-
-Options parseOptions(int argc, char** argv) {
-  Options options;
-  bool have_scenario = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view arg = argv[i];
-    const auto value = [&]() -> const char* {
-      if (i + 1 >= argc) usageError(std::string(arg) + " needs a value");
-      return argv[++i];
-    };
-    if (arg == "--scenario") {
-      const char* name = value();
-      const auto parsed = intent::sim::parseScenario(name);
-      if (!parsed) usageError(std::string("unknown scenario '") + name + "'");
-      options.scenario = *parsed;
-      have_scenario = true;
-    } else if (arg == "--agents") {
-      options.agents = parseCount(arg, value(), 1, 1000000);
-    } else if (arg == "--threads") {
-      options.threads = parseCount(arg, value(), 0, 1024);
-    } else if (arg == "--max-steps") {
-      options.max_steps = parseCount(arg, value(), 1, 100000000);
-    } else if (arg == "--json") {
-      options.json = true;
-    } else if (arg == "--help" || arg == "-h") {
-      std::fputs(kUsage, stdout);
-      std::exit(0);
-    } else {
-      usageError("unknown argument '" + std::string(arg) + "'");
-    }
-  }
-  if (!have_scenario) usageError("--scenario is required");
-  return options;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  const Options options = parseOptions(argc, argv);
+  Options options;
+  std::string scenario;
+  CLI::App app{"intent-sim: runs one of the standard HRVO crowd scenarios to the end and reports how it went.",
+               "intent-sim"};
+  app.add_option("--scenario", scenario,
+                 "swap: two agents head on; circle: N agents to their antipodes; lattice: N agents on a 4 m grid "
+                 "crossing the centre")
+      ->required()->check(CLI::IsMember({"swap", "circle", "lattice"}));
+  app.add_option("--agents", options.agents, "number of agents for circle and lattice")
+      ->capture_default_str()->check(CLI::Range(1, 1000000));
+  app.add_option("--threads", options.threads, "worker threads (0 = one per core)")
+      ->capture_default_str()->check(CLI::Range(0, 1024));
+  app.add_option("--max-steps", options.max_steps, "stop after this many steps (default: 10x the longest straight "
+                                                   "walk + 1000)")->check(CLI::Range(1, 100000000));
+  app.add_flag("--json", options.json, "print one JSON object instead of text");
+  if (const auto exit_code = intent::cli::parse(app, argc, argv)) return *exit_code;
+  options.scenario = *intent::sim::parseScenario(scenario);  // IsMember let only known names through
   intent::motion::HrvoSimulator sim = intent::sim::makeScenario(options.scenario, options.agents);
   intent::runtime::ThreadPool pool(options.threads);
   const std::size_t budget = options.max_steps.value_or(intent::sim::defaultStepBudget(sim));

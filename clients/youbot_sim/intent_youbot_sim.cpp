@@ -20,8 +20,8 @@
 #include <string>
 #include <thread>
 
-#include "common/finite_number.h"
 #include "dds_common/stop_signals.h"
+#include "intent/cli/cli.h"
 #include "intent/dds/dds_entity.h"
 #include "intent/dds/ros_names.h"
 #include "intent/dds/wall_clock.h"
@@ -33,11 +33,6 @@ namespace {
 using namespace intent;
 using Clock = std::chrono::steady_clock;
 
-constexpr const char* kUsage =
-    "usage: intent-youbot-sim --name NAME [--x X] [--y Y] [--max-speed MPS] [--max-accel MPS2]\n"
-    "                         [--watchdog S] [--duration S] [--dds-enclave DIR]\n"
-    "  subscribes rt/NAME/cmd_vel, publishes rt/NAME/amcl_pose; CYCLONEDDS_URI configures DDS\n";
-
 struct Options {
   std::string name;
   double x = 0.0, y = 0.0;
@@ -47,47 +42,26 @@ struct Options {
   std::string enclave;  // DDS Security: SROS2 enclave directory; "" none
 };
 
-int usage(const std::string& problem) {
-  std::cerr << "intent-youbot-sim: " << problem << "\n" << kUsage;
-  return 2;
-}
-
-std::optional<double> number(const char* v) { return v ? toFiniteNumber(v) : std::nullopt; }
-
 }  // namespace
 
 int main(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    const char* v = i + 1 < argc ? argv[i + 1] : nullptr;
-    if (arg == "--help" || arg == "-h") {
-      std::cout << kUsage;
-      return 0;
-    }
-    if (arg == "--name") {
-      if (!v || !intent::dds::isRosName(v)) return usage(std::string("--name needs ") + intent::dds::kRosNameRule);
-      o.name = v;
-    } else if (arg == "--dds-enclave") {
-      if (!v || !*v) return usage("--dds-enclave needs a directory");
-      o.enclave = v;
-    } else if (arg == "--x" || arg == "--y" || arg == "--max-speed" || arg == "--max-accel" || arg == "--watchdog" ||
-               arg == "--duration") {
-      const auto n = number(v);
-      if (!n) return usage(arg + " needs a finite number");
-      if (arg == "--x") o.x = *n;
-      else if (arg == "--y") o.y = *n;
-      else if (*n <= 0.0) return usage(arg + " must be positive");
-      else if (arg == "--max-speed") o.limits.max_speed_mps = *n;
-      else if (arg == "--max-accel") o.limits.max_acceleration_mps2 = *n;
-      else if (arg == "--watchdog") o.watchdog_s = *n;
-      else o.duration_s = *n;
-    } else {
-      return usage("unknown argument '" + arg + "'");
-    }
-    ++i;
-  }
-  if (o.name.empty()) return usage("--name is required");
+  CLI::App app{"intent-youbot-sim: a simulated KUKA YouBot on DDS. Subscribes rt/NAME/cmd_vel, publishes\n"
+               "rt/NAME/amcl_pose; CYCLONEDDS_URI configures DDS.",
+               "intent-youbot-sim"};
+  const auto finite = intent::cli::finite();
+  const auto positive = intent::cli::positive();
+  app.add_option("--name", o.name, "the robot's ROS 2 name")->required()->check(CLI::Validator(
+      [](std::string& v) { return dds::isRosName(v) ? std::string() : std::string(dds::kRosNameRule); }, "ROS NAME"));
+  app.add_option("--x", o.x, "start position, m")->capture_default_str()->check(finite);
+  app.add_option("--y", o.y, "start position, m")->capture_default_str()->check(finite);
+  app.add_option("--max-speed", o.limits.max_speed_mps, "m/s")->capture_default_str()->check(positive);
+  app.add_option("--max-accel", o.limits.max_acceleration_mps2, "m/s²")->capture_default_str()->check(positive);
+  app.add_option("--watchdog", o.watchdog_s, "brake to zero when no command came for this long, s")
+      ->capture_default_str()->check(positive);
+  app.add_option("--duration", o.duration_s, "stop after this long, s")->check(positive);
+  app.add_option("--dds-enclave", o.enclave, "DDS Security: the SROS2 enclave directory")->check(intent::cli::nonEmpty());
+  if (const auto exit_code = intent::cli::parse(app, argc, argv)) return *exit_code;
 
   clients::StopSignals stop;  // before DDS starts its threads, so they inherit the mask
   dds::Entity participant;

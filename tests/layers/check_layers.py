@@ -18,7 +18,7 @@ import tempfile
 # Lower first. Within a tier, a folder may include the folders listed before it.
 CORE = ["common", "geometry", "metrics", "motion", "inference", "tracking", "vision", "eval", "planning", "sim"]
 # libs: each may use core, observability and json; none another library.
-LIBS = ["observability", "json", "runtime", "data", "mcap", "dds", "client"]
+LIBS = ["observability", "json", "runtime", "data", "mcap", "dds", "client", "cli"]
 SERVER = ["site", "pipeline", "robots", "recording", "dds", "http", "app", "intentd"]
 LEAF_LIBS = ("observability", "json")
 # Headers idlc generates from schemas/idl (libs/dds), and protoc from Foxglove's schemas.

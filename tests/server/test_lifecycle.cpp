@@ -77,8 +77,15 @@ TEST(Lifecycle, InvalidSiteIsRefusedNamingThePath) {
 TEST(Lifecycle, BadArgumentsExit2) {
   std::string out, err;
   EXPECT_EQ(runToCompletion({"--port", "70000"}, out, err), 2);
-  EXPECT_NE(err.find("usage"), std::string::npos);
+  EXPECT_NE(err.find("--port"), std::string::npos) << err;
+  EXPECT_NE(err.find("--help"), std::string::npos) << err;
   EXPECT_EQ(runToCompletion({"--frobnicate"}, out, err), 2);
+  EXPECT_NE(err.find("--frobnicate"), std::string::npos) << err;
+  EXPECT_EQ(runToCompletion({"--duration", "nan"}, out, err), 2);  // a number must be finite
+  EXPECT_EQ(runToCompletion({"--speed", "2"}, out, err), 2);       // a replay's option without --replay
+  EXPECT_NE(err.find("--replay"), std::string::npos) << err;
+  EXPECT_EQ(runToCompletion({"--help"}, out, err), 0);
+  EXPECT_NE(out.find("--pipeline-threads"), std::string::npos) << out;
 }
 
 TEST(Lifecycle, ShippedSitesStart) {
