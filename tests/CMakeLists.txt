@@ -57,7 +57,7 @@ if(NOT INTENT_CORE_TESTS_ONLY)
   add_test(NAME cli.sim_bad_arguments_exit_2
            COMMAND sh -c "$<TARGET_FILE:intent-sim> --scenario nowhere; test $? -eq 2")
   add_test(NAME cli.sim_missing_scenario_exit_2
-           COMMAND sh -c "$<TARGET_FILE:intent-sim> --agents 5 2>&1 | grep -q usage && { $<TARGET_FILE:intent-sim> --agents 5; test $? -eq 2; }")
+           COMMAND sh -c "$<TARGET_FILE:intent-sim> --agents 5 2>&1 | grep -q -- --scenario && { $<TARGET_FILE:intent-sim> --agents 5; test $? -eq 2; }")
   add_test(NAME cli.sim_bad_count_exit_2
            COMMAND sh -c "$<TARGET_FILE:intent-sim> --scenario circle --agents -3; test $? -eq 2")
   set_tests_properties(cli.sim_bad_arguments_exit_2 cli.sim_missing_scenario_exit_2

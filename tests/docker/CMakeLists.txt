@@ -24,3 +24,5 @@ add_test(NAME docker.cyclonedds_config COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check
 set_tests_properties(docker.build_stage_inputs docker.build_stage_inputs_refuses_old_dockerfile docker.compose_config
                      docker.runtime_libraries docker.cyclonedds_config
                      PROPERTIES LABELS docker SKIP_RETURN_CODE 77 TIMEOUT 60)
+# Copies 150 libraries (about 200 MB) and asks dpkg about each: over a minute on a loaded machine.
+set_tests_properties(docker.runtime_libraries PROPERTIES TIMEOUT 240)
