@@ -13,8 +13,10 @@ add_library(intent_server
   site/site_inference_params.cpp
   site/demo_site.cpp
   site/replay_loader.cpp
+  robots/pose_velocity.cpp
+  robots/robot_fleet.cpp
   pipeline/pipeline.cpp
-  pipeline/demo_robots.cpp
+  pipeline/robots_tick.cpp
   pipeline/tick_arrivals.cpp
   pipeline/frames_camera.cpp
   pipeline/snapshot_json.cpp

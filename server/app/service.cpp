@@ -55,6 +55,7 @@ Service::Service(ServiceOptions options, observability::Log& log)
   run.after_tick = [this, recordable](const Pipeline& p, const SnapshotPtr& s) {
     if (recordable && recordings_) recordings_->onTick(p.lastInputs(), s, p.lastImages(), p.lastCommands());
     if (foxglove_) foxglove_->onTick(recordable ? &p.lastInputs() : nullptr, s, p.lastImages(), p.lastCommands());
+    if (dds_) dds_->sendCommands(p.lastCommands());  // the fleet's commands for the DDS robots
   };
   const auto period = std::chrono::nanoseconds(std::llround(1e9 / site.rates.tracking_hz));
   run.tick_timed = [this, period](std::chrono::nanoseconds took, std::chrono::nanoseconds late, std::uint64_t dropped) {

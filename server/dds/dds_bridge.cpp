@@ -31,7 +31,7 @@ bool hasDdsRobot(const SiteConfig& site) {
 }
 
 DdsBridge::DdsBridge(PipelineRunner& runner, observability::Log& log, const DdsBridgeParams& params)
-    : runner_(runner), log_(log), params_(params) {
+    : runner_(runner), fleet_(runner.fleet()), log_(log), params_(params) {
   for (const auto fault : {tracking::BeliefFault::kVersion, tracking::BeliefFault::kTooManyComponents,
                            tracking::BeliefFault::kNonFinite, tracking::BeliefFault::kWeight,
                            tracking::BeliefFault::kCovariance, tracking::BeliefFault::kOutOfRange})
@@ -54,8 +54,6 @@ DdsBridge::DdsBridge(PipelineRunner& runner, observability::Log& log, const DdsB
     robot.poses = std::make_unique<dds::Reader<geometry_msgs_msg_dds__PoseWithCovarianceStamped_>>(
         participant_, &geometry_msgs_msg_dds__PoseWithCovarianceStamped__desc, "rt/" + r.id + "/amcl_pose",
         dds::QosKind::kPoses);
-    robot.observed = std::make_unique<dds::Reader<geometry_msgs_msg_dds__Twist_>>(
-        participant_, &geometry_msgs_msg_dds__Twist__desc, "rt/" + r.id + "/cmd_vel", dds::QosKind::kCommands);
     robots_.emplace(r.id, std::move(robot));
   }
   if (!robots_.empty()) {
@@ -63,6 +61,9 @@ DdsBridge::DdsBridge(PipelineRunner& runner, observability::Log& log, const DdsB
     plans_ = std::make_unique<RobotPlans>(participant_, failover_->self());
     goals_share_ = std::make_unique<SiteGoalsShare>(participant_, site.name, failover_->self(), site.floor);
   }
+  // With a standby, nobody's commands go out before the heartbeats say who drives.
+  driving_.store(failover_ == nullptr);
+  fleet_->setExternalDriven(failover_ == nullptr);
 }
 
 DdsBridge::~DdsBridge() { stop(); }
@@ -76,11 +77,14 @@ void DdsBridge::stop() {
   if (running_.exchange(false) && thread_.joinable()) thread_.join();
   const double stamp = latestStamp();
   std::lock_guard lock(mutex_);
+  // From now on no tick's command goes out.
+  const bool was_driving = driving_.exchange(false);
+  fleet_->setExternalDriven(false);
   // A standby that does not drive says nothing: the robots are the driver's.
-  if (failover_ && !failover_->driving()) return;
+  if (!was_driving || (failover_ && !failover_->driving())) return;
   for (auto& [id, r] : robots_) {
-    r.plan = planning::GoalPlan::stop();
-    send(r, {}, stamp);  // a clean shutdown stops the robots at once (a crash leaves it to their watchdogs)
+    fleet_->setPlan(id, planning::GoalPlan::stop());
+    sendStop(r, stamp);  // a clean shutdown stops the robots at once (a crash leaves it to their watchdogs)
   }
 }
 
@@ -99,23 +103,23 @@ void DdsBridge::run() {
   };
   for (const auto& b : beliefs_) attach(b.reader->handle());
   for (auto& [id, r] : robots_) attach(r.poses->handle());
-  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / params_.command_hz));
+  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / params_.share_hz));
   // Bounds how long stop() waits for this thread.
   const auto max_wait = std::chrono::milliseconds(50);
-  auto next_command = Clock::now();
+  auto next_share = Clock::now();
   while (running_.load()) {
     try {
       takeBeliefs();
       takePoses();
-      if (Clock::now() >= next_command) {
-        next_command += period;
-        if (Clock::now() - next_command > std::chrono::seconds(1)) next_command = Clock::now();
-        publishCommands();
+      if (Clock::now() >= next_share) {
+        next_share += period;
+        if (Clock::now() - next_share > std::chrono::seconds(1)) next_share = Clock::now();
+        share();
       }
     } catch (const std::exception& e) {
       log_.error(std::string("dds bridge: ") + e.what());
     }
-    const auto wait = std::min<Clock::duration>(max_wait, std::max<Clock::duration>(next_command - Clock::now(), {}));
+    const auto wait = std::min<Clock::duration>(max_wait, std::max<Clock::duration>(next_share - Clock::now(), {}));
     dds_waitset_wait(waitset.get(), nullptr, 0, std::chrono::duration_cast<std::chrono::nanoseconds>(wait).count());
     // A flood must not starve the commands: at most one batch per reader per wake-up, and
     // the waitset returns at once while data is pending, so the loop stays bounded per pass.
@@ -169,33 +173,43 @@ void DdsBridge::takePoses() {
       const Vec2 p{m.pose.pose.position.x, m.pose.pose.position.y};
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || std::abs(p.x) > 1e4 || std::abs(p.y) > 1e4) return;
       poses_received_.fetch_add(1, std::memory_order_relaxed);
-      r.position = p;
-      r.pose_at = Clock::now();
-      runner_.postWork([name = id, p, v = r.command](Pipeline& pipeline) { pipeline.setRobotPose(name, p, v); });
+      // The pose's own stamp (the robot's clock) measures its velocity; none (zero) is allowed.
+      std::optional<double> stamp;
+      if (m.header.stamp.sec != 0 || m.header.stamp.nanosec != 0)
+        stamp = static_cast<double>(m.header.stamp.sec) + 1e-9 * static_cast<double>(m.header.stamp.nanosec);
+      if (!runner_.postWork([name = id, p, stamp](Pipeline& pipeline) { pipeline.setRobotPose(name, p, stamp); }))
+        poses_queue_full_.fetch_add(1, std::memory_order_relaxed);
     });
   }
 }
 
-void DdsBridge::send(Robot& r, Vec2 velocity, double planned_at_s) {
+void DdsBridge::write(Robot& r, Vec2 velocity) {
   geometry_msgs_msg_dds__Twist_ t{};
   t.linear.x = velocity.x;
   t.linear.y = velocity.y;
-  r.command = velocity;
   if (r.commands->write(t)) commands_sent_.fetch_add(1, std::memory_order_relaxed);
-  if (sink_) sink_({r.config.id, "dds", planned_at_s, r.position, velocity, r.plan.kindName(), r.plan.current()});
 }
 
-void DdsBridge::publishCommands() {
-  const SnapshotPtr snapshot = runner_.latest();
-  const double planned_at = snapshot ? snapshot->stamp_s : 0.0;
-  const SiteConfig& site = runner_.site();
-  const auto& walls = site.walls;  // the floor's boundary included (parseSite adds it)
-  planning::PlannerParams pp;
-  pp.dt_s = 1.0 / params_.command_hz;
-  pp.prediction_step_s = site.params.prediction_step_s;
+void DdsBridge::sendStop(Robot& r, double stamp_s) {
+  write(r, {});
+  fleet_->noteStopped(r.config.id);
+  if (sink_) sink_({r.config.id, "dds", stamp_s, fleet_->position(r.config.id), {}, "stop", std::nullopt});
+}
+
+void DdsBridge::sendCommands(const std::vector<RobotCommand>& commands) {
+  if (!driving_.load()) return;
   std::lock_guard lock(mutex_);
-  const auto now = Clock::now();
-  if (failover_) failover_->beat(now);
+  for (const auto& c : commands) {
+    if (c.source != "dds") continue;
+    const auto r = robots_.find(c.robot);
+    if (r != robots_.end()) write(r->second, c.velocity);
+  }
+}
+
+void DdsBridge::share() {
+  const SnapshotPtr snapshot = runner_.latest();
+  std::lock_guard lock(mutex_);
+  if (failover_) failover_->beat(Clock::now());
   const bool driving = !failover_ || failover_->driving();
   if (driving && !was_driving_) {
     // Taking over (or starting): everything shared is published again from this server's writer,
@@ -205,35 +219,14 @@ void DdsBridge::publishCommands() {
     shared_goals_.reset();
   }
   was_driving_ = driving;
-  if (!driving) followDriver();
-  for (auto& [id, r] : robots_) {
-    const bool fresh =
-        r.position && std::chrono::duration<double>(now - r.pose_at).count() <= site.params.camera_stale_after_s;
-    planning::RobotLimits limits;
-    limits.radius_m = r.config.radius_m;
-    limits.max_speed_mps = r.config.speed_mps;
-    limits.preferred_speed_mps = r.config.speed_mps;
-    limits.max_acceleration_mps2 = params_.robot_acceleration_mps2;
-    if (fresh) r.floor = planning::checkFloor(*r.position, limits.radius_m, site.floor, walls);
-    if (!driving) continue;  // the driver moves its cycles on and shares them
-    if (fresh) r.plan.advance(*r.position, limits.goal_radius_m + 0.05);
-    const auto goal = r.plan.current();
-    if (!fresh || !goal) {
-      send(r, {}, planned_at);
-      continue;
-    }
-    std::vector<planning::PlannedAgent> others;
-    if (snapshot)
-      for (const auto& a : snapshot->agents) {
-        if (a.id == id) continue;
-        others.push_back({a.position, a.velocity, a.predicted_path, a.robot ? 0.3 : pp.person_radius_m});
-      }
-    // On or beyond the floor's edge, or inside a wall's clearance: steered back, never further out.
-    const auto cmd = planning::planOnFloor({*r.position, r.command}, *goal, others, site.floor, walls, limits, pp);
-    r.floor = cmd.check;
-    send(r, cmd.command.velocity, planned_at);
-  }
-  if (driving) sharePlans();
+  // The fleet plans for the robots (and moves their cycles on) only while this server drives;
+  // the next clock tick's commands go out.
+  fleet_->setExternalDriven(driving);
+  driving_.store(driving);
+  if (driving)
+    sharePlans();
+  else
+    followDriver();
   if (goals_share_) shareGoals(snapshot.get(), driving);
 }
 
@@ -255,39 +248,17 @@ void DdsBridge::followDriver() {
   plans_->take([&](const std::string& robot, planning::GoalPlan plan) {
     const auto r = robots_.find(robot);
     if (r == robots_.end()) return;
-    r->second.plan = plan;
+    fleet_->setPlan(robot, plan);
     r->second.shared = std::move(plan);  // the driver has it: nothing to publish when taking over
   });
-  for (auto& [id, r] : robots_)
-    r.observed->take([&](const geometry_msgs_msg_dds__Twist_& m, std::int64_t) {
-      if (std::isfinite(m.linear.x) && std::isfinite(m.linear.y)) r.command = {m.linear.x, m.linear.y};
-    });
 }
 
 void DdsBridge::sharePlans() {
   for (auto& [id, r] : robots_) {
-    r.observed->take([](const geometry_msgs_msg_dds__Twist_&, std::int64_t) {});  // its own: drained
-    if (r.shared && *r.shared == r.plan) continue;
-    if (plans_->publish(id, r.plan)) r.shared = r.plan;
+    const auto plan = fleet_->planOf(id);
+    if (!plan || (r.shared && *r.shared == *plan)) continue;
+    if (plans_->publish(id, *plan)) r.shared = *plan;
   }
-}
-
-RobotStatus DdsBridge::status(const Robot& r) const {
-  RobotStatus s;
-  s.id = r.config.id;
-  s.source = "dds";
-  s.position = r.position;
-  s.velocity = r.command;
-  s.command = r.command;
-  s.plan = r.plan.kindName();
-  s.goal = r.plan.current();
-  if (r.position) {
-    s.pose_age_s = std::chrono::duration<double>(Clock::now() - r.pose_at).count();
-    s.connected = *s.pose_age_s <= runner_.site().params.camera_stale_after_s;
-    s.floor_place = planning::floorPlaceName(r.floor.place);
-    s.floor_reason = r.floor.reason;
-  }
-  return s;
 }
 
 std::string DdsBridge::commandRefusal() const {
@@ -305,27 +276,17 @@ std::optional<FailoverStatus> DdsBridge::failover() const {
   return failover_->status();
 }
 
-std::vector<RobotStatus> DdsBridge::robots() const {
-  std::vector<RobotStatus> out;
-  std::lock_guard lock(mutex_);
-  for (const auto& [id, r] : robots_) out.push_back(status(r));
-  return out;
-}
+std::vector<RobotStatus> DdsBridge::robots() const { return fleet_->statuses("dds"); }
 
-bool DdsBridge::setPlan(const std::string& id, planning::GoalPlan plan) {
-  std::lock_guard lock(mutex_);
-  const auto r = robots_.find(id);
-  if (r == robots_.end()) return false;
-  r->second.plan = std::move(plan);
-  return true;
-}
+bool DdsBridge::setPlan(const std::string& id, planning::GoalPlan plan) { return fleet_->setPlan(id, std::move(plan)); }
 
 bool DdsBridge::stop(const std::string& id) {
+  const double stamp = latestStamp();
   std::lock_guard lock(mutex_);
   const auto r = robots_.find(id);
   if (r == robots_.end()) return false;
-  r->second.plan = planning::GoalPlan::stop();
-  send(r->second, {}, latestStamp());
+  fleet_->setPlan(id, planning::GoalPlan::stop());
+  sendStop(r->second, stamp);
   return true;
 }
 
@@ -347,6 +308,10 @@ void DdsBridge::writeMetrics(std::ostream& out) const {
       << "# HELP intent_dds_robot_poses_received_total Robot poses taken from rt/<robot>/amcl_pose.\n"
          "# TYPE intent_dds_robot_poses_received_total counter\n"
       << "intent_dds_robot_poses_received_total " << poses_received_.load() << "\n"
+      << "# HELP intent_dds_robot_poses_dropped_total Robot poses dropped: the pipeline's queue full, or older than "
+         "the robot's newest.\n# TYPE intent_dds_robot_poses_dropped_total counter\n"
+      << "intent_dds_robot_poses_dropped_total{reason=\"queue_full\"} " << poses_queue_full_.load() << "\n"
+      << "intent_dds_robot_poses_dropped_total{reason=\"out_of_order\"} " << fleet_->posesOutOfOrder() << "\n"
       << "# HELP intent_dds_commands_sent_total Twist commands written to rt/<robot>/cmd_vel.\n"
          "# TYPE intent_dds_commands_sent_total counter\n"
       << "intent_dds_commands_sent_total " << commands_sent_.load() << "\n";

@@ -7,14 +7,17 @@
 //             (tracking/belief_check.h) and handed to the pipeline thread, which fuses them
 //             like an in-process camera's. A belief that fails is dropped and counted
 //             (intent_dds_beliefs_rejected_total{reason}), never fused.
-//   poses     rt/<robot>/amcl_pose for each "dds" robot: the robot joins the agents.
-//   commands  rt/<robot>/cmd_vel at 10 Hz: the HRVO planner (core/planning) toward the robot's
-//             current goal, everyone else moving along their predicted paths from the latest
-//             snapshot. A robot with no pose yet, a stale pose or a stop plan gets zero.
+//   poses     rt/<robot>/amcl_pose for each "dds" robot, handed to the pipeline thread, whose
+//             robot fleet (robots/robot_fleet.h) takes them: the robot joins the agents.
+//   commands  rt/<robot>/cmd_vel: what the fleet planned for the robot at each clock tick
+//             (sendCommands(), from the pipeline thread), and a zero at once on a stop.
+//   plans     with a hot standby (failover.h): the driving server shares its plans and goal set,
+//             the others take them into their fleet.
 //
-// One thread waits on the readers (a DDS waitset) and publishes the commands; REST calls set plans
-// and stop robots from HTTP threads (a mutex guards the robots' state). Every command sent also
-// goes to the command sink (the recorder's /intent/commands), which must not block.
+// Transport only: the plans, freshness, limits and the planner are the fleet's. One thread waits
+// on the readers (a DDS waitset) and beats the failover heartbeat; REST calls set plans and stop
+// robots from HTTP threads. A command sent outside a tick (a stop) also goes to the command sink
+// (the recorder's /intent/commands), which must not block; a tick's are recorded with the tick.
 
 #include <atomic>
 #include <chrono>
@@ -35,11 +38,10 @@
 #include "intent/observability/log.h"
 #include "intent/observability/metrics.h"
 #include "pipeline/pipeline_runner.h"
-#include "pipeline/robot_command.h"
-#include "planning/floor_guard.h"
+#include "robots/robot_command.h"
 #include "planning/goal_plan.h"
-#include "planning/robot_planner.h"
 #include "robots/robot_control.h"
+#include "robots/robot_fleet.h"
 #include "belief.h"  // idlc-generated
 #include "ros2_geometry.h"
 #include "tracking/belief_check.h"
@@ -47,8 +49,9 @@
 namespace intent::server {
 
 struct DdsBridgeParams {
-  double command_hz = 10.0;               // commands per second per robot
-  double robot_acceleration_mps2 = 1.0;   // planner's limit (the site gives speed and radius)
+  // Failover heartbeats, plan and goal-set sharing per second (the commands go out at the
+  // site's tracking_hz, with the pipeline's clock ticks).
+  double share_hz = 10.0;
   tracking::BeliefLimits belief_limits{};
   FailoverParams failover{};              // hot standby (failover.h): who of the site's servers drives
 };
@@ -64,8 +67,8 @@ class DdsBridge : public RobotControl {
   DdsBridge(PipelineRunner& runner, observability::Log& log, const DdsBridgeParams& params = {});
   ~DdsBridge() override;
 
-  // Where every command sent is reported (the recorder); set before start(). Called with the
-  // robots' mutex held, from the bridge's thread or a REST call's: it must be quick and never block.
+  // Where a command sent outside a tick (a stop) is reported (the recorder); set before start().
+  // Called with the robots' mutex held, from a REST call's thread: quick, never blocking.
   using CommandSink = std::function<void(const RobotCommand&)>;
   void setCommandSink(CommandSink sink) { sink_ = std::move(sink); }
 
@@ -79,6 +82,9 @@ class DdsBridge : public RobotControl {
   bool stop(const std::string& id) override;
   void writeMetrics(std::ostream& out) const override;
   std::string commandRefusal() const override;
+  // A clock tick's commands (Pipeline::lastCommands(), on the pipeline thread): the "dds" ones are
+  // written to rt/<robot>/cmd_vel while this server drives.
+  void sendCommands(const std::vector<RobotCommand>& commands);
   std::optional<FailoverStatus> failover() const override;
 
  private:
@@ -86,15 +92,7 @@ class DdsBridge : public RobotControl {
     RobotConfig config;
     std::unique_ptr<dds::Writer<geometry_msgs_msg_dds__Twist_>> commands;
     std::unique_ptr<dds::Reader<geometry_msgs_msg_dds__PoseWithCovarianceStamped_>> poses;
-    // The commands on rt/<robot>/cmd_vel, whoever sent them: a standby that does not drive knows
-    // the velocity the robot was given, and takes over from it without a jolt.
-    std::unique_ptr<dds::Reader<geometry_msgs_msg_dds__Twist_>> observed;
     std::optional<planning::GoalPlan> shared;  // the plan last published on intent/robot_plans
-    planning::GoalPlan plan = planning::GoalPlan::stop();
-    std::optional<Vec2> position;
-    std::chrono::steady_clock::time_point pose_at{};
-    Vec2 command;
-    planning::FloorCheck floor;  // at the last command: where it stood, and why not free
   };
 
   struct CameraBeliefs {
@@ -107,7 +105,8 @@ class DdsBridge : public RobotControl {
   void takeBeliefs();
   std::size_t takeBeliefBatch(const CameraBeliefs& from);
   void takePoses();
-  void publishCommands();
+  // Every share period: the heartbeat, who drives, and the plans and goal set shared.
+  void share();
   // Not driving: the driver's plans and commands, taken (mutex held).
   void followDriver();
   // Driving: every plan that changed since it was last published (mutex held).
@@ -115,12 +114,13 @@ class DdsBridge : public RobotControl {
   // The site's goal set: the driver publishes it when it differs from the last one shared, the
   // others take the driver's and infer with it (mutex held).
   void shareGoals(const Snapshot* snapshot, bool driving);
-  RobotStatus status(const Robot& r) const;  // mutex held
-  // mutex held; planned_at_s: site time of the snapshot the command was planned from
-  void send(Robot& r, Vec2 velocity, double planned_at_s);
+  // mutex held; a zero command outside a tick, at site time stamp_s, reported to the sink
+  void sendStop(Robot& r, double stamp_s);
+  void write(Robot& r, Vec2 velocity);  // mutex held
   double latestStamp() const;  // the latest snapshot's site time, 0 before the first
 
   PipelineRunner& runner_;
+  std::shared_ptr<RobotFleet> fleet_;  // the pipeline's: plans, poses, statuses
   observability::Log& log_;
   DdsBridgeParams params_;
   std::map<std::string, std::size_t> dds_cameras_;  // camera id -> site index
@@ -132,7 +132,8 @@ class DdsBridge : public RobotControl {
   std::unique_ptr<RobotPlans> plans_;
   std::unique_ptr<SiteGoalsShare> goals_share_;
   std::optional<std::vector<inference::Goal>> shared_goals_;  // the set last published or taken
-  bool was_driving_ = false;                                   // at the last command period
+  bool was_driving_ = false;                                   // at the last share period
+  std::atomic<bool> driving_{false};                           // now: the tick's commands go out
   CommandSink sink_;
   std::atomic<bool> running_{false};
   std::thread thread_;
@@ -140,7 +141,7 @@ class DdsBridge : public RobotControl {
   // Counters (Prometheus).
   // unknown_camera: names no camera of the site; camera_mismatch: names another camera than its partition's.
   std::atomic<std::uint64_t> beliefs_received_{0}, beliefs_unknown_camera_{0}, beliefs_camera_mismatch_{0}, beliefs_queue_full_{0},
-      poses_received_{0}, commands_sent_{0};
+      poses_received_{0}, poses_queue_full_{0}, commands_sent_{0};
   // Counted on the pipeline thread when a queued belief is taken (fused, or refused beyond
   // Pipeline::kMaxArrivalsPerTick); shared so that a queued belief never outlives its counters.
   struct PipelineCounts {

@@ -91,10 +91,11 @@ Pipeline::Pipeline(SiteConfig site) : site_(std::move(site)), history_(site_.par
     world_.emplace(site_.floor, site_.goals, site_.walls, wp);
   }
   inference_ = std::make_unique<inference::GoalInference>(site_.goals, inferenceParams(site_));
+  fleet_ = std::make_shared<RobotFleet>(site_);
   // External robots take ids after the simulated world's bodies, so the two never meet.
   std::uint64_t next_robot = kRobotIdBase + (std::uint64_t{1} << 32);
   for (const auto& r : site_.robots)
-    if (r.source == "dds") external_robots_[r.id] = ExternalRobot{next_robot++, {}, {}, r.radius_m, std::nullopt};
+    if (r.source == "dds") external_ids_[r.id] = next_robot++;
 }
 
 bool Pipeline::receiveBelief(std::size_t camera, const tracking::Belief& belief) {
@@ -109,19 +110,12 @@ bool Pipeline::receiveBelief(std::size_t camera, const tracking::Belief& belief)
   return true;
 }
 
-bool Pipeline::setRobotPose(const std::string& robot, Vec2 position_m, Vec2 velocity_mps) {
-  const auto r = external_robots_.find(robot);
-  if (r == external_robots_.end()) throw std::invalid_argument("no such external robot");
+bool Pipeline::setRobotPose(const std::string& robot, Vec2 position_m, std::optional<double> source_stamp_s) {
+  if (external_ids_.count(robot) == 0) throw std::invalid_argument("no such external robot '" + robot + "'");
   if (arrivals_.robot_poses.size() >= kMaxArrivalsPerTick) return false;
-  r->second.position = position_m;
-  r->second.velocity = velocity_mps;
-  r->second.last_pose_s = time();
-  arrivals_.robot_poses.push_back({robot, position_m, velocity_mps});
+  if (!fleet_->observePose(robot, position_m, time(), source_stamp_s)) return false;
+  arrivals_.robot_poses.push_back({robot, position_m, fleet_->velocity(robot), source_stamp_s});
   return true;
-}
-
-bool Pipeline::robotFresh(const ExternalRobot& r) const {
-  return r.last_pose_s && time() - *r.last_pose_s <= site_.params.camera_stale_after_s;
 }
 
 bool Pipeline::post(PostedDetections d) {
@@ -259,8 +253,8 @@ TickInputs Pipeline::gatherInputs(double stamp, bool on_clock) {
   std::vector<Vec2> people;
   // The world and the cameras read on site time move with the clock only: an arrival tick
   // takes in what arrived and nothing else.
+  if (on_clock) commandRobots();
   if (on_clock && world_) {
-    driveSimulatedRobots();
     world_->step();
     for (const auto& b : world_->bodies()) {
       if (!b.robot) people.push_back(b.position);
@@ -360,20 +354,17 @@ void Pipeline::runInference(double stamp) {
   auto t0 = Clock::now();
   std::vector<inference::ObservedAgent> observed;
   agent_ids_.clear();
-  for (const auto& [name, r] : external_robots_) {
-    if (!robotFresh(r)) continue;
-    observed.push_back({r.agent_id, r.position, r.velocity});
-    agent_ids_[r.agent_id] = name;
+  // An external robot as its poses say: where it is and the velocity measured from them.
+  for (const auto& r : fleet_->freshRobots(stamp)) {
+    if (r.source != "dds") continue;  // the demo world's come from the world (robots_)
+    const std::uint64_t id = external_ids_.at(r.id);
+    observed.push_back({id, r.position, r.velocity});
+    agent_ids_[id] = r.id;
   }
-  // A camera sees the robot too: the track on it is the robot (whose pose is known better),
-  // not another person.
-  const auto on_robot = [&](const tracking::Track& t) {
-    for (const auto& [name, r] : external_robots_)
-      if (robotFresh(r) && norm(t.position_m - r.position) <= r.radius_m + 0.3) return true;
-    return false;
-  };
   for (const auto& t : tracks_) {
-    if (on_robot(t)) continue;
+    // A camera sees the robot too: the track on it is the robot (whose pose is known better),
+    // not another person.
+    if (fleet_->onRobot(t.position_m, stamp, "dds")) continue;
     observed.push_back({t.id, t.position_m, t.velocity_mps});
     std::string id = "p";  // appended, not concatenated: g++ 12 misreports -Wrestrict on the latter
     id += std::to_string(t.id);
@@ -420,8 +411,9 @@ SnapshotPtr Pipeline::buildSnapshot(double stamp, bool inference_tick) {
   for (const auto& t : tracks_) track_of[t.id] = &t;
   std::map<std::uint64_t, const inference::PredictedPath*> path_of;
   for (const auto& p : paths_) path_of[p.id] = &p;
-  std::map<std::uint64_t, const ExternalRobot*> external_of;
-  for (const auto& [name, r] : external_robots_) external_of[r.agent_id] = &r;
+  std::map<std::uint64_t, FleetRobotView> external_of;
+  for (auto& r : fleet_->posedRobots())
+    if (r.source == "dds") external_of[external_ids_.at(r.id)] = std::move(r);
   std::map<std::uint64_t, const RobotInput*> robot_of;
   for (const auto& r : robots_) robot_of[kRobotIdBase + r.body] = &r;
 
@@ -441,8 +433,8 @@ SnapshotPtr Pipeline::buildSnapshot(double stamp, bool inference_tick) {
       a.command = r->second->command;
       a.covariance = {1e-4, 0.0, 1e-4};  // a robot's own localisation, about a centimetre
     } else if (const auto e = external_of.find(b.id); e != external_of.end()) {
-      a.position = e->second->position;
-      a.velocity = e->second->velocity;
+      a.position = e->second.position;
+      a.velocity = e->second.velocity;
       a.covariance = {1e-4, 0.0, 1e-4};
     } else {
       continue;  // between inference ticks: a person whose track fusion has dropped since

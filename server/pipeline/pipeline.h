@@ -13,6 +13,8 @@
 //   tracking     the site's MultiCameraTracker: a PTracking LocalTracker per camera with a
 //                frame -> its belief; with the DDS camera nodes' beliefs (placed in site time
 //                by their camera clocks), GlobalFusion -> person tracks with global ids
+//   robots       on clock ticks, the site's robot fleet (robots/robot_fleet.h) plans every
+//                robot, simulated and DDS alike; the demo world carries its robots' commands out
 //   agents       tracks + robots (robots' poses are known, not tracked)
 //   inference    counterfactual HRVO goal inference, every tracking_hz / inference_hz clock ticks
 //   prediction   one joint HRVO rollout toward everyone's most likely goal
@@ -37,7 +39,8 @@
 #include "pipeline/frames_camera.h"
 #include "pipeline/latency_window.h"
 #include "pipeline/posterior_history.h"
-#include "pipeline/robot_command.h"
+#include "robots/robot_command.h"
+#include "robots/robot_fleet.h"
 #include "pipeline/snapshot.h"
 #include "pipeline/tick_inputs.h"
 #include "sim/demo_world.h"
@@ -82,7 +85,8 @@ class Pipeline {
   // What the last tick took in (for the recorder), including the beliefs, robot poses and goal
   // set that arrived before it; tick(TickInputs) applies those the same way.
   const TickInputs& lastInputs() const { return inputs_; }
-  // The velocity commands the demo world's robots were given this tick (empty when reprocessing).
+  // The velocity commands the fleet gave the robots this clock tick, simulated and DDS (empty on
+  // arrival ticks and when reprocessing): the DDS bridge publishes the DDS ones.
   const std::vector<RobotCommand>& lastCommands() const { return commands_; }
   // The frames cameras' images the last live tick read and the site asks to record (every
   // record_every-th frame); empty on other ticks and when reprocessing.
@@ -97,10 +101,12 @@ class Pipeline {
   // of cameras out of step meet where their data were taken. false (and dropped) beyond
   // kMaxArrivalsPerTick since the last tick.
   bool receiveBelief(std::size_t camera, const tracking::Belief& belief);
-  // An external (DDS) robot's pose: it joins the agents as a robot while poses keep coming
-  // (within camera_stale_after_s), and a camera track on it is the robot, not a person.
-  // false (and dropped) beyond kMaxArrivalsPerTick since the last tick.
-  bool setRobotPose(const std::string& robot, Vec2 position_m, Vec2 velocity_mps);
+  // An external (DDS) robot's pose, taken by the fleet at the last tick's site time: it joins
+  // the agents as a robot while poses keep coming (within camera_stale_after_s of site time),
+  // with the velocity measured from its poses, and a camera track on it is the robot, not a
+  // person. source_stamp_s: the pose's own stamp (the robot's clock), if it carries one. false
+  // (and dropped) beyond kMaxArrivalsPerTick since the last tick, or older than the newest pose.
+  bool setRobotPose(const std::string& robot, Vec2 position_m, std::optional<double> source_stamp_s = std::nullopt);
   // Replaces the goal set; inference starts over (posteriors are over the old goals).
   void setGoals(std::vector<inference::Goal> goals);
   // Each of these is also kept for the next tick's inputs (TickInputs::beliefs, robot_poses,
@@ -112,6 +118,8 @@ class Pipeline {
   void setExecutor(std::unique_ptr<ParallelFor> executor) { executor_ = std::move(executor); }
 
   const SiteConfig& site() const { return site_; }
+  // The site's robots (thread-safe): the DDS bridge and the REST API set plans and read statuses.
+  const std::shared_ptr<RobotFleet>& fleet() const { return fleet_; }
   double time() const { return stamp_; }  // the last tick's site time, s (0 before the first)
   double nextClockStamp() const { return static_cast<double>(clock_ticks_ + 1) / site_.rates.tracking_hz; }
   std::uint64_t ticks() const { return ticks_; }             // clock and arrival ticks
@@ -158,26 +166,19 @@ class Pipeline {
   void readFrame(std::size_t camera, double stamp, CameraInput& frame);
   SnapshotPtr process(TickInputs inputs);
   void runInference(double stamp);
-  // The demo world's robots drive like real ones: the HRVO planner through everyone's
-  // predicted paths, then the omnidirectional base model (pipeline/demo_robots.cpp).
-  void driveSimulatedRobots();
+  // A clock tick's robots (pipeline/robots_tick.cpp): the demo world's robots' poses to the fleet,
+  // one planning tick for every robot, then the demo world's robots carry theirs out.
+  void commandRobots();
   SnapshotPtr buildSnapshot(double stamp, bool inference_tick);
   void measureAccuracy(Accuracy& acc, const std::vector<AgentView>& agents);
   std::string robotId(std::size_t body) const;
   // The velocity this tick's planner commanded the demo robot (commands_), if it gave one.
   std::optional<Vec2> commandTo(const std::string& robot) const;
 
-  struct ExternalRobot {
-    std::uint64_t agent_id;  // in inference's id space
-    Vec2 position, velocity;
-    double radius_m = 0.3;
-    std::optional<double> last_pose_s;  // site time
-  };
-  bool robotFresh(const ExternalRobot& r) const;
-
   SiteConfig site_;
   std::unique_ptr<ParallelFor> executor_ = std::make_unique<SerialFor>();
-  std::map<std::string, ExternalRobot> external_robots_;
+  std::shared_ptr<RobotFleet> fleet_;
+  std::map<std::string, std::uint64_t> external_ids_;  // a DDS robot's id in inference's id space
   std::optional<sim::DemoWorld> world_;
   std::vector<CameraState> cameras_;
   std::optional<tracking::MultiCameraTracker> tracking_;  // set by the constructor
@@ -185,7 +186,7 @@ class Pipeline {
   TickInputs inputs_;                    // the current (last) tick's
   std::vector<RobotInput> robots_;       // the last clock tick's (arrival ticks move no robot)
   std::vector<CameraImage> images_;      // the current (last) tick's, for the recorder
-  std::vector<RobotCommand> commands_;   // the current (last) tick's demo robot commands
+  std::vector<RobotCommand> commands_;   // the current (last) tick's robot commands
   TickInputs arrivals_;                  // goals, beliefs, robot poses since the last tick
   bool reprocessing_ = false;            // inputs come from a recording
   std::vector<tracking::Track> tracks_;  // the last fusion's output

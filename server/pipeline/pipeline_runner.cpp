@@ -10,6 +10,7 @@ namespace intent::server {
 PipelineRunner::PipelineRunner(std::unique_ptr<Pipeline> pipeline, observability::Log& log, RunnerOptions options)
     : pipeline_(std::move(pipeline)),
       site_(pipeline_->site()),
+      fleet_(pipeline_->fleet()),
       log_(log),
       options_(std::move(options)),
       timer_(io_),

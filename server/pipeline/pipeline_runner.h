@@ -72,6 +72,8 @@ class PipelineRunner {
   // ticks for it as post() does for detections.
   bool postArrival(std::function<void(Pipeline&)> work);
   const SiteConfig& site() const { return site_; }  // the configuration as loaded (immutable)
+  // The pipeline's robot fleet, which is thread-safe: the transports and the API use it directly.
+  const std::shared_ptr<RobotFleet>& fleet() const { return fleet_; }
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -88,6 +90,7 @@ class PipelineRunner {
 
   std::unique_ptr<Pipeline> pipeline_;
   const SiteConfig site_;
+  const std::shared_ptr<RobotFleet> fleet_;
   observability::Log& log_;
   RunnerOptions options_;
   Listener listener_;

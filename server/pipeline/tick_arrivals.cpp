@@ -22,7 +22,7 @@ void Pipeline::applyArrivals(const TickInputs& recorded) {
   // corrupt file), and the runner reports the tick as failed.
   if (recorded.goals) setGoals(*recorded.goals);
   for (const auto& b : recorded.beliefs) receiveBelief(b.camera, b.belief);
-  for (const auto& r : recorded.robot_poses) setRobotPose(r.robot, r.position, r.velocity);
+  for (const auto& r : recorded.robot_poses) setRobotPose(r.robot, r.position, r.source_stamp_s);
 }
 
 }  // namespace intent::server

@@ -40,8 +40,12 @@ struct BeliefInput {
 
 // An external (DDS) robot's pose, as Pipeline::setRobotPose took it.
 struct RobotPoseInput {
-  std::string robot;        // the site's robot id
-  Vec2 position, velocity;  // m, m/s
+  std::string robot;  // the site's robot id
+  Vec2 position;      // m
+  // m/s, measured from its poses when it was taken (for the record: a reprocess measures it
+  // again from the recorded poses).
+  Vec2 velocity;
+  std::optional<double> source_stamp_s;  // s, the pose's own stamp (the robot's clock), if it had one
 };
 
 struct TickInputs {

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/robot_command.h"
+#include "robots/robot_command.h"
 #include "pipeline/snapshot.h"
 #include "site/site_config.h"
 

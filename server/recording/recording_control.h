@@ -14,7 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "intent/observability/log.h"
-#include "pipeline/robot_command.h"
+#include "robots/robot_command.h"
 #include "pipeline/tick_inputs.h"
 #include "recording/recorder.h"
 #include "site/site_config.h"

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "pipeline/frames_camera.h"
-#include "pipeline/robot_command.h"
+#include "robots/robot_command.h"
 #include "pipeline/snapshot.h"
 #include "pipeline/tick_inputs.h"
 #include "recording/foxglove_messages.h"

@@ -120,8 +120,11 @@ json inputsJson(const TickInputs& in, const std::vector<std::string>& camera_ids
   }
   if (!in.robot_poses.empty()) {
     json poses = json::array();
-    for (const auto& p : in.robot_poses)
-      poses.push_back({{"robot", p.robot}, {"position", vec(p.position)}, {"velocity", vec(p.velocity)}});
+    for (const auto& p : in.robot_poses) {
+      json pose{{"robot", p.robot}, {"position", vec(p.position)}, {"velocity", vec(p.velocity)}};
+      if (p.source_stamp_s) pose["source_stamp_s"] = *p.source_stamp_s;  // the robot's clock: its velocity
+      poses.push_back(std::move(pose));
+    }
     j["robot_poses"] = std::move(poses);
   }
   return j;
@@ -149,8 +152,11 @@ TickInputs inputsFromJson(const json& j) {
   if (j.contains("beliefs"))
     for (const auto& b : j["beliefs"]) in.beliefs.push_back(beliefFromJson(b));
   if (j.contains("robot_poses"))
-    for (const auto& p : j["robot_poses"])
-      in.robot_poses.push_back({p.at("robot").get<std::string>(), vec(p.at("position")), vec(p.at("velocity"))});
+    for (const auto& p : j["robot_poses"]) {
+      std::optional<double> stamp;
+      if (p.contains("source_stamp_s")) stamp = p["source_stamp_s"].get<double>();
+      in.robot_poses.push_back({p.at("robot").get<std::string>(), vec(p.at("position")), vec(p.at("velocity")), stamp});
+    }
   return in;
 }
 

@@ -18,7 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "intent/mcap/intent_topics.h"
-#include "pipeline/robot_command.h"
+#include "robots/robot_command.h"
 #include "pipeline/snapshot.h"
 #include "pipeline/tick_inputs.h"
 

@@ -87,7 +87,7 @@ class CameraNodes {
     }
     std::size_t robot = 0;
     for (const auto& b : world_->bodies())
-      if (b.robot) p.setRobotPose(p.site().robots[robot++].id, b.position, b.velocity);
+      if (b.robot) p.setRobotPose(p.site().robots[robot++].id, b.position);
   }
 
  private:

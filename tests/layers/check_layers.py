@@ -19,7 +19,7 @@ import tempfile
 CORE = ["common", "geometry", "metrics", "motion", "inference", "tracking", "vision", "eval", "planning", "sim"]
 # libs: each may use core and observability; none another library.
 LIBS = ["observability", "runtime", "data", "mcap", "dds", "client"]
-SERVER = ["json", "site", "pipeline", "robots", "recording", "dds", "http", "app", "intentd"]
+SERVER = ["json", "site", "robots", "pipeline", "recording", "dds", "http", "app", "intentd"]
 # Headers idlc generates from schemas/idl (libs/dds), and protoc from Foxglove's schemas.
 GENERATED = {"belief.h": "libs/dds", "ros2_geometry.h": "libs/dds", "standby.h": "libs/dds",
              "intent_msgs.h": "libs/dds"}

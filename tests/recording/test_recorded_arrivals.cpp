@@ -123,7 +123,7 @@ TEST(RecordedArrivals, DdsBeliefsAndRobotPosesAreReplayedAtTheirTicks) {
       ++beliefs;
     }
     if (i % 2 == 0 && i < 90) {  // then the robot falls silent and goes stale
-      EXPECT_TRUE(live.setRobotPose("yb", {5.0 + 0.01 * i, 5.0}, {0.3, 0.0}));
+      EXPECT_TRUE(live.setRobotPose("yb", {5.0 + 0.01 * i, 5.0}));
       ++poses;
     }
     const auto s = live.tick();
@@ -156,7 +156,8 @@ TEST(RecordedArrivals, BeliefsAndPosesSurviveTheirJsonFormExactly) {
   in.stamp_s = 0.1;
   in.cameras.resize(1);
   in.beliefs.push_back({0, peopleAt(1.0 / 3.0)});  // a stamp with no short decimal form
-  in.robot_poses.push_back({"yb", {0.1 + 0.2, 1.0 / 7.0}, {-0.3, 2.0 / 3.0}});
+  in.robot_poses.push_back({"yb", {0.1 + 0.2, 1.0 / 7.0}, {-0.3, 2.0 / 3.0}, 1e9 + 1.0 / 3.0});
+  in.robot_poses.push_back({"yb", {1.0, 1.0}, {0.0, 0.0}, std::nullopt});  // a pose with no stamp of its own
   in.goals = twoNewGoals();
   const json j = recording::inputsJson(in, {"remote"});
   EXPECT_EQ(j["beliefs"][0]["camera_id"], "remote");
@@ -174,8 +175,10 @@ TEST(RecordedArrivals, BeliefsAndPosesSurviveTheirJsonFormExactly) {
     EXPECT_EQ(b.components[k].velocity_mps.x, a.components[k].velocity_mps.x);
     EXPECT_EQ(b.components[k].appearance, a.components[k].appearance);
   }
-  ASSERT_EQ(out.robot_poses.size(), 1u);
+  ASSERT_EQ(out.robot_poses.size(), 2u);
   EXPECT_EQ(out.robot_poses[0].robot, "yb");
+  EXPECT_EQ(out.robot_poses[0].source_stamp_s, 1e9 + 1.0 / 3.0);  // bitwise
+  EXPECT_FALSE(out.robot_poses[1].source_stamp_s);
   EXPECT_EQ(out.robot_poses[0].position.x, 0.1 + 0.2);
   EXPECT_EQ(out.robot_poses[0].velocity.y, 2.0 / 3.0);
   ASSERT_TRUE(out.goals);

@@ -38,7 +38,7 @@ TEST(PipelineDds, RemoteBeliefsAreFusedAndRobotPosesJoinTheAgents) {
     b.stamp_s = 100.0 + 0.1 * i;  // the camera's own clock, one frame per tick (a repeated stamp is data already fused)
     b.components.push_back(personAt({7.0, 2.0}).components[0]);  // the camera sees the robot too
     p.receiveBelief(0, b);
-    p.setRobotPose("yb", {7.0, 2.0}, {0.0, 0.0});
+    p.setRobotPose("yb", {7.0, 2.0});
     s = p.tick();
   }
   ASSERT_TRUE(s);
@@ -64,7 +64,7 @@ TEST(PipelineDds, RemoteBeliefsAreFusedAndRobotPosesJoinTheAgents) {
   ASSERT_TRUE(s);
   EXPECT_FALSE(s->cameras[0].live);
   for (const auto& a : s->agents) EXPECT_FALSE(a.robot);
-  EXPECT_THROW(p.setRobotPose("nobody", {}, {}), std::invalid_argument);
+  EXPECT_THROW(p.setRobotPose("nobody", {}), std::invalid_argument);
   EXPECT_THROW(p.receiveBelief(5, personAt({1, 1})), std::invalid_argument);
 }
 
