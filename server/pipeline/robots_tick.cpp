@@ -1,7 +1,8 @@
 // A clock tick's robots. The fleet (robots/robot_fleet.h) plans every robot of the site, the
 // demo world's and the DDS ones alike: through the people the pipeline perceives (fused tracks,
 // moving along their predicted paths) and the other robots. The demo world's robots feed the
-// fleet their poses as a DDS robot does (at this tick's site time), and carry their commands
+// fleet their poses at this tick's site time, as a DDS robot's are fed on arrival (with the
+// velocity the world gave them, which a simulation knows exactly), and carry their commands
 // out through the omnidirectional base model, which turns a command into the velocity the robot
 // really reaches; the world then moves them, and its people avoid them as they would a real one.
 // The DDS robots' commands go out with the tick (lastCommands()), which the bridge publishes.
@@ -21,7 +22,7 @@ void Pipeline::commandRobots() {
       if (!body.robot) continue;
       const std::string id = robotId(body.index);
       body_of[id] = &body;
-      fleet_->observePose(id, body.position, time());
+      fleet_->observeSimulated(id, body.position, body.velocity, time());
       fleet_->steerTo(id, world_->goals()[body.goal].position);
     }
   std::map<std::uint64_t, const inference::PredictedPath*> path_of;

@@ -50,9 +50,24 @@ std::optional<Vec2> RobotFleet::position(const std::string& id) const {
   return find(id).poses.position();
 }
 
+bool RobotFleet::observeSimulated(const std::string& id, Vec2 position_m, Vec2 velocity_mps, double stamp_s) {
+  std::lock_guard lock(mutex_);
+  Robot& r = find(id);
+  if (!r.poses.add(stamp_s, position_m)) {
+    ++poses_out_of_order_;
+    return false;
+  }
+  r.arrived_s = stamp_s;
+  r.known_velocity = velocity_mps;
+  if (stamp_s > latest_s_) latest_s_ = stamp_s;
+  return true;
+}
+
+Vec2 RobotFleet::velocityOf(const Robot& r) { return r.known_velocity ? *r.known_velocity : r.poses.velocity(); }
+
 Vec2 RobotFleet::velocity(const std::string& id) const {
   std::lock_guard lock(mutex_);
-  return find(id).poses.velocity();
+  return velocityOf(find(id));
 }
 
 void RobotFleet::steerTo(const std::string& id, Vec2 goal_m) {
@@ -121,20 +136,20 @@ Vec2 RobotFleet::commandOne(Robot& r, const FleetTick& tick) {
   }
   for (const auto& other : robots_)
     if (&other != &r && fresh(other, tick.stamp_s))
-      others.push_back({*other.poses.position(), other.poses.velocity(), {}, other.config.radius_m});
+      others.push_back({*other.poses.position(), velocityOf(other), {}, other.config.radius_m});
   planning::PlannerParams pp;
   pp.dt_s = tick.dt_s;
   pp.prediction_step_s = tick.prediction_step_s;
   // On or beyond the floor's edge, or inside a wall's clearance: steered back, never further out.
   const auto cmd =
-      planning::planOnFloor({position, r.poses.velocity()}, *r.plan.current(), others, floor_, walls_, lim, pp);
+      planning::planOnFloor({position, velocityOf(r)}, *r.plan.current(), others, floor_, walls_, lim, pp);
   r.floor = cmd.check;
   r.floor_known = true;
   return cmd.command.velocity;
 }
 
 FleetRobotView RobotFleet::view(const Robot& r) {
-  return {r.config.id, r.config.source, *r.poses.position(), r.poses.velocity(), r.config.radius_m};
+  return {r.config.id, r.config.source, *r.poses.position(), velocityOf(r), r.config.radius_m};
 }
 
 std::vector<FleetRobotView> RobotFleet::freshRobots(double now_s) const {
@@ -171,7 +186,7 @@ std::vector<RobotStatus> RobotFleet::statuses(const std::string& source) const {
     s.id = r.config.id;
     s.source = r.config.source;
     s.position = r.poses.position();
-    s.velocity = r.poses.velocity();
+    s.velocity = velocityOf(r);
     s.command = r.command;
     s.plan = r.steered ? "cycle" : r.plan.kindName();
     s.goal = r.plan.current();

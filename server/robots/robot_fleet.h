@@ -1,9 +1,10 @@
 #pragma once
 // Every robot of the site, whatever its source, planned in one place by one set of rules:
 //
-//   poses      each robot's latest pose, its stamp and the velocity measured from its poses
-//              (pose_velocity.h): a simulated robot's from the demo world at every clock tick,
-//              a DDS robot's from rt/<robot>/amcl_pose as the pipeline takes them in
+//   poses      each robot's latest pose and its stamp: a DDS robot's from rt/<robot>/amcl_pose
+//              as the pipeline takes them in, its velocity measured from them
+//              (pose_velocity.h); a simulated robot's from the demo world at every clock tick,
+//              with the exact velocity the world gave it
 //   freshness  a pose older than the site's camera_stale_after_s of site time is stale
 //   limits     radius and speed from the site file; acceleration and margins in FleetParams
 //   plans      a DDS robot's goal plan (REST, or the driving server's on a hot standby); a
@@ -76,6 +77,10 @@ class RobotFleet {
   // a robot the site does not have.
   bool observePose(const std::string& id, Vec2 position_m, double arrived_s,
                    std::optional<double> source_stamp_s = std::nullopt);
+  // A simulated robot's pose at site time stamp_s, with the velocity its world gave it. A
+  // simulation knows it exactly: measured again from its positions it would differ in the last
+  // bits, which the HRVO rollouts of prediction amplify (the demo's golden snapshots would move).
+  bool observeSimulated(const std::string& id, Vec2 position_m, Vec2 velocity_mps, double stamp_s);
   std::optional<Vec2> position(const std::string& id) const;  // m, the latest pose; nullopt before one
   // The measured velocity, m/s (zero before two poses).
   Vec2 velocity(const std::string& id) const;
@@ -115,12 +120,14 @@ class RobotFleet {
     std::optional<double> arrived_s;  // site time the newest pose was taken
     planning::GoalPlan plan = planning::GoalPlan::stop();
     bool steered = false;  // its goal is the demo world's
+    std::optional<Vec2> known_velocity;  // m/s, a simulated robot's, from its world
     Vec2 command;          // m/s, the last command
     planning::FloorCheck floor;
     bool floor_known = false;
   };
   bool fresh(const Robot& r, double now_s) const;  // mutex held
   static FleetRobotView view(const Robot& r);      // r has a pose
+  static Vec2 velocityOf(const Robot& r);          // known, else measured from its poses
   planning::RobotLimits limits(const Robot& r) const;
   // mutex held: one robot's command at the tick, against the people and the other robots.
   Vec2 commandOne(Robot& r, const FleetTick& tick);
