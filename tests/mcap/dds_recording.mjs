@@ -3,7 +3,7 @@
 // its pose and following intentd's commands; a robot goal and a goal-set change (PUT /v1/goals,
 // token) made while recording. Then:
 //   - the live file holds the DDS beliefs, the robot's poses and the goal change as tick inputs,
-//     and the bridge's commands on /intent/commands (and as arrows on /robots/commands);
+//     and the fleet's commands on /intent/commands (and as arrows on /robots/commands);
 //   - --reprocess, twice, gives identical outputs, equal to the live session's: everything the
 //     pipeline took from DDS and the API was recorded and is fed back at its tick.
 //
@@ -91,7 +91,8 @@ await check("the live recording holds the DDS inputs, the goal change and the br
   assert.ok(all.every((c) => c.source === "dds"));
   assert.deepEqual([...new Set(all.map((c) => c.robot))].sort(), ["youbot_1", "youbot_2"], "the site's two DDS robots");
   const commands = all.filter((c) => c.robot === "youbot_1");
-  assert.ok(commands.length >= 30, `${commands.length} commands (10 Hz for about 4 s)`);
+  // One a clock tick: the PETS09 DDS site ticks at 7 Hz (tracking_hz), about 4 s of them.
+  assert.ok(commands.length >= 20, `${commands.length} commands (7 Hz for about 4 s)`);
   const driving = commands.filter((c) => c.plan === "single" && Math.hypot(...c.velocity) > 0.05);
   assert.ok(driving.length >= 5, "commands that drive the robot to its goal");
   assert.deepEqual(driving[0].goal, [-3, -5]);
