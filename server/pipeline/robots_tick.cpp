@@ -50,8 +50,8 @@ void Pipeline::commandRobots() {
     for (const auto& r : site_.robots)
       if (r.id == c.robot) config = &r;
     const planning::OmniBaseLimits base{config->speed_mps, fleet_->params().max_acceleration_mps2};
-    const auto next = planning::stepOmniBase({body->second->position, body->second->velocity}, c.velocity,
-                                             tick.dt_s, base);
+    const auto next =
+        planning::stepOmniBase({body->second->position, body->second->velocity}, c.velocity, tick.dt_s, base);
     world_->driveRobot(body->second->index, next.velocity);
   }
 }

@@ -141,8 +141,7 @@ Vec2 RobotFleet::commandOne(Robot& r, const FleetTick& tick) {
   pp.dt_s = tick.dt_s;
   pp.prediction_step_s = tick.prediction_step_s;
   // On or beyond the floor's edge, or inside a wall's clearance: steered back, never further out.
-  const auto cmd =
-      planning::planOnFloor({position, velocityOf(r)}, *r.plan.current(), others, floor_, walls_, lim, pp);
+  const auto cmd = planning::planOnFloor({position, velocityOf(r)}, *r.plan.current(), others, floor_, walls_, lim, pp);
   r.floor = cmd.check;
   r.floor_known = true;
   return cmd.command.velocity;

@@ -119,9 +119,9 @@ class RobotFleet {
     PoseVelocity poses;
     std::optional<double> arrived_s;  // site time the newest pose was taken
     planning::GoalPlan plan = planning::GoalPlan::stop();
-    bool steered = false;  // its goal is the demo world's
+    bool steered = false;                // its goal is the demo world's
     std::optional<Vec2> known_velocity;  // m/s, a simulated robot's, from its world
-    Vec2 command;          // m/s, the last command
+    Vec2 command;                        // m/s, the last command
     planning::FloorCheck floor;
     bool floor_known = false;
   };
