@@ -163,6 +163,26 @@ TEST(Calibration, AMissingValueNamesFileLineAndField) {
   std::filesystem::remove(path);
 }
 
+// The attribute scanner (which replaced std::regex (\w+)\s*=\s*"([^"]*)"): spaces and line
+// breaks around '=', words that are no attribute, a quoted value holding '=' and spaces, and a
+// repeated name (the later wins) all read as the regex read them.
+TEST(Calibration, AttributesReadAsTheRegexReadThem) {
+  const std::string path = (std::filesystem::temp_directory_path() / ("intent_odd_tsai_" + std::to_string(::getpid()) + ".xml")).string();
+  std::ofstream(path) << "<Camera stray name\n=\t\"View 1 = left\">\n"
+                         "<Geometry width =\"768\" height= \"576\" junk \"x\" dpx=\"0.005\" dpy=\"0.003\" dpy=\"0.004\"/>\n"
+                         "<Intrinsic focal=\"5.5\" kappa1=\"0\" cx=\"1\" cy=\"2\" sx=\"1\"/>\n"
+                         "<Extrinsic tx=\"1\" ty=\"2\" tz=\"3\" rx=\"0.1\" ry=\"0.2\" rz=\"0.3\" unclosed=\"/>\n</Camera>\n";
+  std::string name;
+  const vision::TsaiCalibration c = readTsaiCalibration(path, &name);
+  EXPECT_EQ(name, "View 1 = left");
+  EXPECT_EQ(c.width, 768);
+  EXPECT_EQ(c.height, 576);
+  EXPECT_EQ(c.dpy_mm, 0.004);
+  EXPECT_EQ(c.cy_px, 2.0);
+  EXPECT_EQ(c.rz_rad, 0.3);
+  std::filesystem::remove(path);
+}
+
 // fuzz_tsai_calibration's finding: height="57422149053e+02" was cast to int (undefined
 // behaviour, UBSan stopped the run); an image side is now a whole number of pixels in range.
 TEST(Calibration, AnImageSideBeyondRangeNamesFileLineAndField) {

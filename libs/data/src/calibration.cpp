@@ -4,8 +4,8 @@
 #include <cmath>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <sstream>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -29,6 +29,43 @@ std::size_t lineOf(const std::string& text, std::size_t offset) {
   return 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
 }
 
+// The classic locale's \w and \s, which is what std::regex used: ASCII only.
+bool isWordChar(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+}
+bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r'; }
+
+// Every name="value" pair of an element, the later of a repeated name winning: what the regex
+// (\w+)\s*=\s*"([^"]*)" finds searched left to right, scanned by hand (std::regex compiled per
+// element was most of the reader's time, and all of it under the fuzzer's sanitizers). A name is
+// a whole run of word characters; a run not followed by = and a quoted value is skipped.
+std::map<std::string, std::string> attributePairs(std::string_view element) {
+  std::map<std::string, std::string> out;
+  std::size_t at = 0;
+  while (at < element.size()) {
+    if (!isWordChar(element[at])) {
+      ++at;
+      continue;
+    }
+    const std::size_t name_begin = at;
+    while (at < element.size() && isWordChar(element[at])) ++at;
+    const std::size_t name_end = at;
+    std::size_t p = at;
+    while (p < element.size() && isSpace(element[p])) ++p;
+    if (p == element.size() || element[p] != '=') continue;
+    ++p;
+    while (p < element.size() && isSpace(element[p])) ++p;
+    if (p == element.size() || element[p] != '"') continue;
+    const std::size_t value_begin = p + 1;
+    const std::size_t value_end = element.find('"', value_begin);
+    if (value_end == std::string_view::npos) break;  // no later pair can close either
+    out[std::string(element.substr(name_begin, name_end - name_begin))] =
+        std::string(element.substr(value_begin, value_end - value_begin));
+    at = value_end + 1;
+  }
+  return out;
+}
+
 // The attributes of the first <tag .../> element.
 std::map<std::string, std::string> attributes(const std::string& text, const std::string& path, const std::string& tag,
                                               std::size_t& line) {
@@ -38,11 +75,7 @@ std::map<std::string, std::string> attributes(const std::string& text, const std
   if (end == std::string::npos) throw DataFileError(path, lineOf(text, at), "<" + tag + "> is not closed");
   line = lineOf(text, at);
   const std::string element = text.substr(at, end - at);
-  std::map<std::string, std::string> out;
-  const std::regex attribute(R"re((\w+)\s*=\s*"([^"]*)")re");
-  for (auto it = std::sregex_iterator(element.begin(), element.end(), attribute); it != std::sregex_iterator(); ++it)
-    out[(*it)[1].str()] = (*it)[2].str();
-  return out;
+  return attributePairs(element);
 }
 
 double number(const std::map<std::string, std::string>& attrs, const std::string& key, const std::string& path,
