@@ -186,7 +186,7 @@ if(INTENT_FUZZ_TESTS AND NOT INTENT_CORE_TESTS_ONLY AND NOT INTENT_FUZZ AND INTE
   set(intent_fuzz_cmd ${CMAKE_SOURCE_DIR}/scripts/fuzz.sh --build-dir ${CMAKE_BINARY_DIR}/fuzz)
   add_test(NAME fuzz.build COMMAND ${intent_fuzz_cmd} --build-only)
   set_tests_properties(fuzz.build PROPERTIES FIXTURES_SETUP fuzz_build LABELS fuzz TIMEOUT 1800 SKIP_RETURN_CODE 77)
-  foreach(target api site subscription belief mcap_reader mcap_repair wildtrack_calibration goals_json goals_csv
+  foreach(target api site subscription foxglove_request belief mcap_reader mcap_repair wildtrack_calibration goals_json goals_csv
                  trajectories_csv mot_detections keypoint_detections tsai_calibration pinhole_calibration obsmat mot3d)
     add_test(NAME fuzz.${target} COMMAND ${intent_fuzz_cmd} --seconds 3 --only ${target})
     set_tests_properties(fuzz.${target} PROPERTIES FIXTURES_REQUIRED fuzz_build LABELS fuzz TIMEOUT 120

@@ -27,13 +27,17 @@ target_link_libraries(intent_fuzz_parsers PUBLIC intent_core intent_data intent_
 # fuzz_api: intent_server without its sockets. Api (http/api.h) is plain function calls; the
 # Beast/Asio sessions, the listener and the service that wires them are the only translation
 # units that reach Beast, and one of them alone compiled for 19 minutes under clang+ASan on the
-# shared two-core machine. The list is intent_server's own, as server/ declares it, minus those,
+# shared two-core machine. The list is intent_server's own, as server/ declares it, minus those
+# (and the DDS bridge, below),
 # so a source added there is fuzzed here without anyone touching this file.
 find_package(Threads REQUIRED)
 find_package(OpenSSL REQUIRED)
 get_target_property(server_sources intent_server SOURCES)
 get_target_property(server_source_dir intent_server SOURCE_DIR)
 list(FILTER server_sources EXCLUDE REGEX "(http_session|ws_session|foxglove_session|foxglove_hub|listener|service|tls_setup)\\.cpp$")
+# The DDS bridge is the robots' transport, which Api reaches through RobotControl only (fuzz_api
+# gives it a stand-in); clang 14 also refuses its lambdas' captures of structured bindings.
+list(FILTER server_sources EXCLUDE REGEX "/server/dds/")
 list(TRANSFORM server_sources PREPEND "${server_source_dir}/" REGEX "^[^/]")
 get_target_property(server_includes intent_server INCLUDE_DIRECTORIES)
 get_target_property(server_libraries intent_server LINK_LIBRARIES)
@@ -41,6 +45,7 @@ add_library(intent_fuzz_server STATIC ${server_sources})
 target_include_directories(intent_fuzz_server PUBLIC ${server_includes})
 target_link_libraries(intent_fuzz_server PUBLIC ${server_libraries})
 intent_fuzz_target(fuzz_api fuzz_api.cpp intent_fuzz_server)
+intent_fuzz_target(fuzz_foxglove_request fuzz_foxglove_request.cpp intent_fuzz_server)
 intent_fuzz_target(fuzz_site fuzz_site.cpp intent_fuzz_parsers)
 intent_fuzz_target(fuzz_subscription fuzz_subscription.cpp intent_fuzz_parsers)
 intent_fuzz_target(fuzz_belief fuzz_belief.cpp intent_dds)

@@ -1,30 +1,92 @@
 // Every route's request body (and target, method, headers) through the real Api over the demo
 // site's pipeline, as HttpSession hands them over. Input: "METHOD TARGET\n" then the body; the
 // first byte's low bit says whether the request carries the right token (so the fuzzer gets past
-// the 401 and into every state-changing route's body parser). Any answer is fine, a 5xx is a
-// finding (it means an exception escaped a handler), and so is a crash or a sanitizer report.
+// the 401 and into every state-changing route's body parser). Any answer is fine, a 5xx other
+// than 503 is a finding (it means an exception escaped a handler), and so is a crash or a
+// sanitizer report.
+//
+// The demo site gets one "dds" robot more, so that POST /v1/robots/{id}/goal parses its body:
+// the transport behind it is a stand-in that keeps the plan it is given (DDS is not what is
+// fuzzed here; a plan the API accepted must be one a robot can drive to). Recordings go into a
+// directory of this process's own; one a request started is stopped and removed after it, so
+// every input meets the same server. A GET of /v1/stream is an upgrade in HttpSession, which
+// reads the target's query first (http/stream_options.h): that query is parsed here as well.
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
 #include <memory>
+#include <ostream>
+
+#include <nlohmann/json.hpp>
 
 #include "fuzz_input.h"
 #include "http/api.h"
+#include "http/stream_options.h"
 #include "intent/observability/log.h"
 #include "intent/observability/metrics.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/pipeline_runner.h"
+#include "recording/recording_control.h"
 #include "site/site_config.h"
 
 namespace {
 
 using namespace intent::server;
 
+constexpr const char* kDdsRobot = "fuzz_dds";
+
+SiteConfig fuzzSite() {
+  nlohmann::json doc = demoSiteDocument();
+  doc["robots"].push_back({{"id", kDdsRobot}, {"source", "dds"}});
+  return parseSite(doc);
+}
+
+// What the API may hand the DDS transport: a plan whose every point is finite.
+class PlanKeeper : public RobotControl {
+ public:
+  std::vector<RobotStatus> robots() const override {
+    RobotStatus r;
+    r.id = kDdsRobot;
+    r.source = "dds";
+    return {r};
+  }
+  bool setPlan(const std::string& id, intent::planning::GoalPlan plan) override {
+    if (id != kDdsRobot) __builtin_trap();
+    if (const auto goal = plan.current(); goal && !(std::isfinite(goal->x) && std::isfinite(goal->y))) __builtin_trap();
+    return true;
+  }
+  bool stop(const std::string& id) override { return id == kDdsRobot; }
+  void writeMetrics(std::ostream&) const override {}
+};
+
+std::string recordingsDirectory() {
+  const char* dir = std::getenv("TMPDIR");
+  return std::string(dir && *dir ? dir : "/tmp") + "/intent-fuzz-api-" + std::to_string(::getpid());
+}
+
 // The fuzz fixture, built once per process: a pipeline that is never started (posted data only
 // fills its bounded queues), and the Api over it.
 struct Fixture {
-  observability::Log log{observability::LogLevel::kError};
-  observability::ServerMetrics metrics;
-  std::unique_ptr<PipelineRunner> runner =
-      std::make_unique<PipelineRunner>(std::make_unique<Pipeline>(parseSite(demoSiteDocument())), log);
+  intent::observability::Log log{intent::observability::LogLevel::kError};
+  intent::observability::ServerMetrics metrics;
+  std::unique_ptr<PipelineRunner> runner = std::make_unique<PipelineRunner>(std::make_unique<Pipeline>(fuzzSite()), log);
+  PlanKeeper robots;
+  RecordingControl recordings{runner->site(), log, recordingsDirectory()};
   Api api{*runner, metrics, "fuzz-token"};
+
+  Fixture() {
+    api.setRobots(&robots);
+    api.setRecordings(&recordings);
+  }
+  ~Fixture() { std::filesystem::remove_all(recordings.directory()); }
+
+  // A recording the input started: stopped, and its file removed.
+  void forgetRecordings() {
+    if (!recordings.stop()) return;
+    std::error_code ec;
+    std::filesystem::remove_all(recordings.directory(), ec);
+  }
 };
 
 }  // namespace
@@ -42,6 +104,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   ApiRequest request{line.substr(0, space), line.substr(space + 1), authorised ? "Bearer fuzz-token" : "",
                      "application/json", body};
   const Reply reply = fixture.api.handle(request);
+  fixture.forgetRecordings();
   if (reply.status >= 500 && reply.status != 503) __builtin_trap();
+  if (request.target.substr(0, request.target.find('?')) == "/v1/stream") {
+    try {
+      parseStreamQuery(request.target);
+    } catch (const JsonError& e) {
+      if (fromJsonError(e).status != 400) __builtin_trap();  // what HttpSession answers
+    }
+  }
   return 0;
 }
