@@ -5,7 +5,8 @@
 // than 503 is a finding (it means an exception escaped a handler), and so is a crash or a
 // sanitizer report.
 //
-// The demo site gets one "dds" robot more, so that POST /v1/robots/{id}/goal parses its body:
+// The demo site gets an external camera with a calibration (image boxes), and one "dds" robot
+// more, so that POST /v1/robots/{id}/goal parses its body:
 // the transport behind it is a stand-in that keeps the plan it is given (DDS is not what is
 // fuzzed here; a plan the API accepted must be one a robot can drive to). Recordings go into a
 // directory of this process's own; one a request started is stopped and removed after it, so
@@ -25,6 +26,7 @@
 #include "http/stream_options.h"
 #include "intent/observability/log.h"
 #include "intent/observability/metrics.h"
+#include "pets_view1.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/pipeline_runner.h"
 #include "recording/recording_control.h"
@@ -36,10 +38,15 @@ using namespace intent::server;
 
 constexpr const char* kDdsRobot = "fuzz_dds";
 
+// The demo site, with a DDS robot and an external camera whose model is PETS view 1's (what
+// loadSiteData would give it from a Tsai file), so that image boxes are taken to the ground.
 SiteConfig fuzzSite() {
   nlohmann::json doc = demoSiteDocument();
   doc["robots"].push_back({{"id", kDdsRobot}, {"source", "dds"}});
-  return parseSite(doc);
+  doc["cameras"].push_back({{"id", "cam_ext"}, {"source", "external"}});
+  SiteConfig site = parseSite(doc);
+  site.cameras.back().model = std::make_shared<intent::vision::TsaiCamera>(intent::fuzz::petsView1());
+  return site;
 }
 
 // What the API may hand the DDS transport: a plan whose every point is finite.
