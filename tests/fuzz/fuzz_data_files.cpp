@@ -43,7 +43,7 @@ void read(const std::string& path) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  intent::fuzz::InputFile file("reader" + std::to_string(INTENT_FUZZ_READER));
+  intent::fuzz::MemoryInput file("reader");
   try {
     read(file.write(intent::fuzz::text(data, size)));
   } catch (const intent::data::DataFileError&) {

@@ -7,7 +7,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view all = intent::fuzz::text(data, size);
   const std::size_t split = all.find('\0');
-  intent::fuzz::InputFile extrinsic("extr", ".xml"), intrinsic("intr", ".xml");
+  intent::fuzz::MemoryInput extrinsic("extr"), intrinsic("intr");
   extrinsic.write(all.substr(0, split));
   intrinsic.write(split == std::string_view::npos ? std::string_view{} : all.substr(split + 1));
   try {
