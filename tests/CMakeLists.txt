@@ -120,6 +120,7 @@ if(NOT INTENT_CORE_TESTS_ONLY)
   # The MCAP container alone (writer, reader, repair, CRCs).
   add_executable(intent_recording_tests recording/test_mcap.cpp)
   target_link_libraries(intent_recording_tests PRIVATE intent_mcap GTest::gtest_main intent_warnings)
+  target_compile_definitions(intent_recording_tests PRIVATE INTENT_FUZZ_FINDINGS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/findings")
   gtest_discover_tests(intent_recording_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS recording)
 
   # The server's pieces in-process (site files, checks, pipeline determinism).

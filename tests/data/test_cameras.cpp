@@ -202,5 +202,22 @@ TEST(Calibration, AnImageSideBeyondRangeNamesFileLineAndField) {
   std::filesystem::remove(path);
 }
 
+// fuzz_mot_detections' finding: a frame number of 28888888888 made readMotDetections lay out
+// that many empty frames (ASan: a 1.8 TB allocation); a frame beyond kMaxMotFrame is refused
+// naming the file and the line, by the reader every MOT file goes through.
+TEST(Detections, AFrameBeyondAnySequenceNamesFileAndLine) {
+  REQUIRE_PETS();
+  const auto camera = readTsaiCamera(petsDir() + "/calibration_tsai/View_001.xml");
+  const std::string finding = std::string(INTENT_FUZZ_FINDINGS_DIR) + "/mot_detections-frame-beyond-memory";
+  ASSERT_TRUE(std::filesystem::exists(finding)) << finding;
+  try {
+    readMotDetections(finding, *camera, {});
+    FAIL() << "read a frame number of 28888888888";
+  } catch (const DataFileError& e) {
+    EXPECT_EQ(e.line(), 2u);
+    EXPECT_NE(std::string(e.what()).find("frame 28888888888 is beyond 1000000"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace intent::data

@@ -114,6 +114,28 @@ TEST(Mcap, CrashedFileIsRepaired) {
   std::filesystem::remove(path);
 }
 
+// fuzz_mcap_repair's findings: a channel naming a schema the file does not have, and a message
+// naming a channel it does not have (a message record with no channel before it), made
+// repairMcap throw std::out_of_range, which no caller expects; each is a McapFormatError naming
+// what is missing, and nothing is written.
+TEST(Mcap, RepairRefusesARecordNamingWhatTheFileDoesNotHave) {
+  for (const char* finding : {"mcap_repair-unknown-schema-out-of-range", "mcap_repair-message-without-channel-out-of-range"}) {
+    std::ifstream in(std::string(INTENT_FUZZ_FINDINGS_DIR) + "/" + finding, std::ios::binary);
+    ASSERT_TRUE(in) << INTENT_FUZZ_FINDINGS_DIR << "/" << finding;
+    const std::string input = tempPath("finding.mcap"), output = tempPath("finding-repaired.mcap");
+    writeAll(input, Bytes(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
+    try {
+      repairMcap(input, output);
+      FAIL() << finding << ": repaired";
+    } catch (const McapFormatError& e) {
+      EXPECT_NE(std::string(e.what()).find("which the file does not have"), std::string::npos) << finding << ": " << e.what();
+    }
+    EXPECT_FALSE(std::filesystem::exists(output)) << finding;
+    EXPECT_FALSE(std::filesystem::exists(output + ".repairing")) << finding;
+    std::filesystem::remove(input);
+  }
+}
+
 TEST(Mcap, CorruptionIsCaughtByTheCrcs) {
   const std::string path = writeSample("corrupt.mcap");
   Bytes bytes = readAll(path);

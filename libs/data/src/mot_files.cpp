@@ -35,6 +35,8 @@ std::vector<MotRow> readMot3d(const std::string& path) {
              parseFiniteNumber(f[9], path, n, "z"),
              n};
     if (r.frame < 1) throw DataFileError(path, n, "frame numbers start at 1 (MOTChallenge), got " + f[0]);
+    if (r.frame > kMaxMotFrame)
+      throw DataFileError(path, n, "frame " + f[0] + " is beyond " + std::to_string(kMaxMotFrame) + ", the most a sequence may have");
     rows.push_back(r);
   }
   if (rows.empty()) throw DataFileError(path, 0, "no rows");

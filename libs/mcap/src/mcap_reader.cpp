@@ -174,6 +174,16 @@ McapContents readMcap(const std::string& path) {
 
 RepairReport repairMcap(const std::string& in, const std::string& out, McapWriterParams params) {
   const McapContents c = readMcap(in);
+  // A channel naming a schema, or a message naming a channel, that the file does not have
+  // cannot be rewritten (fuzz_mcap_repair: it escaped as std::out_of_range). Checked before
+  // anything is written.
+  for (const auto& [id, ch] : c.channels)
+    if (ch.schema_id != 0 && c.schemas.count(ch.schema_id) == 0)
+      throw McapFormatError("channel " + std::to_string(id) + " names schema " + std::to_string(ch.schema_id) +
+                            ", which the file does not have");
+  for (const auto& m : c.messages)
+    if (c.channels.count(m.channel_id) == 0)
+      throw McapFormatError("a message names channel " + std::to_string(m.channel_id) + ", which the file does not have");
   RepairReport report{c.messages.size(), c.chunks, c.truncated};
   const std::string tmp = out + ".repairing";
   {

@@ -19,8 +19,14 @@ struct MotRow {
   std::size_t line;    // 1-based, for messages
 };
 
+// The largest frame number a file may hold: the readers lay out every frame from the first to
+// the last (readMotDetections, alignFrames), and one frame number of 2.9e10 asked for a
+// terabyte (fuzz_mot_detections). MOTChallenge sequences have a few thousand frames; 10^6 is
+// 9 hours at 30 fps.
+inline constexpr std::int64_t kMaxMotFrame = 1'000'000;
+
 // Throws DataFileError naming file and line for a malformed line, a non-finite value, a frame
-// below 1 or a non-integer frame or id.
+// below 1 or above kMaxMotFrame, or a non-integer frame or id.
 std::vector<MotRow> readMot3d(const std::string& path);
 
 // Frames first_frame..last_frame (every one, empty or not) with the ground truth and the
