@@ -116,7 +116,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (request.target.substr(0, request.target.find('?')) == "/v1/stream") {
     try {
       parseStreamQuery(request.target);
-    } catch (const JsonError& e) {
+    } catch (const intent::json_check::JsonError& e) {
       if (fromJsonError(e).status != 400) __builtin_trap();  // what HttpSession answers
     }
   }
