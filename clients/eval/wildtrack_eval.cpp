@@ -14,7 +14,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/finite_number.h"
 #include "intent/data/data_file_error.h"
 #include "intent/data/wildtrack.h"
 #include "tracking/kalman_tracker.h"
@@ -118,25 +117,6 @@ WildtrackRun runWildtrack(const std::string& dir, const WildtrackEvalParams& par
   };
   run.naive = metrics::evaluateClearMot(track(steps, area, naive, run.naive_fps), mot);
   return run;
-}
-
-WildtrackEvalParams wildtrackParams(const std::optional<std::string>& drop, const std::optional<std::string>& seed,
-                                    double threshold_m) {
-  WildtrackEvalParams p;
-  p.threshold_m = threshold_m;
-  if (drop) {
-    const auto v = toFiniteNumber(*drop);
-    p.drop_probability = v.value_or(-1.0);
-    if (!(p.drop_probability >= 0.0 && p.drop_probability <= 1.0))
-      throw std::invalid_argument("--drop needs a probability 0..1, got '" + *drop + "'");
-  }
-  if (seed) {
-    char* end = nullptr;
-    p.seed = std::strtoull(seed->c_str(), &end, 10);
-    if (end == seed->c_str() || *end != '\0' || (*seed)[0] == '-')
-      throw std::invalid_argument("--seed needs a non-negative integer, got '" + *seed + "'");
-  }
-  return p;
 }
 
 int reportWildtrack(const std::string& dir, const WildtrackEvalParams& params, bool as_json,

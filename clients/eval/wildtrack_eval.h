@@ -36,11 +36,6 @@ struct WildtrackRun {
 // Throws intent::data::DataFileError for a bad or missing file.
 WildtrackRun runWildtrack(const std::string& dir, const WildtrackEvalParams& params);
 
-// --drop and --seed as given on the command line (nullopt: not given); std::invalid_argument
-// with a message for the user when a value is not acceptable.
-WildtrackEvalParams wildtrackParams(const std::optional<std::string>& drop, const std::optional<std::string>& seed,
-                                    double threshold_m);
-
 // Runs and prints (a table, or one JSON object); the exit status: 0, or 1 for a bad data file or
 // an unwritable out_path. out_path: the fused tracks as MOTChallenge 3D rows
 // (frame,id,-1,-1,-1,-1,1,x,y,0), as --pets --out writes them.
