@@ -11,10 +11,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "intent/cli/cli.h"
 #include "eval/goal_fit.h"
 #include "goal_scenes.h"
 #include "goals_report.h"
+#include "intent/cli/cli.h"
 #include "intent/data/data_file_error.h"
 #include "intent/data/inference_params_json.h"
 #include "intent/data/trajectories.h"
@@ -35,8 +35,11 @@ std::vector<eval::FitScene> fitScenes(const std::vector<GoalScene>& scenes, std:
 
 json fitJson(const eval::FitResult& fit) {
   return {{"params", data::inferenceParamsJson(fit.params)},
-          {"fit", {{"trained_on", fit.trained_on}, {"nll", fit.nll}, {"evaluations", fit.evaluations},
-                   {"objective", "mean NLL of the true goal, all scored trajectories and fractions"}}}};
+          {"fit",
+           {{"trained_on", fit.trained_on},
+            {"nll", fit.nll},
+            {"evaluations", fit.evaluations},
+            {"objective", "mean NLL of the true goal, all scored trajectories and fractions"}}}};
 }
 
 // Reads --params and the scenes into product, scenes and out; the exit code when that fails.
@@ -85,7 +88,8 @@ std::optional<int> scoreGoalScenes(const std::vector<GoalScene>& scenes, const s
       used = fit.params;
       block["fit"] = fitJson(fit);
     }
-    results.push_back(eval::evaluateGoals(scene.samples, scene.goals, scene.scored, eval::standardMethods(used), params));
+    results.push_back(
+        eval::evaluateGoals(scene.samples, scene.goals, scene.scored, eval::standardMethods(used), params));
     if (posteriors) writePosteriors(*posteriors, scene.name, results.back(), params.observed_fractions);
     const json scored = goalResultJson(results.back(), params.observed_fractions);
     for (const auto& [k, v] : scored.items()) block[k] = v;
@@ -118,18 +122,24 @@ int cannotWrite(const std::string& path) {
 CLI::App* addGoalsCommand(CLI::App& app, GoalsOptions& o) {
   CLI::App* cmd = app.add_subcommand("goals", "how early and how surely the goal of each person is inferred");
   o.command = cmd;
-  cmd->footer("  intent-eval goals --data DIR [--protocol leave-one-scene-out|as-is] [--params P.json] [--json]\n"
-              "                    [--max-goal-distance M] [--posteriors OUT.csv]\n"
-              "  intent-eval goals --trajectories F.csv (--goals G.csv | --discover-goals) [--dedupe]\n"
-              "                    [--params P.json] [--json] [--posteriors OUT.csv]");
-  auto* data = cmd->add_option("--data", o.data_dir, "the ETH/UCY folder (../shared/data/eth_ucy): eth, hotel, univ, zara01, zara02")
+  cmd->footer(
+      "  intent-eval goals --data DIR [--protocol leave-one-scene-out|as-is] [--params P.json] [--json]\n"
+      "                    [--max-goal-distance M] [--posteriors OUT.csv]\n"
+      "  intent-eval goals --trajectories F.csv (--goals G.csv | --discover-goals) [--dedupe]\n"
+      "                    [--params P.json] [--json] [--posteriors OUT.csv]");
+  auto* data = cmd->add_option("--data", o.data_dir,
+                               "the ETH/UCY folder (../shared/data/eth_ucy): eth, hotel, univ, zara01, zara02")
                    ->check(CLI::ExistingDirectory);
   auto* trajectories = cmd->add_option("--trajectories", o.trajectories, "CSV t,id,x,y (seconds, metres)")
-                           ->check(cli::nonEmpty())->excludes(data);
-  auto* goals = cmd->add_option("--goals", o.goals_file, "CSV id,x,y,radius (metres), or JSON {\"goals\": [{\"id\", \"x\", \"y\", \"radius\"}]}")
-                    ->check(cli::nonEmpty())->needs(trajectories);
+                           ->check(cli::nonEmpty())
+                           ->excludes(data);
+  auto* goals = cmd->add_option("--goals", o.goals_file,
+                                "CSV id,x,y,radius (metres), or JSON {\"goals\": [{\"id\", \"x\", \"y\", \"radius\"}]}")
+                    ->check(cli::nonEmpty())
+                    ->needs(trajectories);
   cmd->add_flag("--discover-goals", o.discover, "goals from track endpoints of the first half; score the second half")
-      ->needs(trajectories)->excludes(goals);
+      ->needs(trajectories)
+      ->excludes(goals);
   cmd->add_flag("--dedupe", o.dedupe, "keep the first of rows repeating an id at one time, and count the others")
       ->needs(trajectories);
   cmd->add_option("--protocol", o.protocol,
@@ -140,7 +150,8 @@ CLI::App* addGoalsCommand(CLI::App& app, GoalsOptions& o) {
       ->check(cli::nonEmpty());
   cmd->add_option("--max-goal-distance", o.eval.max_goal_distance_m,
                   "skip trajectories ending farther than this from every goal (m)")
-      ->check(cli::positive())->capture_default_str();
+      ->check(cli::positive())
+      ->capture_default_str();
   cmd->add_option("--posteriors", o.posteriors_file,
                   "also write every scored trajectory's posterior at each fraction, per method, as CSV "
                   "scene,method,id,fraction,true_goal,interacting,posterior (p per goal, ';'-separated, in goal order)")
@@ -155,9 +166,11 @@ int runGoals(const GoalsOptions& o) {
   if (!from_data && !from_csv) return usageError("give exactly one of --data or --trajectories");
   if (from_csv && !o.given("--goals") && !o.discover)
     return usageError("with --trajectories give exactly one of --goals or --discover-goals");
-  const std::string chosen = o.given("--protocol") ? o.protocol : (from_data && !params_given ? "leave-one-scene-out" : "as-is");
+  const std::string chosen =
+      o.given("--protocol") ? o.protocol : (from_data && !params_given ? "leave-one-scene-out" : "as-is");
   if (chosen == "leave-one-scene-out" && (from_csv || params_given))
-    return usageError("leave-one-scene-out fits its own parameters on the ETH/UCY scenes: not with --trajectories or --params");
+    return usageError(
+        "leave-one-scene-out fits its own parameters on the ETH/UCY scenes: not with --trajectories or --params");
   std::vector<GoalScene> scenes;
   inference::InferenceParams product;
   json out;
@@ -174,7 +187,8 @@ int runGoals(const GoalsOptions& o) {
   std::vector<eval::SceneResult> results;
   out["protocol"] = chosen;
   std::ofstream* posteriors_out = o.given("--posteriors") ? &posteriors : nullptr;
-  if (const auto failed = scoreGoalScenes(scenes, chosen, product, params, posteriors_out, results, out)) return *failed;
+  if (const auto failed = scoreGoalScenes(scenes, chosen, product, params, posteriors_out, results, out))
+    return *failed;
   const eval::SceneResult total = eval::pool(results);
   const json pooled = goalResultJson(total, params.observed_fractions);
   for (const auto& [k, v] : pooled.items()) out[k] = v;
@@ -191,9 +205,11 @@ int runGoals(const GoalsOptions& o) {
 CLI::App* addFitCommand(CLI::App& app, FitOptions& o) {
   CLI::App* cmd = app.add_subcommand("fit", "fit the product's inference parameters on every ETH/UCY scene");
   cmd->add_option("--data", o.data_dir, "the ETH/UCY folder (../shared/data/eth_ucy)")
-      ->required()->check(CLI::ExistingDirectory);
+      ->required()
+      ->check(CLI::ExistingDirectory);
   cmd->add_option("--out", o.out_path, "where to write the parameters (P.json, for --params)")
-      ->required()->check(cli::nonEmpty());
+      ->required()
+      ->check(cli::nonEmpty());
   return cmd;
 }
 
@@ -210,8 +226,8 @@ int runFit(const FitOptions& o) {
   std::ofstream file(o.out_path);
   file << fitJson(fit).dump(2) << "\n";
   if (!file) return cannotWrite(o.out_path);
-  std::printf("fitted on %zu scenes (%zu evaluations): NLL %.4f -> %s\n%s\n", training.size(), fit.evaluations,
-              fit.nll, o.out_path.c_str(), data::inferenceParamsJson(fit.params).dump().c_str());
+  std::printf("fitted on %zu scenes (%zu evaluations): NLL %.4f -> %s\n%s\n", training.size(), fit.evaluations, fit.nll,
+              o.out_path.c_str(), data::inferenceParamsJson(fit.params).dump().c_str());
   return 0;
 }
 

@@ -10,12 +10,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "intent/cli/cli.h"
 #include "eval/goal_evaluation.h"
 #include "eval/goal_fit.h"
 #include "eval/path_evaluation.h"
 #include "goal_scenes.h"
 #include "inference/goal_discovery.h"
+#include "intent/cli/cli.h"
 #include "intent/data/data_file_error.h"
 #include "intent/data/inference_params_json.h"
 #include "usage_error.h"
@@ -34,7 +34,8 @@ constexpr const char* kPathsFooter =
     "  leave-one-scene-out (the default): the product's parameters for a scene are fitted\n"
     "  (intent-eval fit's objective) on the four other scenes; as-is: --params or the defaults.";
 
-constexpr const char* kMethods[] = {"constant_velocity_all", "constant_velocity", "most_likely_goal", "posterior_weighted"};
+constexpr const char* kMethods[] = {"constant_velocity_all", "constant_velocity", "most_likely_goal",
+                                    "posterior_weighted"};
 
 json errorsJson(const eval::PathErrors& e) { return {{"ade", e.ade()}, {"fde", e.fde()}, {"windows", e.windows}}; }
 
@@ -76,24 +77,28 @@ void printPathsText(const std::string& chosen, const std::vector<PathScene>& sce
     std::printf("  %-10s", scene.name.c_str());
     for (const char* m : kMethods) {
       const json& e = out["scenes"][scene.name][m];
-      std::printf("  %5.3f / %5.3f (%6zu)     ", e["ade"].get<double>(), e["fde"].get<double>(), e["windows"].get<std::size_t>());
+      std::printf("  %5.3f / %5.3f (%6zu)     ", e["ade"].get<double>(), e["fde"].get<double>(),
+                  e["windows"].get<std::size_t>());
     }
     std::printf("\n");
   }
   std::printf("  %-10s", "mean");
   for (const char* m : kMethods)
-    std::printf("  %5.3f / %5.3f              ", out["methods"][m]["ade"].get<double>(), out["methods"][m]["fde"].get<double>());
+    std::printf("  %5.3f / %5.3f              ", out["methods"][m]["ade"].get<double>(),
+                out["methods"][m]["fde"].get<double>());
   std::printf("\n(%.1f s)\n", out["seconds"].get<double>());
 }
 
 }  // namespace
 
 CLI::App* addPathsCommand(CLI::App& app, PathsOptions& o) {
-  CLI::App* cmd = app.add_subcommand("paths", "the trajectory-forecasting benchmark (ADE / FDE) on the five ETH/UCY scenes");
+  CLI::App* cmd =
+      app.add_subcommand("paths", "the trajectory-forecasting benchmark (ADE / FDE) on the five ETH/UCY scenes");
   o.command = cmd;
   cmd->footer(kPathsFooter);
   cmd->add_option("--data", o.data_dir, "the ETH/UCY folder (../shared/data/eth_ucy)")
-      ->required()->check(CLI::ExistingDirectory);
+      ->required()
+      ->check(CLI::ExistingDirectory);
   cmd->add_option("--protocol", o.protocol, "leave-one-scene-out (the default) or as-is")
       ->check(CLI::IsMember({"leave-one-scene-out", "as-is"}));
   cmd->add_option("--params", o.params_file, "fitted parameters (intent-eval fit --out); implies --protocol as-is")

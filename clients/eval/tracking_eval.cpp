@@ -126,8 +126,11 @@ void printJson(const TrackingOptions& o, const TrackingScores& s) {
     out["area"] = s.run.area;
     out["tracker_fps"] = s.run.tracker_fps;
     out["seed"] = o.seed;
-    if (!s.run.frames.empty()) out["frames_scored"] = json::array({s.run.frames.front().number, s.run.frames.back().number});
-    const auto counted = [](const metrics::ErrorCount& c) { return json{{"total", c.total}, {"by_views", c.by_views}}; };
+    if (!s.run.frames.empty())
+      out["frames_scored"] = json::array({s.run.frames.front().number, s.run.frames.back().number});
+    const auto counted = [](const metrics::ErrorCount& c) {
+      return json{{"total", c.total}, {"by_views", c.by_views}};
+    };
     const metrics::ErrorBreakdown& b = s.breakdown;
     out["breakdown"] = {{"fp_unannotated_span", counted(b.fp_unannotated_span)},
                         {"fp_outside_view1", counted(b.fp_outside_annotated)},
@@ -178,8 +181,10 @@ void printText(const TrackingOptions& o, const TrackingScores& s) {
   if (!pets) return;
   printBreakdown(s.breakdown);
   const metrics::ClearMotResult& v = s.in_view1;
-  std::printf("  within view 1's field of view too (where the ground truth was annotated): MOTA %.1f %%  MOTP %.1f %%  FP %zu  FN %zu  ID switches %zu\n",
-              100.0 * v.mota, v.motp, v.false_positives, v.false_negatives, v.id_switches);
+  std::printf(
+      "  within view 1's field of view too (where the ground truth was annotated): MOTA %.1f %%  MOTP %.1f %%  FP %zu  "
+      "FN %zu  ID switches %zu\n",
+      100.0 * v.mota, v.motp, v.false_positives, v.false_negatives, v.id_switches);
 }
 
 int runWildtrackCommand(const TrackingOptions& o) {
@@ -203,21 +208,48 @@ CLI::App* addTrackingCommand(CLI::App& app, TrackingOptions& o) {
   cmd->footer(kTrackingFooter);
   auto* gt = cmd->add_option("--gt", o.gt, "ground truth, MOTChallenge 3D (GT.txt)")->check(cli::nonEmpty());
   auto* hyp = cmd->add_option("--hyp", o.hyp, "hypotheses, MOTChallenge 3D (HYP.txt)")->check(cli::nonEmpty());
-  cmd->add_option("--threshold", o.clear_mot.threshold_m, "ground-plane gate (m)")->check(cli::positive())->capture_default_str();
-  auto* pets = cmd->add_option("--pets", o.pets, "the PETS09-S2L1 folder")->check(CLI::ExistingDirectory)->excludes(gt)->excludes(hyp);
-  auto* setup = cmd->add_option("--setup", o.setup, "PETS views and detections")->check(CLI::IsMember({"mono", "multi", "frames"}));
+  cmd->add_option("--threshold", o.clear_mot.threshold_m, "ground-plane gate (m)")
+      ->check(cli::positive())
+      ->capture_default_str();
+  auto* pets = cmd->add_option("--pets", o.pets, "the PETS09-S2L1 folder")
+                   ->check(CLI::ExistingDirectory)
+                   ->excludes(gt)
+                   ->excludes(hyp);
+  auto* setup = cmd->add_option("--setup", o.setup, "PETS views and detections")
+                    ->check(CLI::IsMember({"mono", "multi", "frames"}));
   setup->needs(pets);
   pets->needs(setup);
-  cmd->add_option("--tracker", o.tracker, "with --pets")->check(CLI::IsMember({"ptracking", "kalman", "ptracking-local"}))->capture_default_str()->needs(pets);
-  cmd->add_option("--frames", o.frames, "with --pets: track and score frames A..B only")->check(frameRangeText())->needs(pets);
+  cmd->add_option("--tracker", o.tracker, "with --pets")
+      ->check(CLI::IsMember({"ptracking", "kalman", "ptracking-local"}))
+      ->capture_default_str()
+      ->needs(pets);
+  cmd->add_option("--frames", o.frames, "with --pets: track and score frames A..B only")
+      ->check(frameRangeText())
+      ->needs(pets);
   cmd->add_flag("--no-merge", o.no_merge, "with --setup frames: keep stacked fragments apart");
   cmd->add_flag("--no-split", o.no_split, "with --setup frames: keep blobs several people wide whole");
-  auto* wildtrack = cmd->add_option("--wildtrack", o.wildtrack, "the WILDTRACK folder")->check(CLI::ExistingDirectory)->excludes(pets)->excludes(gt)->excludes(hyp);
-  cmd->add_option("--drop", o.drop_probability, "with --wildtrack: each box dropped with this probability")->check(cli::nonNegative())->check(CLI::Range(0.0, 1.0))->needs(wildtrack);
+  auto* wildtrack = cmd->add_option("--wildtrack", o.wildtrack, "the WILDTRACK folder")
+                        ->check(CLI::ExistingDirectory)
+                        ->excludes(pets)
+                        ->excludes(gt)
+                        ->excludes(hyp);
+  cmd->add_option("--drop", o.drop_probability, "with --wildtrack: each box dropped with this probability")
+      ->check(cli::nonNegative())
+      ->check(CLI::Range(0.0, 1.0))
+      ->needs(wildtrack);
   cmd->add_option("--seed", o.seed, "with --pets or --wildtrack (default 1)")->check(cli::digits());
-  cmd->add_option("--out", o.out_path, "with --pets or --wildtrack: write the scored hypotheses (MOT 3D)")->check(cli::nonEmpty());
-  auto* mcap = cmd->add_option("--mcap", o.mcap, "an intentd recording, scored against --gt")->check(cli::nonEmpty())->needs(gt)->excludes(hyp)->excludes(pets)->excludes(wildtrack);
-  cmd->add_option("--frames-per-second", o.recording.frames_per_second, "with --mcap: the site's camera rate")->check(cli::positive())->capture_default_str()->needs(mcap);
+  cmd->add_option("--out", o.out_path, "with --pets or --wildtrack: write the scored hypotheses (MOT 3D)")
+      ->check(cli::nonEmpty());
+  auto* mcap = cmd->add_option("--mcap", o.mcap, "an intentd recording, scored against --gt")
+                   ->check(cli::nonEmpty())
+                   ->needs(gt)
+                   ->excludes(hyp)
+                   ->excludes(pets)
+                   ->excludes(wildtrack);
+  cmd->add_option("--frames-per-second", o.recording.frames_per_second, "with --mcap: the site's camera rate")
+      ->check(cli::positive())
+      ->capture_default_str()
+      ->needs(mcap);
   cmd->add_flag("--json", o.as_json, "one JSON object instead of tables");
   return cmd;
 }
