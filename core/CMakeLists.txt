@@ -34,6 +34,7 @@ add_library(intent_core
   tracking/one_per_detection.cpp
   tracking/track_book.cpp
   tracking/global_fusion.cpp
+  tracking/global_fusion_gate.cpp
   tracking/camera_clock.cpp
   tracking/multi_camera_tracker.cpp
   tracking/belief_check.cpp

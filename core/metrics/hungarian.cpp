@@ -79,44 +79,73 @@ std::vector<int> minCostAssignment(const std::vector<double>& cost, std::size_t 
 std::vector<int> gatedAssignment(const std::vector<double>& distance, std::size_t rows, std::size_t cols,
                                  double gate) {
   assert(distance.size() == rows * cols);
+  std::vector<GatedPair> pairs;
+  for (std::size_t r = 0; r < rows; ++r)
+    for (std::size_t c = 0; c < cols; ++c)
+      if (distance[r * cols + c] <= gate) pairs.push_back({r, c, distance[r * cols + c]});
+  return sparseGatedAssignment(pairs, rows, cols, gate);
+}
+
+std::vector<int> sparseGatedAssignment(std::span<const GatedPair> all_pairs, std::size_t rows, std::size_t cols,
+                                       double gate) {
   // Pairs beyond the gate never match, so rows and columns fall apart into groups linked by no
   // pair inside it (the gate graph's connected components), and the objective (most pairs, then
   // least distance) adds up over the groups: each is solved on its own. A site of 1000 people
   // whose camera sees 60 of them is then many small problems instead of one 1000 x 60.
+  std::vector<GatedPair> pairs;
+  for (const GatedPair& p : all_pairs) {
+    assert(p.row < rows && p.col < cols);
+    if (p.distance <= gate) pairs.push_back(p);
+  }
   std::vector<std::size_t> parent(rows + cols);
   for (std::size_t k = 0; k < parent.size(); ++k) parent[k] = k;
   const auto root = [&](std::size_t k) {
     while (parent[k] != k) k = parent[k] = parent[parent[k]];
     return k;
   };
-  for (std::size_t r = 0; r < rows; ++r)
-    for (std::size_t c = 0; c < cols; ++c)
-      if (distance[r * cols + c] <= gate) {
-        const std::size_t a = root(r), b = root(rows + c);
-        if (a != b) parent[std::max(a, b)] = std::min(a, b);
-      }
-  // Members of each group, rows and columns in increasing order, groups by their first member.
-  std::vector<std::vector<std::size_t>> group_rows(rows + cols), group_cols(rows + cols);
-  for (std::size_t r = 0; r < rows; ++r) group_rows[root(r)].push_back(r);
-  for (std::size_t c = 0; c < cols; ++c) group_cols[root(rows + c)].push_back(c);
+  // A group's root is its smallest member (the larger root always joins the smaller).
+  for (const GatedPair& p : pairs) {
+    const std::size_t a = root(p.row), b = root(rows + p.col);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+  // Members of each group, rows then columns, each in increasing order, groups by their root;
+  // a row or column in no pair is alone in its group and has nothing inside its gate.
+  std::vector<std::pair<std::size_t, std::size_t>> members;  // (root, member: row, or rows + column)
+  std::vector<bool> paired(rows + cols, false);
+  for (const GatedPair& p : pairs) paired[p.row] = paired[rows + p.col] = true;
+  for (std::size_t k = 0; k < rows + cols; ++k)
+    if (paired[k]) members.push_back({root(k), k});
+  std::sort(members.begin(), members.end());
+  std::sort(pairs.begin(), pairs.end(), [&](const GatedPair& a, const GatedPair& b) { return root(a.row) < root(b.row); });
+  // Where each member sits in its group's matrix.
+  std::vector<std::size_t> slot(rows + cols, 0);
   std::vector<int> assign(rows, -1);
-  for (std::size_t g = 0; g < rows + cols; ++g) {
-    const auto& gr = group_rows[g];
-    const auto& gc = group_cols[g];
-    if (gr.empty() || gc.empty()) continue;  // a row or column alone: nothing inside its gate
-    const double forbidden = 1e6 * gate * static_cast<double>(std::min(gr.size(), gc.size()) + 1);
-    std::vector<double> cost(gr.size() * gc.size());
-    for (std::size_t a = 0; a < gr.size(); ++a)
-      for (std::size_t b = 0; b < gc.size(); ++b) {
-        const double d = distance[gr[a] * cols + gc[b]];
-        cost[a * gc.size() + b] = d <= gate ? d : forbidden;
-      }
-    const std::vector<int> sub = minCostAssignment(cost, gr.size(), gc.size());
-    for (std::size_t a = 0; a < gr.size(); ++a) {
-      if (sub[a] < 0) continue;
-      const std::size_t c = gc[static_cast<std::size_t>(sub[a])];
-      if (distance[gr[a] * cols + c] <= gate) assign[gr[a]] = static_cast<int>(c);
+  std::vector<double> cost;
+  std::vector<bool> allowed;
+  std::size_t next_pair = 0;
+  for (std::size_t begin = 0; begin < members.size();) {
+    const std::size_t group = members[begin].first;
+    std::size_t end = begin;
+    std::vector<std::size_t> gr, gc;
+    for (; end < members.size() && members[end].first == group; ++end) {
+      const std::size_t k = members[end].second;
+      if (k < rows) slot[k] = gr.size(), gr.push_back(k);
+      else slot[k] = gc.size(), gc.push_back(k - rows);
     }
+    begin = end;
+    const double forbidden = 1e6 * gate * static_cast<double>(std::min(gr.size(), gc.size()) + 1);
+    cost.assign(gr.size() * gc.size(), forbidden);
+    allowed.assign(cost.size(), false);
+    for (; next_pair < pairs.size() && root(pairs[next_pair].row) == group; ++next_pair) {
+      const GatedPair& p = pairs[next_pair];
+      const std::size_t k = slot[p.row] * gc.size() + slot[rows + p.col];
+      cost[k] = p.distance;
+      allowed[k] = true;
+    }
+    const std::vector<int> sub = minCostAssignment(cost, gr.size(), gc.size());
+    for (std::size_t a = 0; a < gr.size(); ++a)
+      if (sub[a] >= 0 && allowed[a * gc.size() + static_cast<std::size_t>(sub[a])])
+        assign[gr[a]] = static_cast<int>(gc[static_cast<std::size_t>(sub[a])]);
   }
   return assign;
 }

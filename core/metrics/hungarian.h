@@ -3,6 +3,7 @@
 // matrix. Used for per-frame matching in CLEAR MOT and for IDF1's trajectory matching.
 
 #include <cstddef>
+#include <span>
 #include <vector>
 
 namespace intent::metrics {
@@ -18,5 +19,19 @@ std::vector<int> minCostAssignment(const std::vector<double>& cost, std::size_t 
 // a cost larger than any sum of allowed ones and are dropped afterwards.)
 std::vector<int> gatedAssignment(const std::vector<double>& distance, std::size_t rows, std::size_t cols,
                                  double gate);
+
+// One pair of a sparse distance matrix.
+struct GatedPair {
+  std::size_t row;
+  std::size_t col;
+  double distance;
+};
+
+// The same matching when only some pairs are given: the result of the dense gatedAssignment on
+// the rows x cols matrix that has these distances and every other pair beyond the gate. Each
+// (row, col) at most once, in any order. For a camera's few dozen components against a
+// thousand tracks, the pairs inside the gate are a few dozen too.
+std::vector<int> sparseGatedAssignment(std::span<const GatedPair> pairs, std::size_t rows, std::size_t cols,
+                                       double gate);
 
 }  // namespace intent::metrics

@@ -92,60 +92,45 @@ void GlobalFusion::correct(GlobalTrack& t, const GaussianComponent& g) const {
 void GlobalFusion::associate(int camera, std::span<const BeliefComponent> components, double stamp_s,
                              std::vector<Unexplained>& unexplained) {
   const std::size_t nt = tracks_.size(), nc = components.size();
-  // Position decides what may match (the gate); position and appearance together decide what
-  // does. A pair without two histograms gets the appearance term of a typical match (1), so that
-  // it neither wins nor loses by the missing colours.
   const double inv_app = 1.0 / params_.appearance_std;
   const double gate = std::sqrt(params_.gate_sigma * params_.gate_sigma + inv_app * inv_app);
-  std::vector<double> cost(nt * nc, 2.0 * gate);
-  // d2 >= |d|^2 / trace(P + R) (the largest eigenvalue is at most the trace): a pair twice
-  // beyond that bound is outside the gate without inverting anything. Same costs, bit for bit.
   std::vector<Vec2> track_position(nt);
-  std::vector<double> track_trace(nt), component_trace(nc);
+  std::vector<double> track_trace(nt);
   for (std::size_t i = 0; i < nt; ++i) {
     const Covariance2 p = tracks_[i].filter.positionCovariance();
     track_position[i] = tracks_[i].filter.position();
     track_trace[i] = p.xx + p.yy;
   }
-  for (std::size_t j = 0; j < nc; ++j)
-    component_trace[j] = components[j].gaussian.covariance.xx + components[j].gaussian.covariance.yy;
-  const double far_sq = 2.0 * params_.gate_sigma * params_.gate_sigma;
-  for (std::size_t i = 0; i < nt; ++i)
-    for (std::size_t j = 0; j < nc; ++j) {
-      const double trace = track_trace[i] + component_trace[j];
-      if (trace > 0.0 && normSq(components[j].gaussian.mean - track_position[i]) > far_sq * trace) continue;
-      const double d2 = tracks_[i].filter.mahalanobisSq(components[j].gaussian.mean, components[j].gaussian.covariance);
-      const bool both = !tracks_[i].appearance.empty() && !components[j].appearance.empty();
-      const double a = both ? bhattacharyyaDistance(tracks_[i].appearance, components[j].appearance) * inv_app : 1.0;
-      // The gate on the distance itself (not d2 against gate_sigma²), as it always was: bit for bit.
-      cost[i * nc + j] = std::sqrt(d2) <= params_.gate_sigma ? std::sqrt(d2 + a * a) : 2.0 * gate;
-    }
-  // Nobody else close by: this track's observation is its own, and may teach it its colours.
-  const std::vector<bool> alone = aloneWithin(track_position, params_.occlusion_distance_m);
+  std::vector<metrics::GatedPair> pairs, chosen_from;
+  gatedPairs(components, track_position, track_trace, gate, pairs);
   // Confirmed tracks choose first, so a candidate born a moment ago cannot take the component
   // of a person it happens to stand next to.
   std::vector<bool> taken(nc, false);
+  std::vector<std::size_t> updated;  // rows, confirmed ones first, each in increasing order
+  std::vector<std::size_t> component_of(nt);
   for (const bool confirmed : {true, false}) {
-    std::vector<std::size_t> rows, cols;
-    for (std::size_t i = 0; i < nt; ++i)
-      if (tracks_[i].confirmed == confirmed) rows.push_back(i);
-    for (std::size_t j = 0; j < nc; ++j)
-      if (!taken[j]) cols.push_back(j);
-    std::vector<double> sub(rows.size() * cols.size());
-    for (std::size_t a = 0; a < rows.size(); ++a)
-      for (std::size_t b = 0; b < cols.size(); ++b) sub[a * cols.size() + b] = cost[rows[a] * nc + cols[b]];
-    const auto assign = metrics::gatedAssignment(sub, rows.size(), cols.size(), gate);
-    for (std::size_t a = 0; a < rows.size(); ++a) {
-      if (assign[a] < 0) continue;
-      const std::size_t j = cols[static_cast<std::size_t>(assign[a])];
-      GlobalTrack& t = tracks_[rows[a]];
-      correct(t, components[j].gaussian);
-      if (alone[rows[a]]) blendAppearance(t.appearance, components[j].appearance, params_.appearance_learning_rate);
-      t.cameras.push_back(camera);
-      ++t.hits[camera];
-      t.last_seen_s = stamp_s;
-      taken[j] = true;
+    chosen_from.clear();
+    for (const metrics::GatedPair& p : pairs)
+      if (tracks_[p.row].confirmed == confirmed && !taken[p.col]) chosen_from.push_back(p);
+    const auto assign = metrics::sparseGatedAssignment(chosen_from, nt, nc, gate);
+    for (std::size_t i = 0; i < nt; ++i) {
+      if (assign[i] < 0) continue;
+      component_of[i] = static_cast<std::size_t>(assign[i]);
+      taken[component_of[i]] = true;
+      updated.push_back(i);
     }
+  }
+  // Nobody else close by (before this camera moved anyone): this track's observation is its
+  // own, and may teach it its colours.
+  const std::vector<bool> alone = aloneAmong(track_position, updated, params_.occlusion_distance_m);
+  for (std::size_t u = 0; u < updated.size(); ++u) {
+    GlobalTrack& t = tracks_[updated[u]];
+    const BeliefComponent& c = components[component_of[updated[u]]];
+    correct(t, c.gaussian);
+    if (alone[u]) blendAppearance(t.appearance, c.appearance, params_.appearance_learning_rate);
+    t.cameras.push_back(camera);
+    ++t.hits[camera];
+    t.last_seen_s = stamp_s;
   }
   // What is left may be somebody new, even next to a track this camera just updated: the
   // camera told them apart. (Pieces of one person's cloud are merged by the camera itself,

@@ -25,6 +25,7 @@
 #include <utility>
 #include <vector>
 
+#include "metrics/hungarian.h"
 #include "tracking/cv_kalman.h"
 #include "tracking/messages.h"
 
@@ -150,6 +151,10 @@ class GlobalFusion {
   void associate(int camera, std::span<const BeliefComponent> components, double stamp_s,
                  std::vector<Unexplained>& unexplained);
   // New tentative tracks from what no track explained, one component per camera each.
+  // The pairs of tracks and this belief's components inside the gate, with their costs
+  // (global_fusion_gate.cpp).
+  void gatedPairs(std::span<const BeliefComponent> components, std::span<const Vec2> track_position,
+                  std::span<const double> track_trace, double gate, std::vector<metrics::GatedPair>& out) const;
   void birth(std::span<const Unexplained> unexplained, double stamp_s);
   // The Kalman update with a component as a Student-t measurement (measurement_dof).
   void correct(GlobalTrack& t, const GaussianComponent& g) const;

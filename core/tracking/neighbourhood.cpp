@@ -58,4 +58,39 @@ std::vector<bool> aloneWithin(std::span<const Vec2> points, double distance_m) {
   return alone;
 }
 
+std::vector<bool> aloneAmong(std::span<const Vec2> points, std::span<const std::size_t> queries,
+                             double distance_m) {
+  std::vector<bool> alone(queries.size(), true);
+  if (!(distance_m > 0.0) || points.size() < 2) return alone;
+  const auto finite = [](Vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); };
+  // A point that is not finite is never closer than the distance to anything (its difference
+  // is infinite or NaN), so it neither has nor is a neighbour.
+  double min_x = INFINITY, max_x = -INFINITY, min_y = INFINITY, max_y = -INFINITY;
+  for (const std::size_t q : queries) {
+    const Vec2 p = points[q];
+    if (!finite(p)) continue;
+    min_x = std::min(min_x, p.x), max_x = std::max(max_x, p.x);
+    min_y = std::min(min_y, p.y), max_y = std::max(max_y, p.y);
+  }
+  if (!(min_x <= max_x)) return alone;
+  // A hair wider than the distance: a point kept out is farther than it from every query
+  // whatever the rounding of these bounds.
+  const double margin = distance_m * (1.0 + 1e-9);
+  min_x -= margin, max_x += margin, min_y -= margin, max_y += margin;
+  std::vector<std::size_t> near;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const Vec2 p = points[k];
+    if (p.x >= min_x && p.x <= max_x && p.y >= min_y && p.y <= max_y) near.push_back(k);
+  }
+  for (std::size_t n = 0; n < queries.size(); ++n) {
+    const std::size_t i = queries[n];
+    for (const std::size_t k : near)
+      if (k != i && norm(points[i] - points[k]) < distance_m) {
+        alone[n] = false;
+        break;
+      }
+  }
+  return alone;
+}
+
 }  // namespace intent::tracking

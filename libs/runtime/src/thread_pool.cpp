@@ -29,7 +29,7 @@ void ThreadPool::drain(std::size_t worker) {
 
 void ThreadPool::run(std::size_t iterations, const Body& body) {
   if (iterations == 0) return;
-  if (threads_.empty()) {
+  if (threads_.empty() || iterations == 1) {
     body(0, 0, iterations);
     return;
   }
@@ -40,13 +40,17 @@ void ThreadPool::run(std::size_t iterations, const Body& body) {
     // About eight chunks per worker: enough to balance, few enough to keep the counter cold.
     chunk_ = std::max<std::size_t>(1, iterations / (8 * workerCount()));
     next_.store(0);
-    busy_ = threads_.size();
+    open_ = true;
     ++generation_;
   }
   wake_.notify_all();
   drain(0);
+  // Every chunk is handed out: a worker that has not woken yet stays out (open_), and only the
+  // ones still inside a chunk are waited for. On a busy machine a worker may not be scheduled
+  // for milliseconds; waiting for it to wake only to find nothing left cost more than the work.
   std::unique_lock lock(mutex_);
-  done_.wait(lock, [this] { return busy_ == 0; });
+  open_ = false;
+  done_.wait(lock, [this] { return joined_ == 0; });
   body_ = nullptr;
 }
 
@@ -55,16 +59,18 @@ void ThreadPool::workerLoop(std::size_t worker) {
   for (;;) {
     {
       std::unique_lock lock(mutex_);
-      wake_.wait(lock, [&] { return stopping_ || generation_ != seen; });
+      wake_.wait(lock, [&] { return stopping_ || (open_ && generation_ != seen); });
       if (stopping_) return;
       seen = generation_;
+      ++joined_;
     }
     drain(worker);
+    bool last = false;
     {
       std::lock_guard lock(mutex_);
-      --busy_;
+      last = --joined_ == 0;
     }
-    done_.notify_one();
+    if (last) done_.notify_one();
   }
 }
 

@@ -2,6 +2,8 @@
 // own: it must find what one assignment over the whole matrix finds (as many pairs inside the
 // gate, the same least total), on matrices with many small groups as on one big one.
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -65,6 +67,75 @@ TEST(GatedAssignment, GroupsGiveTheWholeMatrixOptimum) {
     EXPECT_NEAR(split.total, all.total, 1e-9) << "trial " << trial;
     EXPECT_GT(split.pairs, 0);
   }
+}
+
+// The groups one by one as gatedAssignment found them before it took sparse pairs: a vector of
+// members per possible group, the dense matrix scanned for links.
+std::vector<int> groupsAsBefore(const std::vector<double>& distance, std::size_t rows, std::size_t cols, double gate) {
+  std::vector<std::size_t> parent(rows + cols);
+  for (std::size_t k = 0; k < parent.size(); ++k) parent[k] = k;
+  const auto root = [&](std::size_t k) {
+    while (parent[k] != k) k = parent[k] = parent[parent[k]];
+    return k;
+  };
+  for (std::size_t r = 0; r < rows; ++r)
+    for (std::size_t c = 0; c < cols; ++c)
+      if (distance[r * cols + c] <= gate) {
+        const std::size_t a = root(r), b = root(rows + c);
+        if (a != b) parent[std::max(a, b)] = std::min(a, b);
+      }
+  std::vector<std::vector<std::size_t>> group_rows(rows + cols), group_cols(rows + cols);
+  for (std::size_t r = 0; r < rows; ++r) group_rows[root(r)].push_back(r);
+  for (std::size_t c = 0; c < cols; ++c) group_cols[root(rows + c)].push_back(c);
+  std::vector<int> assign(rows, -1);
+  for (std::size_t g = 0; g < rows + cols; ++g) {
+    const auto& gr = group_rows[g];
+    const auto& gc = group_cols[g];
+    if (gr.empty() || gc.empty()) continue;
+    const double forbidden = 1e6 * gate * static_cast<double>(std::min(gr.size(), gc.size()) + 1);
+    std::vector<double> cost(gr.size() * gc.size());
+    for (std::size_t a = 0; a < gr.size(); ++a)
+      for (std::size_t b = 0; b < gc.size(); ++b) {
+        const double d = distance[gr[a] * cols + gc[b]];
+        cost[a * gc.size() + b] = d <= gate ? d : forbidden;
+      }
+    const std::vector<int> sub = minCostAssignment(cost, gr.size(), gc.size());
+    for (std::size_t a = 0; a < gr.size(); ++a) {
+      if (sub[a] < 0) continue;
+      const std::size_t c = gc[static_cast<std::size_t>(sub[a])];
+      if (distance[gr[a] * cols + c] <= gate) assign[gr[a]] = static_cast<int>(c);
+    }
+  }
+  return assign;
+}
+
+// The sparse form gives the earlier dense form's assignment itself (not only as good a one), whatever
+// the order of the pairs and with pairs beyond the gate among them.
+TEST(GatedAssignment, SparsePairsGiveTheDenseAssignment) {
+  std::mt19937_64 rng(18);
+  std::uniform_real_distribution<double> coord(0.0, 30.0), noise(-0.7, 0.7);
+  for (int trial = 0; trial < 40; ++trial) {
+    const std::size_t rows = 20 + trial * 3, cols = rows / 2 + 1;
+    std::vector<double> tx(rows), ty(rows), cx(cols), cy(cols);
+    for (std::size_t r = 0; r < rows; ++r) tx[r] = coord(rng), ty[r] = coord(rng);
+    for (std::size_t c = 0; c < cols; ++c) {
+      const std::size_t near = (c * 5) % rows;
+      cx[c] = tx[near] + noise(rng), cy[c] = ty[near] + noise(rng);
+    }
+    std::vector<double> d(rows * cols);
+    std::vector<GatedPair> pairs;
+    for (std::size_t r = 0; r < rows; ++r)
+      for (std::size_t c = 0; c < cols; ++c) {
+        d[r * cols + c] = std::hypot(tx[r] - cx[c], ty[r] - cy[c]);
+        if (d[r * cols + c] <= 1.5) pairs.push_back({r, c, d[r * cols + c]});
+      }
+    std::shuffle(pairs.begin(), pairs.end(), rng);
+    const auto before = groupsAsBefore(d, rows, cols, 1.0);
+    EXPECT_EQ(sparseGatedAssignment(pairs, rows, cols, 1.0), before) << "trial " << trial;
+    EXPECT_EQ(gatedAssignment(d, rows, cols, 1.0), before) << "trial " << trial;
+  }
+  EXPECT_EQ(sparseGatedAssignment(std::vector<GatedPair>{}, 3, 2, 1.0), (std::vector<int>{-1, -1, -1}));
+  EXPECT_EQ(sparseGatedAssignment(std::vector<GatedPair>{{1, 0, 0.5}, {0, 0, 2.0}}, 2, 1, 1.0), (std::vector<int>{-1, 0}));
 }
 
 TEST(GatedAssignment, NothingInsideTheGateMatchesNothing) {

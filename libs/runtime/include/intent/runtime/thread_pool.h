@@ -34,7 +34,8 @@ class ThreadPool final : public ParallelFor {
   std::condition_variable wake_;
   std::condition_variable done_;
   std::size_t generation_ = 0;  // bumped per run(); workers wait for a new one
-  std::size_t busy_ = 0;        // workers still inside the current run
+  std::size_t joined_ = 0;      // workers that took part in the current run and are still in it
+  bool open_ = false;           // the current run still takes workers (the caller has not finished)
   bool stopping_ = false;
 
   const Body* body_ = nullptr;
