@@ -35,6 +35,7 @@ add_library(intent_core
   tracking/track_book.cpp
   tracking/global_fusion.cpp
   tracking/global_fusion_gate.cpp
+  tracking/global_fusion_merge.cpp
   tracking/camera_clock.cpp
   tracking/multi_camera_tracker.cpp
   tracking/belief_check.cpp

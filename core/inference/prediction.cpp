@@ -20,7 +20,11 @@ std::vector<PredictedPath> predictPaths(const GoalInference& inference, const Pr
   for (const motion::AgentState& a : inference.modelAgents()) sim.addAgent(a);
   const auto steps = static_cast<std::size_t>(std::floor(params.horizon_s / params.step_s + 1e-9));
   std::vector<PredictedPath> paths;
-  for (const AgentBelief& b : inference.beliefs()) paths.push_back({b.id, {}});
+  paths.reserve(inference.beliefs().size());
+  for (const AgentBelief& b : inference.beliefs()) {
+    paths.push_back({b.id, {}});
+    paths.back().positions.reserve(steps);
+  }
   for (std::size_t s = 0; s < steps; ++s) {
     sim.step(executor);
     for (std::size_t i = 0; i < paths.size(); ++i) paths[i].positions.push_back(sim.agent(i).position);

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
-#include <unordered_set>
 
 #include "geometry/polygon.h"
 #include "metrics/hungarian.h"
@@ -182,75 +181,6 @@ void GlobalFusion::birth(std::span<const Unexplained> unexplained, double stamp_
     tracks_.push_back({next_id_++, group.filter, std::move(hits), stamp_s, stamp_s, std::move(group.cameras),
                        std::move(support), false, 0.0, false, std::move(group.appearance)});
   }
-}
-
-void GlobalFusion::mergeDuplicates(double stamp_s) {
-  if (!(params_.merge_after_s > 0)) return;
-  const double gate_sq = params_.gate_sigma * params_.gate_sigma;
-  std::vector<bool> merged(tracks_.size(), false);
-  // All pairs, cheaply: the Mahalanobis distance is at least |d|^2 / trace of the summed
-  // covariances, so a pair twice beyond that is not close without inverting anything, and only
-  // a pair whose two tracks are both in duplicate_since_ can have an entry there to erase.
-  std::vector<Vec2> position(tracks_.size());
-  std::vector<double> trace(tracks_.size());
-  std::vector<bool> paired(tracks_.size(), false);
-  const auto measure = [&](std::size_t k) {
-    const Covariance2 p = tracks_[k].filter.positionCovariance();
-    position[k] = tracks_[k].filter.position();
-    trace[k] = p.xx + p.yy + tracks_[k].last_measurement_m2.xx + tracks_[k].last_measurement_m2.yy;
-  };
-  std::unordered_set<std::uint64_t> in_pairs;
-  for (const auto& [pair, since] : duplicate_since_) in_pairs.insert(pair.first), in_pairs.insert(pair.second);
-  for (std::size_t k = 0; k < tracks_.size(); ++k) {
-    measure(k);
-    paired[k] = in_pairs.contains(tracks_[k].id);
-  }
-  for (std::size_t i = 0; i < tracks_.size(); ++i)
-    for (std::size_t j = i + 1; j < tracks_.size(); ++j) {
-      GlobalTrack& a = tracks_[i];
-      GlobalTrack& b = tracks_[j];
-      // Tentative tracks too: one person whom two cameras place beyond each other's gate is two
-      // candidates, each supported by one camera and each kept from confirmation by the other
-      // camera, which sees the place (confirm_across_views). Cameras in step once got them
-      // confirmed together by chance; merged, the person has the two cameras' support.
-      if (merged[i] || merged[j]) continue;
-      const auto key = std::pair{std::min(a.id, b.id), std::max(a.id, b.id)};
-      const double spread_trace = trace[i] + trace[j];
-      if (spread_trace > 0.0 && normSq(position[j] - position[i]) > 2.0 * gate_sq * spread_trace) {
-        if (paired[i] && paired[j]) duplicate_since_.erase(key);
-        continue;
-      }
-      const Covariance2 spread = b.filter.positionCovariance() + a.last_measurement_m2 + b.last_measurement_m2;
-      const bool close = a.filter.mahalanobisSq(b.filter.position(), spread) <= gate_sq;
-      bool one_camera_sees_both = false;
-      for (const int c : a.support)
-        one_camera_sees_both = one_camera_sees_both || std::find(b.support.begin(), b.support.end(), c) != b.support.end();
-      if (!close || one_camera_sees_both) {
-        duplicate_since_.erase(key);
-        continue;
-      }
-      // Evidence only while cameras' latest beliefs have both; one that all missed leaves the clock.
-      if (a.support.empty() || b.support.empty()) continue;
-      const auto since = duplicate_since_.try_emplace(key, stamp_s).first;
-      paired[i] = paired[j] = true;
-      if (stamp_s - since->second < params_.merge_after_s) continue;
-      const bool a_older = a.born_s <= b.born_s;
-      GlobalTrack& keep = a_older ? a : b;
-      const GlobalTrack& gone = a_older ? b : a;
-      // The two estimates come from different cameras: fused as independent measurements.
-      keep.filter.correct(gone.filter.position(), gone.filter.positionCovariance());
-      for (const int c : gone.cameras)
-        if (std::find(keep.cameras.begin(), keep.cameras.end(), c) == keep.cameras.end()) keep.cameras.push_back(c);
-      for (const int c : gone.support)
-        if (std::find(keep.support.begin(), keep.support.end(), c) == keep.support.end())
-          keep.support.insert(std::upper_bound(keep.support.begin(), keep.support.end(), c), c);
-      for (const auto& [c, n] : gone.hits) keep.hits[c] = std::max(keep.hits[c], n);
-      merged[a_older ? j : i] = true;
-      duplicate_since_.erase(since);
-      measure(a_older ? i : j);  // the kept track moved
-    }
-  std::size_t index = 0;
-  std::erase_if(tracks_, [&](const GlobalTrack&) { return merged[index++]; });
 }
 
 std::span<const BeliefComponent> GlobalFusion::shiftedTo(const Belief& belief, double stamp_s) {

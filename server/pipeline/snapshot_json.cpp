@@ -1,7 +1,10 @@
 #include "pipeline/snapshot_json.h"
 
 #include <cmath>
+#include <initializer_list>
 #include <mutex>
+#include <string>
+#include <vector>
 
 #include "pipeline/json_text.h"
 
@@ -108,33 +111,44 @@ json agentDetailJson(const Snapshot& s, const std::string& id) {
 
 namespace {
 
-// Already-written JSON values joined as dump() joins them (no spaces): an array of them, and an
-// object of members given in the order dump() writes them (sorted by key).
-std::string arrayOf(const std::vector<std::string>& items) {
-  std::size_t size = 2;
-  for (const auto& item : items) size += item.size() + 1;
-  std::string out;
-  out.reserve(size);
-  out += '[';
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    if (i) out += ',';
-    out += items[i];
-  }
-  out += ']';
-  return out;
-}
+// Already-written JSON values joined as dump() joins them (no spaces): an object of members
+// given in the order dump() writes them (sorted by key), each member one written value or an
+// array of written values. Written once, into a string of the right size: the agents' texts are
+// a megabyte at a thousand people, and each copy of them costs.
+struct Member {
+  const char* name;  // a plain key, written as dump() writes it: no character to escape
+  const std::string* text = nullptr;
+  const std::vector<std::string>* items = nullptr;
+};
 
-std::string objectOf(const std::vector<std::pair<std::string, const std::string*>>& sorted_members) {
+std::string objectOf(std::initializer_list<Member> sorted_members) {
   std::size_t size = 2;
-  for (const auto& [name, text] : sorted_members) size += name.size() + text->size() + 4;
+  for (const Member& m : sorted_members) {
+    size += std::char_traits<char>::length(m.name) + 4;
+    if (m.text) size += m.text->size();
+    if (m.items)
+      for (const auto& item : *m.items) size += item.size() + 1;
+    if (m.items) size += 2;
+  }
   std::string out;
   out.reserve(size);
   out += '{';
-  for (std::size_t i = 0; i < sorted_members.size(); ++i) {
-    if (i) out += ',';
-    out += json(sorted_members[i].first).dump();
-    out += ':';
-    out += *sorted_members[i].second;
+  bool first = true;
+  for (const Member& m : sorted_members) {
+    if (!first) out += ',';
+    first = false;
+    out += '"';
+    out += m.name;
+    out += "\":";
+    if (m.text) out += *m.text;
+    if (m.items) {
+      out += '[';
+      for (std::size_t i = 0; i < m.items->size(); ++i) {
+        if (i) out += ',';
+        out += (*m.items)[i];
+      }
+      out += ']';
+    }
   }
   out += '}';
   return out;
@@ -251,20 +265,30 @@ void serialise(Snapshot& s, ParallelFor& executor) {
       }
     }
   });
-  const std::string agent_list = arrayOf(agent_text), track_list = arrayOf(track_text);
   const std::string stamp = json(r4(s.stamp_s)).dump(), tick = json(s.tick).dump(),
                     inference_stamp = json(r4(s.inference_stamp_s)).dump(),
                     camera_list = camerasJson(s)["cameras"].dump(), type = "\"tick\"";
-  s.agents_json = std::make_shared<const std::string>(
-      objectOf({{"agents", &agent_list}, {"inference_stamp", &inference_stamp}, {"stamp", &stamp}, {"tick", &tick}}));
-  s.tracks_json = std::make_shared<const std::string>(objectOf({{"stamp", &stamp}, {"tracks", &track_list}}));
-  s.stream_json = std::make_shared<const std::string>(objectOf({{"agents", &agent_list},
-                                                                {"cameras", &camera_list},
-                                                                {"inference_stamp", &inference_stamp},
-                                                                {"stamp", &stamp},
-                                                                {"tick", &tick},
-                                                                {"tracks", &track_list},
-                                                                {"type", &type}}));
+  // The three documents at once, each on a worker of its own when there are workers.
+  std::string agents, tracks, stream;
+  executor.run(3, [&](std::size_t, std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
+      if (k == 0)
+        agents = objectOf({{"agents", nullptr, &agent_text}, {"inference_stamp", &inference_stamp},
+                           {"stamp", &stamp}, {"tick", &tick}});
+      if (k == 1) tracks = objectOf({{"stamp", &stamp}, {"tracks", nullptr, &track_text}});
+      if (k == 2)
+        stream = objectOf({{"agents", nullptr, &agent_text},
+                           {"cameras", &camera_list},
+                           {"inference_stamp", &inference_stamp},
+                           {"stamp", &stamp},
+                           {"tick", &tick},
+                           {"tracks", nullptr, &track_text},
+                           {"type", &type}});
+    }
+  });
+  s.agents_json = std::make_shared<const std::string>(std::move(agents));
+  s.tracks_json = std::make_shared<const std::string>(std::move(tracks));
+  s.stream_json = std::make_shared<const std::string>(std::move(stream));
 }
 
 const nlohmann::json& streamDocument(const Snapshot& s) {
