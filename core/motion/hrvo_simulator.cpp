@@ -43,7 +43,7 @@ void HrvoSimulator::step(ParallelFor& executor) {
   const double dt = params_.time_step_s;
   preferredVelocitiesTowardGoals(agents_, dt, preferred_);
   positionsOf(agents_, positions_);
-  const KdTree index(positions_);
+  const KdTree index(positions_, executor);
   const WorldView world{agents_, preferred_, walls_, &index, dt};
 
   decisions_.resize(agents_.size());

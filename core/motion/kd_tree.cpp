@@ -12,14 +12,46 @@ KdTree::KdTree(std::span<const Vec2> positions) : points_(positions.begin(), pos
   for (std::uint32_t i = 0; i < order_.size(); ++i) order_[i] = i;
   if (!points_.empty()) {
     nodes_.reserve(2 * points_.size() / kLeafSize + 1);
-    build(0, static_cast<std::uint32_t>(points_.size()));
+    build(nodes_, 0, static_cast<std::uint32_t>(points_.size()), -1, nullptr);
   }
 }
 
-std::uint32_t KdTree::build(std::uint32_t begin, std::uint32_t end) {
-  const auto id = static_cast<std::uint32_t>(nodes_.size());
-  nodes_.push_back({begin, end, kLeaf, kLeaf, 0.0, 0});
+KdTree::KdTree(std::span<const Vec2> positions, ParallelFor& executor)
+    : points_(positions.begin(), positions.end()) {
+  assert(points_.size() < kLeaf);
+  order_.resize(points_.size());
+  for (std::uint32_t i = 0; i < order_.size(); ++i) order_[i] = i;
+  if (points_.empty()) return;
+  nodes_.reserve(2 * points_.size() / kLeafSize + 1);
+  // The top splits here, then about four subtrees a worker, each into nodes of its own: their
+  // ranges of order_ are disjoint. Then each is appended, its links moved by where it lands.
+  int levels = 0;
+  while ((std::size_t{1} << levels) < 4 * executor.workerCount()) ++levels;
+  std::vector<Pending> pending;
+  build(nodes_, 0, static_cast<std::uint32_t>(points_.size()), executor.workerCount() > 1 ? levels : -1, &pending);
+  std::vector<std::vector<Node>> subtrees(pending.size());
+  executor.run(pending.size(), [&](std::size_t, std::size_t first, std::size_t last) {
+    for (std::size_t k = first; k < last; ++k) build(subtrees[k], pending[k].begin, pending[k].end, -1, nullptr);
+  });
+  for (std::size_t k = 0; k < pending.size(); ++k) {
+    const auto offset = static_cast<std::uint32_t>(nodes_.size());
+    for (Node node : subtrees[k]) {
+      if (node.left != kLeaf) node.left += offset, node.right += offset;
+      nodes_.push_back(node);
+    }
+    nodes_[pending[k].node] = nodes_[offset];  // the placeholder becomes the subtree's root
+  }
+}
+
+std::uint32_t KdTree::build(std::vector<Node>& nodes, std::uint32_t begin, std::uint32_t end, int levels,
+                            std::vector<Pending>* pending) {
+  const auto id = static_cast<std::uint32_t>(nodes.size());
+  nodes.push_back({begin, end, kLeaf, kLeaf, 0.0, 0});
   if (end - begin <= kLeafSize) return id;
+  if (levels == 0 && pending) {
+    pending->push_back({id, begin, end});
+    return id;
+  }
 
   double min_x = std::numeric_limits<double>::infinity(), max_x = -min_x;
   double min_y = min_x, max_y = -min_x;
@@ -41,12 +73,12 @@ std::uint32_t KdTree::build(std::uint32_t begin, std::uint32_t end) {
                      return ca < cb || (ca == cb && a < b);
                    });
   const double split = coord(order_[mid]);
-  const std::uint32_t left = build(begin, mid);
-  const std::uint32_t right = build(mid, end);
-  nodes_[id].left = left;
-  nodes_[id].right = right;
-  nodes_[id].split = split;
-  nodes_[id].axis = axis;
+  const std::uint32_t left = build(nodes, begin, mid, levels - 1, pending);
+  const std::uint32_t right = build(nodes, mid, end, levels - 1, pending);
+  nodes[id].left = left;
+  nodes[id].right = right;
+  nodes[id].split = split;
+  nodes[id].axis = axis;
   return id;
 }
 

@@ -7,6 +7,7 @@
 #include <span>
 #include <vector>
 
+#include "common/parallel_for.h"
 #include "geometry/vec2.h"
 
 namespace intent::motion {
@@ -20,6 +21,9 @@ class KdTree {
  public:
   KdTree() = default;
   explicit KdTree(std::span<const Vec2> positions);
+  // The same tree, its lower subtrees built on the executor's workers (the tree's shape, and so
+  // every answer, is the serial one's; only where nodes are stored differs).
+  KdTree(std::span<const Vec2> positions, ParallelFor& executor);
 
   // Up to max_count points nearest to query with distance < radius, excluding index `exclude`
   // (pass size() to exclude nothing). Written to out sorted by (distance, index), so ties are
@@ -41,7 +45,14 @@ class KdTree {
   static constexpr std::uint32_t kLeaf = 0xffffffffu;
   static constexpr std::uint32_t kLeafSize = 8;
 
-  std::uint32_t build(std::uint32_t begin, std::uint32_t end);
+  // A subtree left for later: its node, and its range in order_.
+  struct Pending {
+    std::uint32_t node, begin, end;
+  };
+  // Builds [begin, end) into nodes; below `levels` splits (when pending is given) a node is left
+  // as a placeholder in pending instead.
+  std::uint32_t build(std::vector<Node>& nodes, std::uint32_t begin, std::uint32_t end, int levels,
+                      std::vector<Pending>* pending);
   void search(std::uint32_t node, Vec2 query, std::size_t exclude, double radius_sq,
               std::size_t max_count, std::vector<NeighbourHit>& out) const;
 
