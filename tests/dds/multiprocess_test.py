@@ -124,7 +124,10 @@ def robot_scenario():
         s = lines[-1][1]
         return ((s["x"] - goal[0]) ** 2 + (s["y"] - goal[1]) ** 2) ** 0.5 < 0.25 and abs(s["vx"]) + abs(s["vy"]) < 0.05
 
-    wait_for("the robot to reach its goal", reached, 20)
+    # The robot starts at the demo's door goal, where the simulated people gather, and gives way
+    # to them (its planner sees their predicted paths): 9-28 s was measured for such a start
+    # (docs/dds.md), so 20 s failed now and then.
+    wait_for("the robot to reach its goal", reached, 45)
     print("reached (%.2f, %.2f) at t=%.1f s" % (lines[-1][1]["x"], lines[-1][1]["y"], lines[-1][1]["t"]))
     if not any(a["id"] == "yb" and a["kind"] == "robot" for a in get(url + "/v1/agents")["agents"]):
         fail("the robot must be among the agents, kind robot")
