@@ -80,12 +80,8 @@ int main(int argc, char** argv) {
   app.add_option("--dds-enclave", enclave, "DDS Security: join with this SROS2 enclave (scripts/site-pki.sh)")
       ->check(path);
   if (const auto exit_code = intent::cli::parse(app, argc, argv)) return *exit_code;
-  const auto usage = [&](const std::string& problem) {
-    std::cerr << "intent-camera: " << problem << "\nRun with --help for more information.\n";
-    return 2;
-  };
   if (!pets.empty()) {
-    if (view.empty()) return usage("--pets needs --view");
+    if (view.empty()) return intent::cli::refuse("intent-camera", "--pets needs --view");
     const std::string v3 = "00" + view;
     if (id.empty()) id = "view-" + v3;
     const std::filesystem::path dir(pets);
@@ -93,9 +89,9 @@ int main(int argc, char** argv) {
     detections =
         (dir / ("detections_mot3d_keypointrcnn/keypointsrcnn_resnet50_fpn_View_" + v3 + "_finetuned_2.json")).string();
   } else if (detections.empty() || calibration.empty() || id.empty()) {
-    return usage("give --pets DIR --view N, or --detections FILE --calibration FILE --id ID");
+    return intent::cli::refuse("intent-camera", "give --pets DIR --view N, or --detections FILE --calibration FILE --id ID");
   }
-  if (!dds::isBeliefCameraId(id)) return usage(std::string("--id names the camera's DDS partition: ") + dds::kBeliefCameraIdRule);
+  if (!dds::isBeliefCameraId(id)) return intent::cli::refuse("intent-camera", std::string("--id names the camera's DDS partition: ") + dds::kBeliefCameraIdRule);
 
   const double kFps = fps;
   std::vector<tracking::DetectionFrame> frames;

@@ -177,10 +177,6 @@ int main(int argc, char** argv) {
       ->add_option("--duration", duration_s, "stop after S seconds")->check(intent::cli::positive());
   if (const auto exit_code = intent::cli::parse(app, argc, argv)) return *exit_code;
   const std::string command = app.get_subcommands().front()->get_name();
-  const auto usage = [](const std::string& problem) {
-    std::cerr << "intentctl: " << problem << "\nRun with --help for more information.\n";
-    return 2;
-  };
 
   try {
     const auto endpoint = intent::client::parseUrl(url);
@@ -212,7 +208,7 @@ int main(int argc, char** argv) {
     else
       printCameras(body);
   } catch (const std::invalid_argument& e) {
-    return usage(e.what());
+    return intent::cli::refuse("intentctl", e.what());
   } catch (const std::exception& e) {
     std::cerr << "intentctl: " << url << ": " << e.what() << "\n";
     return 1;

@@ -18,7 +18,6 @@
 #include "intent/data/data_file_error.h"
 #include "intent/data/inference_params_json.h"
 #include "intent/data/trajectories.h"
-#include "usage_error.h"
 
 namespace intent::eval_cli {
 
@@ -163,13 +162,13 @@ CLI::App* addGoalsCommand(CLI::App& app, GoalsOptions& o) {
 int runGoals(const GoalsOptions& o) {
   const bool from_data = o.given("--data"), from_csv = o.given("--trajectories");
   const bool params_given = o.given("--params");
-  if (!from_data && !from_csv) return usageError("give exactly one of --data or --trajectories");
+  if (!from_data && !from_csv) return cli::refuse("intent-eval", "give exactly one of --data or --trajectories");
   if (from_csv && !o.given("--goals") && !o.discover)
-    return usageError("with --trajectories give exactly one of --goals or --discover-goals");
+    return cli::refuse("intent-eval", "with --trajectories give exactly one of --goals or --discover-goals");
   const std::string chosen =
       o.given("--protocol") ? o.protocol : (from_data && !params_given ? "leave-one-scene-out" : "as-is");
   if (chosen == "leave-one-scene-out" && (from_csv || params_given))
-    return usageError(
+    return cli::refuse("intent-eval",
         "leave-one-scene-out fits its own parameters on the ETH/UCY scenes: not with --trajectories or --params");
   std::vector<GoalScene> scenes;
   inference::InferenceParams product;

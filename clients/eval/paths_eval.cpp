@@ -18,7 +18,6 @@
 #include "intent/cli/cli.h"
 #include "intent/data/data_file_error.h"
 #include "intent/data/inference_params_json.h"
-#include "usage_error.h"
 
 namespace intent::eval_cli {
 
@@ -110,7 +109,7 @@ CLI::App* addPathsCommand(CLI::App& app, PathsOptions& o) {
 int runPaths(const PathsOptions& o) {
   const bool params_given = o.given("--params");
   const std::string chosen = o.given("--protocol") ? o.protocol : (params_given ? "as-is" : "leave-one-scene-out");
-  if (chosen == "leave-one-scene-out" && params_given) return usageError("--params goes with --protocol as-is");
+  if (chosen == "leave-one-scene-out" && params_given) return cli::refuse("intent-eval", "--params goes with --protocol as-is");
 
   std::vector<PathScene> scenes;
   std::vector<GoalScene> goal_scenes;

@@ -17,7 +17,6 @@
 #include "intent/data/trajectories.h"
 #include "metrics/error_breakdown.h"
 #include "pets_eval.h"
-#include "usage_error.h"
 #include "wildtrack_eval.h"
 
 namespace intent::eval_cli {
@@ -196,7 +195,7 @@ int runWildtrackCommand(const TrackingOptions& o) {
   try {
     return reportWildtrack(o.wildtrack, params, o.as_json, out_path);
   } catch (const std::invalid_argument& e) {
-    return usageError(e.what());
+    return cli::refuse("intent-eval", e.what());
   }
 }
 
@@ -255,7 +254,7 @@ CLI::App* addTrackingCommand(CLI::App& app, TrackingOptions& o) {
 }
 
 int runTracking(const TrackingOptions& o) {
-  if (const auto problem = commandProblem(o)) return usageError(*problem);
+  if (const auto problem = commandProblem(o)) return cli::refuse("intent-eval", *problem);
   if (o.given("--mcap")) {
     RecordingEvalParams recording = o.recording;
     recording.threshold_m = o.clear_mot.threshold_m;
@@ -269,7 +268,7 @@ int runTracking(const TrackingOptions& o) {
     std::fprintf(stderr, "intent-eval: %s\n", e.what());
     return 1;
   } catch (const std::invalid_argument& e) {  // a --frames range outside the ground truth
-    return usageError(e.what());
+    return cli::refuse("intent-eval", e.what());
   }
   if (o.as_json) printJson(o, scores);
   else printText(o, scores);

@@ -68,10 +68,8 @@ int main(int argc, char** argv) {
   options.site_file = site_file;
   if (duration->count() > 0) options.duration_s = duration_s;
   // Re-recording a replay would record no inputs; re-recording a reprocess is how one compares.
-  if (replay && record->count() > 0 && !reprocess) {
-    std::cerr << "intentd: --record with --replay needs --reprocess\n" << app.help();
-    return 2;
-  }
+  if (replay && record->count() > 0 && !reprocess)
+    return intent::cli::refuse("intentd", "--record with --replay needs --reprocess");
   const std::map<std::string, intent::observability::LogLevel> levels = {
       {"debug", intent::observability::LogLevel::kDebug},
       {"info", intent::observability::LogLevel::kInfo},

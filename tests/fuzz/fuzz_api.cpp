@@ -26,7 +26,7 @@
 #include "http/stream_options.h"
 #include "intent/observability/log.h"
 #include "intent/observability/metrics.h"
-#include "pets_view1.h"
+#include "../core/vision/pets_view1_camera.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/pipeline_runner.h"
 #include "recording/recording_control.h"
@@ -45,7 +45,7 @@ SiteConfig fuzzSite() {
   doc["robots"].push_back({{"id", kDdsRobot}, {"source", "dds"}});
   doc["cameras"].push_back({{"id", "cam_ext"}, {"source", "external"}});
   SiteConfig site = parseSite(doc);
-  site.cameras.back().model = std::make_shared<intent::vision::TsaiCamera>(intent::fuzz::petsView1());
+  site.cameras.back().model = std::make_shared<intent::vision::TsaiCamera>(intent::vision::testing::petsView1Camera());
   return site;
 }
 

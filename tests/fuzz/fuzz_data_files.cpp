@@ -8,13 +8,11 @@
 #include "intent/data/detections.h"
 #include "intent/data/mot_files.h"
 #include "intent/data/trajectories.h"
-#include "pets_view1.h"
+#include "../core/vision/pets_view1_camera.h"
 
 namespace {
 
 using namespace intent;
-
-using fuzz::petsView1;
 
 void read(const std::string& path) {
 #if INTENT_FUZZ_READER == 1
@@ -24,9 +22,9 @@ void read(const std::string& path) {
 #elif INTENT_FUZZ_READER == 3
   data::readTrajectoriesCsv(path);
 #elif INTENT_FUZZ_READER == 4
-  data::readMotDetections(path, petsView1(), {});
+  data::readMotDetections(path, vision::testing::petsView1Camera(), {});
 #elif INTENT_FUZZ_READER == 5
-  data::readKeypointDetections(path, petsView1(), {});
+  data::readKeypointDetections(path, vision::testing::petsView1Camera(), {});
 #elif INTENT_FUZZ_READER == 6
   data::readTsaiCamera(path);
 #elif INTENT_FUZZ_READER == 7

@@ -33,6 +33,26 @@ Outcome outcome(const std::vector<int>& assign, const std::vector<double>& d, st
   return o;
 }
 
+// Distances between tracks scattered on a square floor of floor_m and detections each near the
+// track stride * c (mod rows), jittered by up to noise_m; with alone_every > 0 every alone_every-th
+// detection is anywhere instead. Row-major, rows x cols.
+std::vector<double> floorScene(std::mt19937_64& rng, std::size_t rows, std::size_t cols, double floor_m,
+                               double noise_m, std::size_t stride, std::size_t alone_every) {
+  std::uniform_real_distribution<double> coord(0.0, floor_m), noise(-noise_m, noise_m);
+  std::vector<double> tx(rows), ty(rows), cx(cols), cy(cols);
+  for (std::size_t r = 0; r < rows; ++r) tx[r] = coord(rng), ty[r] = coord(rng);
+  for (std::size_t c = 0; c < cols; ++c) {
+    const std::size_t near = (c * stride) % rows;
+    const bool alone = alone_every > 0 && c % alone_every == alone_every - 1;
+    cx[c] = alone ? coord(rng) : tx[near] + noise(rng);
+    cy[c] = alone ? coord(rng) : ty[near] + noise(rng);
+  }
+  std::vector<double> d(rows * cols);
+  for (std::size_t r = 0; r < rows; ++r)
+    for (std::size_t c = 0; c < cols; ++c) d[r * cols + c] = std::hypot(tx[r] - cx[c], ty[r] - cy[c]);
+  return d;
+}
+
 // The whole matrix at once, as gatedAssignment did before it split the groups.
 std::vector<int> whole(const std::vector<double>& d, std::size_t rows, std::size_t cols, double gate) {
   const double forbidden = 1e6 * gate * static_cast<double>(std::min(rows, cols) + 1);
@@ -46,20 +66,10 @@ std::vector<int> whole(const std::vector<double>& d, std::size_t rows, std::size
 
 TEST(GatedAssignment, GroupsGiveTheWholeMatrixOptimum) {
   std::mt19937_64 rng(18);
-  std::uniform_real_distribution<double> coord(0.0, 40.0), noise(-0.6, 0.6);
   for (int trial = 0; trial < 40; ++trial) {
     // Tracks on a floor, detections near some of them and a few alone: many small groups.
     const std::size_t rows = 30 + trial * 5, cols = rows / 3 + 2;
-    std::vector<double> tx(rows), ty(rows), cx(cols), cy(cols);
-    for (std::size_t r = 0; r < rows; ++r) tx[r] = coord(rng), ty[r] = coord(rng);
-    for (std::size_t c = 0; c < cols; ++c) {
-      const std::size_t near = (c * 7) % rows;
-      cx[c] = c % 5 == 4 ? coord(rng) : tx[near] + noise(rng);
-      cy[c] = c % 5 == 4 ? coord(rng) : ty[near] + noise(rng);
-    }
-    std::vector<double> d(rows * cols);
-    for (std::size_t r = 0; r < rows; ++r)
-      for (std::size_t c = 0; c < cols; ++c) d[r * cols + c] = std::hypot(tx[r] - cx[c], ty[r] - cy[c]);
+    const std::vector<double> d = floorScene(rng, rows, cols, 40.0, 0.6, 7, 5);
     const double gate = 1.0;
     const Outcome split = outcome(gatedAssignment(d, rows, cols, gate), d, cols, gate);
     const Outcome all = outcome(whole(d, rows, cols, gate), d, cols, gate);
@@ -113,22 +123,13 @@ std::vector<int> groupsAsBefore(const std::vector<double>& distance, std::size_t
 // the order of the pairs and with pairs beyond the gate among them.
 TEST(GatedAssignment, SparsePairsGiveTheDenseAssignment) {
   std::mt19937_64 rng(18);
-  std::uniform_real_distribution<double> coord(0.0, 30.0), noise(-0.7, 0.7);
   for (int trial = 0; trial < 40; ++trial) {
     const std::size_t rows = 20 + trial * 3, cols = rows / 2 + 1;
-    std::vector<double> tx(rows), ty(rows), cx(cols), cy(cols);
-    for (std::size_t r = 0; r < rows; ++r) tx[r] = coord(rng), ty[r] = coord(rng);
-    for (std::size_t c = 0; c < cols; ++c) {
-      const std::size_t near = (c * 5) % rows;
-      cx[c] = tx[near] + noise(rng), cy[c] = ty[near] + noise(rng);
-    }
-    std::vector<double> d(rows * cols);
+    const std::vector<double> d = floorScene(rng, rows, cols, 30.0, 0.7, 5, 0);
     std::vector<GatedPair> pairs;
     for (std::size_t r = 0; r < rows; ++r)
-      for (std::size_t c = 0; c < cols; ++c) {
-        d[r * cols + c] = std::hypot(tx[r] - cx[c], ty[r] - cy[c]);
+      for (std::size_t c = 0; c < cols; ++c)
         if (d[r * cols + c] <= 1.5) pairs.push_back({r, c, d[r * cols + c]});
-      }
     std::shuffle(pairs.begin(), pairs.end(), rng);
     const auto before = groupsAsBefore(d, rows, cols, 1.0);
     EXPECT_EQ(sparseGatedAssignment(pairs, rows, cols, 1.0), before) << "trial " << trial;

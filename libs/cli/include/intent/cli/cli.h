@@ -5,6 +5,7 @@
 // line prints the error (naming the option) and "Run with --help for more information." on
 // stderr and exits 2.
 
+#include <iostream>
 #include <optional>
 #include <string>
 
@@ -69,6 +70,14 @@ inline std::optional<int> parse(CLI::App& app, int argc, char** argv) {
     app.exit(e);
     return 2;
   }
+}
+
+// A bad command line that CLI11's own rules (excludes, needs, IsMember, Range) cannot express:
+// printed as CLI11 prints its own errors ("program: problem" and the pointer to --help), and the
+// same exit code, 2.
+inline int refuse(const std::string& program, const std::string& problem) {
+  std::cerr << program << ": " << problem << "\nRun with --help for more information.\n";
+  return 2;
 }
 
 }  // namespace intent::cli
