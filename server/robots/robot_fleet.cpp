@@ -9,9 +9,18 @@ RobotFleet::RobotFleet(const SiteConfig& site, FleetParams params)
   for (const auto& c : site.robots) robots_.emplace_back(c, params_.velocity);
 }
 
-const RobotFleet::Robot& RobotFleet::find(const std::string& id) const {
+const RobotFleet::Robot* RobotFleet::lookup(const std::string& id) const {
   for (const auto& r : robots_)
-    if (r.config.id == id) return r;
+    if (r.config.id == id) return &r;
+  return nullptr;
+}
+
+RobotFleet::Robot* RobotFleet::lookup(const std::string& id) {
+  return const_cast<Robot*>(static_cast<const RobotFleet*>(this)->lookup(id));
+}
+
+const RobotFleet::Robot& RobotFleet::find(const std::string& id) const {
+  if (const Robot* r = lookup(id)) return *r;
   throw std::invalid_argument("the site has no robot '" + id + "'");
 }
 
@@ -35,8 +44,11 @@ planning::RobotLimits RobotFleet::limits(const Robot& r) const {
 bool RobotFleet::observePose(const std::string& id, Vec2 position_m, double arrived_s,
                              std::optional<double> source_stamp_s) {
   std::lock_guard lock(mutex_);
-  Robot& r = find(id);
-  if (!r.poses.add(source_stamp_s.value_or(arrived_s), position_m)) {
+  return addPose(find(id), source_stamp_s.value_or(arrived_s), position_m, arrived_s);
+}
+
+bool RobotFleet::addPose(Robot& r, double stamp_s, Vec2 position_m, double arrived_s) {
+  if (!r.poses.add(stamp_s, position_m)) {
     ++poses_out_of_order_;
     return false;
   }
@@ -53,13 +65,8 @@ std::optional<Vec2> RobotFleet::position(const std::string& id) const {
 bool RobotFleet::observeSimulated(const std::string& id, Vec2 position_m, Vec2 velocity_mps, double stamp_s) {
   std::lock_guard lock(mutex_);
   Robot& r = find(id);
-  if (!r.poses.add(stamp_s, position_m)) {
-    ++poses_out_of_order_;
-    return false;
-  }
-  r.arrived_s = stamp_s;
+  if (!addPose(r, stamp_s, position_m, stamp_s)) return false;
   r.known_velocity = velocity_mps;
-  if (stamp_s > latest_s_) latest_s_ = stamp_s;
   return true;
 }
 
@@ -79,20 +86,16 @@ void RobotFleet::steerTo(const std::string& id, Vec2 goal_m) {
 
 bool RobotFleet::setPlan(const std::string& id, planning::GoalPlan plan) {
   std::lock_guard lock(mutex_);
-  for (auto& r : robots_)
-    if (r.config.id == id) {
-      if (r.config.source != "dds") return false;  // a simulated robot walks the demo world's goals
-      r.plan = std::move(plan);
-      return true;
-    }
-  return false;
+  Robot* r = lookup(id);
+  if (!r || r->config.source != "dds") return false;  // a simulated robot walks the demo world's goals
+  r->plan = std::move(plan);
+  return true;
 }
 
 std::optional<planning::GoalPlan> RobotFleet::planOf(const std::string& id) const {
   std::lock_guard lock(mutex_);
-  for (const auto& r : robots_)
-    if (r.config.id == id) return r.plan;
-  return std::nullopt;
+  const Robot* r = lookup(id);
+  return r ? std::optional<planning::GoalPlan>(r->plan) : std::nullopt;
 }
 
 void RobotFleet::setExternalDriven(bool driven) {

@@ -131,8 +131,11 @@ class RobotFleet {
   planning::RobotLimits limits(const Robot& r) const;
   // mutex held: one robot's command at the tick, against the people and the other robots.
   Vec2 commandOne(Robot& r, const FleetTick& tick);
+  Robot* lookup(const std::string& id);  // mutex held; nullptr for a robot the site does not have
+  const Robot* lookup(const std::string& id) const;
   Robot& find(const std::string& id);  // mutex held; throws std::invalid_argument
   const Robot& find(const std::string& id) const;
+  bool addPose(Robot& r, double stamp_s, Vec2 position_m, double arrived_s);  // mutex held
 
   // The site's floor and walls (the floor's edges included) and its staleness limit: fixed for
   // the site's life (a goal change moves no wall).
