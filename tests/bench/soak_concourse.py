@@ -69,6 +69,11 @@ def value(text, name):
     return float(m.group(1)) if m else float("nan")
 
 
+def value_labelled(text, name, kind):
+    m = re.search("^" + re.escape(name) + r'\{kind="' + kind + r'"\} (\S+)$', text, re.M)
+    return float(m.group(1)) if m else float("nan")
+
+
 def proc_cpu_s(pid):
     fields = open(f"/proc/{pid}/stat").read().rsplit(")", 1)[1].split()
     return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
@@ -110,9 +115,23 @@ try:
     wrk = subprocess.Popen(["wrk", "-t1", "-c8", f"-d{int(seconds)}s", "--latency", server.url + "/v1/agents"],
                            stdout=subprocess.PIPE, text=True)
     rss_max = rss0
+    # Memory over time, once a minute: whether RSS levels off (bounded queues, allocator arenas
+    # warming up) or keeps climbing (a leak) is only visible as a series, not from two ends.
+    print("minute  RSS MB  heap in use MB  heap free held MB  arenas MB  replaced for slow readers")
+    next_sample = t0
     while readers.poll() is None or wrk.poll() is None:
         time.sleep(5)
         rss_max = max(rss_max, rss_mb(pid))
+        if time.time() >= next_sample:
+            next_sample += 60
+            try:
+                now = metrics(server.url)
+            except OSError:
+                continue  # the sample is skipped, not the run: a busy server may miss one scrape
+            heap = {k: value_labelled(now, "intent_heap_bytes", k) / 1e6 for k in ("in_use", "free_held")}
+            print(f"{(time.time() - t0) / 60:6.1f}  {rss_mb(pid):6.0f}  {heap['in_use']:14.1f}  "
+                  f"{heap['free_held']:17.1f}  {value(now, 'intent_heap_arena_bytes') / 1e6:9.1f}  "
+                  f"{value(now, 'intent_stream_messages_replaced_total'):.0f}", flush=True)
     per_client = json.loads(readers.stdout.read())
     wrk_out = wrk.stdout.read()
     cpu1, t1, rss1 = proc_cpu_s(pid), time.time(), rss_mb(pid)
