@@ -15,6 +15,7 @@ add_library(intent_core
   eval/goal_fit.cpp
   eval/path_evaluation.cpp
   metrics/hungarian.cpp
+  metrics/annotated_identities.cpp
   metrics/clear_mot.cpp
   metrics/error_breakdown.cpp
   vision/camera.cpp

@@ -18,6 +18,7 @@ add_executable(intent_core_tests
   core/eval/test_goal_evaluation.cpp
   core/eval/test_goal_scores.cpp
   core/eval/test_path_evaluation.cpp
+  core/metrics/test_annotated_identities.cpp
   core/metrics/test_clear_mot.cpp
   core/metrics/test_error_breakdown.cpp
   core/metrics/test_gated_assignment.cpp

@@ -11,6 +11,7 @@
 #include "geometry/polygon.h"
 #include "intent/data/data_file_error.h"
 #include "intent/data/mot_files.h"
+#include "metrics/annotated_identities.h"
 #include "pets_sources.h"
 #include "tracking/kalman_tracker.h"
 #include "tracking/multi_camera_tracker.h"
@@ -103,6 +104,8 @@ PetsRun runPets(const std::filesystem::path& dir, const std::string& setup, cons
   run.frames = in_range(d::alignFrames(truth, gt_path, hypotheses, "tracker output"));
   if (!hypotheses_in_view1.empty())
     run.frames_in_view1 = in_range(d::alignFrames(truth, gt_path, hypotheses_in_view1, "tracker output"));
+  // The annotation's identities: a return to view 1 after over 1 s elsewhere is a new person.
+  run.frames_annotated_identities = metrics::renumberStays(run.frames, view1);
   return run;
 }
 

@@ -21,11 +21,14 @@ struct PetsRun {
   // (every ground-truth point lies in its field of view), so a person that views 3 and 8 track
   // beyond it is unannotated, not false.
   std::vector<metrics::Frame> frames_in_view1;
+  // All of `frames`, with a track's stays in view 1 after over 1 s away from it numbered as new
+  // identities, as the annotation numbers people who come back into view 1 (annotated_identities.h).
+  std::vector<metrics::Frame> frames_annotated_identities;
   std::vector<std::vector<Vec2>> footprints;  // the floor each camera sees (ground polygons), camera order
-  std::string area;           // the area of interest used, for the report
-  double tracker_fps = 0.0;   // frames per second of tracking alone
-  double detector_fps = 0.0;  // frames per second of reading frames and detecting (setup frames)
-  std::vector<std::int64_t> missing_frames;  // frames with no image (setup frames)
+  std::string area;                           // the area of interest used, for the report
+  double tracker_fps = 0.0;                   // frames per second of tracking alone
+  double detector_fps = 0.0;                  // frames per second of reading frames and detecting (setup frames)
+  std::vector<std::int64_t> missing_frames;   // frames with no image (setup frames)
 };
 
 // The frames to track and score, MOTChallenge numbers, both included (--frames A:B): the tracker

@@ -35,7 +35,9 @@ constexpr const char* kTrackingFooter =
     "  at their foot point (--no-merge: keep stacked fragments apart; --no-split: keep blobs several\n"
     "  people wide whole; missing frames are gaps). Only hypotheses inside the ground truth's area\n"
     "  (its bounding rectangle plus 1 m) count; in_view1 also leaves out what view 1, where the\n"
-    "  ground truth was annotated, cannot see. --tracker ptracking (the default): a particle\n"
+    "  ground truth was annotated, cannot see; annotated_identities scores every hypothesis but\n"
+    "  numbers a track's return to view 1 after over 1 s away as a new identity, as the ground\n"
+    "  truth numbers people who come back into view 1. --tracker ptracking (the default): a particle\n"
     "  filter per view, their Gaussian mixtures fused into global tracks (also for one view);\n"
     "  kalman: the constant-velocity Kalman baseline; ptracking-local: one view's filter's own\n"
     "  tracks, unfused.\n"
@@ -84,7 +86,7 @@ std::optional<std::string> commandProblem(const TrackingOptions& o) {
 }
 
 struct TrackingScores {
-  metrics::ClearMotResult all, in_view1;
+  metrics::ClearMotResult all, in_view1, annotated_identities;
   PetsRun run;
   metrics::ErrorBreakdown breakdown;
 };
@@ -104,6 +106,7 @@ TrackingScores scorePets(const TrackingOptions& o) {
   s.all = metrics::evaluateClearMot(s.run.frames, o.clear_mot, &matching);
   s.breakdown = metrics::breakDownErrors(s.run.frames, matching, s.run.footprints);
   s.in_view1 = metrics::evaluateClearMot(s.run.frames_in_view1, o.clear_mot);
+  s.annotated_identities = metrics::evaluateClearMot(s.run.frames_annotated_identities, o.clear_mot);
   return s;
 }
 
@@ -120,6 +123,7 @@ void printJson(const TrackingOptions& o, const TrackingScores& s) {
   json out = summary(s.all);
   if (o.given("--pets")) {
     out["in_view1"] = summary(s.in_view1);
+    out["annotated_identities"] = summary(s.annotated_identities);
     out["setup"] = o.setup;
     out["tracker"] = o.tracker;
     out["area"] = s.run.area;
@@ -184,6 +188,11 @@ void printText(const TrackingOptions& o, const TrackingScores& s) {
       "  within view 1's field of view too (where the ground truth was annotated): MOTA %.1f %%  MOTP %.1f %%  FP %zu  "
       "FN %zu  ID switches %zu\n",
       100.0 * v.mota, v.motp, v.false_positives, v.false_negatives, v.id_switches);
+  const metrics::ClearMotResult& a = s.annotated_identities;
+  std::printf(
+      "  with the annotation's identities (a track back in view 1 after over 1 s away is a new person): IDF1 %.1f %%  "
+      "MOTA %.1f %%  ID switches %zu\n",
+      100.0 * a.idf1, 100.0 * a.mota, a.id_switches);
 }
 
 int runWildtrackCommand(const TrackingOptions& o) {

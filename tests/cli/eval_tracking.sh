@@ -78,7 +78,12 @@ b = r["breakdown"]
 assert sum(b[k]["total"] for k in b if k.startswith("fp_")) == r["fp"], b
 assert sum(b[k]["total"] for k in b if k.startswith("fn_")) == r["fn"], b
 assert all(len(c["by_views"]) == 4 and sum(c["by_views"]) == c["total"] for c in b.values()), b
-print("ptracking multi:", round(r["mota"], 1), round(r["motp"], 1), "in view 1:", round(r["in_view1"]["mota"], 1))
+# The annotation numbers people anew when they come back into view 1, which views 3 and 8 see
+# them leave and re-enter: read that way (same hypotheses, same MOTA), identity is kept.
+a = r["annotated_identities"]
+assert a["mota"] == r["mota"] and a["gt"] == r["gt"] and a["idf1"] > 90 and a["idf1"] > r["idf1"] + 15, a
+print("ptracking multi:", round(r["mota"], 1), round(r["motp"], 1), "in view 1:", round(r["in_view1"]["mota"], 1),
+      "IDF1:", round(r["idf1"], 1), "with the annotation identities:", round(a["idf1"], 1))
 '
   if "$eval_bin" tracking --pets "$pets" --setup stereo 2>/dev/null; then echo "unknown setup accepted"; exit 1; fi
 else
