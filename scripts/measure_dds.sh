@@ -42,7 +42,7 @@ echo "== 3. fusion node intake: valid 5-component beliefs from 32 cameras (cam-0
 site=$(mktemp --suffix=.json)
 python3 - "$site" <<'PY'
 import json, sys
-cams = [{"id": "cam-%03d" % i, "source": "dds", "rate_hz": 100} for i in range(32)]
+cams = [{"id": "cam-%03d" % i, "source": "dds"} for i in range(32)]
 json.dump({"name": "flood", "floor": {"min": [-20, -20], "max": [20, 20]},
            "goals": [{"id": 1, "name": "a", "position": [-10, 0]}, {"id": 2, "name": "b", "position": [10, 0]}],
            "cameras": cams, "rates": {"tracking_hz": 30, "inference_hz": 10}}, open(sys.argv[1], "w"))

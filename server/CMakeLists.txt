@@ -8,6 +8,8 @@ find_package(Boost 1.74 REQUIRED)
 find_package(OpenSSL REQUIRED)
 add_library(intent_server
   site/site_config.cpp
+  site/camera_config.cpp
+  site/site_region.cpp
   site/site_network.cpp
   site/site_inference_params.cpp
   site/demo_site.cpp
@@ -17,7 +19,8 @@ add_library(intent_server
   pipeline/pipeline.cpp
   pipeline/robots_tick.cpp
   pipeline/tick_arrivals.cpp
-  pipeline/frames_camera.cpp
+  cameras/frames_camera.cpp
+  cameras/camera_sources.cpp
   pipeline/snapshot_json.cpp
   pipeline/pipeline_runner.cpp
   pipeline/tick_schedule.cpp

@@ -127,10 +127,12 @@ if(NOT INTENT_CORE_TESTS_ONLY)
   add_executable(intent_server_unit_tests server/test_pipeline.cpp server/test_pipeline_dds.cpp server/test_tick_schedule.cpp
                  server/test_arrival_ticks.cpp recording/test_reprocess.cpp recording/test_recorded_arrivals.cpp
                  recording/test_recorder_commands.cpp server/test_site_inference_params.cpp
-                 server/test_parallel_tick.cpp server/test_json_text.cpp server/test_robot_fleet.cpp)
+                 server/test_parallel_tick.cpp server/test_json_text.cpp server/test_robot_fleet.cpp
+                 server/test_camera_config.cpp server/test_camera_rate.cpp)
   target_link_libraries(intent_server_unit_tests PRIVATE intent_server GTest::gtest_main intent_warnings)
   target_compile_definitions(intent_server_unit_tests PRIVATE INTENT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  gtest_discover_tests(intent_server_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS server)
+  gtest_discover_tests(intent_server_unit_tests DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS server ENVIRONMENT "INTENT_DATA_DIR=${INTENT_DATA_DIR}")
 
   # The frames camera in-process (site checks; detections on PETS's frames when the data is there).
   add_executable(intent_frames_tests server/test_frames_camera.cpp)

@@ -20,7 +20,7 @@ using Clock = std::chrono::steady_clock;
 
 bool siteUsesDds(const SiteConfig& site) {
   for (const auto& c : site.cameras)
-    if (c.source == "dds") return true;
+    if (c.is<DdsCameraConfig>()) return true;
   return hasDdsRobot(site);
 }
 
@@ -38,7 +38,7 @@ DdsBridge::DdsBridge(PipelineRunner& runner, observability::Log& log, const DdsB
     rejected_[tracking::faultName(fault)];
   const SiteConfig& site = runner_.site();
   for (std::size_t i = 0; i < site.cameras.size(); ++i)
-    if (site.cameras[i].source == "dds") dds_cameras_[site.cameras[i].id] = i;
+    if (site.cameras[i].is<DdsCameraConfig>()) dds_cameras_[site.cameras[i].id] = i;
 
   participant_ = dds::createParticipant(site.dds_enclave);
   for (const auto& [camera, index] : dds_cameras_)

@@ -174,7 +174,7 @@ Reply Api::cameras() const {
   const auto s = runner_.latest();
   if (s) return Reply::json(200, camerasJson(*s).dump());
   Snapshot empty;
-  for (const auto& c : runner_.site().cameras) empty.cameras.push_back({c.id, c.source, false, 0.0, std::nullopt, 0});
+  for (const auto& c : runner_.site().cameras) empty.cameras.push_back({c.id, cameraKindName(c.source), false, 0.0, std::nullopt, 0});
   return Reply::json(200, camerasJson(empty).dump());
 }
 

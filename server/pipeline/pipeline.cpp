@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <stdexcept>
 
 #include "pipeline/snapshot_json.h"
@@ -36,25 +37,11 @@ Pipeline::Pipeline(SiteConfig site) : site_(std::move(site)), history_(site_.par
   ticks_per_inference_ = static_cast<std::uint64_t>(std::max(1.0, std::round(ratio)));
 
   std::uint64_t seed = site_.simulation.seed;
-  for (const auto& c : site_.cameras) {
+  for (std::size_t c = 0; c < site_.cameras.size(); ++c) {
     CameraState state;
     ++seed;  // once a camera's filter's; now tracking::cameraSeed's, kept so that simulated cameras draw as before
-    if (c.source == "simulated") {
-      auto params = c.simulated;
-      params.seed = ++seed;
-      state.simulated.emplace(params);
-    }
+    state.source = makeCameraSource(site_.cameras[c], c, seed);
     cameras_.push_back(std::move(state));
-  }
-  for (std::size_t c = 0; c < cameras_.size(); ++c)
-    if (site_.cameras[c].source == "replay" && !site_.cameras[c].replay.frames.empty())
-      cameras_[c].replay = &site_.cameras[c].replay.frames;
-  for (std::size_t c = 0; c < cameras_.size(); ++c) {
-    const auto& cam = site_.cameras[c];
-    // Without its data (a recording replayed or reprocessed where the frames are not), the
-    // camera reads nothing: a reprocess feeds it the recorded detections instead.
-    if (cam.source != "frames" || !cam.frames.listing || !cam.model) continue;
-    cameras_[c].frames = std::make_unique<FramesCamera>(cam.frames.listing, cam.model, static_cast<int>(c));
   }
   // One chain for the site, as intent-eval runs it: where each camera sees the floor, so that
   // fusion can confirm a person across views and weigh a camera's miss as evidence of absence
@@ -63,19 +50,7 @@ Pipeline::Pipeline(SiteConfig site) : site_(std::move(site)), history_(site_.par
   tp.local.seed = site_.simulation.seed;
   tp.fusion.gate_sigma = site_.params.fusion_gate_sigma;
   std::vector<tracking::TrackedCamera> tracked;
-  for (const auto& cam : site_.cameras) {
-    tracking::TrackedCamera t{cam.id, {}};
-    if (cam.source == "simulated") {
-      const auto& v = cam.simulated.field_of_view;
-      t.field_of_view = {v.min, {v.max.x, v.min.y}, v.max, {v.min.x, v.max.y}};
-    } else if (cam.model) {
-      t.field_of_view = cam.model->groundFootprint();
-    } else if (cam.field_of_view) {  // a camera node that says where it looks (site file)
-      const auto& v = *cam.field_of_view;
-      t.field_of_view = {v.min, {v.max.x, v.min.y}, v.max, {v.min.x, v.max.y}};
-    }
-    tracked.push_back(std::move(t));
-  }
+  for (const auto& cam : site_.cameras) tracked.push_back({cam.id, cameraFootprint(cam)});
   tracking_.emplace(tp, std::move(tracked));
 
   if (site_.simulation.enabled) {
@@ -220,23 +195,34 @@ SnapshotPtr Pipeline::tick(TickInputs in) {
   return process(std::move(in));
 }
 
-// A frames camera's frame, once, when site time reaches it (as a replay's). Decoding and
-// detection run here, inline: about 6 ms a frame, inside the "detections" stage's latency.
-void Pipeline::readFrame(std::size_t c, double stamp, CameraInput& frame) {
-  CameraState& cam = cameras_[c];
-  const FramesConfig& config = site_.cameras[c].frames;
-  const auto index =
-      static_cast<std::size_t>(std::floor(stamp * config.fps + 1e-9)) % cam.frames->frames();  // as replay's
-  if (cam.replay_frame == index) return;
-  cam.replay_frame = index;
-  auto image = cam.frames->detect(index);  // a file that does not decode throws: this tick fails, logged
-  if (!image) return;                      // a gap in the numbering: the camera gave no frame
-  frame.detections = std::move(image->detections);
-  frame.has_frame = true;
-  cam.last_source_stamp_s = static_cast<double>(image->number - cam.frames->first()) / config.fps;
-  cam.noteFrame(stamp, frame.detections.size());
-  if (cam.frames_read++ % static_cast<std::uint64_t>(config.record_every) == 0)
-    images_.push_back({c, stamp, image->number, std::make_shared<const std::string>(std::move(image->jpeg))});
+// Each source's due frame, read in parallel: each has its own generator, files and state, so
+// the frames are the same on any executor. A frames camera's file that does not decode throws:
+// this tick fails (logged by the runner), the next frame goes on.
+void Pipeline::readSources(double stamp, const std::vector<Vec2>& people, TickInputs& in) {
+  std::vector<std::optional<SourceFrame>> read(cameras_.size());
+  std::vector<std::exception_ptr> failed(cameras_.size());
+  executor_->run(cameras_.size(), [&](std::size_t, std::size_t begin, std::size_t end) {
+    for (std::size_t c = begin; c < end; ++c) {
+      if (!cameras_[c].source) continue;
+      try {
+        read[c] = cameras_[c].source->read(stamp, people);
+      } catch (...) {
+        failed[c] = std::current_exception();  // rethrown below, on the pipeline thread
+      }
+    }
+  });
+  for (const auto& f : failed)
+    if (f) std::rethrow_exception(f);
+  for (std::size_t c = 0; c < cameras_.size(); ++c) {
+    if (!read[c]) continue;
+    CameraState& cam = cameras_[c];
+    CameraInput& frame = in.cameras[c];
+    frame.detections = std::move(read[c]->detections);
+    frame.has_frame = true;
+    cam.last_source_stamp_s = read[c]->source_stamp_s;
+    cam.noteFrame(stamp, frame.detections.size());
+    if (read[c]->image) images_.push_back(std::move(*read[c]->image));
+  }
 }
 
 TickInputs Pipeline::gatherInputs(double stamp, bool on_clock) {
@@ -263,36 +249,10 @@ TickInputs Pipeline::gatherInputs(double stamp, bool on_clock) {
   }
   if (on_clock) robots_ = in.robots;
   in.cameras.resize(cameras_.size());
-  // Each simulated camera draws from its own generator: their frames are independent.
-  if (on_clock)
-    executor_->run(cameras_.size(), [&](std::size_t, std::size_t begin, std::size_t end) {
-      for (std::size_t c = begin; c < end; ++c)
-        if (cameras_[c].simulated) in.cameras[c].detections = cameras_[c].simulated->observe(people);
-    });
+  if (on_clock) readSources(stamp, people, in);
   for (std::size_t c = 0; c < cameras_.size(); ++c) {
     CameraState& cam = cameras_[c];
     CameraInput& frame = in.cameras[c];
-    if (on_clock && cam.simulated) {
-      frame.has_frame = true;
-      cam.last_source_stamp_s = stamp;
-      cam.noteFrame(stamp, frame.detections.size());
-    }
-    if (on_clock && cam.replay) {
-      // The recording loops; a frame is fed once, when site time reaches it.
-      const double fps = site_.cameras[c].replay.fps;
-      const std::size_t n = cam.replay->size();
-      const auto index =
-          static_cast<std::size_t>(std::floor(stamp * fps + 1e-9)) % n;  // k / fps * fps may round to just below k
-      if (cam.replay_frame != index) {
-        cam.replay_frame = index;
-        const auto& f = (*cam.replay)[index];
-        frame.detections = f.detections;
-        frame.has_frame = true;
-        cam.last_source_stamp_s = f.stamp_s;
-        cam.noteFrame(stamp, f.detections.size());
-      }
-    }
-    if (on_clock && cam.frames) readFrame(c, stamp, frame);
     if (cam.posted) {
       // Merged into the camera's frame of this tick: the same bookkeeping as a reprocess of it.
       if (!frame.has_frame) cam.frames_s.push_back(stamp);
@@ -458,7 +418,7 @@ SnapshotPtr Pipeline::buildSnapshot(double stamp, bool inference_tick) {
     const CameraState& cam = cameras_[c];
     CameraView v;
     v.id = site_.cameras[c].id;
-    v.source = site_.cameras[c].source;
+    v.source = cameraKindName(site_.cameras[c].source);
     v.live = cam.last_data_s && stamp - *cam.last_data_s <= site_.params.camera_stale_after_s;
     const double window = std::min(kRateWindow_s, stamp);
     v.rate_hz = window > 0.0 ? static_cast<double>(cam.frames_s.size()) / window : 0.0;

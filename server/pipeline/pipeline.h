@@ -4,7 +4,7 @@
 // the runner's job). Two kinds of tick:
 //
 //   clock     site time k / tracking_hz: the demo world steps, simulated, replay and frames
-//             cameras give their frames, posted detections are merged in
+//             cameras give the frames their rates have made due, posted detections are merged in
 //   arrival   between two clock ticks, as soon as data from outside arrives (posted detections,
 //             a DDS camera's belief): only that data is taken in, nothing on the clock moves
 //
@@ -36,7 +36,7 @@
 #include "common/parallel_for.h"
 #include "inference/goal_inference.h"
 #include "inference/prediction.h"
-#include "pipeline/frames_camera.h"
+#include "cameras/camera_source.h"
 #include "pipeline/latency_window.h"
 #include "pipeline/posterior_history.h"
 #include "robots/robot_command.h"
@@ -44,7 +44,6 @@
 #include "pipeline/snapshot.h"
 #include "pipeline/tick_inputs.h"
 #include "sim/demo_world.h"
-#include "sim/simulated_camera.h"
 #include "site/site_config.h"
 #include "tracking/multi_camera_tracker.h"
 
@@ -127,11 +126,7 @@ class Pipeline {
 
  private:
   struct CameraState {
-    std::optional<sim::SimulatedCamera> simulated;
-    const std::vector<tracking::DetectionFrame>* replay = nullptr;  // into site_, when replaying
-    std::optional<std::size_t> replay_frame;                        // the last frame fed
-    std::unique_ptr<FramesCamera> frames;                           // source "frames"
-    std::uint64_t frames_read = 0;                                  // for record_every
+    std::unique_ptr<CameraSource> source;      // read on clock ticks; nullptr: fed from outside only
     std::vector<tracking::Detection> pending;  // posted since the last tick
     bool posted = false;                       // a post (maybe of no points) since the last tick
     std::optional<double> last_source_stamp_s;
@@ -163,7 +158,8 @@ class Pipeline {
   void applyArrivals(const TickInputs& recorded);
   // Moves what arrived since the last tick into the tick's inputs.
   void takeArrivals(TickInputs& in);
-  void readFrame(std::size_t camera, double stamp, CameraInput& frame);
+  // A clock tick's frames from the cameras read on the clock (each one's due frame, if any).
+  void readSources(double stamp, const std::vector<Vec2>& people, TickInputs& in);
   SnapshotPtr process(TickInputs inputs);
   void runInference(double stamp);
   // A clock tick's robots (pipeline/robots_tick.cpp): the demo world's robots' poses to the fleet,

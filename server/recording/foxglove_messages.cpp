@@ -62,14 +62,6 @@ void line(foxglove::SceneEntity* e, foxglove::LinePrimitive_Type type, const std
   colour(l->mutable_color(), r, g, b);
 }
 
-std::vector<Vec2> footprint(const server::CameraConfig& c) {
-  if (c.source == "simulated") {
-    const auto& v = c.simulated.field_of_view;
-    return {v.min, {v.max.x, v.min.y}, v.max, {v.min.x, v.max.y}};
-  }
-  return c.model ? c.model->groundFootprint() : std::vector<Vec2>{};
-}
-
 std::string poses(const server::Snapshot& s, bool robots) {
   foxglove::PosesInFrame m;
   setFoxgloveStamp(m.mutable_timestamp(), s.stamp_s);
@@ -145,7 +137,7 @@ std::string scene(const server::Snapshot& s, const server::SiteConfig& site) {
     t->set_text(g.name.empty() ? "goal " + std::to_string(g.id) : g.name);
   }
   for (const auto& c : site.cameras) {
-    const auto fp = footprint(c);
+    const auto fp = server::cameraFootprint(c);
     if (fp.size() >= 3)
       line(entity(u, s.stamp_s, "camera/" + c.id), foxglove::LinePrimitive_Type_LINE_LOOP, fp, 0.0, 0.02, 0.2, 0.5, 1.0);
   }

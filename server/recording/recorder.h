@@ -17,7 +17,7 @@
 
 #include "intent/mcap/mcap_writer.h"
 #include "intent/observability/log.h"
-#include "pipeline/frames_camera.h"
+#include "cameras/frames_camera.h"
 #include "robots/robot_command.h"
 #include "pipeline/snapshot.h"
 #include "pipeline/tick_inputs.h"

@@ -18,7 +18,7 @@ std::vector<SessionChannel> sessionChannels(const server::SiteConfig& site) {
   for (const auto& t : foxgloveTopics())
     out.push_back({t.topic, "protobuf", t.schema, "protobuf", foxgloveDescriptorSet(t.schema)});
   for (const auto& c : site.cameras) {
-    if (c.source != "frames") continue;
+    if (!c.is<server::FramesCameraConfig>()) continue;
     for (const auto& t : cameraTopics(c.id))
       out.push_back({t.topic, "protobuf", t.schema, "protobuf", cameraDescriptorSet(t.schema)});
   }

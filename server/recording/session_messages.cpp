@@ -28,7 +28,8 @@ std::vector<EncodedMessage> SessionEncoder::tick(const server::TickInputs* input
   for (const auto& image : images) {
     const auto& camera = site_.cameras.at(image.camera);
     // The calibration goes with every image: a reader joining anywhere (or seeking) has it.
-    for (auto& m : cameraMessages(image, camera.id, camera.frames.tsai)) out.push_back(std::move(m));
+    // Only a frames camera gives images.
+    for (auto& m : cameraMessages(image, camera.id, camera.as<server::FramesCameraConfig>()->tsai)) out.push_back(std::move(m));
   }
   if (!snapshot) return out;
   const auto& s = *snapshot;

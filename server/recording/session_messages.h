@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/frames_camera.h"
+#include "cameras/frames_camera.h"
 #include "robots/robot_command.h"
 #include "pipeline/snapshot.h"
 #include "pipeline/tick_inputs.h"

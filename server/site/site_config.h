@@ -12,67 +12,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "site/camera_config.h"
 #include "site/http_limits.h"
 #include "inference/goal_set.h"
 #include "site/site_inference_params.h"
 #include "motion/agent.h"
-#include "sim/simulated_camera.h"
-#include "tracking/detection.h"
-#include "vision/camera.h"
-#include "vision/tsai_camera.h"
-
-namespace intent::data {
-class FrameFolder;
-}
 
 namespace intent::server {
-
-// A camera reading a folder of numbered frames (MOTChallenge img1/000001.jpg ...), looped, and
-// finding people in them with the background detector through the camera's calibration. The
-// folder is relative to --data and listed by loadSiteData(), not by parseSite().
-struct FramesConfig {
-  std::string folder;
-  double fps = 7.0;  // the frames' rate; frame k (from the folder's first) is fed at site time k / fps
-  // Every how many frames one goes to the recorder as a foxglove.CompressedImage (1: all; at
-  // PETS's 7 fps that is about 0.86 MB/s of JPEG).
-  int record_every = 1;
-  std::shared_ptr<const data::FrameFolder> listing;  // filled by loadSiteData()
-  vision::TsaiCalibration tsai{};  // the calibration's numbers, for the recorder's pinhole approximation
-};
-
-// A camera replaying a recorded detection file through its calibration (PETS 2009 views).
-// Paths are relative to --data; the frames are filled by loadSiteData(), not by parseSite().
-struct ReplayConfig {
-  std::string calibration;               // Tsai XML
-  std::string detections;                // detection file
-  std::string format = "keypoint_rcnn";  // "keypoint_rcnn" (mot3d JSON) | "motchallenge" (det.txt)
-  double min_score = 0.5;                // detections at or below are dropped
-  double fps = 7.0;                      // the recording's frame rate; the replay loops
-  std::vector<tracking::DetectionFrame> frames;
-};
-
-struct CameraConfig {
-  std::string id;
-  // "simulated": the demo's overhead camera model; "external": fed only by POST /v1/detections;
-  // "replay": a recorded detection file, looped; "frames": a folder of images through the
-  // background detector, looped; "dds": a camera node on DDS (intent-camera),
-  // whose beliefs go straight to fusion.
-  std::string source = "external";
-  sim::SimulatedCameraParams simulated{};  // used when source == "simulated"
-  ReplayConfig replay{};                   // used when source == "replay"
-  FramesConfig frames{};                   // used when source == "frames"
-  // Optional for an external camera: a Tsai calibration (path relative to --data) that lets
-  // POST /v1/detections send image boxes instead of ground points. A replay camera's own
-  // calibration serves the same purpose. Required for a frames camera (the detector's size gate
-  // and the foot points need it). Loaded by loadSiteData().
-  std::string calibration;
-  std::shared_ptr<const vision::Camera> model;  // immutable once loaded: safe to share between threads
-  // Optional for an external or dds camera without a calibration: the floor it sees (m), so
-  // that fusion weighs its misses only there and confirms across views (a calibration's
-  // footprint wins when both are given).
-  std::optional<inference::Region> field_of_view;
-  double expected_rate_hz = 30.0;               // what the camera should deliver
-};
 
 struct RobotConfig {
   std::string id;

@@ -36,7 +36,7 @@ nlohmann::json remoteSite(std::size_t cameras, std::size_t people, nlohmann::jso
   for (std::size_t c = 0; c < cameras && c < doc["cameras"].size(); ++c) {
     const auto& cam = doc["cameras"][c];
     simulated_cameras.push_back(cam);
-    remote.push_back({{"id", cam["id"]}, {"source", "dds"}, {"rate_hz", 10},
+    remote.push_back({{"id", cam["id"]}, {"source", "dds"},
                       {"field_of_view", cam["simulated"]["field_of_view"]}});
   }
   doc["cameras"] = remote;
@@ -61,7 +61,7 @@ class CameraNodes {
     sim_site["cameras"] = cameras;
     const auto parsed = intent::server::parseSite(sim_site);
     for (std::size_t c = 0; c < parsed.cameras.size(); ++c) {
-      auto params = parsed.cameras[c].simulated;
+      auto params = parsed.cameras[c].as<intent::server::SimulatedCameraConfig>()->params;
       params.seed = 1000 + c;
       cameras_.emplace_back(params);
       intent::tracking::LocalTrackerParams lp;

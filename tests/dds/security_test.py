@@ -80,7 +80,7 @@ def probe(*args, timeout=40):
 def write_site():
     site = {"name": "secure", "floor": {"min": [-10, -10], "max": [10, 10]},
             "goals": [{"id": 1, "name": "a", "position": [-5, 0]}, {"id": 2, "name": "b", "position": [5, 0]}],
-            "cameras": [{"id": "cam-a", "source": "dds", "rate_hz": 20}, {"id": "cam-b", "source": "dds", "rate_hz": 20}],
+            "cameras": [{"id": "cam-a", "source": "dds"}, {"id": "cam-b", "source": "dds"}],
             "robots": [{"id": "yb", "source": "dds"}],
             "dds": {"security": {"enclave": "pki/enclaves/intent/intentd"}}}
     path = os.path.join(WORK, "site.json")

@@ -89,7 +89,7 @@ json ddsSite() {
   return {{"name", "dds"},
           {"floor", {{"min", {0, 0}}, {"max", {10, 10}}}},
           {"goals", {{{"id", 1}, {"name", "a"}, {"position", {1, 1}}}, {{"id", 2}, {"name", "b"}, {"position", {9, 9}}}}},
-          {"cameras", {{{"id", "remote"}, {"source", "dds"}, {"rate_hz", 10}}}},
+          {"cameras", {{{"id", "remote"}, {"source", "dds"}}}},
           {"robots", {{{"id", "yb"}, {"source", "dds"}}}},
           {"rates", {{"tracking_hz", 30}, {"inference_hz", 10}}}};
 }

@@ -42,7 +42,7 @@ TEST(Reprocess, RecordedInputsReproduceTheLiveOutputs) {
 // of their own between clock ticks, some are merged into a clock tick (arrived just before it).
 TEST(Reprocess, ASessionWithArrivalTicksIsReproducedExactly) {
   nlohmann::json doc = demoSiteDocument();
-  doc["cameras"].push_back({{"id", "door"}, {"source", "external"}, {"rate_hz", 10}});
+  doc["cameras"].push_back({{"id", "door"}, {"source", "external"}});
   Pipeline live(parseSite(doc));
   std::vector<std::string> camera_ids;
   for (const auto& c : live.site().cameras) camera_ids.push_back(c.id);

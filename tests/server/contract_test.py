@@ -52,7 +52,8 @@ def check(instance, schema_name, what):
 for schema in store.values():
     jsonschema.Draft7Validator.check_schema(schema)
 
-for site in ("server/sites/demo.json", "server/sites/pets09_s2l1.json", "tests/server/sites/crowd.json",
+for site in ("server/sites/demo.json", "server/sites/pets09_s2l1.json", "server/sites/pets09_s2l1_dds.json",
+             "server/sites/pets09_s2l1_frames.json", "tests/server/sites/crowd.json",
              "tests/bench/sites/hall100.json", "tests/bench/sites/concourse1000.json"):
     with open(os.path.join(source, site)) as f:
         check(json.load(f), "site.schema.json", site)

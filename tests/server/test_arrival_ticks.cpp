@@ -15,7 +15,7 @@ namespace {
 // The demo lab with an external camera, as a detector posting to intentd has.
 SiteConfig demoWithDetector() {
   nlohmann::json doc = demoSiteDocument();
-  doc["cameras"].push_back({{"id", "door"}, {"source", "external"}, {"rate_hz", 5}});
+  doc["cameras"].push_back({{"id", "door"}, {"source", "external"}});
   return parseSite(doc);
 }
 constexpr std::size_t kDoor = 2;

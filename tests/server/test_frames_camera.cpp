@@ -14,7 +14,7 @@
 #include "intent/data/data_file_error.h"
 #include "intent/data/frame_folder.h"
 #include "intent/json/json_check.h"
-#include "pipeline/frames_camera.h"
+#include "cameras/frames_camera.h"
 #include "pipeline/pipeline.h"
 #include "site/site_config.h"
 #include "site_refusal.h"
@@ -33,10 +33,11 @@ json framesSite() {
 TEST(FramesSite, ParsesAndRefusesWhatItShould) {
   const SiteConfig s = parseSite(framesSite());
   ASSERT_EQ(s.cameras.size(), 1u);
-  EXPECT_EQ(s.cameras[0].source, "frames");
-  EXPECT_EQ(s.cameras[0].frames.folder, "pets09_s2l1/img1");
-  EXPECT_EQ(s.cameras[0].frames.fps, 7.0);
-  EXPECT_EQ(s.cameras[0].frames.record_every, 1);
+  const auto* frames = s.cameras[0].as<FramesCameraConfig>();
+  ASSERT_NE(frames, nullptr);
+  EXPECT_EQ(frames->folder, "pets09_s2l1/img1");
+  EXPECT_EQ(frames->rate_hz, 7.0);
+  EXPECT_EQ(frames->record_every, 1);
 
   json j = framesSite();
   j["cameras"][0].erase("calibration");
@@ -48,14 +49,16 @@ TEST(FramesSite, ParsesAndRefusesWhatItShould) {
   j["cameras"][0]["frames"].erase("folder");
   EXPECT_EQ(refusal(j).rfind("/cameras/0/frames", 0), 0u) << refusal(j);
   j = framesSite();
-  j["cameras"][0]["frames"]["fps"] = 0;
-  EXPECT_EQ(refusal(j).rfind("/cameras/0/frames/fps", 0), 0u) << refusal(j);
+  j["cameras"][0]["rate_hz"] = 0;
+  EXPECT_EQ(refusal(j).rfind("/cameras/0/rate_hz", 0), 0u) << refusal(j);
   j = framesSite();
   j["cameras"][0]["source"] = "replay";
   EXPECT_NE(refusal(j), "accepted");
   j = framesSite();
   j["cameras"][0]["source"] = "external";
-  EXPECT_EQ(refusal(j), "/cameras/0/frames: only a frames camera has frames parameters");
+  EXPECT_EQ(refusal(j).rfind("/cameras/0/frames: only a frames camera has frames here", 0), 0u) << refusal(j);
+  j["cameras"][0].erase("frames");
+  EXPECT_EQ(refusal(j).rfind("/cameras/0/rate_hz: an external camera sends at its own rate", 0), 0u) << refusal(j);
 }
 
 std::string dataDir() { return test::dataDirWith("pets09_s2l1/img1/000001.jpg"); }

@@ -68,7 +68,7 @@ TEST(Site, FieldOfViewOnlyForExternalAndDdsCameras) {
     EXPECT_NE(std::string(e.what()).find("field_of_view"), std::string::npos) << e.what();
   }
   doc["cameras"][0] = {{"id", "door"}, {"source", "dds"}, {"field_of_view", {{"min", {0, 0}}, {"max", {5, 5}}}}};
-  EXPECT_TRUE(parseSite(doc).cameras[0].field_of_view.has_value());
+  EXPECT_TRUE(parseSite(doc).cameras[0].as<DdsCameraConfig>()->field_of_view.has_value());
 }
 
 }  // namespace

@@ -26,7 +26,8 @@ TEST(Site, DemoParsesWithDefaults) {
   EXPECT_EQ(s.cameras.size(), 2u);
   EXPECT_TRUE(s.simulation.enabled);
   EXPECT_EQ(s.walls.size(), 4u);  // the floor's boundary
-  EXPECT_EQ(s.cameras[1].simulated.camera, 1);
+  EXPECT_EQ(s.cameras[1].as<SimulatedCameraConfig>()->params.camera, 1);
+  EXPECT_EQ(s.cameras[1].as<SimulatedCameraConfig>()->rate_hz, 30.0);
 }
 
 TEST(Site, RefusalsNameThePathAndTheReason) {

@@ -24,7 +24,7 @@ SiteConfig twoRobots(double b_radius_m = 0.3) {
       {"name", "fleet"},
       {"floor", {{"min", {0, 0}}, {"max", {10, 10}}}},
       {"goals", {{{"id", 1}, {"name", "a"}, {"position", {1, 1}}}, {{"id", 2}, {"name", "b"}, {"position", {9, 9}}}}},
-      {"cameras", {{{"id", "remote"}, {"source", "dds"}, {"rate_hz", 10}}}},
+      {"cameras", {{{"id", "remote"}, {"source", "dds"}}}},
       {"robots",
        {{{"id", "a"}, {"source", "dds"}, {"radius_m", 0.3}, {"speed_mps", 0.5}},
         {{"id", "b"}, {"source", "dds"}, {"radius_m", b_radius_m}, {"speed_mps", 0.5}}}},
