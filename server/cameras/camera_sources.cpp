@@ -71,7 +71,8 @@ class FramesSource final : public CameraSource {
     out.detections = std::move(image->detections);
     out.source_stamp_s = static_cast<double>(image->number - camera_.first()) / schedule_.rateHz();
     if (read_++ % record_every_ == 0)
-      out.image = CameraImage{index_, stamp_s, image->number, std::make_shared<const std::string>(std::move(image->jpeg))};
+      out.image =
+          CameraImage{index_, stamp_s, image->number, std::make_shared<const std::string>(std::move(image->jpeg))};
     return out;
   }
   double rateHz() const override { return schedule_.rateHz(); }
@@ -101,7 +102,9 @@ std::unique_ptr<CameraSource> makeCameraSource(const CameraConfig& camera, std::
     std::unique_ptr<CameraSource> operator()(const FramesCameraConfig& f) const {
       return f.listing && camera.model ? std::make_unique<FramesSource>(f, camera.model, index) : nullptr;
     }
-    std::unique_ptr<CameraSource> operator()(const ExternalCameraConfig&) const { return nullptr; }  // POST /v1/detections
+    std::unique_ptr<CameraSource> operator()(const ExternalCameraConfig&) const {
+      return nullptr;
+    }                                                                                           // POST /v1/detections
     std::unique_ptr<CameraSource> operator()(const DdsCameraConfig&) const { return nullptr; }  // the node's beliefs
   };
   return std::visit(Make{camera, index, seed}, camera.source);

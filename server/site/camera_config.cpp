@@ -37,7 +37,8 @@ double clockRate(const json& j, const CameraAt& at, double fallback, const char*
   const double rate = numberOr(j, "rate_hz", at.path, fallback, 0.1, 1000.0);
   if (rate > at.tracking_hz * (1.0 + 1e-12))
     throw JsonError(childPath(at.path, "rate_hz"),
-                    std::string("a ") + kind + " camera gives at most one frame per clock tick: at most rates.tracking_hz (" +
+                    std::string("a ") + kind +
+                        " camera gives at most one frame per clock tick: at most rates.tracking_hz (" +
                         hz(at.tracking_hz) + ")" + (j.contains("rate_hz") ? "" : "; its default is " + hz(fallback)));
   return rate;
 }
@@ -118,8 +119,9 @@ Config parseFedFromOutside(const json& j, const CameraAt& at) {
 DdsCameraConfig parseDds(const json& j, const CameraAt& at) {
   const std::string id = string(member(j, "id", at.path), childPath(at.path, "id"), 64);
   if (!dds::isBeliefCameraId(id))
-    throw JsonError(childPath(at.path, "id"), std::string("a DDS camera's id names its partition (intent/camera/<id>): ") +
-                                                  dds::kBeliefCameraIdRule);
+    throw JsonError(
+        childPath(at.path, "id"),
+        std::string("a DDS camera's id names its partition (intent/camera/<id>): ") + dds::kBeliefCameraIdRule);
   return parseFedFromOutside<DdsCameraConfig>(j, at);
 }
 
@@ -133,26 +135,33 @@ struct Kind {
 };
 
 const Kind kKinds[] = {
-    {"simulated", {"rate_hz", "simulated"}, nullptr, [](const json& j, const CameraAt& at) -> CameraSourceConfig {
-       return parseSimulated(j, at);
-     }},
-    {"external", {"calibration", "field_of_view"},
+    {"simulated",
+     {"rate_hz", "simulated"},
+     nullptr,
+     [](const json& j, const CameraAt& at) -> CameraSourceConfig { return parseSimulated(j, at); }},
+    {"external",
+     {"calibration", "field_of_view"},
      "an external camera sends at its own rate (POST /v1/detections); GET /v1/cameras reports it, measured",
      [](const json& j, const CameraAt& at) -> CameraSourceConfig {
        return parseFedFromOutside<ExternalCameraConfig>(j, at);
      }},
-    {"replay", {"rate_hz", "replay"}, nullptr, [](const json& j, const CameraAt& at) -> CameraSourceConfig {
-       return parseReplay(j, at);
-     }},
-    {"frames", {"rate_hz", "frames", "calibration"}, nullptr,
+    {"replay",
+     {"rate_hz", "replay"},
+     nullptr,
+     [](const json& j, const CameraAt& at) -> CameraSourceConfig { return parseReplay(j, at); }},
+    {"frames",
+     {"rate_hz", "frames", "calibration"},
+     nullptr,
      [](const json& j, const CameraAt& at) -> CameraSourceConfig { return parseFrames(j, at); }},
-    {"dds", {"calibration", "field_of_view"},
+    {"dds",
+     {"calibration", "field_of_view"},
      "a dds camera node sends at its own rate (intent-camera: the recording's --fps times --speed); GET /v1/cameras "
      "reports it, measured",
      [](const json& j, const CameraAt& at) -> CameraSourceConfig { return parseDds(j, at); }},
 };
 
-static_assert(std::size(kKinds) == std::variant_size_v<CameraSourceConfig>, "one name per kind, in the variant's order");
+static_assert(std::size(kKinds) == std::variant_size_v<CameraSourceConfig>,
+              "one name per kind, in the variant's order");
 
 std::string withArticle(const std::string& word) {
   return (std::string("aeiou").find(word.front()) != std::string::npos ? "an " : "a ") + word;

@@ -56,7 +56,7 @@ struct ReplayCameraConfig {
 struct FramesCameraConfig {
   std::string folder;
   std::string calibration;  // Tsai XML (required: the detector's size gate and the foot points need it)
-  double rate_hz = 7.0;     // the frames' rate, Hz (default PETS 2009's): frame k (from the folder's first) at k / rate_hz
+  double rate_hz = 7.0;  // the frames' rate, Hz (default PETS 2009's): frame k (from the folder's first) at k / rate_hz
   // Every how many frames one goes to the recorder as a foxglove.CompressedImage (1: all; at
   // PETS's 7 fps that is about 0.86 MB/s of JPEG).
   int record_every = 1;

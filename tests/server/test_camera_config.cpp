@@ -82,7 +82,8 @@ TEST(SimulatedCameraConfig, RefusalsNameThePath) {
   EXPECT_EQ(refused(j), "/cameras/2/simulated: is required");
   j = simulated();
   j["calibration"] = "cal.xml";
-  EXPECT_TRUE(startsWith(refused(j), "/cameras/2/calibration: only an external, frames or dds camera has calibration here"))
+  EXPECT_TRUE(
+      startsWith(refused(j), "/cameras/2/calibration: only an external, frames or dds camera has calibration here"))
       << refused(j);
 }
 
@@ -105,7 +106,8 @@ TEST(ReplayCameraConfig, ParsesItsFileAndRate) {
 TEST(ReplayCameraConfig, RefusalsNameThePath) {
   json j = replay();
   j["replay"]["fps"] = 7;  // the old name of the rate
-  EXPECT_EQ(refused(j), "/cameras/2/replay/fps: renamed: a camera has one rate, /cameras/2/rate_hz (Hz); move the value there");
+  EXPECT_EQ(refused(j),
+            "/cameras/2/replay/fps: renamed: a camera has one rate, /cameras/2/rate_hz (Hz); move the value there");
   j = replay();
   j["replay"]["format"] = "yolo";
   EXPECT_EQ(refused(j), "/cameras/2/replay/format: must be \"keypoint_rcnn\" or \"motchallenge\"");
@@ -166,7 +168,8 @@ TEST(ExternalCameraConfig, ParsesItsOptionalCalibrationAndFieldOfView) {
   EXPECT_STREQ(cameraKindName(bare.source), "external");
   EXPECT_FALSE(cameraRateHz(bare));  // it sends at its own rate
   EXPECT_TRUE(cameraFootprint(bare).empty());
-  const CameraConfig c = parse({{"id", "door"}, {"source", "external"}, {"field_of_view", {{"min", {1, 1}}, {"max", {4, 5}}}}});
+  const CameraConfig c =
+      parse({{"id", "door"}, {"source", "external"}, {"field_of_view", {{"min", {1, 1}}, {"max", {4, 5}}}}});
   ASSERT_TRUE(c.as<ExternalCameraConfig>()->field_of_view);
   EXPECT_EQ(c.as<ExternalCameraConfig>()->field_of_view->max.y, 5.0);
   EXPECT_EQ(cameraFootprint(c).size(), 4u);
@@ -177,7 +180,8 @@ TEST(ExternalCameraConfig, RefusalsNameThePath) {
                          "/cameras/2/rate_hz: an external camera sends at its own rate"));
   EXPECT_EQ(refused({{"id", "door"}, {"source", "external"}, {"field_of_view", {{"min", {4, 1}}, {"max", {1, 5}}}}}),
             "/cameras/2/field_of_view: max must exceed min on both axes");
-  EXPECT_EQ(refused({{"id", "door"}, {"source", "external"}, {"colour", true}}), "/cameras/2/colour: is not a known member");
+  EXPECT_EQ(refused({{"id", "door"}, {"source", "external"}, {"colour", true}}),
+            "/cameras/2/colour: is not a known member");
   EXPECT_TRUE(startsWith(refused({{"id", "door"}, {"source", "external"}, {"simulated", json::object()}}),
                          "/cameras/2/simulated: only a simulated camera has simulated here"));
 }

@@ -8,10 +8,10 @@
 #include <fstream>
 #include <vector>
 
+#include "../test_data_dir.h"
 #include "cameras/frame_schedule.h"
 #include "pipeline/pipeline.h"
 #include "site/site_config.h"
-#include "../test_data_dir.h"
 
 namespace intent::server {
 namespace {
