@@ -78,6 +78,9 @@ if(NOT INTENT_CORE_TESTS_ONLY)
   add_test(NAME eval.goals_eth_ucy
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/eval_goals_eth_ucy.sh $<TARGET_FILE:intent-eval> ${INTENT_DATA_DIR})
   set_tests_properties(eval.goals_eth_ucy PROPERTIES LABELS "eval;data" SKIP_RETURN_CODE 77 TIMEOUT 300)
+  add_test(NAME eval.paths_eth_ucy
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/eval_paths_eth_ucy.sh $<TARGET_FILE:intent-eval> ${INTENT_DATA_DIR})
+  set_tests_properties(eval.paths_eth_ucy PROPERTIES LABELS "eval;data" SKIP_RETURN_CODE 77 TIMEOUT 120)
   add_test(NAME eval.tracking_wildtrack
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/eval_wildtrack.sh $<TARGET_FILE:intent-eval> ${INTENT_DATA_DIR})
   set_tests_properties(eval.tracking_wildtrack PROPERTIES LABELS "eval;data" SKIP_RETURN_CODE 77 TIMEOUT 60)

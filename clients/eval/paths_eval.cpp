@@ -27,7 +27,10 @@ using nlohmann::json;
 
 constexpr const char* kPathsFooter =
     "  8 observed and 12 predicted samples at 2.5 fps (sgan_all_data), every window of every person.\n"
-    "  constant_velocity_all: constant velocity on every window (the published protocol).\n"
+    "  --windows full (the default): windows of 20 consecutive samples of a person (Social-GAN's).\n"
+    "  --windows partial: also a track's last windows, holding 2 to 11 future samples, scored on the\n"
+    "  future samples they hold (Schoeller et al.'s evaluation; reproduces their 0.39 / 0.83 m).\n"
+    "  constant_velocity_all: constant velocity on every window of every person.\n"
     "  The comparison (constant_velocity, most_likely_goal, posterior_weighted) is on the people of\n"
     "  each recording's second half: its goals are discovered from the endpoints of the first half.\n"
     "  leave-one-scene-out (the default): the product's parameters for a scene are fitted\n"
@@ -39,17 +42,19 @@ constexpr const char* kMethods[] = {"constant_velocity_all", "constant_velocity"
 json errorsJson(const eval::PathErrors& e) { return {{"ade", e.ade()}, {"fde", e.fde()}, {"windows", e.windows}}; }
 
 // One scene's four methods' errors into block (and the sums over scenes), with parameters `used`.
-void scorePathScene(const PathScene& scene, const inference::InferenceParams& used, json& block,
-                    std::map<std::string, double>& ade_sum, std::map<std::string, double>& fde_sum) {
+void scorePathScene(const PathScene& scene, const inference::InferenceParams& used, eval::WindowRule rule,
+                    json& block, std::map<std::string, double>& ade_sum, std::map<std::string, double>& fde_sum) {
   eval::PathResult all, comparison;
   std::size_t goals = 0;
+  eval::PathEvalParams windows;
+  windows.windows = rule;
   for (const auto& recording : scene.recordings) {
-    const eval::PathResult every = eval::evaluatePaths(recording, {}, used);
+    const eval::PathResult every = eval::evaluatePaths(recording, {}, used, windows);
     all.constant_velocity.merge(every.constant_velocity);
     const auto split = eval::splitForDiscovery(recording);
     const auto found = inference::discoverGoals(split.endpoints);
     goals += found.size();
-    eval::PathEvalParams half;
+    eval::PathEvalParams half = windows;
     half.scored_ids = split.evaluate;
     const eval::PathResult r = eval::evaluatePaths(recording, found, used, half);
     comparison.constant_velocity.merge(r.constant_velocity);
@@ -67,8 +72,10 @@ void scorePathScene(const PathScene& scene, const inference::InferenceParams& us
   block["params"] = data::inferenceParamsJson(used);
 }
 
-void printPathsText(const std::string& chosen, const std::vector<PathScene>& scenes, const json& out) {
-  std::printf("protocol: %s; ADE / FDE in metres (8 observed, 12 predicted at 2.5 fps)\n", chosen.c_str());
+void printPathsText(const std::string& chosen, const std::string& windows, const std::vector<PathScene>& scenes,
+                    const json& out) {
+  std::printf("protocol: %s, %s windows; ADE / FDE in metres (8 observed, 12 predicted at 2.5 fps)\n",
+              chosen.c_str(), windows.c_str());
   std::printf("  %-10s", "scene");
   for (const char* m : kMethods) std::printf("  %-24s", m);
   std::printf("\n");
@@ -102,6 +109,8 @@ CLI::App* addPathsCommand(CLI::App& app, PathsOptions& o) {
       ->check(CLI::IsMember({"leave-one-scene-out", "as-is"}));
   cmd->add_option("--params", o.params_file, "fitted parameters (intent-eval fit --out); implies --protocol as-is")
       ->check(cli::nonEmpty());
+  cmd->add_option("--windows", o.windows, "full (the default) or partial (see below)")
+      ->check(CLI::IsMember({"full", "partial"}));
   cmd->add_flag("--json", o.as_json, "one JSON object instead of tables");
   return cmd;
 }
@@ -125,6 +134,8 @@ int runPaths(const PathsOptions& o) {
   const auto started = std::chrono::steady_clock::now();
   json out;
   out["protocol"] = chosen;
+  out["windows"] = o.windows;
+  const eval::WindowRule rule = o.windows == "partial" ? eval::WindowRule::kPartial : eval::WindowRule::kFull;
   std::map<std::string, double> ade_sum, fde_sum;
   for (const PathScene& scene : scenes) {
     inference::InferenceParams used = product;
@@ -134,14 +145,14 @@ int runPaths(const PathsOptions& o) {
         if (g.name != scene.name) training.push_back({g.name, &g.samples, &g.goals, &g.scored});
       used = eval::fitInferenceParams(training, {}, eval::fitStart()).params;
     }
-    scorePathScene(scene, used, out["scenes"][scene.name], ade_sum, fde_sum);
+    scorePathScene(scene, used, rule, out["scenes"][scene.name], ade_sum, fde_sum);
   }
   for (const char* m : kMethods)
     out["methods"][m] = {{"ade", ade_sum[m] / static_cast<double>(scenes.size())},
                          {"fde", fde_sum[m] / static_cast<double>(scenes.size())}};
   out["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (o.as_json) std::cout << out.dump() << "\n";
-  else printPathsText(chosen, scenes, out);
+  else printPathsText(chosen, o.windows, scenes, out);
   return 0;
 }
 

@@ -9,7 +9,7 @@
 namespace intent::eval_cli {
 
 struct PathsOptions {
-  std::string data_dir, params_file, protocol;
+  std::string data_dir, params_file, protocol, windows = "full";
   bool as_json = false;
   CLI::App* command = nullptr;  // the subcommand, to ask which options were given
   bool given(const std::string& option) const { return command->count(option) > 0; }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <stdexcept>
 #include <unordered_set>
 #include <unordered_map>
 
@@ -37,19 +38,80 @@ bool consecutive(const Frames& f, std::size_t first, std::size_t count, double s
   return true;
 }
 
+// Each person's frames (indices into Frames::at), in time order.
+using Tracks = std::unordered_map<std::uint64_t, std::vector<std::size_t>>;
+
+Tracks tracksOf(const Frames& f) {
+  Tracks tracks;
+  for (std::size_t t = 0; t < f.at.size(); ++t)
+    for (const auto& [id, p] : f.at[t]) tracks[id].push_back(t);
+  return tracks;
+}
+
+// One scored window: the last observed position, the one before it, and the future samples.
+struct Window {
+  Vec2 now, before;
+  std::vector<Vec2> truth;
+};
+
+// The window of `id` whose last observed sample is frame t (the person's sample `index`), if
+// the rule scores one.
+std::optional<Window> windowAt(const Frames& f, const std::vector<std::size_t>& track, std::size_t index,
+                               std::uint64_t id, const PathEvalParams& eval) {
+  const std::size_t t = track[index];
+  Window w;
+  w.now = f.at[t].at(id);
+  if (eval.windows == WindowRule::kPartial) {
+    const std::size_t after = track.size() - 1 - index;
+    if (index + 1 < eval.observed || after < eval.min_predicted) return std::nullopt;
+    w.before = f.at[track[index - 1]].at(id);
+    for (std::size_t k = 1; k <= std::min(after, eval.predicted); ++k) w.truth.push_back(f.at[track[index + k]].at(id));
+    return w;
+  }
+  if (t + 1 < eval.observed) return std::nullopt;
+  const std::size_t first = t + 1 - eval.observed;
+  if (!consecutive(f, first, eval.observed + eval.predicted, eval.step_s)) return std::nullopt;
+  for (std::size_t k = first; k < first + eval.observed + eval.predicted; ++k)
+    if (f.at[k].count(id) == 0) return std::nullopt;
+  w.before = f.at[t - 1].at(id);
+  for (std::size_t k = 1; k <= eval.predicted; ++k) w.truth.push_back(f.at[t + k].at(id));
+  return w;
+}
+
+// predicted holds at least as many steps as truth; the error over the steps truth holds.
 void score(PathErrors& into, const std::vector<Vec2>& predicted, const std::vector<Vec2>& truth) {
   double sum = 0.0;
   for (std::size_t k = 0; k < truth.size(); ++k) sum += norm(predicted[k] - truth[k]);
   ++into.windows;
   into.ade_sum += sum / static_cast<double>(truth.size());
-  into.fde_sum += norm(predicted.back() - truth.back());
+  into.fde_sum += norm(predicted[truth.size() - 1] - truth.back());
+}
+
+// Each goal's straight walk at the current speed (stopping at the goal), weighted by its
+// probability.
+std::vector<Vec2> posteriorWeighted(const std::vector<inference::Goal>& goals, const std::vector<double>& posterior,
+                                    Vec2 now, double speed, const PathEvalParams& eval) {
+  std::vector<Vec2> weighted(eval.predicted, Vec2{0.0, 0.0});
+  for (std::size_t g = 0; g < goals.size(); ++g) {
+    const Vec2 to_goal = goals[g].position - now;
+    const double distance = norm(to_goal);
+    for (std::size_t k = 1; k <= eval.predicted; ++k) {
+      const double travelled = std::min(distance, speed * eval.step_s * static_cast<double>(k));
+      const Vec2 at = distance > 0.0 ? now + to_goal * (travelled / distance) : now;
+      weighted[k - 1] += at * posterior[g];
+    }
+  }
+  return weighted;
 }
 
 }  // namespace
 
 PathResult evaluatePaths(const std::vector<TrajectorySample>& samples, const std::vector<inference::Goal>& goals,
                          const inference::InferenceParams& params, const PathEvalParams& eval) {
+  if (eval.observed < 2 || eval.predicted == 0 || eval.min_predicted == 0 || eval.min_predicted > eval.predicted)
+    throw std::invalid_argument("evaluatePaths: need observed >= 2 and 1 <= min_predicted <= predicted");
   const Frames f = framesOf(samples);
+  const Tracks tracks = tracksOf(f);
   PathResult result;
   std::optional<inference::GoalInference> inference;
   if (!goals.empty()) inference.emplace(goals, params);
@@ -74,41 +136,26 @@ PathResult evaluatePaths(const std::vector<TrajectorySample>& samples, const std
       }
     }
     // Windows whose last observed sample is frame t.
-    if (t + 1 < eval.observed || f.stamps[t] < eval.score_from_s) continue;
-    const std::size_t first = t + 1 - eval.observed;
-    if (!consecutive(f, first, eval.observed + eval.predicted, eval.step_s)) continue;
-    for (const auto& [id, p_now] : f.at[t]) {
+    if (f.stamps[t] < eval.score_from_s) continue;
+    for (const auto& entry : f.at[t]) {
+      const std::uint64_t id = entry.first;
       if (!scored.empty() && scored.count(id) == 0) continue;
-      bool present = true;
-      for (std::size_t k = first; k < first + eval.observed + eval.predicted && present; ++k)
-        present = f.at[k].count(id) > 0;
-      if (!present) continue;
-      std::vector<Vec2> truth, cv;
-      const Vec2 step = p_now - f.at[t - 1].at(id);
-      for (std::size_t k = 1; k <= eval.predicted; ++k) {
-        truth.push_back(f.at[t + k].at(id));
-        cv.push_back(p_now + step * static_cast<double>(k));
-      }
-      score(result.constant_velocity, cv, truth);
+      const std::vector<std::size_t>& track = tracks.at(id);
+      const std::size_t index = static_cast<std::size_t>(
+          std::lower_bound(track.begin(), track.end(), t) - track.begin());
+      const std::optional<Window> w = windowAt(f, track, index, id, eval);
+      if (!w) continue;
+      const Vec2 step = w->now - w->before;
+      std::vector<Vec2> cv;
+      for (std::size_t k = 1; k <= w->truth.size(); ++k) cv.push_back(w->now + step * static_cast<double>(k));
+      score(result.constant_velocity, cv, w->truth);
       if (!inference) continue;
       const auto it = path_index.find(id);
       const inference::AgentBelief* b = inference->belief(id);
       if (it == path_index.end() || b == nullptr) continue;
-      score(result.most_likely_goal, paths[it->second].positions, truth);
-      // Posterior-weighted: toward each goal at the current speed (a straight walk that stops
-      // at the goal), weighted by its probability.
-      const double speed = norm(step) / eval.step_s;
-      std::vector<Vec2> weighted(eval.predicted, Vec2{0.0, 0.0});
-      for (std::size_t g = 0; g < goals.size(); ++g) {
-        const Vec2 to_goal = goals[g].position - p_now;
-        const double distance = norm(to_goal);
-        for (std::size_t k = 1; k <= eval.predicted; ++k) {
-          const double travelled = std::min(distance, speed * eval.step_s * static_cast<double>(k));
-          const Vec2 at = distance > 0.0 ? p_now + to_goal * (travelled / distance) : p_now;
-          weighted[k - 1] += at * b->posterior[g];
-        }
-      }
-      score(result.posterior_weighted, weighted, truth);
+      score(result.most_likely_goal, paths[it->second].positions, w->truth);
+      score(result.posterior_weighted, posteriorWeighted(goals, b->posterior, w->now, norm(step) / eval.step_s, eval),
+            w->truth);
     }
   }
   return result;

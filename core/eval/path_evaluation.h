@@ -1,8 +1,7 @@
 #pragma once
-// The trajectory-forecasting benchmark protocol on one recording: every window of `observed`
-// + `predicted` consecutive samples of a person (a person is scored in a window only if present
-// at all its stamps), ADE (mean displacement over the predicted steps) and FDE (the last one),
-// in metres, for constant velocity (the last observed displacement, extrapolated) and the
+// The trajectory-forecasting benchmark protocol on one recording: windows of `observed`
+// + `predicted` samples of a person (WindowRule says which), ADE (mean displacement over the
+// predicted steps the window holds) and FDE (the last of them), in metres, for constant velocity (the last observed displacement, extrapolated) and the
 // product's predicted path (GoalInference replayed over the whole recording, everyone an agent,
 // then inference::predictPaths: the joint HRVO rollout toward each person's most likely goal).
 
@@ -15,7 +14,23 @@
 
 namespace intent::eval {
 
+// Which windows of a person are scored.
+enum class WindowRule {
+  // Every run of observed + predicted consecutive stamps of the recording at which the person
+  // is present (stride 1): the Social-GAN protocol's full windows.
+  kFull,
+  // Per person, their samples in time order: from every start (stride 1) the next
+  // min(observed + predicted, remaining) samples, kept when they hold at least
+  // observed + min_predicted; the errors only over the future samples the window holds. The
+  // rule of Schöller et al.'s evaluation (RA-L 2020, "What the constant velocity model can
+  // teach us..."), whose constant-velocity figures it reproduces; the last windows of each
+  // track, short and close to the end, count too.
+  kPartial,
+};
+
 struct PathEvalParams {
+  WindowRule windows = WindowRule::kFull;
+  std::size_t min_predicted = 2;  // kPartial: the fewest future samples a window may hold
   std::size_t observed = 8;    // samples (3.2 s at 2.5 fps)
   std::size_t predicted = 12;  // samples (4.8 s)
   double step_s = 0.4;         // the recording's sample spacing; windows need it exactly
