@@ -9,6 +9,7 @@ add_library(intent_core
   inference/goal_discovery.cpp
   inference/motion_fit.cpp
   inference/goal_inference.cpp
+  inference/cone_horizon.cpp
   inference/prediction.cpp
   eval/goal_evaluation.cpp
   eval/goal_scores.cpp

@@ -23,6 +23,8 @@ std::vector<FitParameter> fittedParameters() {
                  [](const P& p) { return p.goal_switch_rate_per_s; }});
   out.push_back({"obstacle_horizon_s", {0.0, 1.0, 2.0, 4.0},
                  [](P& p, double v) { p.obstacle_horizon_s = v; }, [](const P& p) { return p.obstacle_horizon_s; }});
+  out.push_back({"cone_horizon_s", {0.0, 1.0, 2.0, 3.0, 5.0},
+                 [](P& p, double v) { p.cone_horizon_s = v; }, [](const P& p) { return p.cone_horizon_s; }});
   out.push_back({"companion_distance_m", {0.0, 1.0, 1.5, 2.5},
                  [](P& p, double v) { p.companion_distance_m = v; },
                  [](const P& p) { return p.companion_distance_m; }});

@@ -45,7 +45,7 @@ GoalInference::GoalInference(std::vector<Goal> goals, InferenceParams params)
   if (!(params_.outlier_sigma_mps > 0.0))
     throw std::invalid_argument("InferenceParams.outlier_sigma_mps must be > 0");
   if (!(params_.companion_distance_m >= 0.0) || !(params_.companion_speed_mps >= 0.0) ||
-      !(params_.obstacle_horizon_s >= 0.0))
+      !(params_.obstacle_horizon_s >= 0.0) || !(params_.cone_horizon_s >= 0.0))
     throw std::invalid_argument("InferenceParams: companion and horizon settings must be >= 0");
   if (!(params_.evidence_time_s >= 0.0) || !std::isfinite(params_.evidence_time_s))
     throw std::invalid_argument("InferenceParams.evidence_time_s must be >= 0");
@@ -121,7 +121,7 @@ void GoalInference::expectedVelocities(const Snapshot& previous, std::size_t k,
   }
   if (params_.method == CounterfactualMethod::kSharedNeighbourhood) {
     scratch.decisions.resize(goals_.size());
-    if (params_.companion_distance_m > 0.0 || params_.obstacle_horizon_s > 0.0) {
+    if (params_.companion_distance_m > 0.0 || params_.obstacle_horizon_s > 0.0 || params_.cone_horizon_s > 0.0) {
       decideAmongRelevant(previous, k, dt, scratch);
     } else {
       const motion::WorldView world{previous.agents, previous.preferred, {}, &previous.tree, dt};
@@ -169,6 +169,11 @@ void GoalInference::decideAmongRelevant(const Snapshot& previous, std::size_t k,
       continue;
     scratch.local_agents.push_back(other);
     scratch.local_preferred.push_back(v_other);
+  }
+  if (params_.cone_horizon_s > 0.0) {
+    decideWithinHorizon(scratch.local_agents, scratch.local_preferred, goal_positions_, dt, params_.cone_horizon_s,
+                        scratch.decisions, scratch.decision, scratch.horizon);
+    return;
   }
   motion::positionsOf(scratch.local_agents, scratch.local_positions);
   const motion::KdTree tree(scratch.local_positions);

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "common/parallel_for.h"
+#include "inference/cone_horizon.h"
 #include "inference/goal_set.h"
 #include "inference/motion_fit.h"
 #include "motion/agent.h"
@@ -70,6 +71,9 @@ struct InferenceParams {
   double companion_distance_m = 0.0;
   double companion_speed_mps = 0.4;
   double obstacle_horizon_s = 0.0;
+  // A horizon per obstacle (cone_horizon.h): for goal g, a neighbour is an obstacle only when
+  // the walker's straight walk toward g would touch it within this many seconds. 0: off.
+  double cone_horizon_s = 0.0;
   MotionFitParams fit;
   // Fields the track does not determine (radius, neighbour distance and count, uncertainty
   // offset); speed and acceleration limits come from each agent's fit. People react to the few
@@ -164,6 +168,7 @@ class GoalInference {
     std::vector<motion::NeighbourHit> hits;
     std::vector<motion::AgentState> local_agents;
     std::vector<Vec2> local_preferred, local_positions;
+    HorizonScratch horizon;
   };
   // One observed agent of an update: its track (taken out of tracks_), then its new belief.
   struct AgentUpdate {

@@ -333,5 +333,37 @@ TEST(GoalInference, ACompanionAndANeighbourBeyondTheHorizonAreNoObstacles) {
   EXPECT_NE(expectedWith(paper, companion), expectedWith(paper, {}));
 }
 
+TEST(ConeHorizon, TimeToContact) {
+  // Head on, closing at 2 m/s, 5 m apart, touching at 1 m: 2 s.
+  EXPECT_DOUBLE_EQ(timeToContact({0, 0}, {1, 0}, {5, 0}, {-1, 0}, 1.0), 2.0);
+  EXPECT_EQ(timeToContact({0, 0}, {1, 0}, {0.5, 0}, {1, 0}, 1.0), 0.0);  // already touching
+  EXPECT_TRUE(std::isinf(timeToContact({0, 0}, {1, 0}, {5, 0}, {1, 0}, 1.0)));   // same velocity
+  EXPECT_TRUE(std::isinf(timeToContact({0, 0}, {-1, 0}, {5, 0}, {0, 0}, 1.0)));  // walking away
+  EXPECT_TRUE(std::isinf(timeToContact({0, 0}, {1, 0}, {5, 2}, {0, 0}, 1.0)));   // passes 2 m by
+}
+
+TEST(GoalInference, AConeBeyondItsHorizonIsNoObstacleForThatGoalOnly) {
+  // Head on, 3.5 m ahead on the walk east: touching (0.5 m) after about 3 m / 2.6 m/s = 1.2 s.
+  // The walk north never comes near it.
+  const std::vector<ObservedAgent> ahead{{2, {3.5, 0.0}, {-1.3, 0.0}}};
+  const std::size_t east = 0, north = 1;
+  InferenceParams one_second;
+  one_second.cone_horizon_s = 1.0;
+  InferenceParams three_seconds;
+  three_seconds.cone_horizon_s = 3.0;
+  const std::vector<Vec2> alone = expectedWith(InferenceParams{}, {});
+  // Within 1 s of nobody: the walker's answers are bitwise those of walking alone.
+  EXPECT_EQ(expectedWith(one_second, ahead), alone);
+  // Within 3 s of it on the walk east only: east turns aside, north is the lone walk.
+  const std::vector<Vec2> three = expectedWith(three_seconds, ahead);
+  EXPECT_GT(norm(three[east] - alone[east]), 0.02);  // reciprocal: it takes half the evasion
+  EXPECT_EQ(three[north], alone[north]);
+  // And the full-cone HRVO avoids it toward east as the 3 s horizon does.
+  EXPECT_EQ(expectedWith(InferenceParams{}, ahead)[east], three[east]);
+  InferenceParams bad;
+  bad.cone_horizon_s = -1.0;
+  EXPECT_THROW(GoalInference(goalsAt({{1, 0}}), bad), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace intent::inference
