@@ -31,8 +31,6 @@ std::vector<FitParameter> fittedParameters() {
   out.push_back({"preferred_speed_from_observed", {0.0, 1.0},
                  [](P& p, double v) { p.preferred_speed_from_observed = v != 0.0; },
                  [](const P& p) { return p.preferred_speed_from_observed ? 1.0 : 0.0; }});
-  out.push_back({"evidence_window_s", {0.0, 0.8, 1.2, 2.0},
-                 [](P& p, double v) { p.evidence_window_s = v; }, [](const P& p) { return p.evidence_window_s; }});
   return out;
 }
 

@@ -49,8 +49,6 @@ GoalInference::GoalInference(std::vector<Goal> goals, InferenceParams params)
     throw std::invalid_argument("InferenceParams: companion and horizon settings must be >= 0");
   if (!(params_.evidence_time_s >= 0.0) || !std::isfinite(params_.evidence_time_s))
     throw std::invalid_argument("InferenceParams.evidence_time_s must be >= 0");
-  if (!(params_.evidence_window_s >= 0.0) || !std::isfinite(params_.evidence_window_s))
-    throw std::invalid_argument("InferenceParams.evidence_window_s must be >= 0");
   if (!(params_.fit.velocity_sigma_floor_mps > 0.0))
     throw std::invalid_argument("InferenceParams.fit.velocity_sigma_floor_mps must be > 0");
   for (const Goal& g : goals_) goal_positions_.push_back(g.position);
@@ -194,25 +192,6 @@ void GoalInference::updatePosterior(Track& track, std::span<const Vec2> expected
     for (std::size_t g = 0; g < n; ++g)
       lp[g] = std::log((1.0 - eps) * std::exp(lp[g]) + eps * std::exp(log_uniform));
   }
-  // The evidence window: the means over its steps replace the last step's velocities.
-  std::vector<Vec2> window_expected;
-  if (params_.evidence_window_s > 0.0) {
-    track.window.push_back({dt_s, observed, {expected.begin(), expected.end()}});
-    double total = 0.0;
-    for (const WindowStep& step : track.window) total += step.dt_s;
-    while (track.window.size() > 1 && total > params_.evidence_window_s * (1.0 + 1e-9)) {
-      total -= track.window.front().dt_s;
-      track.window.pop_front();
-    }
-    Vec2 mean_observed{0.0, 0.0};
-    window_expected.assign(n, Vec2{0.0, 0.0});
-    for (const WindowStep& step : track.window) {
-      mean_observed += step.observed * (step.dt_s / total);
-      for (std::size_t g = 0; g < n; ++g) window_expected[g] += step.expected[g] * (step.dt_s / total);
-    }
-    observed = mean_observed;
-    expected = window_expected;
-  }
   const double sigma = params_.fixed_velocity_sigma_mps;
   const Covariance2 cov = params_.fit_velocity_noise ? fit.velocity_noise
                                                      : Covariance2{sigma * sigma, 0.0, sigma * sigma};
@@ -263,12 +242,9 @@ void GoalInference::updateAgent(const ObservedAgent& a, AgentUpdate& u, double s
       if (params_.reset_on_reaching_goal) {
         track.log_posterior = log_initial_;
         track.updates = 0;
-        track.window.clear();
       }
     }
     track.inside_goal = inside;
-  } else {
-    track.window.clear();  // back after missing updates: the window does not span the gap
   }
   track.fit.add(stamp_s, a.velocity);
   track.last_seen_s = stamp_s;
@@ -317,7 +293,7 @@ void GoalInference::update(double stamp_s, std::span<const ObservedAgent> agents
       u.track = std::move(old->second);
       old_tracks.erase(old);
     } else {
-      u.track = Track{MotionFit(params_.fit), {}, {}, false, false, 0, 0.0, {}};
+      u.track = Track{MotionFit(params_.fit), {}, {}, false, false, 0, 0.0};
       u.track.fitted = u.track.fit.estimate();
     }
     const auto k = snapshot_.index.find(a.id);

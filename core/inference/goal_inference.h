@@ -18,7 +18,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <deque>
 #include <span>
 #include <unordered_map>
 #include <vector>
@@ -61,11 +60,6 @@ struct InferenceParams {
   // dt / evidence_time_s, so a 10 Hz feed does not count its (strongly correlated) velocity
   // errors four times as often as a 2.5 Hz one. 0 keeps the paper's weight of 1 per update.
   double evidence_time_s = 0.0;
-  // Evidence over a short window of the track rather than one step: each update's likelihood
-  // compares the mean observed velocity over the last evidence_window_s seconds (the latest
-  // steps that fit in it, at least one) with the mean of the model's velocities over the same
-  // steps, so one step's gait sway or tracker jitter counts less. 0: the last step alone.
-  double evidence_window_s = 0.0;
   // The counterfactual walker's preferred speed: the speed just observed (what constant
   // velocity uses) instead of the track's fitted median.
   bool preferred_speed_from_observed = false;
@@ -149,12 +143,6 @@ class GoalInference {
   double lastStamp() const { return last_stamp_; }
 
  private:
-  // One likelihood step of a track, kept for the evidence window.
-  struct WindowStep {
-    double dt_s;
-    Vec2 observed;
-    std::vector<Vec2> expected;  // per goal
-  };
   struct Track {
     MotionFit fit;
     FittedMotion fitted{};  // fit.estimate() as of the last sample added
@@ -163,7 +151,6 @@ class GoalInference {
     bool reached_goal = false;  // entered a goal's radius from outside and not left it since
     std::size_t updates = 0;
     double last_seen_s = 0.0;
-    std::deque<WindowStep> window;  // the evidence window's steps, oldest first
   };
   struct Snapshot {
     std::vector<std::uint64_t> ids;

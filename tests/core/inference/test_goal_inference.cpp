@@ -365,51 +365,5 @@ TEST(GoalInference, AConeBeyondItsHorizonIsNoObstacleForThatGoalOnly) {
   EXPECT_THROW(GoalInference(goalsAt({{1, 0}}), bad), std::invalid_argument);
 }
 
-TEST(GoalInference, TheEvidenceWindowScoresTheMeanVelocityOverItsSteps) {
-  // σ fixed, no switching, evidence per update, a window of two 0.4 s steps: the second
-  // likelihood compares the mean of the two observed velocities with the mean of the two
-  // updates' model velocities, by hand.
-  InferenceParams params;
-  params.fit_velocity_noise = false;
-  params.fixed_velocity_sigma_mps = 0.5;
-  params.goal_switch_rate_per_s = 0.0;
-  params.evidence_window_s = 0.8;
-  const auto goals = goalsAt({{10, 0}, {0, 10}, {-10, 0}}, 1.0);
-  GoalInference inference(goals, params);
-  ObservedAgent walker{1, {0, 0}, {1.2, 0.3}};
-  inference.update(0.0, std::span(&walker, 1));
-  const Vec2 v1{1.1, 0.5}, v2{0.7, 1.0};
-  walker.position += v1 * 0.4;
-  walker.velocity = v1;
-  inference.update(0.4, std::span(&walker, 1));
-  const std::vector<Vec2> e1 = inference.belief(1)->expected_velocities;
-  walker.position += v2 * 0.4;
-  walker.velocity = v2;
-  inference.update(0.8, std::span(&walker, 1));
-  const AgentBelief& b = *inference.belief(1);
-  const std::vector<Vec2>& e2 = b.expected_velocities;
-  std::vector<double> log_by_hand;
-  for (std::size_t g = 0; g < 3; ++g)
-    log_by_hand.push_back(-normSq(v1 - e1[g]) / 0.5 - normSq((v1 + v2) * 0.5 - (e1[g] + e2[g]) * 0.5) / 0.5);
-  const double best = *std::max_element(log_by_hand.begin(), log_by_hand.end());
-  double sum = 0.0;
-  for (double l : log_by_hand) sum += std::exp(l - best);
-  for (std::size_t g = 0; g < 3; ++g) EXPECT_NEAR(b.posterior[g], std::exp(log_by_hand[g] - best) / sum, 1e-12) << g;
-  // The last step alone says otherwise: north (v2 points north-east) is likelier without the window.
-  params.evidence_window_s = 0.0;
-  GoalInference one_step(goals, params);
-  ObservedAgent again{1, {0, 0}, {1.2, 0.3}};
-  one_step.update(0.0, std::span(&again, 1));
-  again.position += v1 * 0.4;
-  again.velocity = v1;
-  one_step.update(0.4, std::span(&again, 1));
-  again.position += v2 * 0.4;
-  again.velocity = v2;
-  one_step.update(0.8, std::span(&again, 1));
-  EXPECT_GT(one_step.belief(1)->posterior[1], b.posterior[1] + 1e-3);
-  params.evidence_window_s = -1.0;
-  EXPECT_THROW(GoalInference(goals, params), std::invalid_argument);
-}
-
 }  // namespace
 }  // namespace intent::inference
