@@ -44,7 +44,9 @@ Crowd makeCrowd(std::size_t agent_count, std::size_t goal_count) {
 
 // The parameters intent-eval fit finds on the five ETH/UCY scenes
 // (server/sites/eth_ucy_inference_params.json): companions and a time horizon change which
-// neighbours each decision sees, the robust likelihood adds a second Gaussian per goal.
+// neighbours each decision sees, the horizon per cone groups the goals by the neighbours
+// their straight walks meet (one decision per group), the robust likelihood adds a second
+// Gaussian per goal.
 intent::inference::InferenceParams fittedParams() {
   intent::inference::InferenceParams p;
   p.fit_velocity_noise = false;
@@ -53,7 +55,8 @@ intent::inference::InferenceParams fittedParams() {
   p.outlier_weight = 0.3;
   p.goal_switch_rate_per_s = 0.1;
   p.obstacle_horizon_s = 1.0;
-  p.companion_distance_m = 2.5;
+  p.cone_horizon_s = 1.0;
+  p.companion_distance_m = 1.5;
   p.preferred_speed_from_observed = true;
   return p;
 }
