@@ -17,10 +17,10 @@ add_library(intent_server
   pipeline/pipeline.cpp
   pipeline/robots_tick.cpp
   pipeline/tick_arrivals.cpp
-  pipeline/frames_camera.cpp
-  pipeline/snapshot_json.cpp
-  pipeline/pipeline_runner.cpp
-  pipeline/tick_schedule.cpp
+  cameras/frames_camera.cpp
+  snapshot/snapshot_json.cpp
+  runner/pipeline_runner.cpp
+  runner/tick_schedule.cpp
   app/service.cpp
   app/tls_setup.cpp
   http/api.cpp

@@ -13,7 +13,7 @@
 #include <string>
 
 #include "intent/observability/log.h"
-#include "pipeline/pipeline_runner.h"
+#include "runner/pipeline_runner.h"
 #include "recording/replay_session.h"
 #include "site/site_config.h"
 

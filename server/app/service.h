@@ -26,7 +26,7 @@
 #include "http/stream_hub.h"
 #include "intent/observability/log.h"
 #include "intent/observability/metrics.h"
-#include "pipeline/pipeline_runner.h"
+#include "runner/pipeline_runner.h"
 #include "recording/recording_control.h"
 
 namespace intent::server {

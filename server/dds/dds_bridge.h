@@ -37,7 +37,7 @@
 #include "intent/dds/dds_entity.h"
 #include "intent/observability/log.h"
 #include "intent/observability/metrics.h"
-#include "pipeline/pipeline_runner.h"
+#include "runner/pipeline_runner.h"
 #include "robots/robot_command.h"
 #include "planning/goal_plan.h"
 #include "robots/robot_control.h"

@@ -27,7 +27,7 @@
 #include "intent/dds/dds_entity.h"
 #include "intent/observability/log.h"
 #include "intent_msgs.h"  // idlc-generated
-#include "pipeline/snapshot.h"
+#include "snapshot/snapshot.h"
 #include "ros2_geometry.h"
 
 namespace intent::server {

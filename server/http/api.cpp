@@ -9,7 +9,7 @@
 #include "http/static_files.h"
 #include "intent/data/goals_json.h"
 #include "intent/json/json_check.h"
-#include "pipeline/snapshot_json.h"
+#include "snapshot/snapshot_json.h"
 
 namespace intent::server {
 

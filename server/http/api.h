@@ -10,7 +10,7 @@
 #include "http/reply.h"
 #include "intent/observability/memory_metrics.h"
 #include "intent/observability/metrics.h"
-#include "pipeline/pipeline_runner.h"
+#include "runner/pipeline_runner.h"
 #include "recording/recording_control.h"
 #include "robots/robot_control.h"
 

@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "http/subscription.h"
-#include "pipeline/snapshot.h"
+#include "snapshot/snapshot.h"
 
 namespace intent::server {
 

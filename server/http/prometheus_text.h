@@ -7,7 +7,7 @@
 #include <string>
 
 #include "intent/observability/metrics.h"
-#include "pipeline/snapshot.h"
+#include "snapshot/snapshot.h"
 
 namespace intent::server {
 

@@ -8,7 +8,7 @@
 #include <mutex>
 #include <vector>
 
-#include "pipeline/snapshot.h"
+#include "snapshot/snapshot.h"
 
 namespace intent::server {
 

@@ -3,7 +3,7 @@
 #include <boost/asio/post.hpp>
 
 #include "intent/json/json_check.h"
-#include "pipeline/snapshot_json.h"
+#include "snapshot/snapshot_json.h"
 
 namespace intent::server {
 

@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "pipeline/snapshot.h"
+#include "snapshot/snapshot.h"
 
 namespace intent::server {
 

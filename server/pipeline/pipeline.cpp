@@ -5,7 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "pipeline/snapshot_json.h"
+#include "snapshot/snapshot_json.h"
 
 namespace intent::server {
 

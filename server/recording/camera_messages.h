@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/frames_camera.h"
+#include "cameras/frames_camera.h"
 #include "recording/foxglove_messages.h"
 #include "vision/tsai_camera.h"
 

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "robots/robot_command.h"
-#include "pipeline/snapshot.h"
+#include "snapshot/snapshot.h"
 #include "site/site_config.h"
 
 namespace google::protobuf {

@@ -17,9 +17,9 @@
 
 #include "intent/mcap/mcap_writer.h"
 #include "intent/observability/log.h"
-#include "pipeline/frames_camera.h"
+#include "cameras/frames_camera.h"
 #include "robots/robot_command.h"
-#include "pipeline/snapshot.h"
+#include "snapshot/snapshot.h"
 #include "pipeline/tick_inputs.h"
 #include "recording/session_messages.h"
 #include "site/site_config.h"

@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "intent/mcap/mcap_reader.h"
-#include "pipeline/snapshot_json.h"
+#include "snapshot/snapshot_json.h"
 #include "recording/session_record.h"
 
 namespace intent::recording {

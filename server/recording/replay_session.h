@@ -11,8 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "pipeline/posterior_history.h"
-#include "pipeline/snapshot.h"
+#include "snapshot/posterior_history.h"
+#include "snapshot/snapshot.h"
 #include "pipeline/tick_inputs.h"
 
 namespace intent::recording {

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/frames_camera.h"
+#include "cameras/frames_camera.h"
 #include "robots/robot_command.h"
-#include "pipeline/snapshot.h"
+#include "snapshot/snapshot.h"
 #include "pipeline/tick_inputs.h"
 #include "recording/foxglove_messages.h"
 #include "site/site_config.h"

@@ -1,7 +1,7 @@
 #include "recording/session_record.h"
 
 #include "intent/data/goals_json.h"
-#include "pipeline/snapshot_json.h"
+#include "snapshot/snapshot_json.h"
 #include "recording/channel_schemas.h"
 #include "site/site_config.h"
 

@@ -19,7 +19,7 @@
 
 #include "intent/mcap/intent_topics.h"
 #include "robots/robot_command.h"
-#include "pipeline/snapshot.h"
+#include "snapshot/snapshot.h"
 #include "pipeline/tick_inputs.h"
 
 namespace intent::recording {

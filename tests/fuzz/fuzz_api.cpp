@@ -28,7 +28,7 @@
 #include "intent/observability/metrics.h"
 #include "../core/vision/pets_view1_camera.h"
 #include "pipeline/pipeline.h"
-#include "pipeline/pipeline_runner.h"
+#include "runner/pipeline_runner.h"
 #include "recording/recording_control.h"
 #include "site/site_config.h"
 

@@ -19,7 +19,7 @@ import tempfile
 CORE = ["common", "geometry", "metrics", "motion", "inference", "tracking", "vision", "eval", "planning", "sim"]
 # libs: each may use core, observability and json; none another library.
 LIBS = ["observability", "json", "runtime", "data", "mcap", "dds", "client", "cli"]
-SERVER = ["site", "robots", "pipeline", "recording", "dds", "http", "app", "intentd"]
+SERVER = ["site", "cameras", "robots", "snapshot", "pipeline", "runner", "recording", "dds", "http", "app", "intentd"]
 LEAF_LIBS = ("observability", "json")
 # Headers idlc generates from schemas/idl (libs/dds), and protoc from Foxglove's schemas.
 GENERATED = {"belief.h": "libs/dds", "ros2_geometry.h": "libs/dds", "standby.h": "libs/dds",

@@ -14,7 +14,7 @@
 #include "intent/data/data_file_error.h"
 #include "intent/data/frame_folder.h"
 #include "intent/json/json_check.h"
-#include "pipeline/frames_camera.h"
+#include "cameras/frames_camera.h"
 #include "pipeline/pipeline.h"
 #include "site/site_config.h"
 #include "site_refusal.h"

@@ -9,8 +9,8 @@
 
 #include <gtest/gtest.h>
 
-#include "pipeline/json_text.h"
-#include "pipeline/snapshot_json.h"
+#include "snapshot/json_text.h"
+#include "snapshot/snapshot_json.h"
 
 namespace intent::server {
 namespace {

@@ -9,7 +9,7 @@
 
 #include "intent/runtime/thread_pool.h"
 #include "pipeline/pipeline.h"
-#include "pipeline/snapshot_json.h"
+#include "snapshot/snapshot_json.h"
 #include "site/site_config.h"
 
 namespace intent::server {

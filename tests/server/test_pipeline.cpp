@@ -8,7 +8,7 @@
 #include "http/subscription.h"
 #include "intent/json/json_check.h"
 #include "pipeline/pipeline.h"
-#include "pipeline/snapshot_json.h"
+#include "snapshot/snapshot_json.h"
 #include "site/site_config.h"
 #include "site_refusal.h"
 

@@ -1,5 +1,5 @@
-// The live pipeline's tick rules (server/pipeline/tick_schedule.h), on made-up wall-clock times.
-#include "pipeline/tick_schedule.h"
+// The live pipeline's tick rules (server/runner/tick_schedule.h), on made-up wall-clock times.
+#include "runner/tick_schedule.h"
 
 #include <gtest/gtest.h>
 

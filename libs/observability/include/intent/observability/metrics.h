@@ -56,7 +56,7 @@ struct ServerMetrics {
   LatencyHistogram arrival_stream_latency;
   // Live pipeline ticks: how long each took (wall time, fine buckets around a 10-30 Hz period),
   // clock ticks that started more than a period after they were due, and clock periods given
-  // up when the clock fell more than a second behind (pipeline/tick_schedule.h).
+  // up when the clock fell more than a second behind (runner/tick_schedule.h).
   static constexpr std::array<double, 17> kTickBucketsMs = {1, 2, 5, 10, 15, 20, 25, 30, 40, 50,
                                                             60, 75, 100, 150, 250, 500, 1000};
   LatencyHistogram tick_duration{kTickBucketsMs};

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/snapshot.h"
+#include "snapshot/snapshot.h"
 
 namespace intent::server {
 

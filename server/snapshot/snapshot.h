@@ -101,7 +101,7 @@ struct Snapshot {
   std::shared_ptr<const std::string> tracks_json;  // GET /v1/tracks
   std::shared_ptr<const std::string> stream_json;  // one WS /v1/stream message, unfiltered
   // The stream message as a tree, for filtered and CBOR subscriptions and the recorder: built
-  // the first time one of them asks (streamDocument(), pipeline/snapshot_json.h), not by the
+  // the first time one of them asks (streamDocument(), snapshot/snapshot_json.h), not by the
   // tick; at 1000 agents building and freeing it was a fifth of the tick.
   struct LazyDocument {
     std::once_flag once;

@@ -2,7 +2,7 @@
 // Runs a Pipeline on its own thread and publishes each snapshot with an atomic pointer swap.
 // Live, it ticks on the clock (an Asio timer at tracking_hz of wall time) and, as soon as data
 // arrives from outside (a posted frame, a DDS belief), in an arrival tick of its own, by the rules
-// of TickSchedule (pipeline/tick_schedule.h); a replay or reprocess steps through its recording
+// of TickSchedule (runner/tick_schedule.h); a replay or reprocess steps through its recording
 // instead. Everything that touches the pipeline (ticks, posted detections, goal changes) runs on
 // that thread, so the pipeline needs no locks; other threads only read snapshots or post bounded
 // work to it.
@@ -23,7 +23,7 @@
 
 #include "intent/observability/log.h"
 #include "pipeline/pipeline.h"
-#include "pipeline/tick_schedule.h"
+#include "runner/tick_schedule.h"
 
 namespace intent::server {
 

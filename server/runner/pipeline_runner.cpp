@@ -1,4 +1,4 @@
-#include "pipeline/pipeline_runner.h"
+#include "runner/pipeline_runner.h"
 
 #include <boost/asio/post.hpp>
 

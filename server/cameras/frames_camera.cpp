@@ -1,4 +1,4 @@
-#include "pipeline/frames_camera.h"
+#include "cameras/frames_camera.h"
 
 #include <fstream>
 #include <iterator>

@@ -1,4 +1,4 @@
-#include "pipeline/snapshot_json.h"
+#include "snapshot/snapshot_json.h"
 
 #include <cmath>
 #include <initializer_list>
@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/json_text.h"
+#include "snapshot/json_text.h"
 
 namespace intent::server {
 

@@ -1,4 +1,4 @@
-#include "pipeline/tick_schedule.h"
+#include "runner/tick_schedule.h"
 
 #include <algorithm>
 #include <cmath>

@@ -5,7 +5,7 @@
 
 #include "common/parallel_for.h"
 
-#include "pipeline/snapshot.h"
+#include "snapshot/snapshot.h"
 
 namespace intent::server {
 
