@@ -17,6 +17,7 @@ add_library(intent_core
   metrics/hungarian.cpp
   metrics/clear_mot.cpp
   metrics/error_breakdown.cpp
+  metrics/nearest_pairs.cpp
   vision/camera.cpp
   vision/tsai_camera.cpp
   vision/pinhole_camera.cpp

@@ -16,6 +16,8 @@ add_library(intent_server
   robots/robot_fleet.cpp
   pipeline/pipeline.cpp
   pipeline/robots_tick.cpp
+  pipeline/inference_tick.cpp
+  pipeline/snapshot_build.cpp
   pipeline/tick_arrivals.cpp
   cameras/frames_camera.cpp
   snapshot/snapshot_json.cpp

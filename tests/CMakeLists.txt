@@ -21,6 +21,7 @@ add_executable(intent_core_tests
   core/metrics/test_clear_mot.cpp
   core/metrics/test_error_breakdown.cpp
   core/metrics/test_gated_assignment.cpp
+  core/metrics/test_nearest_pairs.cpp
   core/tracking/test_kalman_tracker.cpp
   core/tracking/test_kclusterize.cpp
   core/tracking/test_local_tracker.cpp

@@ -3,6 +3,7 @@
 // stall shows in /metrics for a while after it happened instead of being averaged away.
 
 #include <array>
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 
@@ -42,5 +43,10 @@ class LatencyWindow {
   double last_ = 0.0;
   std::uint64_t runs_ = 0;
 };
+
+// A stage's run time so far, ms (steady clock).
+inline double msSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
 
 }  // namespace intent::server

@@ -152,6 +152,10 @@ class Pipeline {
     }
   };
   static constexpr double kRateWindow_s = 2.0;
+  // Robots share the inference id space with fused tracks (which count up from 1).
+  static constexpr std::uint64_t kRobotIdBase = std::uint64_t{1} << 62;
+  // A person is tracked (Accuracy) by an agent within this of them.
+  static constexpr double kAccuracyGate_m = 0.75;
 
   // tick() and tickOnArrival() once the stamp is known: the live sources read, then process().
   SnapshotPtr liveTick(double stamp_s, bool on_clock);
@@ -165,11 +169,17 @@ class Pipeline {
   void takeArrivals(TickInputs& in);
   void readFrame(std::size_t camera, double stamp, CameraInput& frame);
   SnapshotPtr process(TickInputs inputs);
+  // Inference and prediction on an inference tick (pipeline/inference_tick.cpp).
   void runInference(double stamp);
   // A clock tick's robots (pipeline/robots_tick.cpp): the demo world's robots' poses to the fleet,
   // one planning tick for every robot, then the demo world's robots carry theirs out.
   void commandRobots();
+  // The tick's snapshot, serialised (pipeline/snapshot_build.cpp).
   SnapshotPtr buildSnapshot(double stamp, bool inference_tick);
+  // What GET /v1/cameras reports of each camera at site time stamp.
+  std::vector<CameraView> cameraViews(double stamp) const;
+  // The demo world's people against the agents, now (core/metrics/nearest_pairs.h), and the
+  // goal hits so far: on inference ticks of a live simulated site only.
   void measureAccuracy(Accuracy& acc, const std::vector<AgentView>& agents);
   std::string robotId(std::size_t body) const;
   // The velocity this tick's planner commanded the demo robot (commands_), if it gave one.
