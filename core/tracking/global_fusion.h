@@ -160,8 +160,10 @@ class GlobalFusion {
   void correct(GlobalTrack& t, const GaussianComponent& g) const;
   // A belief's components moved to stamp_s by their velocities (the belief itself when not older).
   std::span<const BeliefComponent> shiftedTo(const Belief& belief, double stamp_s);
-  // Fuses pairs of tracks that have been one person's duplicates for merge_after_s.
+  // Fuses pairs of tracks that have been one person's duplicates for merge_after_s, in one
+  // MergePass (global_fusion_merge.cpp).
   void mergeDuplicates(double stamp_s);
+  class MergePass;
 
   GlobalFusionParams params_;
   std::map<int, Belief> latest_;

@@ -65,106 +65,160 @@ std::vector<std::pair<std::size_t, std::size_t>> unruledPairs(const std::vector<
 
 }  // namespace
 
-void GlobalFusion::mergeDuplicates(double stamp_s) {
-  if (!(params_.merge_after_s > 0)) return;
-  const double gate_sq = params_.gate_sigma * params_.gate_sigma;
-  const std::size_t n = tracks_.size();
-  std::vector<bool> merged(n, false);
-  std::vector<Vec2> position(n);
-  std::vector<double> trace(n);
+// One call of mergeDuplicates: the tracks' positions and spreads, the pairs to look at, and
+// what the merges so far have done.
+class GlobalFusion::MergePass {
+ public:
+  MergePass(GlobalFusion& fusion, double stamp_s);
+  // The pairs (i, j), i < j, in the all-pairs loop's order: the listed ones, every one once i has
+  // moved, and every one with a track that has. Merges tracks as it goes.
+  void run();
+  // Whether a merge has fused track k into another (it is erased after the pass).
+  bool merged(std::size_t k) const { return merged_[k]; }
+
+ private:
+  void measure(std::size_t k);
+  // The unruled pairs and those with a clock running, sorted, each once.
+  void listPairs();
+  // The next j > last to visit with i (n when there is none).
+  std::size_t nextPartner(std::size_t i, std::size_t last);
+  // The all-pairs loop's body for (i, j): the pair's clock, and the merge when it has run out.
+  void visit(std::size_t i, std::size_t j);
+  // i and j, that have been one person for merge_after_s, become the older of the two.
+  void merge(std::size_t i, std::size_t j);
+
+  GlobalFusion& fusion_;
+  std::vector<GlobalTrack>& tracks_;
+  const double stamp_s_;
+  const double gate_sq_;
+  const std::size_t n_;
+  std::vector<bool> merged_;
+  std::vector<Vec2> position_;
+  std::vector<double> trace_;
   // Whether the track may be in a pair with a clock running (only such a pair has an entry in
   // duplicate_since_ to erase).
-  std::vector<bool> paired(n, false);
-  const auto measure = [&](std::size_t k) {
-    const Covariance2 p = tracks_[k].filter.positionCovariance();
-    position[k] = tracks_[k].filter.position();
-    trace[k] = p.xx + p.yy + tracks_[k].last_measurement_m2.xx + tracks_[k].last_measurement_m2.yy;
-  };
+  std::vector<bool> paired_;
+  std::vector<std::pair<std::size_t, std::size_t>> pairs_;
+  std::size_t next_ = 0;     // into pairs_
+  std::vector<bool> moved_;  // kept in a merge: its position changed, its pairs all count
+  std::vector<std::size_t> moved_list_;
+};
+
+GlobalFusion::MergePass::MergePass(GlobalFusion& fusion, double stamp_s)
+    : fusion_(fusion),
+      tracks_(fusion.tracks_),
+      stamp_s_(stamp_s),
+      gate_sq_(fusion.params_.gate_sigma * fusion.params_.gate_sigma),
+      n_(fusion.tracks_.size()),
+      merged_(n_, false),
+      position_(n_),
+      trace_(n_),
+      paired_(n_, false),
+      moved_(n_, false) {
+  for (std::size_t k = 0; k < n_; ++k) measure(k);
+  listPairs();
+}
+
+void GlobalFusion::MergePass::measure(std::size_t k) {
+  const Covariance2 p = tracks_[k].filter.positionCovariance();
+  position_[k] = tracks_[k].filter.position();
+  trace_[k] = p.xx + p.yy + tracks_[k].last_measurement_m2.xx + tracks_[k].last_measurement_m2.yy;
+}
+
+void GlobalFusion::MergePass::listPairs() {
   std::unordered_map<std::uint64_t, std::size_t> index_of;
-  for (std::size_t k = 0; k < n; ++k) {
-    measure(k);
-    index_of[tracks_[k].id] = k;
-  }
-  auto pairs = unruledPairs(position, trace, gate_sq);
-  for (const auto& [key, since] : duplicate_since_) {
+  for (std::size_t k = 0; k < n_; ++k) index_of[tracks_[k].id] = k;
+  pairs_ = unruledPairs(position_, trace_, gate_sq_);
+  for (const auto& [key, since] : fusion_.duplicate_since_) {
     const auto a = index_of.find(key.first), b = index_of.find(key.second);
     if (a == index_of.end() || b == index_of.end() || a->second == b->second) continue;
-    paired[a->second] = paired[b->second] = true;
-    pairs.push_back({std::min(a->second, b->second), std::max(a->second, b->second)});
+    paired_[a->second] = paired_[b->second] = true;
+    pairs_.push_back({std::min(a->second, b->second), std::max(a->second, b->second)});
   }
-  std::sort(pairs.begin(), pairs.end());
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  std::sort(pairs_.begin(), pairs_.end());
+  pairs_.erase(std::unique(pairs_.begin(), pairs_.end()), pairs_.end());
+}
 
-  std::vector<bool> moved(n, false);  // kept in a merge: its position changed, its pairs all count
-  std::vector<std::size_t> moved_list;
-  const auto visit = [&](std::size_t i, std::size_t j) {
-    GlobalTrack& a = tracks_[i];
-    GlobalTrack& b = tracks_[j];
-    // Tentative tracks too: one person whom two cameras place beyond each other's gate is two
-    // candidates, each supported by one camera and each kept from confirmation by the other
-    // camera, which sees the place (confirm_across_views). Cameras in step once got them
-    // confirmed together by chance; merged, the person has the two cameras' support.
-    if (merged[i] || merged[j]) return;
-    const auto key = std::pair{std::min(a.id, b.id), std::max(a.id, b.id)};
-    if (ruledOut(position[i], position[j], trace[i], trace[j], gate_sq)) {
-      if (paired[i] && paired[j]) duplicate_since_.erase(key);
-      return;
-    }
-    const Covariance2 spread = b.filter.positionCovariance() + a.last_measurement_m2 + b.last_measurement_m2;
-    const bool close = a.filter.mahalanobisSq(b.filter.position(), spread) <= gate_sq;
-    bool one_camera_sees_both = false;
-    for (const int c : a.support)
-      one_camera_sees_both = one_camera_sees_both || std::find(b.support.begin(), b.support.end(), c) != b.support.end();
-    if (!close || one_camera_sees_both) {
-      duplicate_since_.erase(key);
-      return;
-    }
-    // Evidence only while cameras' latest beliefs have both; one that all missed leaves the clock.
-    if (a.support.empty() || b.support.empty()) return;
-    const auto since = duplicate_since_.try_emplace(key, stamp_s).first;
-    paired[i] = paired[j] = true;
-    if (stamp_s - since->second < params_.merge_after_s) return;
-    const bool a_older = a.born_s <= b.born_s;
-    GlobalTrack& keep = a_older ? a : b;
-    const GlobalTrack& gone = a_older ? b : a;
-    // The two estimates come from different cameras: fused as independent measurements.
-    keep.filter.correct(gone.filter.position(), gone.filter.positionCovariance());
-    for (const int c : gone.cameras)
-      if (std::find(keep.cameras.begin(), keep.cameras.end(), c) == keep.cameras.end()) keep.cameras.push_back(c);
-    for (const int c : gone.support)
-      if (std::find(keep.support.begin(), keep.support.end(), c) == keep.support.end())
-        keep.support.insert(std::upper_bound(keep.support.begin(), keep.support.end(), c), c);
-    for (const auto& [c, hits] : gone.hits) keep.hits[c] = std::max(keep.hits[c], hits);
-    merged[a_older ? j : i] = true;
-    duplicate_since_.erase(since);
-    const std::size_t kept = a_older ? i : j;
-    measure(kept);  // the kept track moved: the bound no longer speaks for its pairs
-    moved[kept] = true;
-    moved_list.push_back(kept);
-  };
-  std::size_t next = 0;  // into pairs
-  for (std::size_t i = 0; i < n; ++i) {
-    // The pairs (i, j) in increasing j: the listed ones, every one once i has moved, and every
-    // one with a track that has.
+void GlobalFusion::MergePass::run() {
+  for (std::size_t i = 0; i < n_; ++i) {
     std::size_t last = i;
-    while (!merged[i]) {
-      while (next < pairs.size() && pairs[next].first == i && pairs[next].second <= last) ++next;
-      std::size_t j = n;
-      if (moved[i]) {
-        j = last + 1;
-      } else {
-        if (next < pairs.size() && pairs[next].first == i) j = pairs[next].second;
-        for (const std::size_t m : moved_list)
-          if (m > last && m < j) j = m;
-      }
-      if (j >= n) break;
+    while (!merged_[i]) {
+      const std::size_t j = nextPartner(i, last);
+      if (j >= n_) break;
       visit(i, j);
       last = j;
     }
-    while (next < pairs.size() && pairs[next].first == i) ++next;
+    while (next_ < pairs_.size() && pairs_[next_].first == i) ++next_;
   }
+}
+
+std::size_t GlobalFusion::MergePass::nextPartner(std::size_t i, std::size_t last) {
+  while (next_ < pairs_.size() && pairs_[next_].first == i && pairs_[next_].second <= last) ++next_;
+  if (moved_[i]) return last + 1;
+  std::size_t j = n_;
+  if (next_ < pairs_.size() && pairs_[next_].first == i) j = pairs_[next_].second;
+  for (const std::size_t m : moved_list_)
+    if (m > last && m < j) j = m;
+  return j;
+}
+
+void GlobalFusion::MergePass::visit(std::size_t i, std::size_t j) {
+  const GlobalTrack& a = tracks_[i];
+  const GlobalTrack& b = tracks_[j];
+  // Tentative tracks too: one person whom two cameras place beyond each other's gate is two
+  // candidates, each supported by one camera and each kept from confirmation by the other
+  // camera, which sees the place (confirm_across_views). Cameras in step once got them
+  // confirmed together by chance; merged, the person has the two cameras' support.
+  if (merged_[i] || merged_[j]) return;
+  auto& duplicate_since = fusion_.duplicate_since_;
+  const auto key = std::pair{std::min(a.id, b.id), std::max(a.id, b.id)};
+  if (ruledOut(position_[i], position_[j], trace_[i], trace_[j], gate_sq_)) {
+    if (paired_[i] && paired_[j]) duplicate_since.erase(key);
+    return;
+  }
+  const Covariance2 spread = b.filter.positionCovariance() + a.last_measurement_m2 + b.last_measurement_m2;
+  const bool close = a.filter.mahalanobisSq(b.filter.position(), spread) <= gate_sq_;
+  bool one_camera_sees_both = false;
+  for (const int c : a.support)
+    one_camera_sees_both = one_camera_sees_both || std::find(b.support.begin(), b.support.end(), c) != b.support.end();
+  if (!close || one_camera_sees_both) {
+    duplicate_since.erase(key);
+    return;
+  }
+  // Evidence only while cameras' latest beliefs have both; one that all missed leaves the clock.
+  if (a.support.empty() || b.support.empty()) return;
+  const auto since = duplicate_since.try_emplace(key, stamp_s_).first;
+  paired_[i] = paired_[j] = true;
+  if (stamp_s_ - since->second < fusion_.params_.merge_after_s) return;
+  duplicate_since.erase(since);
+  merge(i, j);
+}
+
+void GlobalFusion::MergePass::merge(std::size_t i, std::size_t j) {
+  const bool i_older = tracks_[i].born_s <= tracks_[j].born_s;
+  const std::size_t kept = i_older ? i : j;
+  GlobalTrack& keep = tracks_[kept];
+  const GlobalTrack& gone = tracks_[i_older ? j : i];
+  // The two estimates come from different cameras: fused as independent measurements.
+  keep.filter.correct(gone.filter.position(), gone.filter.positionCovariance());
+  for (const int c : gone.cameras)
+    if (std::find(keep.cameras.begin(), keep.cameras.end(), c) == keep.cameras.end()) keep.cameras.push_back(c);
+  for (const int c : gone.support)
+    if (std::find(keep.support.begin(), keep.support.end(), c) == keep.support.end())
+      keep.support.insert(std::upper_bound(keep.support.begin(), keep.support.end(), c), c);
+  for (const auto& [c, hits] : gone.hits) keep.hits[c] = std::max(keep.hits[c], hits);
+  merged_[i_older ? j : i] = true;
+  measure(kept);  // the kept track moved: the bound no longer speaks for its pairs
+  moved_[kept] = true;
+  moved_list_.push_back(kept);
+}
+
+void GlobalFusion::mergeDuplicates(double stamp_s) {
+  if (!(params_.merge_after_s > 0)) return;
+  MergePass pass(*this, stamp_s);
+  pass.run();
   std::size_t index = 0;
-  std::erase_if(tracks_, [&](const GlobalTrack&) { return merged[index++]; });
+  std::erase_if(tracks_, [&](const GlobalTrack&) { return pass.merged(index++); });
 }
 
 }  // namespace intent::tracking
