@@ -71,7 +71,7 @@ else
   echo "setup: all packages present"
 fi
 
-# npm packages (web/package-lock.json): Foxglove's .proto files for the build, and the Node tests'
+# npm packages (web/package-lock.json): the dashboard's served modules, and the Node tests'
 # readers and browser driver. Reinstalled when the lock file is newer than the installed tree.
 if [[ ! -d web/node_modules || web/package-lock.json -nt web/node_modules/.package-lock.json ]]; then
   echo "setup: npm ci in web/"

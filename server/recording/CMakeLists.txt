@@ -2,31 +2,24 @@
 # session, in MCAP (libs/mcap).
 find_package(Protobuf REQUIRED)
 
-# Foxglove's .proto files come from the npm package @foxglove/schemas (web/node_modules, installed
-# by scripts/setup.sh), copied into the build tree and compiled with Debian's protoc.
-set(FOXGLOVE_PROTO_SRC "${PROJECT_SOURCE_DIR}/web/node_modules/@foxglove/schemas/schemas/proto/foxglove")
-if(NOT EXISTS "${FOXGLOVE_PROTO_SRC}/FrameTransform.proto")
-  message(FATAL_ERROR "Foxglove .proto files not found in ${FOXGLOVE_PROTO_SRC}: run scripts/setup.sh "
-                      "(it runs npm ci in web/)")
-endif()
-file(GLOB FOXGLOVE_PROTOS RELATIVE "${FOXGLOVE_PROTO_SRC}" "${FOXGLOVE_PROTO_SRC}/*.proto")
-set(PROTO_ROOT "${CMAKE_CURRENT_BINARY_DIR}/proto")
+# Foxglove's message schemas, as the project's own .proto files (schemas/proto/foxglove: the ones
+# the recorder writes and what they import), compiled with Debian's protoc. No npm package is
+# needed to build; tests/mcap/foxglove_schemas.mjs checks them against @foxglove/schemas.
+set(FOXGLOVE_PROTO_ROOT "${PROJECT_SOURCE_DIR}/schemas/proto")
+file(GLOB FOXGLOVE_PROTOS CONFIGURE_DEPENDS "${FOXGLOVE_PROTO_ROOT}/foxglove/*.proto")
 set(PROTO_GEN "${CMAKE_CURRENT_BINARY_DIR}/gen")
-file(MAKE_DIRECTORY "${PROTO_ROOT}/foxglove" "${PROTO_GEN}")
+file(MAKE_DIRECTORY "${PROTO_GEN}")
 set(FOXGLOVE_SOURCES)
-set(FOXGLOVE_PROTO_COPIES)
 foreach(proto ${FOXGLOVE_PROTOS})
-  configure_file("${FOXGLOVE_PROTO_SRC}/${proto}" "${PROTO_ROOT}/foxglove/${proto}" COPYONLY)
-  list(APPEND FOXGLOVE_PROTO_COPIES "${PROTO_ROOT}/foxglove/${proto}")
-  string(REPLACE ".proto" "" stem "${proto}")
+  get_filename_component(stem "${proto}" NAME_WE)
   list(APPEND FOXGLOVE_SOURCES "${PROTO_GEN}/foxglove/${stem}.pb.cc")
 endforeach()
 set(FOXGLOVE_HEADERS ${FOXGLOVE_SOURCES})
 list(TRANSFORM FOXGLOVE_HEADERS REPLACE "\\.pb\\.cc$" ".pb.h")
 add_custom_command(
   OUTPUT ${FOXGLOVE_SOURCES} ${FOXGLOVE_HEADERS}
-  COMMAND protobuf::protoc --cpp_out=${PROTO_GEN} -I ${PROTO_ROOT} -I ${Protobuf_INCLUDE_DIRS} ${FOXGLOVE_PROTO_COPIES}
-  DEPENDS ${FOXGLOVE_PROTO_COPIES}
+  COMMAND protobuf::protoc --cpp_out=${PROTO_GEN} -I ${FOXGLOVE_PROTO_ROOT} -I ${Protobuf_INCLUDE_DIRS} ${FOXGLOVE_PROTOS}
+  DEPENDS ${FOXGLOVE_PROTOS}
   COMMENT "protoc: Foxglove schemas")
 add_library(intent_foxglove_proto STATIC ${FOXGLOVE_SOURCES})
 target_include_directories(intent_foxglove_proto SYSTEM PUBLIC ${PROTO_GEN})

@@ -10,6 +10,7 @@ import path from "node:path";
 import { requireWeb, sourceDir } from "./web_modules.mjs";
 import { startIntentd } from "./intentd_process.mjs";
 import { openRecording } from "./recording_file.mjs";
+import { assertPublishedFoxgloveSchema } from "./foxglove_schemas.mjs";
 
 const [intentd, work, data] = process.argv.slice(2);
 const img1 = path.join(data ?? "", "pets09_s2l1", "img1");
@@ -35,6 +36,7 @@ for (const topic of ["/camera/view-001/image", "/camera/view-001/calibration"]) 
   assert.ok(channel, `channel ${topic}`);
   const schema = r.schemasById.get(channel.schemaId);
   assert.equal(schema.encoding, "protobuf");
+  assertPublishedFoxgloveSchema(schema);  // the project's .proto is Foxglove's, field by field
   const type = protobuf.Root.fromDescriptor(descriptor.FileDescriptorSet.decode(schema.data)).lookupType(schema.name);
   decoded[topic] = [];
   for await (const m of r.readMessages({ topics: [topic], validateCrcs: true }))

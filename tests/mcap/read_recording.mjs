@@ -10,6 +10,7 @@ import { execFileSync } from "node:child_process";
 import path from "node:path";
 import { requireWeb } from "./web_modules.mjs";
 import { startIntentd, sleep } from "./intentd_process.mjs";
+import { assertPublishedFoxgloveSchema } from "./foxglove_schemas.mjs";
 
 const mcap = requireWeb("@mcap/core");
 const protobuf = requireWeb("protobufjs");
@@ -111,6 +112,20 @@ await check("protobufjs decodes foxglove messages with the schema in the file", 
   assert.equal(command.arrows.length, 1, "the robot's command as an arrow");
   assert.ok(command.arrows[0].shaft_length > 0 && command.arrows[0].head_length > 0);
   assert.equal(Number(command.lifetime.seconds), 1);
+});
+
+await check("every foxglove.* schema in the file is Foxglove's published one, field by field", async () => {
+  const r = await indexed(file);
+  const names = [];
+  let types = 0;
+  for (const schema of r.schemasById.values()) {
+    if (!schema.name.startsWith("foxglove.")) continue;
+    types += assertPublishedFoxgloveSchema(schema);
+    names.push(schema.name);
+  }
+  for (const n of ["foxglove.FrameTransform", "foxglove.PosesInFrame", "foxglove.PointCloud", "foxglove.SceneUpdate", "foxglove.Log"])
+    assert.ok(names.includes(n), `schema ${n} in the recording`);
+  assert.ok(types >= 20, `${types} message and enum types compared`);
 });
 
 const crashed = path.join(work, "crashed.mcap");
