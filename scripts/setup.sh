@@ -35,6 +35,8 @@ if ((!build_only)); then
   packages+=(
     # tests and benchmarks
     libgtest-dev libgmock-dev libbenchmark-dev
+    clang-tidy       # scripts/tidy.sh in test.sh: .clang-tidy's checks on the changed files
+    clang-format     # scripts/tidy.sh --format, .clang-format
     curl wrk chromium chromium-driver python3 python3-jsonschema
     # the dashboard's second browser; Xvfb gives it WebGL for Rerun's viewer (none when headless)
     firefox-esr xvfb

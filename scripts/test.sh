@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Sets up (installs what is missing), builds and runs every test:
 #   1. Release build (assertions kept) in build/: unit, integration and command-line tests.
+#      clang-tidy (.clang-tidy) on the C++ files changed since main's merge base, or on main since
+#      the previous commit (scripts/tidy.sh).
 #   2. AddressSanitizer + UndefinedBehaviorSanitizer build of core and its unit tests in
 #      build/asan/.
 # Benchmarks are built (build/bin/intent-bench) but never run as timed tests.
@@ -22,6 +24,8 @@ data_args=()
 [[ -n "${INTENT_DATA_DIR:-}" ]] && data_args=(-DINTENT_DATA_DIR="$INTENT_DATA_DIR")
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release "${data_args[@]}"
 cmake --build build -j "$jobs"
+echo "== clang-tidy on the C++ files changed (scripts/tidy.sh)"
+./scripts/tidy.sh --build-dir build
 ctest --test-dir build -j "$jobs" --output-on-failure --timeout 600
 
 echo "== sanitizer build (core unit tests)"

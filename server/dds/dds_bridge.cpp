@@ -168,7 +168,8 @@ std::size_t DdsBridge::takeBeliefBatch(const CameraBeliefs& from) {
 
 void DdsBridge::takePoses() {
   std::lock_guard lock(mutex_);
-  for (auto& [id, r] : robots_) {
+  for (auto& [robot, r] : robots_) {
+    const std::string& id = robot;  // a lambda may not capture a structured binding before C++20 (clang 14)
     r.poses->take([&](const geometry_msgs_msg_dds__PoseWithCovarianceStamped_& m, std::int64_t) {
       const Vec2 p{m.pose.pose.position.x, m.pose.pose.position.y};
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || std::abs(p.x) > 1e4 || std::abs(p.y) > 1e4) return;

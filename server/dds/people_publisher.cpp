@@ -149,7 +149,11 @@ void PeoplePublisher::publish(const Snapshot& s) {
   intents_msg.header = header(s.inference_stamp_s);
   borrow(intents_msg.intents, intents);
 
-  const bool ok = people_.write(people_msg) & poses_.write(poses_msg) & intents_.write(intents_msg);
+  // All three are written whatever one of them says.
+  const bool people_ok = people_.write(people_msg);
+  const bool poses_ok = poses_.write(poses_msg);
+  const bool intents_ok = intents_.write(intents_msg);
+  const bool ok = people_ok && poses_ok && intents_ok;
   if (!ok) log_.warn("DDS refused a people/intents sample (tick " + std::to_string(s.tick) + ")");
 }
 
