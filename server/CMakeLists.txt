@@ -8,6 +8,8 @@ find_package(Boost 1.74 REQUIRED)
 find_package(OpenSSL REQUIRED)
 add_library(intent_server
   site/site_config.cpp
+  site/camera_config.cpp
+  site/site_region.cpp
   site/site_network.cpp
   site/site_inference_params.cpp
   site/demo_site.cpp
@@ -20,6 +22,7 @@ add_library(intent_server
   pipeline/snapshot_build.cpp
   pipeline/tick_arrivals.cpp
   cameras/frames_camera.cpp
+  cameras/camera_sources.cpp
   snapshot/snapshot_json.cpp
   runner/pipeline_runner.cpp
   runner/tick_schedule.cpp

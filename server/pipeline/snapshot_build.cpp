@@ -88,7 +88,7 @@ std::vector<CameraView> Pipeline::cameraViews(double stamp) const {
     const CameraState& cam = cameras_[c];
     CameraView v;
     v.id = site_.cameras[c].id;
-    v.source = site_.cameras[c].source;
+    v.source = cameraKindName(site_.cameras[c].source);
     v.live = cam.last_data_s && stamp - *cam.last_data_s <= site_.params.camera_stale_after_s;
     const double window = std::min(kRateWindow_s, stamp);
     v.rate_hz = window > 0.0 ? static_cast<double>(cam.frames_s.size()) / window : 0.0;
