@@ -19,6 +19,7 @@ add_library(intent_core
   metrics/annotated_identities.cpp
   metrics/clear_mot.cpp
   metrics/error_breakdown.cpp
+  metrics/nearest_pairs.cpp
   vision/camera.cpp
   vision/tsai_camera.cpp
   vision/pinhole_camera.cpp

@@ -35,6 +35,8 @@ if ((!build_only)); then
   packages+=(
     # tests and benchmarks
     libgtest-dev libgmock-dev libbenchmark-dev
+    clang-tidy       # scripts/tidy.sh in test.sh: .clang-tidy's checks on the changed files
+    clang-format     # scripts/tidy.sh --format, .clang-format
     curl wrk chromium chromium-driver python3 python3-jsonschema
     # the dashboard's second browser; Xvfb gives it WebGL for Rerun's viewer (none when headless)
     firefox-esr xvfb
@@ -71,7 +73,7 @@ else
   echo "setup: all packages present"
 fi
 
-# npm packages (web/package-lock.json): Foxglove's .proto files for the build, and the Node tests'
+# npm packages (web/package-lock.json): the dashboard's served modules, and the Node tests'
 # readers and browser driver. Reinstalled when the lock file is newer than the installed tree.
 if [[ ! -d web/node_modules || web/package-lock.json -nt web/node_modules/.package-lock.json ]]; then
   echo "setup: npm ci in web/"

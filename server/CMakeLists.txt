@@ -18,12 +18,14 @@ add_library(intent_server
   robots/robot_fleet.cpp
   pipeline/pipeline.cpp
   pipeline/robots_tick.cpp
+  pipeline/inference_tick.cpp
+  pipeline/snapshot_build.cpp
   pipeline/tick_arrivals.cpp
   cameras/frames_camera.cpp
   cameras/camera_sources.cpp
-  pipeline/snapshot_json.cpp
-  pipeline/pipeline_runner.cpp
-  pipeline/tick_schedule.cpp
+  snapshot/snapshot_json.cpp
+  runner/pipeline_runner.cpp
+  runner/tick_schedule.cpp
   app/service.cpp
   app/tls_setup.cpp
   http/api.cpp

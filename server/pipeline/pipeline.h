@@ -38,10 +38,10 @@
 #include "inference/prediction.h"
 #include "cameras/camera_source.h"
 #include "pipeline/latency_window.h"
-#include "pipeline/posterior_history.h"
+#include "snapshot/posterior_history.h"
 #include "robots/robot_command.h"
 #include "robots/robot_fleet.h"
-#include "pipeline/snapshot.h"
+#include "snapshot/snapshot.h"
 #include "pipeline/tick_inputs.h"
 #include "sim/demo_world.h"
 #include "site/site_config.h"
@@ -147,6 +147,10 @@ class Pipeline {
     }
   };
   static constexpr double kRateWindow_s = 2.0;
+  // Robots share the inference id space with fused tracks (which count up from 1).
+  static constexpr std::uint64_t kRobotIdBase = std::uint64_t{1} << 62;
+  // A person is tracked (Accuracy) by an agent within this of them.
+  static constexpr double kAccuracyGate_m = 0.75;
 
   // tick() and tickOnArrival() once the stamp is known: the live sources read, then process().
   SnapshotPtr liveTick(double stamp_s, bool on_clock);
@@ -161,11 +165,17 @@ class Pipeline {
   // A clock tick's frames from the cameras read on the clock (each one's due frame, if any).
   void readSources(double stamp, const std::vector<Vec2>& people, TickInputs& in);
   SnapshotPtr process(TickInputs inputs);
+  // Inference and prediction on an inference tick (pipeline/inference_tick.cpp).
   void runInference(double stamp);
   // A clock tick's robots (pipeline/robots_tick.cpp): the demo world's robots' poses to the fleet,
   // one planning tick for every robot, then the demo world's robots carry theirs out.
   void commandRobots();
+  // The tick's snapshot, serialised (pipeline/snapshot_build.cpp).
   SnapshotPtr buildSnapshot(double stamp, bool inference_tick);
+  // What GET /v1/cameras reports of each camera at site time stamp.
+  std::vector<CameraView> cameraViews(double stamp) const;
+  // The demo world's people against the agents, now (core/metrics/nearest_pairs.h), and the
+  // goal hits so far: on inference ticks of a live simulated site only.
   void measureAccuracy(Accuracy& acc, const std::vector<AgentView>& agents);
   std::string robotId(std::size_t body) const;
   // The velocity this tick's planner commanded the demo robot (commands_), if it gave one.
