@@ -54,27 +54,39 @@ int main(int argc, char** argv) {
   double speed = 1.0, fps = 7.0, min_score = 0.5;
   std::optional<double> duration_s;
   std::uint64_t seed = 1;
-  CLI::App app{"intent-camera: one camera's local tracking in its own process; publishes its beliefs on DDS\n"
-               "topic intent/beliefs, partition intent/camera/<id>. CYCLONEDDS_URI configures DDS.",
-               "intent-camera"};
+  CLI::App app{
+      "intent-camera: one camera's local tracking in its own process; publishes its beliefs on DDS\n"
+      "topic intent/beliefs, partition intent/camera/<id>. CYCLONEDDS_URI configures DDS.",
+      "intent-camera"};
   const auto path = intent::cli::nonEmpty();
-  auto* pets_opt = app.add_option("--pets", pets, "a PETS09-S2L1 folder: replay one view's keypoint-RCNN detections")
-                       ->check(path);
+  auto* pets_opt =
+      app.add_option("--pets", pets, "a PETS09-S2L1 folder: replay one view's keypoint-RCNN detections")->check(path);
   app.add_option("--view", view, "the PETS view")->check(CLI::IsMember({"1", "3", "8"}))->needs(pets_opt);
-  auto* detections_opt = app.add_option("--detections", detections, "any recorded detection file (with --calibration, --id)")
-                             ->check(path)->excludes(pets_opt);
+  auto* detections_opt =
+      app.add_option("--detections", detections, "any recorded detection file (with --calibration, --id)")
+          ->check(path)
+          ->excludes(pets_opt);
   app.add_option("--calibration", calibration, "its Tsai calibration")->check(path)->needs(detections_opt);
-  app.add_option("--format", format, "the detection file's format")->capture_default_str()
-      ->check(CLI::IsMember({"keypoint_rcnn", "motchallenge"}))->needs(detections_opt);
-  app.add_option("--fps", fps, "the detection file's frame rate")->capture_default_str()
-      ->check(intent::cli::positive())->needs(detections_opt);
-  app.add_option("--min-score", min_score, "detections below this score are dropped")->capture_default_str()
-      ->check(intent::cli::finite())->needs(detections_opt);
-  app.add_option("--id", id, "the camera id in the site (PETS: view-00N)")->check(CLI::Validator(
-      [](std::string& v) { return !v.empty() && v.size() <= 64 ? std::string() : "must be 1..64 characters"; }, "ID"));
+  app.add_option("--format", format, "the detection file's format")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"keypoint_rcnn", "motchallenge"}))
+      ->needs(detections_opt);
+  app.add_option("--fps", fps, "the detection file's frame rate")
+      ->capture_default_str()
+      ->check(intent::cli::positive())
+      ->needs(detections_opt);
+  app.add_option("--min-score", min_score, "detections below this score are dropped")
+      ->capture_default_str()
+      ->check(intent::cli::finite())
+      ->needs(detections_opt);
+  app.add_option("--id", id, "the camera id in the site (PETS: view-00N)")
+      ->check(CLI::Validator(
+          [](std::string& v) { return !v.empty() && v.size() <= 64 ? std::string() : "must be 1..64 characters"; },
+          "ID"));
   app.add_option("--speed", speed, "times real time")->capture_default_str()->check(intent::cli::positive());
   app.add_option("--seed", seed, "the site's seed: the filter is seeded from it and the id, as intentd seeds it")
-      ->capture_default_str()->check(intent::cli::digits());
+      ->capture_default_str()
+      ->check(intent::cli::digits());
   app.add_option("--duration", duration_s, "stop after S seconds (default: loop the recording for ever)")
       ->check(intent::cli::positive());
   app.add_option("--dds-enclave", enclave, "DDS Security: join with this SROS2 enclave (scripts/site-pki.sh)")
@@ -89,9 +101,12 @@ int main(int argc, char** argv) {
     detections =
         (dir / ("detections_mot3d_keypointrcnn/keypointsrcnn_resnet50_fpn_View_" + v3 + "_finetuned_2.json")).string();
   } else if (detections.empty() || calibration.empty() || id.empty()) {
-    return intent::cli::refuse("intent-camera", "give --pets DIR --view N, or --detections FILE --calibration FILE --id ID");
+    return intent::cli::refuse("intent-camera",
+                               "give --pets DIR --view N, or --detections FILE --calibration FILE --id ID");
   }
-  if (!dds::isBeliefCameraId(id)) return intent::cli::refuse("intent-camera", std::string("--id names the camera's DDS partition: ") + dds::kBeliefCameraIdRule);
+  if (!dds::isBeliefCameraId(id))
+    return intent::cli::refuse("intent-camera",
+                               std::string("--id names the camera's DDS partition: ") + dds::kBeliefCameraIdRule);
 
   const double kFps = fps;
   std::vector<tracking::DetectionFrame> frames;
@@ -152,9 +167,9 @@ int main(int argc, char** argv) {
     if (writer.write(wire)) ++published;
     if (t >= next_report) {
       next_report += 1.0;
-      std::printf("{\"t\":%.3f,\"camera\":\"%s\",\"frames\":%zu,\"published\":%llu,\"components\":%zu,\"matched\":%u}\n",
-                  t, id.c_str(), k + 1, static_cast<unsigned long long>(published), belief.components.size(),
-                  writer.matched());
+      std::printf(
+          "{\"t\":%.3f,\"camera\":\"%s\",\"frames\":%zu,\"published\":%llu,\"components\":%zu,\"matched\":%u}\n", t,
+          id.c_str(), k + 1, static_cast<unsigned long long>(published), belief.components.size(), writer.matched());
       std::fflush(stdout);
     }
   }

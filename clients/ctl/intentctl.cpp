@@ -144,10 +144,8 @@ int watch(const intent::client::Endpoint& endpoint, bool as_json, std::optional<
     }
     for (const auto& [id, goal] : goal_of) {
       if (now.contains(id)) continue;
-      if (as_json)
-        std::cout << json{{"stamp", m["stamp"]}, {"event", "left"}, {"id", id}}.dump() << "\n";
-      else
-        std::printf("t=%s %s left\n", stamp.c_str(), id.c_str());
+      if (as_json) std::cout << json{{"stamp", m["stamp"]}, {"event", "left"}, {"id", id}}.dump() << "\n";
+      else std::printf("t=%s %s left\n", stamp.c_str(), id.c_str());
     }
     std::fflush(stdout);
     std::cout.flush();
@@ -169,12 +167,16 @@ int main(int argc, char** argv) {
   app.add_option("--url", url, "the server (default $INTENT_URL or http://127.0.0.1:8080)");
   app.add_flag("--json", as_json, "print the server's JSON instead of a table");
   app.add_subcommand("agents", "every agent: position, velocity, most likely goal and its probability");
-  app.add_subcommand("agent", "one agent with its recent posterior history")->add_option("ID", id, "the agent")->required();
+  app.add_subcommand("agent", "one agent with its recent posterior history")
+      ->add_option("ID", id, "the agent")
+      ->required();
   app.add_subcommand("goals", "the goal set");
   app.add_subcommand("cameras", "each camera's status, rate and last stamp");
-  app.add_subcommand("watch", "follow WS /v1/stream: a line whenever an agent appears, leaves or changes its most "
-                              "likely goal")
-      ->add_option("--duration", duration_s, "stop after S seconds")->check(intent::cli::positive());
+  app.add_subcommand("watch",
+                     "follow WS /v1/stream: a line whenever an agent appears, leaves or changes its most "
+                     "likely goal")
+      ->add_option("--duration", duration_s, "stop after S seconds")
+      ->check(intent::cli::positive());
   if (const auto exit_code = intent::cli::parse(app, argc, argv)) return *exit_code;
   const std::string command = app.get_subcommands().front()->get_name();
 
@@ -182,12 +184,9 @@ int main(int argc, char** argv) {
     const auto endpoint = intent::client::parseUrl(url);
     if (command == "watch") return watch(endpoint, as_json, duration_s);
     std::string target;
-    if (command == "agents")
-      target = "/v1/agents";
-    else if (command == "agent")
-      target = "/v1/agents/" + id;
-    else if (command == "goals")
-      target = "/v1/goals";
+    if (command == "agents") target = "/v1/agents";
+    else if (command == "agent") target = "/v1/agents/" + id;
+    else if (command == "goals") target = "/v1/goals";
     else  // cameras: require_subcommand(1) lets no other through
       target = "/v1/cameras";
     intent::client::HttpRequest request;
@@ -199,14 +198,10 @@ int main(int argc, char** argv) {
       std::cout << body.dump(2) << "\n";
       return 0;
     }
-    if (command == "agents")
-      printAgents(body);
-    else if (command == "agent")
-      printAgent(body);
-    else if (command == "goals")
-      printGoals(body);
-    else
-      printCameras(body);
+    if (command == "agents") printAgents(body);
+    else if (command == "agent") printAgent(body);
+    else if (command == "goals") printGoals(body);
+    else printCameras(body);
   } catch (const std::invalid_argument& e) {
     return intent::cli::refuse("intentctl", e.what());
   } catch (const std::exception& e) {

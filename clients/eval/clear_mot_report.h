@@ -12,9 +12,9 @@ namespace intent::eval_cli {
 
 // Percentages for mota, motp and idf1; threshold_m is the match gate the result was scored with.
 inline nlohmann::json clearMotJson(const metrics::ClearMotResult& r, double threshold_m) {
-  return {{"mota", 100.0 * r.mota}, {"motp", r.motp}, {"fp", r.false_positives}, {"fn", r.false_negatives},
-          {"idsw", r.id_switches}, {"idf1", 100.0 * r.idf1}, {"mt", r.mostly_tracked}, {"ml", r.mostly_lost},
-          {"pt", r.partially_tracked}, {"frames", r.frames}, {"gt", r.ground_truth}, {"matches", r.matches},
+  return {{"mota", 100.0 * r.mota},    {"motp", r.motp},         {"fp", r.false_positives}, {"fn", r.false_negatives},
+          {"idsw", r.id_switches},     {"idf1", 100.0 * r.idf1}, {"mt", r.mostly_tracked},  {"ml", r.mostly_lost},
+          {"pt", r.partially_tracked}, {"frames", r.frames},     {"gt", r.ground_truth},    {"matches", r.matches},
           {"threshold_m", threshold_m}};
 }
 

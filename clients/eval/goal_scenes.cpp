@@ -12,8 +12,8 @@ GoalScene withDiscoveredGoals(std::string name, std::vector<eval::TrajectorySamp
   const auto split = eval::splitForDiscovery(samples);
   GoalScene s{std::move(name), std::move(why), std::move(samples), inference::discoverGoals(split.endpoints),
               split.evaluate};
-  s.goal_source += " (" + std::to_string(s.goals.size()) +
-                   " goals from the endpoints of the first half; the second half is scored)";
+  s.goal_source +=
+      " (" + std::to_string(s.goals.size()) + " goals from the endpoints of the first half; the second half is scored)";
   return s;
 }
 
@@ -54,14 +54,14 @@ std::vector<GoalScene> ethUcyGoalScenes(const std::filesystem::path& dir) {
   // 2.5 annotated frames per second: 0.4 s per 6 frames in seq_eth, per 10 in the others.
   scenes.push_back(withListedGoals("eth", obsmat("ewap/seq_eth", 0.4 / 6.0), destinations("ewap/seq_eth"),
                                    "destinations.txt (4 points)"));
-  scenes.push_back(withDiscoveredGoals(
-      "hotel", obsmat("ewap/seq_hotel", 0.4 / 10.0),
-      "discovered: destinations.txt lists two points 1e5 m away and a sampled line, not goals"));
+  scenes.push_back(
+      withDiscoveredGoals("hotel", obsmat("ewap/seq_hotel", 0.4 / 10.0),
+                          "discovered: destinations.txt lists two points 1e5 m away and a sampled line, not goals"));
   scenes.push_back(withDiscoveredGoals("univ", concatenated(sgan("students001.txt"), sgan("students003.txt")),
                                        "discovered: UCY univ has no destinations file; students001 then students003"));
-  scenes.push_back(withDiscoveredGoals(
-      "zara01", obsmat("ucy_zara01", 0.4 / 10.0),
-      "discovered: destinations.txt is in zara02's frame (track ends cluster 15 m from it)"));
+  scenes.push_back(
+      withDiscoveredGoals("zara01", obsmat("ucy_zara01", 0.4 / 10.0),
+                          "discovered: destinations.txt is in zara02's frame (track ends cluster 15 m from it)"));
   scenes.push_back(withListedGoals("zara02", obsmat("ucy_zara02", 0.4 / 10.0), destinations("ucy_zara02"),
                                    "destinations.txt (4 points)"));
   return scenes;

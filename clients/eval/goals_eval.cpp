@@ -168,7 +168,8 @@ int runGoals(const GoalsOptions& o) {
   const std::string chosen =
       o.given("--protocol") ? o.protocol : (from_data && !params_given ? "leave-one-scene-out" : "as-is");
   if (chosen == "leave-one-scene-out" && (from_csv || params_given))
-    return cli::refuse("intent-eval",
+    return cli::refuse(
+        "intent-eval",
         "leave-one-scene-out fits its own parameters on the ETH/UCY scenes: not with --trajectories or --params");
   std::vector<GoalScene> scenes;
   inference::InferenceParams product;

@@ -30,7 +30,8 @@ json scoresJson(const eval::Scores& s, const std::vector<double>& fractions) {
   json out = json::object();
   for (const Metric& m : kMetrics) {
     json by_fraction = json::object();
-    for (std::size_t f = 0; f < fractions.size() && f < s.at.size(); ++f) by_fraction[key(fractions[f])] = m.value(s.at[f]);
+    for (std::size_t f = 0; f < fractions.size() && f < s.at.size(); ++f)
+      by_fraction[key(fractions[f])] = m.value(s.at[f]);
     out[m.name] = by_fraction;
   }
   json reliability = json::object(), counted = json::object();
@@ -58,7 +59,8 @@ json goalResultJson(const eval::SceneResult& r, const std::vector<double>& fract
   j["skipped_short"] = r.skipped_short;
   j["interacting_trajectories"] = r.interacting.empty() ? 0 : r.interacting.back();
   json inter = json::object();
-  for (std::size_t f = 0; f < fractions.size() && f < r.interacting.size(); ++f) inter[key(fractions[f])] = r.interacting[f];
+  for (std::size_t f = 0; f < fractions.size() && f < r.interacting.size(); ++f)
+    inter[key(fractions[f])] = r.interacting[f];
   j["interacting"]["trajectories"] = inter;
   for (const auto& [name, scores] : r.methods) j["methods"][name] = scoresJson(scores, fractions);
   for (const auto& [name, scores] : r.interacting_methods) j["interacting"][name] = scoresJson(scores, fractions);
@@ -68,11 +70,11 @@ json goalResultJson(const eval::SceneResult& r, const std::vector<double>& fract
 void printGoalTable(const std::string& title, const eval::SceneResult& r, const std::vector<double>& fractions,
                     bool all_metrics) {
   std::string inter;
-  for (std::size_t f = 0; f < r.interacting.size(); ++f)
-    inter += (f ? " / " : "") + std::to_string(r.interacting[f]);
-  std::printf("%s: %zu trajectories scored (interacting by each fraction: %s; skipped %zu ending > max distance "
-              "from any goal, %zu short)\n",
-              title.c_str(), r.trajectories, inter.c_str(), r.skipped_far_from_goal, r.skipped_short);
+  for (std::size_t f = 0; f < r.interacting.size(); ++f) inter += (f ? " / " : "") + std::to_string(r.interacting[f]);
+  std::printf(
+      "%s: %zu trajectories scored (interacting by each fraction: %s; skipped %zu ending > max distance "
+      "from any goal, %zu short)\n",
+      title.c_str(), r.trajectories, inter.c_str(), r.skipped_far_from_goal, r.skipped_short);
   for (const auto* which : {&r.methods, &r.interacting_methods}) {
     for (const Metric& m : kMetrics) {
       if (!all_metrics && std::string(m.name) != "top1" && std::string(m.name) != "nll") continue;

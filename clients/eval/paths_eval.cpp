@@ -42,8 +42,8 @@ constexpr const char* kMethods[] = {"constant_velocity_all", "constant_velocity"
 json errorsJson(const eval::PathErrors& e) { return {{"ade", e.ade()}, {"fde", e.fde()}, {"windows", e.windows}}; }
 
 // One scene's four methods' errors into block (and the sums over scenes), with parameters `used`.
-void scorePathScene(const PathScene& scene, const inference::InferenceParams& used, eval::WindowRule rule,
-                    json& block, std::map<std::string, double>& ade_sum, std::map<std::string, double>& fde_sum) {
+void scorePathScene(const PathScene& scene, const inference::InferenceParams& used, eval::WindowRule rule, json& block,
+                    std::map<std::string, double>& ade_sum, std::map<std::string, double>& fde_sum) {
   eval::PathResult all, comparison;
   std::size_t goals = 0;
   eval::PathEvalParams windows;
@@ -74,8 +74,8 @@ void scorePathScene(const PathScene& scene, const inference::InferenceParams& us
 
 void printPathsText(const std::string& chosen, const std::string& windows, const std::vector<PathScene>& scenes,
                     const json& out) {
-  std::printf("protocol: %s, %s windows; ADE / FDE in metres (8 observed, 12 predicted at 2.5 fps)\n",
-              chosen.c_str(), windows.c_str());
+  std::printf("protocol: %s, %s windows; ADE / FDE in metres (8 observed, 12 predicted at 2.5 fps)\n", chosen.c_str(),
+              windows.c_str());
   std::printf("  %-10s", "scene");
   for (const char* m : kMethods) std::printf("  %-24s", m);
   std::printf("\n");
@@ -118,7 +118,8 @@ CLI::App* addPathsCommand(CLI::App& app, PathsOptions& o) {
 int runPaths(const PathsOptions& o) {
   const bool params_given = o.given("--params");
   const std::string chosen = o.given("--protocol") ? o.protocol : (params_given ? "as-is" : "leave-one-scene-out");
-  if (chosen == "leave-one-scene-out" && params_given) return cli::refuse("intent-eval", "--params goes with --protocol as-is");
+  if (chosen == "leave-one-scene-out" && params_given)
+    return cli::refuse("intent-eval", "--params goes with --protocol as-is");
 
   std::vector<PathScene> scenes;
   std::vector<GoalScene> goal_scenes;

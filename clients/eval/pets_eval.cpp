@@ -60,8 +60,8 @@ PetsRun runPets(const std::filesystem::path& dir, const std::string& setup, cons
     for (std::size_t c = 0; c < sources.size(); ++c) ptrack.addDetections(c, stamp, sources[c][frame_index].detections);
     std::vector<tracking::TrackEstimate> estimates;
     for (const auto& t : ptrack.update(stamp))
-      estimates.push_back({t.id, t.position_m, t.velocity_mps, t.covariance_m2.xx, t.covariance_m2.xy,
-                           t.covariance_m2.yy, t.age_s});
+      estimates.push_back(
+          {t.id, t.position_m, t.velocity_mps, t.covariance_m2.xx, t.covariance_m2.xy, t.covariance_m2.yy, t.age_s});
     return estimates;
   };
   const std::vector<Vec2>& view1 = run.footprints.front();
@@ -77,14 +77,17 @@ PetsRun runPets(const std::filesystem::path& dir, const std::string& setup, cons
     const double stamp = sources.front()[static_cast<std::size_t>(f - 1)].stamp_s;
     frame_index = static_cast<std::size_t>(f - 1);
     for (const auto& t : track(stamp, all)) {
-      if (t.position_m.x < min_x || t.position_m.x > max_x || t.position_m.y < min_y || t.position_m.y > max_y) continue;
-      hypotheses.push_back({f, static_cast<std::int64_t>(t.id), -1, -1, -1, -1, 1.0, t.position_m.x, t.position_m.y, 0.0, 0});
+      if (t.position_m.x < min_x || t.position_m.x > max_x || t.position_m.y < min_y || t.position_m.y > max_y)
+        continue;
+      hypotheses.push_back(
+          {f, static_cast<std::int64_t>(t.id), -1, -1, -1, -1, 1.0, t.position_m.x, t.position_m.y, 0.0, 0});
       if (insidePolygon(view1, t.position_m)) hypotheses_in_view1.push_back(hypotheses.back());
     }
   }
   run.detector_fps = detections.detector_fps;
   run.missing_frames = detections.missing_frames;
-  run.tracker_fps = static_cast<double>(*range.last - range.first + 1) / std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  run.tracker_fps = static_cast<double>(*range.last - range.first + 1) /
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   char area[160];
   std::snprintf(area, sizeof area, "x %.2f..%.2f m, y %.2f..%.2f m (ground truth's extent plus %.0f m)", min_x, max_x,
                 min_y, max_y, margin);
@@ -92,8 +95,7 @@ PetsRun runPets(const std::filesystem::path& dir, const std::string& setup, cons
   if (out_path) {
     std::ofstream out(*out_path);
     if (!out) throw d::DataFileError(*out_path, 0, "cannot write");
-    for (const auto& h : hypotheses)
-      out << h.frame << ',' << h.id << ",-1,-1,-1,-1,1," << h.x << ',' << h.y << ",0\n";
+    for (const auto& h : hypotheses) out << h.frame << ',' << h.id << ",-1,-1,-1,-1,1," << h.x << ',' << h.y << ",0\n";
   }
   if (hypotheses.empty()) return run;
   // Only the frames tracked are scored.

@@ -58,16 +58,16 @@ std::vector<tracking::DetectionFrame> detectInFrames(const data::FrameFolder& fo
     }
     if (image->cols != camera.width() || image->rows != camera.height())
       throw data::DataFileError(folder.path(f), 0,
-                                "image is " + std::to_string(image->cols) + "x" + std::to_string(image->rows) + ", camera " +
-                                    camera.name() + " is " + std::to_string(camera.width()) + "x" +
+                                "image is " + std::to_string(image->cols) + "x" + std::to_string(image->rows) +
+                                    ", camera " + camera.name() + " is " + std::to_string(camera.width()) + "x" +
                                     std::to_string(camera.height()));
     frame.detections = detector.detect(*image);
     // Each person's colours, inside the foreground only (the floor around them is not them).
     for (tracking::Detection& d : frame.detections)
       d.appearance = vision::colourHistogram(*image, d.box, detector.foreground()).mass;
   }
-  out.detector_fps = static_cast<double>(frames) /
-                     std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  out.detector_fps =
+      static_cast<double>(frames) / std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;
 }
 
@@ -96,7 +96,8 @@ PetsDetections petsDetections(const std::filesystem::path& dir, const std::strin
     for (const char* view : {"001", "003", "008"}) {
       source.camera = index++;
       out.per_camera.push_back(data::readKeypointDetections(
-          (dir / ("detections_mot3d_keypointrcnn/keypointsrcnn_resnet50_fpn_View_" + std::string(view) + "_finetuned_2.json"))
+          (dir /
+           ("detections_mot3d_keypointrcnn/keypointsrcnn_resnet50_fpn_View_" + std::string(view) + "_finetuned_2.json"))
               .string(),
           *camera(view), source));
     }

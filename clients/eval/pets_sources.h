@@ -24,7 +24,7 @@ struct PetsDetections {
   std::vector<std::string> ids;  // the sites' names for them ("view-001", ...): they seed the filters
   std::vector<std::vector<tracking::DetectionFrame>> per_camera;  // [camera][frame - 1]
   // Set by the frames setup only.
-  double detector_fps = 0.0;                // frames per second of reading + detecting
+  double detector_fps = 0.0;                 // frames per second of reading + detecting
   std::vector<std::int64_t> missing_frames;  // frames with no image (gaps, no detections)
 };
 

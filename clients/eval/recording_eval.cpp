@@ -83,21 +83,26 @@ RecordingEvalRun runRecordingEval(const std::string& mcap_path, const std::strin
     throw data::DataFileError(mcap_path, 0, std::string("not a readable MCAP file: ") + e.what());
   }
   const recording::Channel* channel = contents.channel(kSnapshotTopic);
-  if (!channel) throw data::DataFileError(mcap_path, 0, std::string("no ") + kSnapshotTopic + " channel (not an intentd recording?)");
+  if (!channel)
+    throw data::DataFileError(mcap_path, 0,
+                              std::string("no ") + kSnapshotTopic + " channel (not an intentd recording?)");
   if (channel->message_encoding != "json")
-    throw data::DataFileError(mcap_path, 0, std::string(kSnapshotTopic) + " is encoded as '" + channel->message_encoding + "', not json");
+    throw data::DataFileError(
+        mcap_path, 0, std::string(kSnapshotTopic) + " is encoded as '" + channel->message_encoding + "', not json");
 
   RecordingEvalRun run;
   run.truth_first = truth_frames.front().number;
   run.truth_last = truth_frames.back().number;
-  std::map<std::int64_t, std::vector<metrics::FrameObject>> hypotheses;  // by frame: ordered, so frames stay in time order
+  std::map<std::int64_t, std::vector<metrics::FrameObject>>
+      hypotheses;  // by frame: ordered, so frames stay in time order
   for (std::size_t m = 0; m < contents.messages.size(); ++m) {
     const auto& msg = contents.messages[m];
     if (msg.channel_id != channel->id) continue;
     ++run.snapshots;
     // Errors name the snapshot by its position on the channel (there are no lines in MCAP).
     const auto bad = [&](const std::string& why) {
-      return data::DataFileError(mcap_path, 0, "snapshot " + std::to_string(run.snapshots) + " on " + kSnapshotTopic + ": " + why);
+      return data::DataFileError(mcap_path, 0,
+                                 "snapshot " + std::to_string(run.snapshots) + " on " + kSnapshotTopic + ": " + why);
     };
     std::int64_t frame = 0;
     std::vector<metrics::FrameObject> tracks;
@@ -165,17 +170,18 @@ int reportRecordingEval(const std::string& mcap_path, const std::string& gt_path
     std::cout << out.dump() << "\n";
     return 0;
   }
-  std::printf("%s: %zu snapshots, frames %lld..%lld of the ground truth's %lld..%lld (only frames with a snapshot "
-              "are scored; %.3g frames per second)\n",
-              mcap_path.c_str(), run.snapshots, static_cast<long long>(run.first_frame),
-              static_cast<long long>(run.last_frame), static_cast<long long>(run.truth_first),
-              static_cast<long long>(run.truth_last), params.frames_per_second);
+  std::printf(
+      "%s: %zu snapshots, frames %lld..%lld of the ground truth's %lld..%lld (only frames with a snapshot "
+      "are scored; %.3g frames per second)\n",
+      mcap_path.c_str(), run.snapshots, static_cast<long long>(run.first_frame), static_cast<long long>(run.last_frame),
+      static_cast<long long>(run.truth_first), static_cast<long long>(run.truth_last), params.frames_per_second);
   std::printf("counted area %s\n", run.area.c_str());
   std::printf("%zu frames, %zu ground-truth objects, %zu trajectories, gate %.2f m\n", r.frames, r.ground_truth,
               r.truth_trajectories, params.threshold_m);
   printClearMot(r);
   if (run.duplicate_frames > 0)
-    std::printf("  %zu snapshots fell on a frame a later snapshot also reflects, and were left out\n", run.duplicate_frames);
+    std::printf("  %zu snapshots fell on a frame a later snapshot also reflects, and were left out\n",
+                run.duplicate_frames);
   std::printf("  frames from the cameras' stamps in %zu snapshots, from site time in %zu\n", run.by_camera_stamps,
               run.by_site_time);
   return 0;

@@ -25,13 +25,13 @@ struct RecordingEvalParams {
 
 struct RecordingEvalRun {
   metrics::ClearMotResult result;
-  std::size_t snapshots = 0;             // on /intent/snapshot
-  std::size_t duplicate_frames = 0;      // snapshots mapping to a frame a later one also maps to (last one kept)
-  std::size_t by_camera_stamps = 0;      // snapshots framed by their cameras' last stamps
-  std::size_t by_site_time = 0;          // ... by site time (no camera stamp in them)
+  std::size_t snapshots = 0;         // on /intent/snapshot
+  std::size_t duplicate_frames = 0;  // snapshots mapping to a frame a later one also maps to (last one kept)
+  std::size_t by_camera_stamps = 0;  // snapshots framed by their cameras' last stamps
+  std::size_t by_site_time = 0;      // ... by site time (no camera stamp in them)
   std::int64_t first_frame = 0, last_frame = 0;  // recorded span, MOT frame numbers
   std::int64_t truth_first = 0, truth_last = 0;  // the ground truth's own span
-  std::string area;                      // the counted area, for the report
+  std::string area;                              // the counted area, for the report
 };
 
 // Throws intent::data::DataFileError naming the file for anything wrong with either file: not

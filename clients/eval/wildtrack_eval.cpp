@@ -101,7 +101,8 @@ WildtrackRun runWildtrack(const std::string& dir, const WildtrackEvalParams& par
     for (std::size_t c = 0; c < views.size(); ++c) ptrack.addDetections(c, stamp, views[c][s].detections);
     std::vector<tracking::TrackEstimate> out;
     for (const auto& t : ptrack.update(stamp))
-      out.push_back({t.id, t.position_m, t.velocity_mps, t.covariance_m2.xx, t.covariance_m2.xy, t.covariance_m2.yy, t.age_s});
+      out.push_back(
+          {t.id, t.position_m, t.velocity_mps, t.covariance_m2.xx, t.covariance_m2.xy, t.covariance_m2.yy, t.age_s});
     return out;
   };
   run.fusion_frames = track(steps, area, fused, run.fusion_fps);
@@ -155,8 +156,8 @@ int reportWildtrack(const std::string& dir, const WildtrackEvalParams& params, b
               run.steps, run.boxes_kept, run.boxes_dropped, params.drop_probability,
               static_cast<unsigned long long>(params.seed), params.threshold_m);
   const auto row = [](const char* name, const metrics::ClearMotResult& r, double fps) {
-    std::printf("  %-30s MOTA %6.1f %%  MOTP %5.1f %%  IDF1 %5.1f %%  FP %5zu  FN %5zu  IDSW %4zu  %8.0f steps/s\n", name,
-                100.0 * r.mota, r.motp, 100.0 * r.idf1, r.false_positives, r.false_negatives, r.id_switches, fps);
+    std::printf("  %-30s MOTA %6.1f %%  MOTP %5.1f %%  IDF1 %5.1f %%  FP %5zu  FN %5zu  IDSW %4zu  %8.0f steps/s\n",
+                name, 100.0 * r.mota, r.motp, 100.0 * r.idf1, r.false_positives, r.false_negatives, r.id_switches, fps);
   };
   row("fusion (filter per view)", run.fusion, run.fusion_fps);
   row("naive (one Kalman, all views)", run.naive, run.naive_fps);

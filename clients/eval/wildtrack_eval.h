@@ -23,7 +23,7 @@ struct WildtrackEvalParams {
   // Hypotheses are counted inside the annotated grid (X -3..9 m, Y -9..27 m) plus this margin:
   // nobody outside the grid is annotated, so a track there is not evidence of a false positive.
   double area_margin_m = 1.0;
-  PTrackingParams ptracking{};    // the same defaults as on PETS
+  PTrackingParams ptracking{};  // the same defaults as on PETS
 };
 
 struct WildtrackRun {

@@ -25,9 +25,9 @@ int info(const std::string& path) {
     std::cout << ch.topic << "\t" << (s != c.schemas.end() ? s->second.name : "-") << "\t" << ch.message_encoding
               << "\t" << counts[id] << "\n";
   }
-  std::cout << "messages " << c.messages.size() << "\nchunks " << c.chunks << "\nmessage_indexes "
-            << c.message_indexes << "\nsummary " << (c.has_summary ? "yes" : "no") << "\nchunk_indexes "
-            << c.chunk_indexes.size() << "\ntruncated " << (c.truncated ? "yes" : "no") << "\n";
+  std::cout << "messages " << c.messages.size() << "\nchunks " << c.chunks << "\nmessage_indexes " << c.message_indexes
+            << "\nsummary " << (c.has_summary ? "yes" : "no") << "\nchunk_indexes " << c.chunk_indexes.size()
+            << "\ntruncated " << (c.truncated ? "yes" : "no") << "\n";
   return 0;
 }
 

@@ -46,21 +46,27 @@ struct Options {
 
 int main(int argc, char** argv) {
   Options o;
-  CLI::App app{"intent-youbot-sim: a simulated KUKA YouBot on DDS. Subscribes rt/NAME/cmd_vel, publishes\n"
-               "rt/NAME/amcl_pose; CYCLONEDDS_URI configures DDS.",
-               "intent-youbot-sim"};
+  CLI::App app{
+      "intent-youbot-sim: a simulated KUKA YouBot on DDS. Subscribes rt/NAME/cmd_vel, publishes\n"
+      "rt/NAME/amcl_pose; CYCLONEDDS_URI configures DDS.",
+      "intent-youbot-sim"};
   const auto finite = intent::cli::finite();
   const auto positive = intent::cli::positive();
-  app.add_option("--name", o.name, "the robot's ROS 2 name")->required()->check(CLI::Validator(
-      [](std::string& v) { return dds::isRosName(v) ? std::string() : std::string(dds::kRosNameRule); }, "ROS NAME"));
+  app.add_option("--name", o.name, "the robot's ROS 2 name")
+      ->required()
+      ->check(CLI::Validator(
+          [](std::string& v) { return dds::isRosName(v) ? std::string() : std::string(dds::kRosNameRule); },
+          "ROS NAME"));
   app.add_option("--x", o.x, "start position, m")->capture_default_str()->check(finite);
   app.add_option("--y", o.y, "start position, m")->capture_default_str()->check(finite);
   app.add_option("--max-speed", o.limits.max_speed_mps, "m/s")->capture_default_str()->check(positive);
   app.add_option("--max-accel", o.limits.max_acceleration_mps2, "m/s²")->capture_default_str()->check(positive);
   app.add_option("--watchdog", o.watchdog_s, "brake to zero when no command came for this long, s")
-      ->capture_default_str()->check(positive);
+      ->capture_default_str()
+      ->check(positive);
   app.add_option("--duration", o.duration_s, "stop after this long, s")->check(positive);
-  app.add_option("--dds-enclave", o.enclave, "DDS Security: the SROS2 enclave directory")->check(intent::cli::nonEmpty());
+  app.add_option("--dds-enclave", o.enclave, "DDS Security: the SROS2 enclave directory")
+      ->check(intent::cli::nonEmpty());
   if (const auto exit_code = intent::cli::parse(app, argc, argv)) return *exit_code;
 
   clients::StopSignals stop;  // before DDS starts its threads, so they inherit the mask
@@ -122,10 +128,11 @@ int main(int argc, char** argv) {
       pose.pose.pose.orientation.w = 1.0;
       pose.pose.covariance[0] = pose.pose.covariance[7] = 1e-4;  // x, y: about a centimetre
       poses.write(pose);
-      std::printf("{\"t\":%.3f,\"name\":\"%s\",\"x\":%.4f,\"y\":%.4f,\"vx\":%.4f,\"vy\":%.4f,\"cmd_age_s\":%.3f,"
-                  "\"watchdog\":%s}\n",
-                  t, o.name.c_str(), state.position.x, state.position.y, state.velocity.x, state.velocity.y,
-                  std::isfinite(age) ? age : -1.0, watchdog ? "true" : "false");
+      std::printf(
+          "{\"t\":%.3f,\"name\":\"%s\",\"x\":%.4f,\"y\":%.4f,\"vx\":%.4f,\"vy\":%.4f,\"cmd_age_s\":%.3f,"
+          "\"watchdog\":%s}\n",
+          t, o.name.c_str(), state.position.x, state.position.y, state.velocity.x, state.velocity.y,
+          std::isfinite(age) ? age : -1.0, watchdog ? "true" : "false");
       std::fflush(stdout);
     }
     next += std::chrono::microseconds(static_cast<long>(kDt * 1e6));

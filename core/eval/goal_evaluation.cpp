@@ -94,10 +94,9 @@ DiscoverySplit splitForDiscovery(const std::vector<TrajectorySample>& samples) {
   return split;
 }
 
-SceneResult evaluateGoals(const std::vector<TrajectorySample>& samples,
-                          const std::vector<inference::Goal>& goals,
-                          const std::vector<std::uint64_t>& scored_ids,
-                          const std::vector<Method>& methods, const GoalEvalParams& params) {
+SceneResult evaluateGoals(const std::vector<TrajectorySample>& samples, const std::vector<inference::Goal>& goals,
+                          const std::vector<std::uint64_t>& scored_ids, const std::vector<Method>& methods,
+                          const GoalEvalParams& params) {
   const auto tracks = indexTracks(samples);
   const auto frame_ranges = frames(samples);
   const std::size_t fractions = params.observed_fractions.size();

@@ -50,10 +50,10 @@ struct TrajectoryPosteriors {
 };
 
 struct SceneResult {
-  std::size_t trajectories = 0;           // scored
-  std::size_t skipped_far_from_goal = 0;  // ended farther than max_goal_distance from every goal
-  std::size_t skipped_short = 0;          // fewer than min_samples
-  std::vector<std::size_t> interacting;   // per fraction: scored and interacting by then
+  std::size_t trajectories = 0;                       // scored
+  std::size_t skipped_far_from_goal = 0;              // ended farther than max_goal_distance from every goal
+  std::size_t skipped_short = 0;                      // fewer than min_samples
+  std::vector<std::size_t> interacting;               // per fraction: scored and interacting by then
   std::map<std::string, Scores> methods;              // all scored trajectories
   std::map<std::string, Scores> interacting_methods;  // the interacting subset, per fraction
   // Per method, in id order; filled only with GoalEvalParams::keep_posteriors, not pooled.
@@ -63,10 +63,9 @@ struct SceneResult {
 // samples: sorted by (t, id). scored_ids says which trajectories count (others are still
 // agents). Velocities are causal backward differences, so a person becomes an agent at their
 // second sample.
-SceneResult evaluateGoals(const std::vector<TrajectorySample>& samples,
-                          const std::vector<inference::Goal>& goals,
-                          const std::vector<std::uint64_t>& scored_ids,
-                          const std::vector<Method>& methods, const GoalEvalParams& params = {});
+SceneResult evaluateGoals(const std::vector<TrajectorySample>& samples, const std::vector<inference::Goal>& goals,
+                          const std::vector<std::uint64_t>& scored_ids, const std::vector<Method>& methods,
+                          const GoalEvalParams& params = {});
 
 // Pools scene results by adding their sums (every trajectory weighs the same).
 SceneResult pool(const std::vector<SceneResult>& scenes);

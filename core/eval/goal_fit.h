@@ -22,8 +22,8 @@ struct FitScene {
 };
 
 struct FitParameter {
-  std::string name;                 // as in the params file
-  std::vector<double> candidates;   // tried in order; ties keep the earlier value
+  std::string name;                // as in the params file
+  std::vector<double> candidates;  // tried in order; ties keep the earlier value
   std::function<void(inference::InferenceParams&, double)> set;
   std::function<double(const inference::InferenceParams&)> get;
 };
@@ -39,8 +39,7 @@ struct FitResult {
 };
 
 // Mean NLL of the true goal of the counterfactual method with params over scenes.
-double goalNll(std::span<const FitScene> scenes, const inference::InferenceParams& params,
-               const GoalEvalParams& eval);
+double goalNll(std::span<const FitScene> scenes, const inference::InferenceParams& params, const GoalEvalParams& eval);
 
 // Where the search starts: the defaults, but evidence counted per second (evidence_time_s
 // 0.4 s, which weighs one 2.5 fps step as the paper does).

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <optional>
 #include <stdexcept>
-#include <unordered_set>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "inference/prediction.h"
 
@@ -141,8 +141,8 @@ PathResult evaluatePaths(const std::vector<TrajectorySample>& samples, const std
       const std::uint64_t id = entry.first;
       if (!scored.empty() && scored.count(id) == 0) continue;
       const std::vector<std::size_t>& track = tracks.at(id);
-      const std::size_t index = static_cast<std::size_t>(
-          std::lower_bound(track.begin(), track.end(), t) - track.begin());
+      const std::size_t index =
+          static_cast<std::size_t>(std::lower_bound(track.begin(), track.end(), t) - track.begin());
       const std::optional<Window> w = windowAt(f, track, index, id, eval);
       if (!w) continue;
       const Vec2 step = w->now - w->before;

@@ -1,9 +1,9 @@
 #pragma once
 // The trajectory-forecasting benchmark protocol on one recording: windows of `observed`
 // + `predicted` samples of a person (WindowRule says which), ADE (mean displacement over the
-// predicted steps the window holds) and FDE (the last of them), in metres, for constant velocity (the last observed displacement, extrapolated) and the
-// product's predicted path (GoalInference replayed over the whole recording, everyone an agent,
-// then inference::predictPaths: the joint HRVO rollout toward each person's most likely goal).
+// predicted steps the window holds) and FDE (the last of them), in metres, for constant velocity (the last observed
+// displacement, extrapolated) and the product's predicted path (GoalInference replayed over the whole recording,
+// everyone an agent, then inference::predictPaths: the joint HRVO rollout toward each person's most likely goal).
 
 #include <cstddef>
 #include <cstdint>
@@ -31,9 +31,9 @@ enum class WindowRule {
 struct PathEvalParams {
   WindowRule windows = WindowRule::kFull;
   std::size_t min_predicted = 2;  // kPartial: the fewest future samples a window may hold
-  std::size_t observed = 8;    // samples (3.2 s at 2.5 fps)
-  std::size_t predicted = 12;  // samples (4.8 s)
-  double step_s = 0.4;         // the recording's sample spacing; windows need it exactly
+  std::size_t observed = 8;       // samples (3.2 s at 2.5 fps)
+  std::size_t predicted = 12;     // samples (4.8 s)
+  double step_s = 0.4;            // the recording's sample spacing; windows need it exactly
   // Only windows whose last observed stamp is at or after this count (the part of a recording
   // not used to discover its goals); -inf: all.
   double score_from_s = -1e300;
@@ -55,7 +55,7 @@ struct PathErrors {
 
 struct PathResult {
   PathErrors constant_velocity;
-  PathErrors most_likely_goal;  // the served path
+  PathErrors most_likely_goal;    // the served path
   PathErrors posterior_weighted;  // each goal's straight walk at the current speed, weighted by the posterior
 };
 

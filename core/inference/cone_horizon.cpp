@@ -22,9 +22,8 @@ double timeToContact(Vec2 p_self, Vec2 v_self, Vec2 p_other, Vec2 v_other, doubl
 }
 
 void decideWithinHorizon(std::span<const motion::AgentState> local, std::span<const Vec2> local_preferred,
-                         std::span<const Vec2> goals, double dt_s, double horizon_s,
-                         std::span<motion::Decision> out, motion::DecisionScratch& decision,
-                         HorizonScratch& s) {
+                         std::span<const Vec2> goals, double dt_s, double horizon_s, std::span<motion::Decision> out,
+                         motion::DecisionScratch& decision, HorizonScratch& s) {
   const motion::AgentState& self = local[0];
   const std::size_t neighbours = local.size() - 1;
   s.masks.assign(goals.size(), 0);

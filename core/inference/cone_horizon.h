@@ -37,8 +37,7 @@ struct HorizonScratch {
 // local_preferred); out[g] the decision for goals[g]. Neighbours past the 64th are always
 // obstacles.
 void decideWithinHorizon(std::span<const motion::AgentState> local, std::span<const Vec2> local_preferred,
-                         std::span<const Vec2> goals, double dt_s, double horizon_s,
-                         std::span<motion::Decision> out, motion::DecisionScratch& decision,
-                         HorizonScratch& scratch);
+                         std::span<const Vec2> goals, double dt_s, double horizon_s, std::span<motion::Decision> out,
+                         motion::DecisionScratch& decision, HorizonScratch& scratch);
 
 }  // namespace intent::inference

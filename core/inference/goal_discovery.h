@@ -11,11 +11,11 @@
 namespace intent::inference {
 
 struct GoalDiscoveryParams {
-  double cluster_radius_m = 2.0;      // endpoints nearer than this to a cluster centre join it
-  double min_support_fraction = 0.05; // a cluster needs this share of all endpoints...
-  std::size_t min_support = 3;        // ...and at least this many
-  double min_goal_radius_m = 1.0;     // goal radius: max(this, 2 x rms spread of the cluster)
-  int iterations = 10;                // centre / membership refinements
+  double cluster_radius_m = 2.0;       // endpoints nearer than this to a cluster centre join it
+  double min_support_fraction = 0.05;  // a cluster needs this share of all endpoints...
+  std::size_t min_support = 3;         // ...and at least this many
+  double min_goal_radius_m = 1.0;      // goal radius: max(this, 2 x rms spread of the cluster)
+  int iterations = 10;                 // centre / membership refinements
 };
 
 // Deterministic: the same endpoints in the same order give the same goals, ordered by support

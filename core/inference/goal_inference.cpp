@@ -38,12 +38,10 @@ GoalInference::GoalInference(std::vector<Goal> goals, InferenceParams params)
     throw std::invalid_argument("InferenceParams.fixed_velocity_sigma_mps must be > 0");
   if (!(params_.max_log_posterior_gap > 0.0) || params_.max_log_posterior_gap > 700.0)
     throw std::invalid_argument("InferenceParams.max_log_posterior_gap must be in (0, 700]");
-  if (!(params_.forget_after_s >= 0.0))
-    throw std::invalid_argument("InferenceParams.forget_after_s must be >= 0");
+  if (!(params_.forget_after_s >= 0.0)) throw std::invalid_argument("InferenceParams.forget_after_s must be >= 0");
   if (!(params_.outlier_weight >= 0.0 && params_.outlier_weight < 1.0))
     throw std::invalid_argument("InferenceParams.outlier_weight must be in [0, 1)");
-  if (!(params_.outlier_sigma_mps > 0.0))
-    throw std::invalid_argument("InferenceParams.outlier_sigma_mps must be > 0");
+  if (!(params_.outlier_sigma_mps > 0.0)) throw std::invalid_argument("InferenceParams.outlier_sigma_mps must be > 0");
   if (!(params_.companion_distance_m >= 0.0) || !(params_.companion_speed_mps >= 0.0) ||
       !(params_.obstacle_horizon_s >= 0.0) || !(params_.cone_horizon_s >= 0.0))
     throw std::invalid_argument("InferenceParams: companion and horizon settings must be >= 0");
@@ -82,8 +80,8 @@ const AgentBelief* GoalInference::belief(std::uint64_t id) const {
 void GoalInference::validate(double stamp_s, std::span<const ObservedAgent> agents) const {
   if (!std::isfinite(stamp_s)) throw std::invalid_argument("update: stamp is not finite");
   if (started_ && !(stamp_s > last_stamp_))
-    throw std::invalid_argument("update: stamp " + std::to_string(stamp_s) +
-                                " s does not follow the last one, " + std::to_string(last_stamp_) + " s");
+    throw std::invalid_argument("update: stamp " + std::to_string(stamp_s) + " s does not follow the last one, " +
+                                std::to_string(last_stamp_) + " s");
   std::unordered_set<std::uint64_t> seen;
   for (const ObservedAgent& a : agents) {
     if (!seen.insert(a.id).second)
@@ -107,16 +105,14 @@ bool GoalInference::insideAnyGoal(Vec2 p) const {
   return false;
 }
 
-void GoalInference::expectedVelocities(const Snapshot& previous, std::size_t k,
-                                       const ObservedAgent& now, double dt,
+void GoalInference::expectedVelocities(const Snapshot& previous, std::size_t k, const ObservedAgent& now, double dt,
                                        std::vector<Vec2>& out, WorkerScratch& scratch) const {
   out.resize(goals_.size());
   const motion::AgentState& self = previous.agents[k];
   if (params_.model == VelocityModel::kConstantVelocity) {
     // The current speed, as a user writing this baseline would.
     const double speed = norm(now.velocity);
-    for (std::size_t g = 0; g < goals_.size(); ++g)
-      out[g] = normalized(goal_positions_[g] - self.position) * speed;
+    for (std::size_t g = 0; g < goals_.size(); ++g) out[g] = normalized(goal_positions_[g] - self.position) * speed;
     return;
   }
   if (params_.method == CounterfactualMethod::kSharedNeighbourhood) {
@@ -189,12 +185,11 @@ void GoalInference::updatePosterior(Track& track, std::span<const Vec2> expected
   // Goal switching: mix the last posterior with the uniform distribution.
   const double eps = 1.0 - std::exp(-params_.goal_switch_rate_per_s * dt_s);
   if (eps > 0.0) {
-    for (std::size_t g = 0; g < n; ++g)
-      lp[g] = std::log((1.0 - eps) * std::exp(lp[g]) + eps * std::exp(log_uniform));
+    for (std::size_t g = 0; g < n; ++g) lp[g] = std::log((1.0 - eps) * std::exp(lp[g]) + eps * std::exp(log_uniform));
   }
   const double sigma = params_.fixed_velocity_sigma_mps;
-  const Covariance2 cov = params_.fit_velocity_noise ? fit.velocity_noise
-                                                     : Covariance2{sigma * sigma, 0.0, sigma * sigma};
+  const Covariance2 cov =
+      params_.fit_velocity_noise ? fit.velocity_noise : Covariance2{sigma * sigma, 0.0, sigma * sigma};
   const double weight = params_.evidence_time_s > 0.0 ? dt_s / params_.evidence_time_s : 1.0;
   const double w_out = params_.outlier_weight;
   const double s_out = params_.outlier_sigma_mps;

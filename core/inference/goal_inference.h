@@ -110,12 +110,12 @@ struct ObservedAgent {
 
 struct AgentBelief {
   std::uint64_t id = 0;
-  std::vector<double> posterior;           // over goals(), sums to 1, every entry > 0
-  std::size_t most_likely = 0;             // index into goals()
-  double expected_time_to_goal_s = 0.0;    // to the most likely goal at the fitted speed
-  std::size_t updates = 0;                 // likelihood updates since the (re)start
-  FittedMotion motion{};                   // fitted from the track so far
-  std::vector<Vec2> expected_velocities;   // v_jg of the last update (empty on the first)
+  std::vector<double> posterior;          // over goals(), sums to 1, every entry > 0
+  std::size_t most_likely = 0;            // index into goals()
+  double expected_time_to_goal_s = 0.0;   // to the most likely goal at the fitted speed
+  std::size_t updates = 0;                // likelihood updates since the (re)start
+  FittedMotion motion{};                  // fitted from the track so far
+  std::vector<Vec2> expected_velocities;  // v_jg of the last update (empty on the first)
 };
 
 class GoalInference {
@@ -157,7 +157,7 @@ class GoalInference {
     std::vector<motion::AgentState> agents;  // params from each agent's fit
     std::vector<Vec2> preferred;             // observed velocities
     std::unordered_map<std::uint64_t, std::size_t> index;
-    motion::KdTree tree;                     // over agents' positions
+    motion::KdTree tree;  // over agents' positions
   };
 
   // One worker's buffers for the counterfactual decisions.
@@ -180,14 +180,13 @@ class GoalInference {
   };
 
   void validate(double stamp_s, std::span<const ObservedAgent> agents) const;
-  void updateAgent(const ObservedAgent& a, AgentUpdate& u, double stamp_s, double dt_s,
-                   WorkerScratch& scratch) const;
-  void expectedVelocities(const Snapshot& previous, std::size_t k, const ObservedAgent& now,
-                          double dt_s, std::vector<Vec2>& out, WorkerScratch& scratch) const;
+  void updateAgent(const ObservedAgent& a, AgentUpdate& u, double stamp_s, double dt_s, WorkerScratch& scratch) const;
+  void expectedVelocities(const Snapshot& previous, std::size_t k, const ObservedAgent& now, double dt_s,
+                          std::vector<Vec2>& out, WorkerScratch& scratch) const;
   // expectedVelocities' HRVO decisions among k's relevant neighbours only, into scratch.decisions.
   void decideAmongRelevant(const Snapshot& previous, std::size_t k, double dt_s, WorkerScratch& scratch) const;
-  void updatePosterior(Track& track, std::span<const Vec2> expected, Vec2 observed,
-                       const FittedMotion& fit, double dt_s) const;
+  void updatePosterior(Track& track, std::span<const Vec2> expected, Vec2 observed, const FittedMotion& fit,
+                       double dt_s) const;
   bool insideAnyGoal(Vec2 p) const;
   motion::AgentState modelState(Vec2 position, Vec2 velocity, const FittedMotion& fit) const;
 

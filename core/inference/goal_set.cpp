@@ -37,8 +37,7 @@ void validateGoals(const std::vector<Goal>& goals) {
     if (!ids.insert(g.id).second) throw std::invalid_argument(who + ": duplicate id");
     if (!std::isfinite(g.position.x) || !std::isfinite(g.position.y))
       throw std::invalid_argument(who + ": position is not finite");
-    if (!(g.radius_m > 0.0) || !std::isfinite(g.radius_m))
-      throw std::invalid_argument(who + ": radius must be > 0");
+    if (!(g.radius_m > 0.0) || !std::isfinite(g.radius_m)) throw std::invalid_argument(who + ": radius must be > 0");
   }
 }
 

@@ -12,8 +12,8 @@ namespace intent::inference {
 struct Goal {
   int id = 0;
   std::string name;
-  Vec2 position;         // m
-  double radius_m = 1.0; // inside this distance the goal counts as reached
+  Vec2 position;          // m
+  double radius_m = 1.0;  // inside this distance the goal counts as reached
 };
 
 // An axis-aligned region of the floor, m.
@@ -25,7 +25,7 @@ struct Region {
 struct GoalGridParams {
   double spacing_x_m = 1.0;  // the paper's sampling: 1 m by 0.5 m
   double spacing_y_m = 0.5;
-  double radius_m = 0.25;    // each sampled goal's own radius
+  double radius_m = 0.25;  // each sampled goal's own radius
 };
 
 // Goals on a regular grid covering region (both ends included), ids 0.., names "grid x,y".

@@ -30,12 +30,10 @@ Covariance2 flooredCovariance(const Covariance2& c, double floor_sigma) {
   const double l1 = half_trace + radius, l2 = half_trace - radius;
   if (l2 >= floor_var) return c;
   // Eigenvector of l1; the other is its perpendicular.
-  Vec2 e1 = std::abs(c.xy) > 0.0 ? normalized(Vec2{l1 - c.yy, c.xy})
-                                 : (c.xx >= c.yy ? Vec2{1.0, 0.0} : Vec2{0.0, 1.0});
+  Vec2 e1 = std::abs(c.xy) > 0.0 ? normalized(Vec2{l1 - c.yy, c.xy}) : (c.xx >= c.yy ? Vec2{1.0, 0.0} : Vec2{0.0, 1.0});
   const Vec2 e2 = perpLeft(e1);
   const double a = std::max(l1, floor_var), b = std::max(l2, floor_var);
-  return {a * e1.x * e1.x + b * e2.x * e2.x, a * e1.x * e1.y + b * e2.x * e2.y,
-          a * e1.y * e1.y + b * e2.y * e2.y};
+  return {a * e1.x * e1.x + b * e2.x * e2.x, a * e1.x * e1.y + b * e2.x * e2.y, a * e1.y * e1.y + b * e2.y * e2.y};
 }
 
 MotionFit::MotionFit(const MotionFitParams& params) : params_(params) {
@@ -44,8 +42,8 @@ MotionFit::MotionFit(const MotionFitParams& params) : params_(params) {
 
 void MotionFit::add(double stamp_s, Vec2 velocity) {
   if (!samples_.empty() && !(stamp_s > samples_.back().stamp_s))
-    throw std::invalid_argument("MotionFit: stamp " + std::to_string(stamp_s) +
-                                " does not follow " + std::to_string(samples_.back().stamp_s));
+    throw std::invalid_argument("MotionFit: stamp " + std::to_string(stamp_s) + " does not follow " +
+                                std::to_string(samples_.back().stamp_s));
   samples_.push_back({stamp_s, velocity});
   if (samples_.size() > params_.window_samples) samples_.pop_front();
 }
@@ -54,16 +52,18 @@ FittedMotion MotionFit::estimate() const {
   const MotionFitParams& p = params_;
   const double n0 = p.prior_weight_samples;
   const double sigma0_sq = p.default_velocity_sigma_mps * p.default_velocity_sigma_mps;
-  FittedMotion fit{p.default_preferred_speed_mps, p.default_max_speed_mps,
-                   p.default_max_acceleration_mps2, {sigma0_sq, 0.0, sigma0_sq}};
+  FittedMotion fit{p.default_preferred_speed_mps,
+                   p.default_max_speed_mps,
+                   p.default_max_acceleration_mps2,
+                   {sigma0_sq, 0.0, sigma0_sq}};
 
   std::vector<double> speeds;
   for (const Sample& s : samples_) speeds.push_back(norm(s.velocity));
   if (!speeds.empty()) {
     const double n = static_cast<double>(speeds.size());
     fit.preferred_speed_mps = shrink(quantile(speeds, 0.5), n, p.default_preferred_speed_mps, n0);
-    fit.max_speed_mps = std::max(1.25 * fit.preferred_speed_mps,
-                                 shrink(quantile(speeds, 0.95), n, p.default_max_speed_mps, n0));
+    fit.max_speed_mps =
+        std::max(1.25 * fit.preferred_speed_mps, shrink(quantile(speeds, 0.95), n, p.default_max_speed_mps, n0));
   }
 
   // Step-to-step velocity changes: how sharply the person turns and how unpredictable they are.
@@ -79,9 +79,8 @@ FittedMotion MotionFit::estimate() const {
     const double m = static_cast<double>(changes.size());
     // A capability, not a habit: someone walking steadily has not shown how sharply they can
     // turn, so observations only ever raise the default limit.
-    fit.max_acceleration_mps2 = std::max(
-        p.default_max_acceleration_mps2,
-        shrink(quantile(accelerations, 0.9), m, p.default_max_acceleration_mps2, n0));
+    fit.max_acceleration_mps2 = std::max(p.default_max_acceleration_mps2,
+                                         shrink(quantile(accelerations, 0.9), m, p.default_max_acceleration_mps2, n0));
     // Robust: changes beyond 3x the median change (tracker jumps) do not count. Half the
     // second moment of the change is the per-sample noise when samples are independent.
     std::vector<double> sorted_norms = change_norms;

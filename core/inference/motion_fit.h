@@ -13,13 +13,13 @@
 namespace intent::inference {
 
 struct MotionFitParams {
-  std::size_t window_samples = 25;          // most recent velocity samples used
-  double prior_weight_samples = 5.0;        // the defaults count as this many samples
+  std::size_t window_samples = 25;    // most recent velocity samples used
+  double prior_weight_samples = 5.0;  // the defaults count as this many samples
   double default_preferred_speed_mps = 1.3;
   double default_max_speed_mps = 2.0;
   double default_max_acceleration_mps2 = 4.0;  // a sharp walking turn: 90 deg at 1.3 m/s in 0.5 s
-  double default_velocity_sigma_mps = 0.3;  // per axis
-  double velocity_sigma_floor_mps = 0.1;    // no axis of the covariance below this
+  double default_velocity_sigma_mps = 0.3;     // per axis
+  double velocity_sigma_floor_mps = 0.1;       // no axis of the covariance below this
 };
 
 using intent::Covariance2;  // velocity noise, (m/s)^2

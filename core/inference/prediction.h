@@ -22,8 +22,7 @@ struct PredictedPath {
 };
 
 // In the order of inference.beliefs(). Throws std::invalid_argument on bad parameters.
-std::vector<PredictedPath> predictPaths(const GoalInference& inference,
-                                        const PredictionParams& params = {});
+std::vector<PredictedPath> predictPaths(const GoalInference& inference, const PredictionParams& params = {});
 // The same, each rollout step's decisions on the executor's workers (same result, any count).
 std::vector<PredictedPath> predictPaths(const GoalInference& inference, const PredictionParams& params,
                                         ParallelFor& executor);

@@ -16,8 +16,8 @@ void checkUnique(const std::vector<FrameObject>& objects, std::int64_t frame, co
   std::set<std::int64_t> ids;
   for (const FrameObject& o : objects)
     if (!ids.insert(o.id).second)
-      throw std::invalid_argument("frame " + std::to_string(frame) + ": " + what + " id " +
-                                  std::to_string(o.id) + " appears twice");
+      throw std::invalid_argument("frame " + std::to_string(frame) + ": " + what + " id " + std::to_string(o.id) +
+                                  " appears twice");
 }
 
 }  // namespace
@@ -38,8 +38,8 @@ ClearMotResult evaluateClearMot(const std::vector<Frame>& frames, const ClearMot
   for (std::size_t f = 0; f < frames.size(); ++f) {
     const Frame& frame = frames[f];
     if (f > 0 && frame.number <= last_number)
-      throw std::invalid_argument("frames must increase: " + std::to_string(frame.number) +
-                                  " after " + std::to_string(last_number));
+      throw std::invalid_argument("frames must increase: " + std::to_string(frame.number) + " after " +
+                                  std::to_string(last_number));
     last_number = frame.number;
     checkUnique(frame.truth, frame.number, "ground-truth");
     checkUnique(frame.hypotheses, frame.number, "hypothesis");
@@ -69,8 +69,10 @@ ClearMotResult evaluateClearMot(const std::vector<Frame>& frames, const ClearMot
     }
     // 2. Hungarian on the rest, within the gate.
     std::vector<std::size_t> free_gt, free_hyp;
-    for (std::size_t i = 0; i < gt.size(); ++i) if (gt_match[i] < 0) free_gt.push_back(i);
-    for (std::size_t j = 0; j < hyp.size(); ++j) if (!hyp_taken[j]) free_hyp.push_back(j);
+    for (std::size_t i = 0; i < gt.size(); ++i)
+      if (gt_match[i] < 0) free_gt.push_back(i);
+    for (std::size_t j = 0; j < hyp.size(); ++j)
+      if (!hyp_taken[j]) free_hyp.push_back(j);
     std::vector<double> distance(free_gt.size() * free_hyp.size());
     for (std::size_t a = 0; a < free_gt.size(); ++a)
       for (std::size_t b = 0; b < free_hyp.size(); ++b)
@@ -97,7 +99,8 @@ ClearMotResult evaluateClearMot(const std::vector<Frame>& frames, const ClearMot
       last_matched[gt[i].id] = h.id;
       this_frame[gt[i].id] = h.id;
     }
-    for (std::size_t j = 0; j < hyp.size(); ++j) if (!hyp_taken[j]) ++r.false_positives;
+    for (std::size_t j = 0; j < hyp.size(); ++j)
+      if (!hyp_taken[j]) ++r.false_positives;
     previous_frame = std::move(this_frame);
     if (matching) matching->push_back({std::move(gt_match)});
   }
@@ -129,7 +132,8 @@ ClearMotResult evaluateClearMot(const std::vector<Frame>& frames, const ClearMot
     std::map<std::int64_t, std::size_t> row;
     for (std::size_t i = 0; i < gt_ids.size(); ++i) row[gt_ids[i]] = i;
     std::vector<double> cost(gt_ids.size() * hyp_ids.size(), 0.0);
-    for (const auto& [pair, n] : co_present) cost[row[pair.first] * hyp_ids.size() + col[pair.second]] = -static_cast<double>(n);
+    for (const auto& [pair, n] : co_present)
+      cost[row[pair.first] * hyp_ids.size() + col[pair.second]] = -static_cast<double>(n);
     const std::vector<int> assign = minCostAssignment(cost, gt_ids.size(), hyp_ids.size());
     for (std::size_t i = 0; i < gt_ids.size(); ++i)
       if (assign[i] >= 0) idtp -= cost[i * hyp_ids.size() + static_cast<std::size_t>(assign[i])];

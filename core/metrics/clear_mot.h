@@ -39,10 +39,10 @@ struct ClearMotResult {
   std::size_t false_positives = 0;
   std::size_t false_negatives = 0;
   std::size_t id_switches = 0;
-  double distance_sum_m = 0.0;   // over matches
-  double mota = 0.0;             // fraction (x100 for percent)
-  double motp = 0.0;             // percent, the paper's form
-  double idf1 = 0.0;             // fraction
+  double distance_sum_m = 0.0;  // over matches
+  double mota = 0.0;            // fraction (x100 for percent)
+  double motp = 0.0;            // percent, the paper's form
+  double idf1 = 0.0;            // fraction
   std::size_t mostly_tracked = 0;
   std::size_t partially_tracked = 0;
   std::size_t mostly_lost = 0;

@@ -21,7 +21,8 @@ void count(ErrorCount& c, std::size_t views) {
 ErrorBreakdown breakDownErrors(const std::vector<Frame>& frames, const std::vector<FrameMatching>& matching,
                                const std::vector<std::vector<Vec2>>& footprints, const ErrorBreakdownParams& params) {
   if (frames.size() != matching.size()) throw std::invalid_argument("breakDownErrors: one matching per frame");
-  if (footprints.empty()) throw std::invalid_argument("breakDownErrors: no footprints (the annotated view comes first)");
+  if (footprints.empty())
+    throw std::invalid_argument("breakDownErrors: no footprints (the annotated view comes first)");
   const std::size_t cameras = footprints.size();
   const auto views = [&](Vec2 p) {
     std::size_t k = 0;
@@ -34,7 +35,7 @@ ErrorBreakdown breakDownErrors(const std::vector<Frame>& frames, const std::vect
     c->by_views.assign(cameras + 1, 0);
   // Each truth's annotated frames, and the truth each hypothesis is matched to most often.
   std::map<std::int64_t, std::pair<std::int64_t, std::int64_t>> annotated;  // truth -> first, last frame
-  std::map<std::int64_t, std::map<std::int64_t, std::size_t>> matched_to;  // hypothesis -> truth -> frames
+  std::map<std::int64_t, std::map<std::int64_t, std::size_t>> matched_to;   // hypothesis -> truth -> frames
   for (std::size_t f = 0; f < frames.size(); ++f) {
     const auto& truth = frames[f].truth;
     if (matching[f].truth_to_hypothesis.size() != truth.size())

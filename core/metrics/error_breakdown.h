@@ -45,6 +45,7 @@ struct ErrorBreakdown {
 // frames and matching from evaluateClearMot; footprints: every camera's floor, the annotated
 // view first.
 ErrorBreakdown breakDownErrors(const std::vector<Frame>& frames, const std::vector<FrameMatching>& matching,
-                               const std::vector<std::vector<Vec2>>& footprints, const ErrorBreakdownParams& params = {});
+                               const std::vector<std::vector<Vec2>>& footprints,
+                               const ErrorBreakdownParams& params = {});
 
 }  // namespace intent::metrics

@@ -76,8 +76,7 @@ std::vector<int> minCostAssignment(const std::vector<double>& cost, std::size_t 
   return row_to_col;
 }
 
-std::vector<int> gatedAssignment(const std::vector<double>& distance, std::size_t rows, std::size_t cols,
-                                 double gate) {
+std::vector<int> gatedAssignment(const std::vector<double>& distance, std::size_t rows, std::size_t cols, double gate) {
   assert(distance.size() == rows * cols);
   std::vector<GatedPair> pairs;
   for (std::size_t r = 0; r < rows; ++r)
@@ -116,7 +115,8 @@ std::vector<int> sparseGatedAssignment(std::span<const GatedPair> all_pairs, std
   for (std::size_t k = 0; k < rows + cols; ++k)
     if (paired[k]) members.push_back({root(k), k});
   std::sort(members.begin(), members.end());
-  std::sort(pairs.begin(), pairs.end(), [&](const GatedPair& a, const GatedPair& b) { return root(a.row) < root(b.row); });
+  std::sort(pairs.begin(), pairs.end(),
+            [&](const GatedPair& a, const GatedPair& b) { return root(a.row) < root(b.row); });
   // Where each member sits in its group's matrix.
   std::vector<std::size_t> slot(rows + cols, 0);
   std::vector<int> assign(rows, -1);

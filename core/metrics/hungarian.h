@@ -17,8 +17,7 @@ std::vector<int> minCostAssignment(const std::vector<double>& cost, std::size_t 
 // rows x cols, row-major; a pair farther than gate is never matched, and among the matchings
 // with the most pairs inside the gate the total distance is minimal. (Pairs beyond the gate get
 // a cost larger than any sum of allowed ones and are dropped afterwards.)
-std::vector<int> gatedAssignment(const std::vector<double>& distance, std::size_t rows, std::size_t cols,
-                                 double gate);
+std::vector<int> gatedAssignment(const std::vector<double>& distance, std::size_t rows, std::size_t cols, double gate);
 
 // One pair of a sparse distance matrix.
 struct GatedPair {

@@ -26,14 +26,14 @@ void gatherNeighbourhood(const WorldView& world, std::size_t agent, std::vector<
   const AgentKinematics me = kinematics(world, agent);
   for (const NeighbourHit& hit : hits) {
     const double tie_break = hit.index > agent ? 1.0 : -1.0;
-    out.agents.push_back(neighbourObstacle(me, kinematics(world, hit.index),
-                                           p.uncertainty_offset_mps, world.dt_s, tie_break));
+    out.agents.push_back(
+        neighbourObstacle(me, kinematics(world, hit.index), p.uncertainty_offset_mps, world.dt_s, tie_break));
   }
   out.walls.clear();
   for (const WallSegment& wall : world.walls) {
     if (distanceToWall(self.position, wall) >= p.neighbour_distance_m) continue;
-    out.walls.push_back(wallObstacle(self.position, p.radius_m, wall, p.wall_time_horizon_s,
-                                     p.uncertainty_offset_mps, world.dt_s));
+    out.walls.push_back(
+        wallObstacle(self.position, p.radius_m, wall, p.wall_time_horizon_s, p.uncertainty_offset_mps, world.dt_s));
   }
 }
 
@@ -42,9 +42,8 @@ Decision limitAcceleration(const AgentState& self, const SelectionResult& chosen
   return {self.velocity + change, chosen.valid};
 }
 
-Decision chooseVelocity(const AgentState& self, const Neighbourhood& neighbourhood,
-                        Vec2 preferred_velocity, double dt_s, DecisionScratch& scratch,
-                        SelectionMethod method) {
+Decision chooseVelocity(const AgentState& self, const Neighbourhood& neighbourhood, Vec2 preferred_velocity,
+                        double dt_s, DecisionScratch& scratch, SelectionMethod method) {
   auto& obstacles = scratch.obstacles;
   obstacles.clear();
   for (const NeighbourObstacle& n : neighbourhood.agents)
@@ -64,15 +63,14 @@ Decision chooseVelocity(const AgentState& self, const Neighbourhood& neighbourho
   return limitAcceleration(self, chosen, dt_s);
 }
 
-Decision decide(const WorldView& world, std::size_t agent, DecisionScratch& scratch,
-                SelectionMethod method) {
+Decision decide(const WorldView& world, std::size_t agent, DecisionScratch& scratch, SelectionMethod method) {
   gatherNeighbourhood(world, agent, scratch.hits, scratch.neighbourhood);
-  return chooseVelocity(world.agents[agent], scratch.neighbourhood,
-                        world.preferred_velocities[agent], world.dt_s, scratch, method);
+  return chooseVelocity(world.agents[agent], scratch.neighbourhood, world.preferred_velocities[agent], world.dt_s,
+                        scratch, method);
 }
 
-void decideForGoals(const WorldView& world, std::size_t agent, std::span<const Vec2> goals,
-                    std::span<Decision> out, DecisionScratch& scratch, SelectionMethod method) {
+void decideForGoals(const WorldView& world, std::size_t agent, std::span<const Vec2> goals, std::span<Decision> out,
+                    DecisionScratch& scratch, SelectionMethod method) {
   assert(out.size() == goals.size());
   gatherNeighbourhood(world, agent, scratch.hits, scratch.neighbourhood);
   const AgentState& self = world.agents[agent];
@@ -117,8 +115,8 @@ void decideForGoals(const WorldView& world, std::size_t agent, std::span<const V
     if (end - begin < kMinSharedGroup) {
       for (std::size_t i = begin; i < end; ++i) {
         const std::uint32_t g = order[i];
-        out[g] = limitAcceleration(self, selectVelocity(obstacles, preferred[g], self.params.max_speed_mps,
-                                                        scratch.selection), world.dt_s);
+        out[g] = limitAcceleration(
+            self, selectVelocity(obstacles, preferred[g], self.params.max_speed_mps, scratch.selection), world.dt_s);
       }
     } else {
       scratch.shared.prepare(obstacles, self.params.max_speed_mps);

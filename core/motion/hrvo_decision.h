@@ -54,9 +54,8 @@ void gatherNeighbourhood(const WorldView& world, std::size_t agent, std::vector<
 // The chosen velocity with the change since the last step shortened to max_acceleration * dt.
 Decision limitAcceleration(const AgentState& self, const SelectionResult& chosen, double dt_s);
 
-Decision chooseVelocity(const AgentState& self, const Neighbourhood& neighbourhood,
-                        Vec2 preferred_velocity, double dt_s, DecisionScratch& scratch,
-                        SelectionMethod method = SelectionMethod::kFast);
+Decision chooseVelocity(const AgentState& self, const Neighbourhood& neighbourhood, Vec2 preferred_velocity,
+                        double dt_s, DecisionScratch& scratch, SelectionMethod method = SelectionMethod::kFast);
 
 // The decision for agent `agent` with its preferred velocity from the view.
 Decision decide(const WorldView& world, std::size_t agent, DecisionScratch& scratch,
@@ -66,8 +65,7 @@ Decision decide(const WorldView& world, std::size_t agent, DecisionScratch& scra
 // were its goal, everyone else as in the view. out.size() must equal goals.size(). Goals for
 // which every neighbour's obstacle takes the same hybrid apex share one set of obstacles and
 // one SharedSelection; the answers are bitwise those of deciding each goal alone.
-void decideForGoals(const WorldView& world, std::size_t agent, std::span<const Vec2> goals,
-                    std::span<Decision> out, DecisionScratch& scratch,
-                    SelectionMethod method = SelectionMethod::kFast);
+void decideForGoals(const WorldView& world, std::size_t agent, std::span<const Vec2> goals, std::span<Decision> out,
+                    DecisionScratch& scratch, SelectionMethod method = SelectionMethod::kFast);
 
 }  // namespace intent::motion

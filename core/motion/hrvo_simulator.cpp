@@ -8,15 +8,13 @@ namespace intent::motion {
 
 HrvoSimulator::HrvoSimulator(SimulatorParams params) : params_(params) {
   if (!(params_.time_step_s > 0.0))
-    throw std::invalid_argument("SimulatorParams.time_step_s must be > 0, got " +
-                                std::to_string(params_.time_step_s));
+    throw std::invalid_argument("SimulatorParams.time_step_s must be > 0, got " + std::to_string(params_.time_step_s));
 }
 
 std::size_t HrvoSimulator::addAgent(const AgentState& state) {
   const AgentParams& p = state.params;
   const auto bad = [](const char* field, double v) {
-    throw std::invalid_argument(std::string("AgentParams.") + field + " out of range: " +
-                                std::to_string(v));
+    throw std::invalid_argument(std::string("AgentParams.") + field + " out of range: " + std::to_string(v));
   };
   if (!(p.radius_m >= 0.0)) bad("radius_m", p.radius_m);
   if (!(p.preferred_speed_mps >= 0.0)) bad("preferred_speed_mps", p.preferred_speed_mps);
@@ -51,8 +49,8 @@ void HrvoSimulator::step(ParallelFor& executor) {
   executor.run(agents_.size(), [&](std::size_t worker, std::size_t begin, std::size_t end) {
     DecisionScratch& scratch = scratch_[worker];
     for (std::size_t i = begin; i < end; ++i)
-      decisions_[i] = i < driven_.size() && driven_[i] ? Decision{*driven_[i], true}
-                                                       : decide(world, i, scratch, params_.selection);
+      decisions_[i] =
+          i < driven_.size() && driven_[i] ? Decision{*driven_[i], true} : decide(world, i, scratch, params_.selection);
   });
 
   boxed_in_ = 0;
@@ -72,8 +70,7 @@ void HrvoSimulator::setDrivenVelocity(std::size_t agent, std::optional<Vec2> vel
   driven_[agent] = velocity;
 }
 
-std::vector<Decision> HrvoSimulator::counterfactualVelocities(std::size_t agent,
-                                                              std::span<const Vec2> goals) const {
+std::vector<Decision> HrvoSimulator::counterfactualVelocities(std::size_t agent, std::span<const Vec2> goals) const {
   (void)agents_.at(agent);  // throws std::out_of_range on a bad index
   const GoalDirectedWorld world(agents_, walls_, params_.time_step_s);
   std::vector<Decision> out(goals.size());

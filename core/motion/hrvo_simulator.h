@@ -17,7 +17,7 @@
 namespace intent::motion {
 
 struct SimulatorParams {
-  double time_step_s = 0.1;  // length of one step
+  double time_step_s = 0.1;                            // length of one step
   SelectionMethod selection = SelectionMethod::kFast;  // kExhaustive: reference search
 };
 
@@ -41,8 +41,7 @@ class HrvoSimulator {
 
   // The counterfactual query on the current state: the velocity `agent` would choose in the next
   // step if its goal were goals[g], everyone else unchanged. Does not step the simulation.
-  std::vector<Decision> counterfactualVelocities(std::size_t agent,
-                                                 std::span<const Vec2> goals) const;
+  std::vector<Decision> counterfactualVelocities(std::size_t agent, std::span<const Vec2> goals) const;
 
   std::size_t agentCount() const { return agents_.size(); }
   const AgentState& agent(std::size_t i) const { return agents_[i]; }

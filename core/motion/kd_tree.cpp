@@ -16,8 +16,7 @@ KdTree::KdTree(std::span<const Vec2> positions) : points_(positions.begin(), pos
   }
 }
 
-KdTree::KdTree(std::span<const Vec2> positions, ParallelFor& executor)
-    : points_(positions.begin(), positions.end()) {
+KdTree::KdTree(std::span<const Vec2> positions, ParallelFor& executor) : points_(positions.begin(), positions.end()) {
   assert(points_.size() < kLeaf);
   order_.resize(points_.size());
   for (std::uint32_t i = 0; i < order_.size(); ++i) order_[i] = i;
@@ -95,8 +94,8 @@ void KdTree::nearest(Vec2 query, std::size_t exclude, double radius_m, std::size
   search(0, query, exclude, radius_m * radius_m, max_count, out);
 }
 
-void KdTree::search(std::uint32_t node_id, Vec2 query, std::size_t exclude, double radius_sq,
-                    std::size_t max_count, std::vector<NeighbourHit>& out) const {
+void KdTree::search(std::uint32_t node_id, Vec2 query, std::size_t exclude, double radius_sq, std::size_t max_count,
+                    std::vector<NeighbourHit>& out) const {
   const Node& node = nodes_[node_id];
   if (node.left == kLeaf) {
     for (std::uint32_t i = node.begin; i < node.end; ++i) {

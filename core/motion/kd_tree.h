@@ -13,8 +13,8 @@
 namespace intent::motion {
 
 struct NeighbourHit {
-  std::size_t index;  // into the positions the tree was built from
-  double distance_sq; // m^2
+  std::size_t index;   // into the positions the tree was built from
+  double distance_sq;  // m^2
 };
 
 class KdTree {
@@ -37,10 +37,10 @@ class KdTree {
   struct Node {
     std::uint32_t begin;  // range in order_
     std::uint32_t end;
-    std::uint32_t left;   // child node ids; kLeaf when this is a leaf
+    std::uint32_t left;  // child node ids; kLeaf when this is a leaf
     std::uint32_t right;
-    double split;         // coordinate of the splitting line
-    std::uint8_t axis;    // 0 = x, 1 = y
+    double split;       // coordinate of the splitting line
+    std::uint8_t axis;  // 0 = x, 1 = y
   };
   static constexpr std::uint32_t kLeaf = 0xffffffffu;
   static constexpr std::uint32_t kLeafSize = 8;
@@ -53,8 +53,8 @@ class KdTree {
   // as a placeholder in pending instead.
   std::uint32_t build(std::vector<Node>& nodes, std::uint32_t begin, std::uint32_t end, int levels,
                       std::vector<Pending>* pending);
-  void search(std::uint32_t node, Vec2 query, std::size_t exclude, double radius_sq,
-              std::size_t max_count, std::vector<NeighbourHit>& out) const;
+  void search(std::uint32_t node, Vec2 query, std::size_t exclude, double radius_sq, std::size_t max_count,
+              std::vector<NeighbourHit>& out) const;
 
   std::vector<Vec2> points_;
   std::vector<std::uint32_t> order_;

@@ -30,8 +30,7 @@ double penetration(const VelocityObstacle& vo, Vec2 velocity) {
 }
 
 NeighbourObstacle neighbourObstacle(const AgentKinematics& self, const AgentKinematics& other,
-                                    double uncertainty_offset_mps, double dt_s,
-                                    double tie_break_sign) {
+                                    double uncertainty_offset_mps, double dt_s, double tie_break_sign) {
   NeighbourObstacle ob;
   ob.relative_position = other.position - self.position;
   ob.other_preferred_velocity = other.preferred_velocity;
@@ -56,10 +55,8 @@ NeighbourObstacle neighbourObstacle(const AgentKinematics& self, const AgentKine
     // full VO leg. This is what removes the reciprocal dance.
     //   ccw: apex = v_k + t*side1 on the VO's clockwise leg, on the RVO's ccw leg line.
     //   cw:  apex = v_k + t*side2 on the VO's ccw leg, on the RVO's clockwise leg line.
-    ob.apex_if_ccw = other.velocity +
-                     (0.5 * det(relative_velocity, ob.side2) / sin_two_alpha) * ob.side1;
-    ob.apex_if_cw = other.velocity +
-                    (-0.5 * det(relative_velocity, ob.side1) / sin_two_alpha) * ob.side2;
+    ob.apex_if_ccw = other.velocity + (0.5 * det(relative_velocity, ob.side2) / sin_two_alpha) * ob.side1;
+    ob.apex_if_cw = other.velocity + (-0.5 * det(relative_velocity, ob.side1) / sin_two_alpha) * ob.side2;
     if (uncertainty_offset_mps > 0.0) {
       // Moving the apex back along the bisector u by offset/sin(alpha) moves each leg line
       // outward by exactly offset.
@@ -76,28 +73,23 @@ NeighbourObstacle neighbourObstacle(const AgentKinematics& self, const AgentKine
   const Vec2 u = distance > 0.0 ? ob.relative_position / distance : Vec2{tie_break_sign, 0.0};
   ob.side1 = perpRight(u);
   ob.side2 = -ob.side1;
-  Vec2 apex = 0.5 * (self.velocity + other.velocity) -
-              u * (0.5 * (combined_radius - distance) / dt_s);
+  Vec2 apex = 0.5 * (self.velocity + other.velocity) - u * (0.5 * (combined_radius - distance) / dt_s);
   apex -= u * uncertainty_offset_mps;
   ob.apex_if_ccw = apex;
   ob.apex_if_cw = apex;
   return ob;
 }
 
-double distanceToWall(Vec2 point, const WallSegment& wall) {
-  return norm(closestPointOnWall(point, wall) - point);
-}
+double distanceToWall(Vec2 point, const WallSegment& wall) { return norm(closestPointOnWall(point, wall) - point); }
 
-VelocityObstacle wallObstacle(Vec2 position, double radius_m, const WallSegment& wall,
-                              double wall_time_horizon_s, double uncertainty_offset_mps,
-                              double dt_s) {
+VelocityObstacle wallObstacle(Vec2 position, double radius_m, const WallSegment& wall, double wall_time_horizon_s,
+                              double uncertainty_offset_mps, double dt_s) {
   const Vec2 to_wall = closestPointOnWall(position, wall) - position;
   const double distance = norm(to_wall);
   // Standing on the wall's line: push along its left normal, a fixed convention.
   const Vec2 n = distance > 0.0 ? to_wall / distance : normalized(perpLeft(wall.b - wall.a));
   const double clearance = distance - radius_m;
-  const double max_closing_speed =
-      clearance >= 0.0 ? clearance / wall_time_horizon_s : clearance / dt_s;
+  const double max_closing_speed = clearance >= 0.0 ? clearance / wall_time_horizon_s : clearance / dt_s;
   return {n * (max_closing_speed - uncertainty_offset_mps), perpRight(n), perpLeft(n)};
 }
 

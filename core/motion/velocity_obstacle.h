@@ -32,8 +32,8 @@ double penetration(const VelocityObstacle& vo, Vec2 velocity);
 // the hybrid apex depends on j's preferred velocity (and so on its goal); everything else is
 // computed once per step and shared by every goal tried.
 struct NeighbourObstacle {
-  Vec2 relative_position;          // p_k - p_j, m
-  Vec2 other_preferred_velocity;   // m/s
+  Vec2 relative_position;         // p_k - p_j, m
+  Vec2 other_preferred_velocity;  // m/s
   Vec2 side1;
   Vec2 side2;
   // Apex when j's preferred velocity relative to k's points counter-clockwise of the line from
@@ -64,15 +64,13 @@ struct AgentKinematics {
 // tie_break_sign decides the push direction for coincident centres (+1 or -1; callers pass the
 // sign of the index difference so the two agents push opposite ways).
 NeighbourObstacle neighbourObstacle(const AgentKinematics& self, const AgentKinematics& other,
-                                    double uncertainty_offset_mps, double dt_s,
-                                    double tie_break_sign);
+                                    double uncertainty_offset_mps, double dt_s, double tie_break_sign);
 
 // Half-plane obstacle of a wall: forbids closing on the wall's nearest point faster than would
 // reach it within wall_time_horizon_s (or, already touching, anything but moving out by the
 // whole overlap this step). Walls do not move, so no reciprocity.
-VelocityObstacle wallObstacle(Vec2 position, double radius_m, const WallSegment& wall,
-                              double wall_time_horizon_s, double uncertainty_offset_mps,
-                              double dt_s);
+VelocityObstacle wallObstacle(Vec2 position, double radius_m, const WallSegment& wall, double wall_time_horizon_s,
+                              double uncertainty_offset_mps, double dt_s);
 
 // The point of a wall segment nearest to `point`.
 Vec2 closestPointOnWall(Vec2 point, const WallSegment& wall);

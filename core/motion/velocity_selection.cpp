@@ -12,13 +12,10 @@ namespace {
 // that 0 means "none") and a kind: 0 crossing, 1 projection, 2 and 3 the near and far circle
 // crossing.
 constexpr std::uint64_t candidateKey(std::uint32_t leg_a, std::uint32_t leg_b, std::uint32_t kind) {
-  return (static_cast<std::uint64_t>(leg_a + 1) << 33) |
-         (static_cast<std::uint64_t>(leg_b + 1) << 2) | kind;
+  return (static_cast<std::uint64_t>(leg_a + 1) << 33) | (static_cast<std::uint64_t>(leg_b + 1) << 2) | kind;
 }
 
-Vec2 legDirection(const VelocityObstacle& vo, std::uint32_t leg) {
-  return (leg & 1u) == 0 ? vo.side1 : vo.side2;
-}
+Vec2 legDirection(const VelocityObstacle& vo, std::uint32_t leg) { return (leg & 1u) == 0 ? vo.side1 : vo.side2; }
 
 // Branch-free over all obstacles (the same test as contains()): with a handful of obstacles,
 // scanning them all beats mispredicting an early exit.
@@ -35,8 +32,7 @@ bool isValid(std::span<const VelocityObstacle> obstacles, const VelocityCandidat
 
 // The deepest penetration into any obstacle but the candidate's own; stops early (returning a
 // value above `enough`) once it exceeds `enough`, since the caller then discards it anyway.
-double worstPenetration(std::span<const VelocityObstacle> obstacles, const VelocityCandidate& c,
-                        double enough) {
+double worstPenetration(std::span<const VelocityObstacle> obstacles, const VelocityCandidate& c, double enough) {
   double worst = 0.0;
   for (std::uint32_t m = 0; m < obstacles.size(); ++m) {
     if (m == c.obstacle_a || m == c.obstacle_b) continue;
@@ -52,8 +48,8 @@ VelocityCandidate preferredCandidate(Vec2 preferred, double max_speed) {
 
 // (b) projection of the preferred velocity on leg `leg`.
 template <class Emit>
-void projectionCandidate(const VelocityObstacle& vo, std::uint32_t leg, Vec2 preferred,
-                         double max_speed_sq, Emit&& emit) {
+void projectionCandidate(const VelocityObstacle& vo, std::uint32_t leg, Vec2 preferred, double max_speed_sq,
+                         Emit&& emit) {
   const Vec2 dir = legDirection(vo, leg);
   const double t = dot(preferred - vo.apex, dir);
   if (!(t > 0.0)) return;
@@ -63,8 +59,7 @@ void projectionCandidate(const VelocityObstacle& vo, std::uint32_t leg, Vec2 pre
 
 // (c) where leg `leg` crosses the max-speed circle.
 template <class Emit>
-void circleCandidates(const VelocityObstacle& vo, std::uint32_t leg, double max_speed_sq,
-                      Emit&& emit) {
+void circleCandidates(const VelocityObstacle& vo, std::uint32_t leg, double max_speed_sq, Emit&& emit) {
   const Vec2 dir = legDirection(vo, leg);
   const double b = dot(vo.apex, dir);
   const double disc = b * b - (normSq(vo.apex) - max_speed_sq);
@@ -72,10 +67,8 @@ void circleCandidates(const VelocityObstacle& vo, std::uint32_t leg, double max_
   const double root = std::sqrt(disc);
   const double t_near = -b - root;
   const double t_far = -b + root;
-  if (t_near >= 0.0)
-    emit(VelocityCandidate{vo.apex + t_near * dir, leg / 2, leg / 2, candidateKey(leg, leg, 2)});
-  if (t_far >= 0.0)
-    emit(VelocityCandidate{vo.apex + t_far * dir, leg / 2, leg / 2, candidateKey(leg, leg, 3)});
+  if (t_near >= 0.0) emit(VelocityCandidate{vo.apex + t_near * dir, leg / 2, leg / 2, candidateKey(leg, leg, 2)});
+  if (t_far >= 0.0) emit(VelocityCandidate{vo.apex + t_far * dir, leg / 2, leg / 2, candidateKey(leg, leg, 3)});
 }
 
 // Crossings of ray (a, da) with n rays (b[i], db[i]): where they cross at parameters >= 0
@@ -83,10 +76,9 @@ void circleCandidates(const VelocityObstacle& vo, std::uint32_t leg, double max_
 // from `preferred`; elsewhere out_d2 is infinity. Straight-line arithmetic with no branches, so
 // the loop vectorises; the one-pair case goes through the same code, so the exhaustive search
 // sees bitwise the same points.
-void crossRays(double ax, double ay, double dax, double day, const double* __restrict bx,
-               const double* __restrict by, const double* __restrict dbx,
-               const double* __restrict dby, std::size_t n, double max_speed_sq, Vec2 preferred,
-               double* __restrict out_x, double* __restrict out_y, double* __restrict out_d2) {
+void crossRays(double ax, double ay, double dax, double day, const double* __restrict bx, const double* __restrict by,
+               const double* __restrict dbx, const double* __restrict dby, std::size_t n, double max_speed_sq,
+               Vec2 preferred, double* __restrict out_x, double* __restrict out_y, double* __restrict out_d2) {
   constexpr double kNone = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i) {
     const double denom = dax * dby[i] - day * dbx[i];
@@ -110,20 +102,19 @@ void crossRays(double ax, double ay, double dax, double day, const double* __res
 
 // (d) crossing of legs a < b.
 template <class Emit>
-void crossingCandidate(std::span<const VelocityObstacle> obstacles, std::uint32_t a,
-                       std::uint32_t b, Vec2 preferred, double max_speed_sq, Emit&& emit) {
+void crossingCandidate(std::span<const VelocityObstacle> obstacles, std::uint32_t a, std::uint32_t b, Vec2 preferred,
+                       double max_speed_sq, Emit&& emit) {
   const VelocityObstacle& va = obstacles[a / 2];
   const VelocityObstacle& vb = obstacles[b / 2];
   if (a / 2 == b / 2) {  // an obstacle's own legs meet at its apex
-    if (normSq(va.apex) < max_speed_sq)
-      emit(VelocityCandidate{va.apex, a / 2, a / 2, candidateKey(a, b, 0)});
+    if (normSq(va.apex) < max_speed_sq) emit(VelocityCandidate{va.apex, a / 2, a / 2, candidateKey(a, b, 0)});
     return;
   }
   const Vec2 da = legDirection(va, a);
   const Vec2 db = legDirection(vb, b);
   double x, y, d2;
-  crossRays(va.apex.x, va.apex.y, da.x, da.y, &vb.apex.x, &vb.apex.y, &db.x, &db.y, 1,
-            max_speed_sq, preferred, &x, &y, &d2);
+  crossRays(va.apex.x, va.apex.y, da.x, da.y, &vb.apex.x, &vb.apex.y, &db.x, &db.y, 1, max_speed_sq, preferred, &x, &y,
+            &d2);
   if (d2 != std::numeric_limits<double>::infinity())
     emit(VelocityCandidate{{x, y}, a / 2, b / 2, candidateKey(a, b, 0)});
 }
@@ -140,9 +131,7 @@ struct Best {
   std::uint64_t key = 0;
   Vec2 velocity;
 
-  bool beats(double d2, std::uint64_t k) const {
-    return !found || d2 < distance_sq || (d2 == distance_sq && k < key);
-  }
+  bool beats(double d2, std::uint64_t k) const { return !found || d2 < distance_sq || (d2 == distance_sq && k < key); }
 };
 
 SelectionResult leastPenetration(std::span<const VelocityObstacle> obstacles, Vec2 preferred,
@@ -170,8 +159,7 @@ namespace {
 
 // Calls emit for every candidate (a)-(d), in key order.
 template <class Emit>
-void forEachCandidate(std::span<const VelocityObstacle> obstacles, Vec2 preferred,
-                      double max_speed_mps, Emit&& emit) {
+void forEachCandidate(std::span<const VelocityObstacle> obstacles, Vec2 preferred, double max_speed_mps, Emit&& emit) {
   const double max_speed_sq = max_speed_mps * max_speed_mps;
   emit(preferredCandidate(preferred, max_speed_mps));
   const auto legs = static_cast<std::uint32_t>(2 * obstacles.size());
@@ -185,24 +173,21 @@ void forEachCandidate(std::span<const VelocityObstacle> obstacles, Vec2 preferre
 
 }  // namespace
 
-void enumerateCandidates(std::span<const VelocityObstacle> obstacles, Vec2 preferred,
-                         double max_speed_mps, std::vector<VelocityCandidate>& out) {
+void enumerateCandidates(std::span<const VelocityObstacle> obstacles, Vec2 preferred, double max_speed_mps,
+                         std::vector<VelocityCandidate>& out) {
   out.clear();
-  forEachCandidate(obstacles, preferred, max_speed_mps,
-                   [&](const VelocityCandidate& c) { out.push_back(c); });
+  forEachCandidate(obstacles, preferred, max_speed_mps, [&](const VelocityCandidate& c) { out.push_back(c); });
 }
 
-SelectionResult selectVelocityExhaustive(std::span<const VelocityObstacle> obstacles,
-                                         Vec2 preferred, double max_speed_mps,
-                                         SelectionScratch& scratch) {
+SelectionResult selectVelocityExhaustive(std::span<const VelocityObstacle> obstacles, Vec2 preferred,
+                                         double max_speed_mps, SelectionScratch& scratch) {
   // As public HRVO implementations do it: every candidate built and stored, ordered by
   // distance, tested in that order until one is valid.
   auto& all = scratch.candidates;
   enumerateCandidates(obstacles, preferred, max_speed_mps, all);
   auto& order = scratch.order;
   order.clear();
-  for (std::uint32_t i = 0; i < all.size(); ++i)
-    order.push_back({normSq(all[i].velocity - preferred), all[i].key, i});
+  for (std::uint32_t i = 0; i < all.size(); ++i) order.push_back({normSq(all[i].velocity - preferred), all[i].key, i});
   std::sort(order.begin(), order.end(), [](const auto& x, const auto& y) {
     return x.distance_sq < y.distance_sq || (x.distance_sq == y.distance_sq && x.key < y.key);
   });
@@ -211,8 +196,8 @@ SelectionResult selectVelocityExhaustive(std::span<const VelocityObstacle> obsta
   return leastPenetration(obstacles, preferred, all);
 }
 
-SelectionResult selectVelocity(std::span<const VelocityObstacle> obstacles, Vec2 preferred,
-                               double max_speed_mps, SelectionScratch& scratch) {
+SelectionResult selectVelocity(std::span<const VelocityObstacle> obstacles, Vec2 preferred, double max_speed_mps,
+                               SelectionScratch& scratch) {
   const VelocityCandidate first = preferredCandidate(preferred, max_speed_mps);
   if (isValid(obstacles, first)) return {first.velocity, true};
 
@@ -256,9 +241,8 @@ SelectionResult selectVelocity(std::span<const VelocityObstacle> obstacles, Vec2
     const double ax = legs.apex_x[a], ay = legs.apex_y[a];
     const double dax = legs.dir_x[a], day = legs.dir_y[a];
     const std::size_t n = leg_count - (a + 1);
-    crossRays(ax, ay, dax, day, &legs.apex_x[a + 1], &legs.apex_y[a + 1], &legs.dir_x[a + 1],
-              &legs.dir_y[a + 1], n, max_speed_sq, preferred, &row.x[a + 1], &row.y[a + 1],
-              &row.distance_sq[a + 1]);
+    crossRays(ax, ay, dax, day, &legs.apex_x[a + 1], &legs.apex_y[a + 1], &legs.dir_x[a + 1], &legs.dir_y[a + 1], n,
+              max_speed_sq, preferred, &row.x[a + 1], &row.y[a + 1], &row.distance_sq[a + 1]);
     const std::uint32_t first = a + 1;
     if ((a & 1u) == 0 && first < leg_count) {
       crossingCandidate(obstacles, a, first, preferred, max_speed_sq, consider);  // the apex
@@ -308,9 +292,9 @@ void SharedSelection::prepare(std::span<const VelocityObstacle> obstacles, doubl
   row.resize(leg_count);
   for (std::uint32_t a = 0; a < leg_count; ++a) {
     // The same row arithmetic as selectVelocity, so the points are bitwise the same.
-    crossRays(legs.apex_x[a], legs.apex_y[a], legs.dir_x[a], legs.dir_y[a], &legs.apex_x[a + 1],
-              &legs.apex_y[a + 1], &legs.dir_x[a + 1], &legs.dir_y[a + 1], leg_count - (a + 1),
-              max_speed_sq, Vec2{}, &row.x[a + 1], &row.y[a + 1], &row.distance_sq[a + 1]);
+    crossRays(legs.apex_x[a], legs.apex_y[a], legs.dir_x[a], legs.dir_y[a], &legs.apex_x[a + 1], &legs.apex_y[a + 1],
+              &legs.dir_x[a + 1], &legs.dir_y[a + 1], leg_count - (a + 1), max_speed_sq, Vec2{}, &row.x[a + 1],
+              &row.y[a + 1], &row.distance_sq[a + 1]);
     for (std::uint32_t b = a + 1; b < leg_count; ++b) {
       if ((a & 1u) == 0 && b == a + 1) {
         crossingCandidate(obstacles, a, b, Vec2{}, max_speed_sq, keep_if_valid);  // the apex

@@ -28,7 +28,7 @@ struct VelocityCandidate {
   Vec2 velocity;
   std::uint32_t obstacle_a;  // obstacles it lies on, kNoObstacle when none
   std::uint32_t obstacle_b;
-  std::uint64_t key;         // total order among candidates at equal distance
+  std::uint64_t key;  // total order among candidates at equal distance
 };
 inline constexpr std::uint32_t kNoObstacle = 0xffffffffu;
 
@@ -69,14 +69,13 @@ struct SelectionResult {
 // than the best valid candidate found is skipped unbuilt, and only candidates nearer than that
 // best are tested for validity. Nothing is stored; same answer as selectVelocityExhaustive,
 // bit for bit.
-SelectionResult selectVelocity(std::span<const VelocityObstacle> obstacles, Vec2 preferred,
-                               double max_speed_mps, SelectionScratch& scratch);
+SelectionResult selectVelocity(std::span<const VelocityObstacle> obstacles, Vec2 preferred, double max_speed_mps,
+                               SelectionScratch& scratch);
 
 // Reference, as public HRVO implementations choose: store every candidate, sort by distance,
 // test in that order. Kept for tests and as the benchmarks' baseline.
-SelectionResult selectVelocityExhaustive(std::span<const VelocityObstacle> obstacles,
-                                         Vec2 preferred, double max_speed_mps,
-                                         SelectionScratch& scratch);
+SelectionResult selectVelocityExhaustive(std::span<const VelocityObstacle> obstacles, Vec2 preferred,
+                                         double max_speed_mps, SelectionScratch& scratch);
 
 // The selection for many preferred velocities against one set of obstacles (one agent, many
 // goals). Candidates (c) and (d), and whether they are valid, do not depend on the preferred
@@ -97,7 +96,7 @@ class SharedSelection {
 };
 
 // All candidates (a)-(d), in key order of generation. Exposed for tests.
-void enumerateCandidates(std::span<const VelocityObstacle> obstacles, Vec2 preferred,
-                         double max_speed_mps, std::vector<VelocityCandidate>& out);
+void enumerateCandidates(std::span<const VelocityObstacle> obstacles, Vec2 preferred, double max_speed_mps,
+                         std::vector<VelocityCandidate>& out);
 
 }  // namespace intent::motion

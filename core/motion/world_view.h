@@ -24,12 +24,10 @@ struct WorldView {
   double dt_s = 0.1;              // step length, s
 };
 
-inline void preferredVelocitiesTowardGoals(std::span<const AgentState> agents, double dt_s,
-                                           std::vector<Vec2>& out) {
+inline void preferredVelocitiesTowardGoals(std::span<const AgentState> agents, double dt_s, std::vector<Vec2>& out) {
   out.resize(agents.size());
   for (std::size_t i = 0; i < agents.size(); ++i)
-    out[i] = preferredVelocity(agents[i].position, agents[i].goal,
-                               agents[i].params.preferred_speed_mps, dt_s);
+    out[i] = preferredVelocity(agents[i].position, agents[i].goal, agents[i].params.preferred_speed_mps, dt_s);
 }
 
 inline void positionsOf(std::span<const AgentState> agents, std::vector<Vec2>& out) {

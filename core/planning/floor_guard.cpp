@@ -30,8 +30,7 @@ bool outsideFloor(Vec2 p, const inference::Region& f) {
 // out through a floor edge it overlaps (each edge's outward normal, whichever side the centre
 // is on), or closer to an interior wall it overlaps. Applied after the planner, so that no
 // fallback of the planner's can drive the robot further out.
-Vec2 withoutClosing(Vec2 v, Vec2 p, double r, const inference::Region& f,
-                    std::span<const motion::WallSegment> walls) {
+Vec2 withoutClosing(Vec2 v, Vec2 p, double r, const inference::Region& f, std::span<const motion::WallSegment> walls) {
   if (p.x - f.min.x < r && v.x < 0.0) v.x = 0.0;
   if (f.max.x - p.x < r && v.x > 0.0) v.x = 0.0;
   if (p.y - f.min.y < r && v.y < 0.0) v.y = 0.0;
@@ -53,10 +52,14 @@ Vec2 withoutClosing(Vec2 v, Vec2 p, double r, const inference::Region& f,
 
 const char* floorPlaceName(FloorPlace place) {
   switch (place) {
-    case FloorPlace::kFree: return "free";
-    case FloorPlace::kInClearance: return "in_clearance";
-    case FloorPlace::kOutside: return "outside";
-    case FloorPlace::kStopped: return "stopped";
+    case FloorPlace::kFree:
+      return "free";
+    case FloorPlace::kInClearance:
+      return "in_clearance";
+    case FloorPlace::kOutside:
+      return "outside";
+    case FloorPlace::kStopped:
+      return "stopped";
   }
   return "free";
 }
@@ -67,8 +70,8 @@ FloorCheck checkFloor(Vec2 p, double r, const inference::Region& f, std::span<co
   if (lo.x > hi.x || lo.y > hi.y) {
     c.place = FloorPlace::kStopped;
     c.free_point = p;
-    c.reason = format("the floor (%.2f x %.2f m) cannot hold a robot of radius %.2f m: stopped",
-                      f.max.x - f.min.x, f.max.y - f.min.y, r);
+    c.reason = format("the floor (%.2f x %.2f m) cannot hold a robot of radius %.2f m: stopped", f.max.x - f.min.x,
+                      f.max.y - f.min.y, r);
     return c;
   }
   c.free_point = {std::clamp(p.x, lo.x, hi.x), std::clamp(p.y, lo.y, hi.y)};

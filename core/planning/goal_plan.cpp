@@ -24,9 +24,12 @@ GoalPlan GoalPlan::restored(Kind kind, std::vector<Vec2> goals, std::size_t inde
 
 const char* GoalPlan::kindName() const {
   switch (kind_) {
-    case Kind::kStop: return "stop";
-    case Kind::kSingle: return "single";
-    case Kind::kCycle: return "cycle";
+    case Kind::kStop:
+      return "stop";
+    case Kind::kSingle:
+      return "single";
+    case Kind::kCycle:
+      return "cycle";
   }
   return "stop";
 }

@@ -36,9 +36,8 @@ PlannedCommand planStep(const RobotState& robot, Vec2 goal, std::span<const Plan
 
   const bool reached = norm(goal - robot.position) <= limits.goal_radius_m;
   agents.push_back({robot.position, robot.velocity, goal, self});
-  preferred.push_back(reached ? Vec2{}
-                              : motion::preferredVelocity(robot.position, goal, limits.preferred_speed_mps,
-                                                          params.dt_s));
+  preferred.push_back(
+      reached ? Vec2{} : motion::preferredVelocity(robot.position, goal, limits.preferred_speed_mps, params.dt_s));
   for (const PlannedAgent& a : others) {
     motion::AgentParams p;
     p.radius_m = a.radius_m;

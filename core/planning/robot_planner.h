@@ -24,18 +24,18 @@ struct RobotLimits {
 };
 
 struct PlannerParams {
-  double dt_s = 0.1;                   // command period (10 Hz)
-  double prediction_step_s = 0.2;      // spacing of the predicted paths' points
-  double neighbour_distance_m = 6.0;   // agents farther away are ignored
+  double dt_s = 0.1;                  // command period (10 Hz)
+  double prediction_step_s = 0.2;     // spacing of the predicted paths' points
+  double neighbour_distance_m = 6.0;  // agents farther away are ignored
   std::size_t max_neighbours = 10;
   double uncertainty_offset_mps = 0.05;  // margin for tracking noise in people's velocities
   double person_radius_m = 0.3;
 };
 
 struct PlannedAgent {
-  Vec2 position;                    // m, now
-  Vec2 velocity;                    // m/s, observed
-  std::vector<Vec2> predicted;      // m, at now + step, + 2 step, ...; may be empty
+  Vec2 position;                // m, now
+  Vec2 velocity;                // m/s, observed
+  std::vector<Vec2> predicted;  // m, at now + step, + 2 step, ...; may be empty
   double radius_m = 0.3;
 };
 
@@ -45,8 +45,8 @@ struct RobotState {
 };
 
 struct PlannedCommand {
-  Vec2 velocity;          // m/s, within the limits
-  bool reached = false;   // at the goal: velocity is the deceleration toward zero
+  Vec2 velocity;         // m/s, within the limits
+  bool reached = false;  // at the goal: velocity is the deceleration toward zero
   bool collision_free = true;
 };
 

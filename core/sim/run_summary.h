@@ -20,7 +20,7 @@ SeparationStats separation(const motion::HrvoSimulator& sim);
 struct RunSummary {
   std::size_t steps = 0;
   bool all_reached = false;
-  SeparationStats worst{};       // minimum over every state seen, the start included
+  SeparationStats worst{};             // minimum over every state seen, the start included
   std::size_t boxed_in_decisions = 0;  // decisions with no collision-free candidate
 };
 

@@ -18,9 +18,12 @@ std::optional<Scenario> parseScenario(std::string_view name) {
 
 std::string_view scenarioName(Scenario scenario) {
   switch (scenario) {
-    case Scenario::kSwap: return "swap";
-    case Scenario::kCircle: return "circle";
-    case Scenario::kLattice: return "lattice";
+    case Scenario::kSwap:
+      return "swap";
+    case Scenario::kCircle:
+      return "circle";
+    case Scenario::kLattice:
+      return "lattice";
   }
   return "?";
 }
@@ -67,8 +70,8 @@ HrvoSimulator makeLattice(std::size_t agents) {
   const Vec2 centre{0.5 * spacing_m * static_cast<double>(per_row - 1),
                     0.5 * spacing_m * static_cast<double>(rows - 1)};
   for (std::size_t i = 0; i < agents; ++i) {
-    const Vec2 p = Vec2{spacing_m * static_cast<double>(i % per_row),
-                        spacing_m * static_cast<double>(i / per_row)} - centre;
+    const Vec2 p =
+        Vec2{spacing_m * static_cast<double>(i % per_row), spacing_m * static_cast<double>(i / per_row)} - centre;
     sim.addAgent(AgentState{p, {}, -p, referenceAgentParams()});
   }
   return sim;
@@ -76,9 +79,12 @@ HrvoSimulator makeLattice(std::size_t agents) {
 
 HrvoSimulator makeScenario(Scenario scenario, std::size_t agents) {
   switch (scenario) {
-    case Scenario::kSwap: return makeSwap();
-    case Scenario::kCircle: return makeCircle(agents);
-    case Scenario::kLattice: return makeLattice(agents);
+    case Scenario::kSwap:
+      return makeSwap();
+    case Scenario::kCircle:
+      return makeCircle(agents);
+    case Scenario::kLattice:
+      return makeLattice(agents);
   }
   return makeCircle(agents);
 }

@@ -55,7 +55,8 @@ std::vector<tracking::Detection> SimulatedCamera::observe(std::span<const Vec2> 
     d.ground_m = people[i] + jitter;
     d.score = 1.0;
     // What the camera knows of its own error: the noise it adds, plus its calibration's.
-    const double var = params_.noise_std_m * params_.noise_std_m + params_.calibration_std_m * params_.calibration_std_m;
+    const double var =
+        params_.noise_std_m * params_.noise_std_m + params_.calibration_std_m * params_.calibration_std_m;
     d.ground_covariance_m2 = {var, 0.0, var};
     out.push_back(d);
   }
@@ -68,7 +69,8 @@ std::vector<tracking::Detection> SimulatedCamera::observe(std::span<const Vec2> 
     d.camera = params_.camera;
     d.ground_m = {x(rng_), y(rng_)};
     d.score = 0.5;
-    const double var = params_.noise_std_m * params_.noise_std_m + params_.calibration_std_m * params_.calibration_std_m;
+    const double var =
+        params_.noise_std_m * params_.noise_std_m + params_.calibration_std_m * params_.calibration_std_m;
     d.ground_covariance_m2 = {var, 0.0, var};  // a false detection looks like any other
     out.push_back(d);
   }

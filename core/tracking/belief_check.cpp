@@ -12,13 +12,20 @@ bool finite(Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
 
 const char* faultName(BeliefFault fault) {
   switch (fault) {
-    case BeliefFault::kNone: return "none";
-    case BeliefFault::kVersion: return "version";
-    case BeliefFault::kTooManyComponents: return "components";
-    case BeliefFault::kNonFinite: return "non_finite";
-    case BeliefFault::kWeight: return "weight";
-    case BeliefFault::kCovariance: return "covariance";
-    case BeliefFault::kOutOfRange: return "out_of_range";
+    case BeliefFault::kNone:
+      return "none";
+    case BeliefFault::kVersion:
+      return "version";
+    case BeliefFault::kTooManyComponents:
+      return "components";
+    case BeliefFault::kNonFinite:
+      return "non_finite";
+    case BeliefFault::kWeight:
+      return "weight";
+    case BeliefFault::kCovariance:
+      return "covariance";
+    case BeliefFault::kOutOfRange:
+      return "out_of_range";
   }
   return "unknown";
 }

@@ -10,10 +10,10 @@
 namespace intent::tracking {
 
 struct BeliefLimits {
-  std::size_t max_components = 256;  // per belief; a camera sees far fewer people than this
-  double max_variance_m2 = 1e4;      // per axis; a 100 m standard deviation says nothing
-  double max_abs_coordinate_m = 1e4; // no site is 10 km across
-  double max_speed_mps = 20.0;       // people and robots, with margin
+  std::size_t max_components = 256;   // per belief; a camera sees far fewer people than this
+  double max_variance_m2 = 1e4;       // per axis; a 100 m standard deviation says nothing
+  double max_abs_coordinate_m = 1e4;  // no site is 10 km across
+  double max_speed_mps = 20.0;        // people and robots, with margin
 };
 
 enum class BeliefFault {

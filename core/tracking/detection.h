@@ -17,10 +17,10 @@ struct BoxPx {
 
 struct Detection {
   int camera = 0;
-  Vec2 ground_m;                     // the person's foot point on the ground plane
-  double score = 0.0;                // the detector's own scale
+  Vec2 ground_m;       // the person's foot point on the ground plane
+  double score = 0.0;  // the detector's own scale
   BoxPx box;
-  std::optional<Vec2> file_ground_m; // world point the source file itself gives (a check only)
+  std::optional<Vec2> file_ground_m;  // world point the source file itself gives (a check only)
   // How far off ground_m may be (m^2): long along the camera's viewing ray. Zero when the source
   // does not know; trackers then use their own isotropic noise.
   Covariance2 ground_covariance_m2;

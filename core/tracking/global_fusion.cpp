@@ -17,10 +17,12 @@ GlobalFusion::GlobalFusion(const GlobalFusionParams& params) : params_(params) {
       !(params_.initial_speed_std_mps > 0) || params_.hits_to_confirm < 1 || !(params_.max_coast_s >= 0) ||
       !(params_.measurement_dof >= 0) || !(params_.merge_after_s >= 0) || !(params_.belief_speed_std_mps >= 0) ||
       !(params_.miss_halving_s > 0) || !(params_.occlusion_distance_m >= 0) || !(params_.max_occluded_s >= 0) ||
-      !(params_.appearance_std > 0) || !(params_.appearance_learning_rate >= 0 && params_.appearance_learning_rate <= 1) || !probability(params_.existence_on_update) ||
-      !probability(params_.report_existence))
-    throw std::invalid_argument("GlobalFusionParams: gate and speed std must be > 0, times, noise and dof >= 0, "
-                                "hits_to_confirm >= 1, miss_halving_s > 0, probabilities strictly between 0 and 1");
+      !(params_.appearance_std > 0) ||
+      !(params_.appearance_learning_rate >= 0 && params_.appearance_learning_rate <= 1) ||
+      !probability(params_.existence_on_update) || !probability(params_.report_existence))
+    throw std::invalid_argument(
+        "GlobalFusionParams: gate and speed std must be > 0, times, noise and dof >= 0, "
+        "hits_to_confirm >= 1, miss_halving_s > 0, probabilities strictly between 0 and 1");
 }
 
 void GlobalFusion::receive(const Belief& belief) {
@@ -166,8 +168,10 @@ void GlobalFusion::birth(std::span<const Unexplained> unexplained, double stamp_
       best->cameras.push_back(u.camera);
       best->velocity_sum += u.component.velocity_mps;
     } else {
-      groups.push_back({CvKalman::start(g.mean, g.covariance, {}, params_.initial_speed_std_mps), {u.camera},
-                        u.component.velocity_mps, u.component.appearance});
+      groups.push_back({CvKalman::start(g.mean, g.covariance, {}, params_.initial_speed_std_mps),
+                        {u.camera},
+                        u.component.velocity_mps,
+                        u.component.appearance});
     }
   }
   for (Group& group : groups) {

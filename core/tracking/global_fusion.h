@@ -41,7 +41,7 @@ struct GlobalFusionParams {
   // (belief_speed_std_mps x age)^2 on each axis. A camera whose data arrive late or out of step
   // with the others then still meets them where the person is now. Age 0: unchanged.
   double belief_speed_std_mps = 0.5;
-  double gate_sigma = 3.0;               // Mahalanobis gate for component-to-track and component-to-component
+  double gate_sigma = 3.0;  // Mahalanobis gate for component-to-track and component-to-component
   // A view's error has a long tail: PETS09-S2L1 view 3's foot points are a median 0.37 m from
   // the person but 1.45 m at the 90th percentile, and 5.6 % lie beyond 3 sigma of their own
   // covariance (a Gaussian: 1.1 %). Each update therefore treats a component as Student-t with
@@ -56,7 +56,7 @@ struct GlobalFusionParams {
   // (counted per camera, so that three cameras each reporting a person once within a frame are
   // not three frames of evidence).
   int hits_to_confirm = 2;
-  double max_coast_s = 1.0;              // deleted after this long unseen
+  double max_coast_s = 1.0;  // deleted after this long unseen
   // Whether a missed track is still there: every camera that watches its place without
   // reporting the person is evidence of absence, and the evidence grows with the time watched,
   // not with the number of frames or of updates, so a camera at 2 Hz and one at 30 Hz count
@@ -124,16 +124,16 @@ class GlobalFusion {
   struct GlobalTrack {
     std::uint64_t id;
     CvKalman filter;
-    std::map<int, int> hits;   // per camera, the beliefs of it that updated this track
+    std::map<int, int> hits;  // per camera, the beliefs of it that updated this track
     double born_s, last_seen_s;
     std::vector<int> cameras;  // that updated it at the current stamp
     // The cameras whose latest fresh belief updated it (sorted): what the cross-view rules ask of
     // "seen by two cameras at once", however the beliefs fell into fusion steps.
     std::vector<int> support;
     bool confirmed = false;
-    double existence = 0.0;    // probability that the person is still there
-    bool occluded = false;     // missed while next to someone who was seen
-    Appearance appearance;     // learned colour histogram; empty until seen with one
+    double existence = 0.0;             // probability that the person is still there
+    bool occluded = false;              // missed while next to someone who was seen
+    Appearance appearance;              // learned colour histogram; empty until seen with one
     Covariance2 last_measurement_m2{};  // covariance of the component that last updated it
   };
   // The time covered by the new beliefs of the cameras fused at this stamp that see `where`
@@ -174,8 +174,8 @@ class GlobalFusion {
   std::map<std::pair<std::uint64_t, std::uint64_t>, double> duplicate_since_;
   std::uint64_t next_id_ = 1;
   std::vector<int> last_cameras_;
-  std::vector<int> fused_cameras_;  // the cameras whose beliefs were new at the last update
-  std::vector<double> fused_watched_s_;  // for each of them, the time its new belief covers
+  std::vector<int> fused_cameras_;        // the cameras whose beliefs were new at the last update
+  std::vector<double> fused_watched_s_;   // for each of them, the time its new belief covers
   std::vector<BeliefComponent> shifted_;  // scratch: a belief's components moved to the fusion's stamp
   double last_stamp_ = 0.0;
   bool started_ = false;

@@ -36,8 +36,8 @@ std::vector<std::pair<std::size_t, std::size_t>> unruledPairs(const std::vector<
   const double ordinary = 4.0 * sorted_trace[n / 2];  // NaN when the median is: then none is
   std::vector<std::size_t> swept, tried;
   for (std::size_t k = 0; k < n; ++k) {
-    const bool plain = std::isfinite(position[k].x) && std::isfinite(position[k].y) && trace[k] > 0.0 &&
-                       trace[k] <= ordinary;
+    const bool plain =
+        std::isfinite(position[k].x) && std::isfinite(position[k].y) && trace[k] > 0.0 && trace[k] <= ordinary;
     (plain ? swept : tried).push_back(k);
   }
   std::sort(swept.begin(), swept.end(), [&](std::size_t a, std::size_t b) {
@@ -46,7 +46,8 @@ std::vector<std::pair<std::size_t, std::size_t>> unruledPairs(const std::vector<
   // Two swept tracks farther apart along x than this are ruled out (a margin far above rounding).
   const double reach_sq = 2.0 * gate_sq * (2.0 * ordinary) * (1.0 + 1e-9);
   const auto add = [&](std::size_t a, std::size_t b) {
-    if (!ruledOut(position[a], position[b], trace[a], trace[b], gate_sq)) out.push_back({std::min(a, b), std::max(a, b)});
+    if (!ruledOut(position[a], position[b], trace[a], trace[b], gate_sq))
+      out.push_back({std::min(a, b), std::max(a, b)});
   };
   for (std::size_t s = 0; s < swept.size(); ++s)
     for (std::size_t t = s + 1; t < swept.size(); ++t) {

@@ -55,8 +55,9 @@ std::vector<TrackEstimate> KalmanTracker::update(double stamp_s, std::span<const
   // Births from unmatched detections; deaths of long-unseen tracks.
   for (std::size_t j = 0; j < nd; ++j) {
     if (track_of_detection[j] >= 0) continue;
-    tracks_.push_back({next_id_++, CvKalman::start(detections[j].ground_m, measurement, {}, params_.initial_speed_std_mps),
-                       1, stamp_s, stamp_s});
+    tracks_.push_back({next_id_++,
+                       CvKalman::start(detections[j].ground_m, measurement, {}, params_.initial_speed_std_mps), 1,
+                       stamp_s, stamp_s});
   }
   tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
                                [&](const Track& t) { return stamp_s - t.last_seen_s > params_.max_unseen_s; }),

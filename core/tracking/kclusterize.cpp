@@ -61,7 +61,8 @@ void splitWide(std::span<const WeightedPoint> points, std::vector<Members>& clus
     }
     Members left, right;
     for (std::size_t i : m)
-      (normSq(points[i].position - points[a].position) <= normSq(points[i].position - points[b].position) ? left : right)
+      (normSq(points[i].position - points[a].position) <= normSq(points[i].position - points[b].position) ? left
+                                                                                                          : right)
           .push_back(i);
     // A single person's cloud has far-apart tail particles too: keep the split only if the two
     // halves are themselves more than q apart, i.e. look like two people.

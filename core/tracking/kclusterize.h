@@ -26,22 +26,21 @@ struct WeightedPoint {
 };
 
 struct GaussianComponent {
-  double weight;                   // sum of the members' weights
-  Vec2 mean;                       // m
+  double weight;                      // sum of the members' weights
+  Vec2 mean;                          // m
   inference::Covariance2 covariance;  // m^2, floored
 };
 
 struct KClusterizeParams {
-  double q_m = 0.45;                  // cluster scale on the ground: about a person's width
-  double merge_fraction = 0.3;        // means closer than this times q merge
-  std::size_t min_particles = 5;      // smaller clusters are noise
-  int refinement_rounds = 5;          // seed-to-mean moves after the greedy seeding
-  double covariance_floor_m = 0.05;   // no axis narrower than this (std)
+  double q_m = 0.45;                 // cluster scale on the ground: about a person's width
+  double merge_fraction = 0.3;       // means closer than this times q merge
+  std::size_t min_particles = 5;     // smaller clusters are noise
+  int refinement_rounds = 5;         // seed-to-mean moves after the greedy seeding
+  double covariance_floor_m = 0.05;  // no axis narrower than this (std)
 };
 
 // Deterministic: the same points in the same order give the same mixture, heaviest first.
-std::vector<GaussianComponent> kclusterize(std::span<const WeightedPoint> points,
-                                           const KClusterizeParams& params = {});
+std::vector<GaussianComponent> kclusterize(std::span<const WeightedPoint> points, const KClusterizeParams& params = {});
 
 // (weight, mean, covariance floored at floor_m std) of the points listed in `members`.
 GaussianComponent summarise(std::span<const WeightedPoint> points, std::span<const std::size_t> members,

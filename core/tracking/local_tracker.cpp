@@ -14,8 +14,9 @@ LocalTracker::LocalTracker(const LocalTrackerParams& params)
     : params_(params), rng_(params.seed), book_(params.tracks) {
   if (params_.particles < 10 || !(params_.observation_std_m > 0) ||
       !(params_.proposal_fraction >= 0 && params_.proposal_fraction <= 1))
-    throw std::invalid_argument("LocalTrackerParams: need >= 10 particles, positive noise, "
-                                "proposal_fraction in [0, 1]");
+    throw std::invalid_argument(
+        "LocalTrackerParams: need >= 10 particles, positive noise, "
+        "proposal_fraction in [0, 1]");
 }
 
 void LocalTracker::predict(double dt) {
@@ -69,7 +70,8 @@ void LocalTracker::resample() {
   double target = start(rng_), cumulative = 0.0;
   std::size_t i = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    while (i + 1 < particles_.size() && cumulative + particles_[i].weight < target) cumulative += particles_[i++].weight;
+    while (i + 1 < particles_.size() && cumulative + particles_[i].weight < target)
+      cumulative += particles_[i++].weight;
     scratch_[k] = particles_[i];
     scratch_[k].weight = 1.0 / static_cast<double>(n);
     target += total / static_cast<double>(n);
@@ -91,7 +93,8 @@ void LocalTracker::clusterize(std::span<const Detection> detections) {
   std::vector<Vec2> component_velocity = componentMeans(points, velocities, comps, params_.clusters.q_m);
   if (params_.one_component_per_detection)
     mergeComponentsOfOneDetection(comps, component_velocity, detections, params_.tracks.gate_m);
-  const double min_weight = params_.min_component_share / static_cast<double>(std::max<std::size_t>(1, detections.size()));
+  const double min_weight =
+      params_.min_component_share / static_cast<double>(std::max<std::size_t>(1, detections.size()));
   for (std::size_t c = 0; c < comps.size(); ++c) {
     if (comps[c].weight < min_weight) continue;
     belief_.push_back({comps[c], component_velocity[c]});

@@ -25,12 +25,12 @@
 namespace intent::tracking {
 
 struct LocalTrackerParams {
-  std::size_t particles = 500;           // shared by all targets
-  double velocity_noise_mps2 = 1.0;      // std of the velocity random walk, per second
-  double position_noise_mps = 0.2;       // std of the position jitter, per second
-  double observation_std_m = 0.2;        // foot-point noise
-  double proposal_fraction = 0.25;       // share of particles redrawn around detections each step
-  double clutter_weight = 1e-3;          // likelihood of a particle no detection explains
+  std::size_t particles = 500;       // shared by all targets
+  double velocity_noise_mps2 = 1.0;  // std of the velocity random walk, per second
+  double position_noise_mps = 0.2;   // std of the position jitter, per second
+  double observation_std_m = 0.2;    // foot-point noise
+  double proposal_fraction = 0.25;   // share of particles redrawn around detections each step
+  double clutter_weight = 1e-3;      // likelihood of a particle no detection explains
   // The cloud around a person is about observation_std wide; KClusterize fragments clouds wider
   // than about q/4, so q is set to 4 x 0.2 m here rather than DESIGN's 0.45 m. Measured on
   // PETS09-S2L1 mono with 0.2 m noise: q 0.45 m gives MOTA -3.7, 0.6 m 73.1, 0.8 m 77.0.
@@ -48,8 +48,8 @@ struct LocalTrackerParams {
   // A component carrying less than this share of one detection's mass (1 / detections) is
   // the tail of some cloud, not a person.
   double min_component_share = 0.2;
-  TrackBookParams tracks{};              // association gate 1 m, birth after 2, deletion after 1 s
-  std::uint64_t seed = 1;                // the only source of randomness
+  TrackBookParams tracks{};  // association gate 1 m, birth after 2, deletion after 1 s
+  std::uint64_t seed = 1;    // the only source of randomness
 };
 
 struct Particle {

@@ -23,7 +23,7 @@ inline constexpr std::uint32_t kTrackVersion = 1;
 struct BeliefComponent {
   GaussianComponent gaussian;  // weight, mean (m), covariance (m^2)
   Vec2 velocity_mps;
-  Appearance appearance{};     // colour histogram of the supporting detection; empty without images
+  Appearance appearance{};  // colour histogram of the supporting detection; empty without images
 };
 
 struct Belief {

@@ -55,9 +55,11 @@ void MultiCameraTracker::addFrames(std::span<const CameraFrame> frames, Parallel
     named[f.camera] = true;
   }
   executor.run(frames.size(), [&](std::size_t, std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) cameras_[frames[i].camera].local->update(frames[i].stamp_s, frames[i].detections);
+    for (std::size_t i = begin; i < end; ++i)
+      cameras_[frames[i].camera].local->update(frames[i].stamp_s, frames[i].detections);
   });
-  for (const CameraFrame& f : frames) fusion_.receive(static_cast<int>(f.camera), f.stamp_s, cameras_[f.camera].local->belief());
+  for (const CameraFrame& f : frames)
+    fusion_.receive(static_cast<int>(f.camera), f.stamp_s, cameras_[f.camera].local->belief());
 }
 
 void MultiCameraTracker::addBelief(std::size_t camera, double stamp_s, std::span<const BeliefComponent> components) {

@@ -29,18 +29,18 @@ namespace intent::tracking {
 struct MultiCameraTrackerParams {
   LocalTrackerParams local{};  // every camera's filter; its seed is mixed with the camera's id
   GlobalFusionParams fusion{};
-  CameraClockParams clock{};   // remote cameras' stamps into site time
+  CameraClockParams clock{};  // remote cameras' stamps into site time
 };
 
 struct TrackedCamera {
-  std::string id;                    // the site's name for it (seeds its filter)
-  std::vector<Vec2> field_of_view;   // the floor it sees, m (ground polygon); empty: unknown
+  std::string id;                   // the site's name for it (seeds its filter)
+  std::vector<Vec2> field_of_view;  // the floor it sees, m (ground polygon); empty: unknown
 };
 
 // One frame of one camera, for addFrames.
 struct CameraFrame {
-  std::size_t camera = 0;                // index into the tracker's camera list
-  double stamp_s = 0.0;                  // site time of the frame's data, s
+  std::size_t camera = 0;  // index into the tracker's camera list
+  double stamp_s = 0.0;    // site time of the frame's data, s
   std::span<const Detection> detections;
 };
 

@@ -34,9 +34,8 @@ std::vector<bool> aloneWithin(std::span<const Vec2> points, double distance_m) {
     if (const auto c = cell(points[i])) sorted.push_back({*c, i});
     else off_grid.push_back(i);
   }
-  std::sort(sorted.begin(), sorted.end(), [](const Entry& a, const Entry& b) {
-    return a.cell != b.cell ? a.cell < b.cell : a.index < b.index;
-  });
+  std::sort(sorted.begin(), sorted.end(),
+            [](const Entry& a, const Entry& b) { return a.cell != b.cell ? a.cell < b.cell : a.index < b.index; });
   const auto close = [&](std::size_t i, std::size_t k) { return k != i && norm(points[i] - points[k]) < distance_m; };
   for (const std::size_t i : off_grid)  // rare: compared with everyone, as the all-pairs loop did
     for (std::size_t k = 0; k < points.size(); ++k)
@@ -58,8 +57,7 @@ std::vector<bool> aloneWithin(std::span<const Vec2> points, double distance_m) {
   return alone;
 }
 
-std::vector<bool> aloneAmong(std::span<const Vec2> points, std::span<const std::size_t> queries,
-                             double distance_m) {
+std::vector<bool> aloneAmong(std::span<const Vec2> points, std::span<const std::size_t> queries, double distance_m) {
   std::vector<bool> alone(queries.size(), true);
   if (!(distance_m > 0.0) || points.size() < 2) return alone;
   const auto finite = [](Vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); };

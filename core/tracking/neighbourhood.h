@@ -18,7 +18,6 @@ std::vector<bool> aloneWithin(std::span<const Vec2> points, double distance_m);
 // points), true when no other point is closer than distance_m. One pass over the points keeps
 // those near the queries' bounding box; the queries meet only them. For the handful of tracks
 // one camera updates among a thousand, that is far less than sorting all of them.
-std::vector<bool> aloneAmong(std::span<const Vec2> points, std::span<const std::size_t> queries,
-                             double distance_m);
+std::vector<bool> aloneAmong(std::span<const Vec2> points, std::span<const std::size_t> queries, double distance_m);
 
 }  // namespace intent::tracking

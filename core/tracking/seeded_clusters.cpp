@@ -25,7 +25,8 @@ std::vector<GaussianComponent> clustersAtDetections(std::span<const WeightedPoin
     std::size_t best = detections.size();
     double best_d = q2;
     for (std::size_t d = 0; d < detections.size(); ++d)
-      if (const double dist = normSq(points[i].position - detections[d].ground_m); dist < best_d) best_d = dist, best = d;
+      if (const double dist = normSq(points[i].position - detections[d].ground_m); dist < best_d)
+        best_d = dist, best = d;
     if (best < detections.size()) members[seed_of[best]].push_back(i);
     else rest.push_back(points[i]);
   }

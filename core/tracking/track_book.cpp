@@ -52,7 +52,8 @@ std::vector<TrackEstimate> TrackBook::update(double stamp_s, std::span<const Tra
     t.last_seen_s = stamp_s;
     // A track born here counts too: with hits_to_confirm = 1 it is confirmed at birth.
     if (t.hits >= params_.hits_to_confirm)
-      out.push_back({t.id, t.position, t.velocity, o.covariance_xx, o.covariance_xy, o.covariance_yy, stamp_s - t.born_s});
+      out.push_back(
+          {t.id, t.position, t.velocity, o.covariance_xx, o.covariance_xy, o.covariance_yy, stamp_s - t.born_s});
   }
   std::erase_if(tracks_, [&](const BookTrack& t) { return stamp_s - t.last_seen_s > params_.max_coast_s; });
   return out;

@@ -14,9 +14,9 @@
 namespace intent::tracking {
 
 struct TrackBookParams {
-  double gate_m = 1.0;        // an observation farther than this from a track's prediction is not it
-  int hits_to_confirm = 2;    // delayed birth
-  double max_coast_s = 1.0;   // deleted after this long unobserved
+  double gate_m = 1.0;       // an observation farther than this from a track's prediction is not it
+  int hits_to_confirm = 2;   // delayed birth
+  double max_coast_s = 1.0;  // deleted after this long unobserved
 };
 
 struct TrackObservation {

@@ -89,8 +89,11 @@ std::vector<tracking::Detection> BackgroundDetector::detect(const cv::Mat& image
   for (int label = 1; label < count; ++label) {
     if (stats_.at<int>(label, cv::CC_STAT_AREA) < params_.min_component_area_px) continue;
     const int left = stats_.at<int>(label, cv::CC_STAT_LEFT), top = stats_.at<int>(label, cv::CC_STAT_TOP);
-    blobs.push_back({left, top, left + stats_.at<int>(label, cv::CC_STAT_WIDTH),
-                     top + stats_.at<int>(label, cv::CC_STAT_HEIGHT), {label}});
+    blobs.push_back({left,
+                     top,
+                     left + stats_.at<int>(label, cv::CC_STAT_WIDTH),
+                     top + stats_.at<int>(label, cv::CC_STAT_HEIGHT),
+                     {label}});
   }
   const auto byBox = [](const Blob& a, const Blob& b) {
     return std::tie(a.left, a.top, a.right, a.bottom) < std::tie(b.left, b.top, b.right, b.bottom);

@@ -32,7 +32,7 @@ class BackgroundSubtractorMOG2;
 namespace intent::vision {
 
 struct BackgroundDetectorParams {
-  int camera = 0;  // index reported in each Detection
+  int camera = 0;                // index reported in each Detection
   FootUncertaintyParams foot{};  // each foot point's covariance
 
   // MOG2. history 500 frames (OpenCV's default): at PETS's 7 fps about 70 s, long enough that

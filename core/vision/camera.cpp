@@ -30,8 +30,7 @@ std::vector<Vec2> Camera::groundFootprint(double max_range_m, int samples_per_ed
   // Image order (u right, v down) traced on the ground comes out clockwise or counter-clockwise
   // depending on the camera; return counter-clockwise (positive area).
   double area2 = 0.0;
-  for (std::size_t i = 0; i < polygon.size(); ++i)
-    area2 += det(polygon[i], polygon[(i + 1) % polygon.size()]);
+  for (std::size_t i = 0; i < polygon.size(); ++i) area2 += det(polygon[i], polygon[(i + 1) % polygon.size()]);
   if (area2 < 0.0) std::reverse(polygon.begin(), polygon.end());
   return polygon;
 }

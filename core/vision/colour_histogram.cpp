@@ -41,8 +41,7 @@ ColourHistogram colourHistogram(const cv::Mat& bgr, const tracking::BoxPx& box, 
       if (sat >= params.min_saturation && val >= params.min_value)
         bin = std::min(hue * params.hue_bins / 180, params.hue_bins - 1) * params.saturation_bins +
               (sat - params.min_saturation) * params.saturation_bins / s_span;
-      else
-        bin = chromatic + val * params.grey_value_bins / 256;
+      else bin = chromatic + val * params.grey_value_bins / 256;
       h.mass[static_cast<std::size_t>(bin)] += 1.0;
       total += 1.0;
     }

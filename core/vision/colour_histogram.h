@@ -16,11 +16,11 @@
 namespace intent::vision {
 
 struct ColourHistogramParams {
-  int hue_bins = 16;          // over OpenCV's 0..180 hue (2 degrees per unit)
-  int saturation_bins = 4;    // over min_saturation..255
-  int grey_value_bins = 4;    // over 0..255, for the pixels without a reliable hue
-  int min_saturation = 40;    // 0..255: below, hue is noise
-  int min_value = 40;         // 0..255: below, hue is noise
+  int hue_bins = 16;        // over OpenCV's 0..180 hue (2 degrees per unit)
+  int saturation_bins = 4;  // over min_saturation..255
+  int grey_value_bins = 4;  // over 0..255, for the pixels without a reliable hue
+  int min_saturation = 40;  // 0..255: below, hue is noise
+  int min_value = 40;       // 0..255: below, hue is noise
 };
 
 struct ColourHistogram {

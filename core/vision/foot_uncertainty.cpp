@@ -3,7 +3,7 @@
 namespace intent::vision {
 
 std::optional<Covariance2> footCovariance(const Camera& camera, Vec2 foot_px, double box_height_px,
-                                                     const FootUncertaintyParams& params) {
+                                          const FootUncertaintyParams& params) {
   // Jacobian of imageToGround by central differences over one pixel: the map is smooth at that
   // scale and every camera model gets it for free.
   constexpr double kStepPx = 1.0;
@@ -17,9 +17,8 @@ std::optional<Covariance2> footCovariance(const Camera& camera, Vec2 foot_px, do
   const double su = params.horizontal_fraction * box_height_px;
   const double sv = params.vertical_fraction * box_height_px;
   const double c2 = params.calibration_std_m * params.calibration_std_m;
-  return Covariance2{su * su * ju.x * ju.x + sv * sv * jv.x * jv.x + c2,
-                                su * su * ju.x * ju.y + sv * sv * jv.x * jv.y,
-                                su * su * ju.y * ju.y + sv * sv * jv.y * jv.y + c2};
+  return Covariance2{su * su * ju.x * ju.x + sv * sv * jv.x * jv.x + c2, su * su * ju.x * ju.y + sv * sv * jv.x * jv.y,
+                     su * su * ju.y * ju.y + sv * sv * jv.y * jv.y + c2};
 }
 
 }  // namespace intent::vision

@@ -24,6 +24,6 @@ struct FootUncertaintyParams {
 // Covariance (m^2) of the ground point under `foot_px` for a box `box_height_px` tall; nullopt
 // when a pixel near the foot does not see the ground (at the horizon).
 std::optional<Covariance2> footCovariance(const Camera& camera, Vec2 foot_px, double box_height_px,
-                                                     const FootUncertaintyParams& params = {});
+                                          const FootUncertaintyParams& params = {});
 
 }  // namespace intent::vision

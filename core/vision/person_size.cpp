@@ -16,7 +16,8 @@ std::optional<double> expectedPersonHeightPx(const Camera& camera, Vec2 foot_px,
 }
 
 bool personSized(const Camera& camera, const tracking::BoxPx& box, const PersonSizeGate& gate) {
-  const auto expected = expectedPersonHeightPx(camera, {box.left + 0.5 * box.width, box.top + box.height}, gate.person_height_m);
+  const auto expected =
+      expectedPersonHeightPx(camera, {box.left + 0.5 * box.width, box.top + box.height}, gate.person_height_m);
   return expected && std::abs(box.height / *expected - 1.0) <= gate.height_tolerance;
 }
 

@@ -30,7 +30,8 @@ Vec2 PinholeCamera::undistort(Vec2 d) const {
   for (int i = 0; i < 50; ++i) {
     const double r2 = p.x * p.x + p.y * p.y;
     const double radial = 1.0 + r2 * (k1 + r2 * (k2 + r2 * k3));
-    const Vec2 tangential{2.0 * p1 * p.x * p.y + p2 * (r2 + 2.0 * p.x * p.x), p1 * (r2 + 2.0 * p.y * p.y) + 2.0 * p2 * p.x * p.y};
+    const Vec2 tangential{2.0 * p1 * p.x * p.y + p2 * (r2 + 2.0 * p.x * p.x),
+                          p1 * (r2 + 2.0 * p.y * p.y) + 2.0 * p2 * p.x * p.y};
     const Vec2 next = (d - tangential) / radial;
     if (normSq(next - p) < 1e-24) return next;
     p = next;

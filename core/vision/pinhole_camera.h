@@ -7,12 +7,12 @@
 namespace intent::vision {
 
 struct PinholeCalibration {
-  int width = 0, height = 0;        // px
-  double k[9] = {};                 // K, row-major, px
-  double dist[5] = {};              // k1, k2, p1, p2, k3
-  double r[9] = {};                 // world to camera, row-major
-  double t[3] = {};                 // in world_unit_m units (see below)
-  double world_unit_m = 0.001;      // the calibration's world unit: 0.001 for millimetres
+  int width = 0, height = 0;    // px
+  double k[9] = {};             // K, row-major, px
+  double dist[5] = {};          // k1, k2, p1, p2, k3
+  double r[9] = {};             // world to camera, row-major
+  double t[3] = {};             // in world_unit_m units (see below)
+  double world_unit_m = 0.001;  // the calibration's world unit: 0.001 for millimetres
 };
 
 class PinholeCamera final : public Camera {

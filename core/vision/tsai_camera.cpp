@@ -12,9 +12,15 @@ TsaiCamera::TsaiCamera(std::string name, const TsaiCalibration& calibration)
   const double sa = std::sin(c_.rx_rad), ca = std::cos(c_.rx_rad);
   const double sb = std::sin(c_.ry_rad), cb = std::cos(c_.ry_rad);
   const double sg = std::sin(c_.rz_rad), cg = std::cos(c_.rz_rad);
-  const double r[9] = {cb * cg, cg * sa * sb - ca * sg, sa * sg + ca * cg * sb,
-                       cb * sg, sa * sb * sg + ca * cg, ca * sb * sg - cg * sa,
-                       -sb,     cb * sa,                ca * cb};
+  const double r[9] = {cb * cg,
+                       cg * sa * sb - ca * sg,
+                       sa * sg + ca * cg * sb,
+                       cb * sg,
+                       sa * sb * sg + ca * cg,
+                       ca * sb * sg - cg * sa,
+                       -sb,
+                       cb * sa,
+                       ca * cb};
   for (int i = 0; i < 9; ++i) r_[i] = r[i];
   // Centre C = -R^T T.
   centre_m_ = {-(r_[0] * c_.tx_mm + r_[3] * c_.ty_mm + r_[6] * c_.tz_mm) / 1000.0,

@@ -9,7 +9,7 @@ namespace intent::vision {
 
 // The numbers of a Tsai calibration file, in its own units.
 struct TsaiCalibration {
-  int width = 0, height = 0;  // px
+  int width = 0, height = 0;      // px
   double dpx_mm = 0, dpy_mm = 0;  // effective sensor element size
   double focal_mm = 0;
   double kappa1_per_mm2 = 0;
@@ -29,7 +29,7 @@ class TsaiCamera final : public Camera {
 
  private:
   TsaiCalibration c_;
-  double r_[9];       // row-major, world mm -> camera mm
+  double r_[9];  // row-major, world mm -> camera mm
   Vec3 centre_m_;
 };
 

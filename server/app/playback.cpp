@@ -51,7 +51,8 @@ RunnerOptions Playback::runnerOptions(std::function<void()> finished) {
     return recording_.ticks[i].inputs.stamp_s;
   };
   r.finished = [this, finished = std::move(finished)] {
-    const double wall = started_ ? std::chrono::duration<double>(std::chrono::steady_clock::now() - *started_).count() : 0.0;
+    const double wall =
+        started_ ? std::chrono::duration<double>(std::chrono::steady_clock::now() - *started_).count() : 0.0;
     const double site_s = recording_.ticks.empty() ? 0.0 : recording_.ticks.back().inputs.stamp_s;
     char line[200];
     std::snprintf(line, sizeof line, "replay finished: %zu ticks, %.1f s of site time in %.3f s (%.0fx real time)",

@@ -13,8 +13,8 @@
 #include <string>
 
 #include "intent/observability/log.h"
-#include "runner/pipeline_runner.h"
 #include "recording/replay_session.h"
+#include "runner/pipeline_runner.h"
 #include "site/site_config.h"
 
 namespace intent::server {

@@ -10,8 +10,8 @@
 #include "app/tls_setup.h"
 #include "intent/data/inference_params_json.h"
 #include "intent/data/json_file.h"
-#include "intent/runtime/thread_pool.h"
 #include "intent/json/json_check.h"
+#include "intent/runtime/thread_pool.h"
 
 namespace intent::server {
 
@@ -32,8 +32,7 @@ SiteConfig loadSite(const ServiceOptions& options) {
   SiteConfig site = parseSite(doc);
   if (options.site_file) loadSiteData(site, options.data_dir);
   // A site's enclave is where the site file says, relative to the file; --dds-enclave overrides.
-  if (options.dds_enclave)
-    site.dds_enclave = *options.dds_enclave;
+  if (options.dds_enclave) site.dds_enclave = *options.dds_enclave;
   else if (options.site_file && !site.dds_enclave.empty())
     site.dds_enclave = (std::filesystem::path(*options.site_file).parent_path() / site.dds_enclave).string();
   return site;
@@ -62,8 +61,7 @@ Service::Service(ServiceOptions options, observability::Log& log)
   const auto period = std::chrono::nanoseconds(std::llround(1e9 / site.rates.tracking_hz));
   run.tick_timed = [this, period](std::chrono::nanoseconds took, std::chrono::nanoseconds late, std::uint64_t dropped) {
     metrics_.tick_duration.add(std::chrono::duration<double, std::milli>(took).count());
-    if (late > period)
-      metrics_.ticks_late.fetch_add(1, std::memory_order_relaxed);
+    if (late > period) metrics_.ticks_late.fetch_add(1, std::memory_order_relaxed);
     metrics_.tick_periods_dropped.store(dropped, std::memory_order_relaxed);
   };
   log_.info("site '" + site.name + "': " + std::to_string(site.cameras.size()) + " cameras, " +
@@ -98,7 +96,8 @@ Service::Service(ServiceOptions options, observability::Log& log)
     });
     log_.info("DDS: camera beliefs on intent/beliefs, robots on rt/<robot>/cmd_vel and rt/<robot>/amcl_pose");
     people_ = std::make_unique<PeoplePublisher>(dds_->participant(), log_);
-    log_.info(std::string("DDS: people and intents on ") + kPeopleTopic + ", " + kIntentsTopic + ", " + kPeoplePosesTopic);
+    log_.info(std::string("DDS: people and intents on ") + kPeopleTopic + ", " + kIntentsTopic + ", " +
+              kPeoplePosesTopic);
   } else if (siteUsesDds(runner_->site())) {
     log_.info("DDS not started for a replay: its beliefs and robot poses come from the recording");
   }
@@ -107,8 +106,8 @@ Service::Service(ServiceOptions options, observability::Log& log)
   heap_trimmer_ = std::make_unique<observability::HeapTrimmer>(io_);
   api_->setHeapTrimmer(heap_trimmer_.get());
   tls_ = serverTlsContext(options_);
-  context_ = std::make_unique<HttpContext>(HttpContext{*api_, hub_, metrics_, log_, *runner_, runner_->site().http,
-                                                       tls_.get()});
+  context_ = std::make_unique<HttpContext>(
+      HttpContext{*api_, hub_, metrics_, log_, *runner_, runner_->site().http, tls_.get()});
   context_->foxglove = foxglove_.get();
 
   try {
@@ -187,7 +186,7 @@ void Service::stop() {
     duration_timer_.cancel();
     heap_trimmer_->stop();
     if (dds_) dds_->stop();  // last zero commands to the robots, before the pipeline goes
-    runner_->stop();  // joins the pipeline thread: no snapshot is broadcast after this
+    runner_->stop();         // joins the pipeline thread: no snapshot is broadcast after this
     if (people_) people_->stop();
     hub_.closeAll();
     foxglove_->closeAll();

@@ -26,8 +26,8 @@
 #include "http/stream_hub.h"
 #include "intent/observability/log.h"
 #include "intent/observability/metrics.h"
-#include "runner/pipeline_runner.h"
 #include "recording/recording_control.h"
+#include "runner/pipeline_runner.h"
 
 namespace intent::server {
 
@@ -50,11 +50,11 @@ struct ServiceOptions {
   // --inference-params FILE: fitted goal-inference parameters (intent-eval fit), in place of
   // the site's; inlined into the site document, so recordings keep them.
   std::optional<std::string> inference_params_file;
-  std::optional<std::string> record_file;   // --record: MCAP of every tick (server/recording/)
+  std::optional<std::string> record_file;     // --record: MCAP of every tick (server/recording/)
   std::string recordings_dir = "recordings";  // where POST /v1/recordings writes (created when needed)
-  std::optional<PlaybackOptions> playback;  // --replay: a recorded session instead of the live site
-  bool exit_at_end = false;                 // stop when the replay has played its last tick
-  std::string web_dir;                      // static files served at / (the dashboard); "" none
+  std::optional<PlaybackOptions> playback;    // --replay: a recorded session instead of the live site
+  bool exit_at_end = false;                   // stop when the replay has played its last tick
+  std::string web_dir;                        // static files served at / (the dashboard); "" none
   // --tls-cert/--tls-key: PEM certificate chain and private key; both set, the listener speaks
   // only HTTPS and WSS.
   std::optional<std::string> tls_cert;
@@ -84,12 +84,12 @@ class Service {
   std::unique_ptr<PipelineRunner> runner_;
   StreamHub hub_;
   std::unique_ptr<Api> api_;
-  std::unique_ptr<DdsBridge> dds_;  // when the site has DDS cameras or robots
+  std::unique_ptr<DdsBridge> dds_;                  // when the site has DDS cameras or robots
   std::unique_ptr<boost::asio::ssl::context> tls_;  // with --tls-cert/--tls-key
-  std::unique_ptr<PeoplePublisher> people_;  // with dds_: rt/intent/people, intents, people_poses
+  std::unique_ptr<PeoplePublisher> people_;         // with dds_: rt/intent/people, intents, people_poses
   std::unique_ptr<HttpContext> context_;
   boost::asio::io_context io_;
-  std::unique_ptr<FoxgloveHub> foxglove_;  // WS /v1/foxglove; after io_, whose strand it holds
+  std::unique_ptr<FoxgloveHub> foxglove_;                     // WS /v1/foxglove; after io_, whose strand it holds
   std::unique_ptr<observability::HeapTrimmer> heap_trimmer_;  // a timer on io_: after it
   std::shared_ptr<Listener> listener_;
   boost::asio::signal_set signals_;

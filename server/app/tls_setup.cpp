@@ -24,8 +24,7 @@ std::string openSslReason(const boost::system::system_error& e) {
 
 std::unique_ptr<ssl::context> serverTlsContext(const ServiceOptions& options) {
   if (!options.tls_cert && !options.tls_key) return nullptr;
-  if (!options.tls_cert || !options.tls_key)
-    throw std::runtime_error("TLS needs both --tls-cert and --tls-key");
+  if (!options.tls_cert || !options.tls_key) throw std::runtime_error("TLS needs both --tls-cert and --tls-key");
   auto context = std::make_unique<ssl::context>(ssl::context::tls_server);
   context->set_options(ssl::context::default_workarounds | ssl::context::no_sslv2 | ssl::context::no_sslv3 |
                        ssl::context::no_tlsv1 | ssl::context::no_tlsv1_1 | ssl::context::single_dh_use);

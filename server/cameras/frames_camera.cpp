@@ -35,8 +35,8 @@ cv::Mat decode(const std::string& path, const std::string& bytes) {
 
 }  // namespace
 
-FramesCamera::FramesCamera(std::shared_ptr<const data::FrameFolder> folder, std::shared_ptr<const vision::Camera> camera,
-                           int camera_index)
+FramesCamera::FramesCamera(std::shared_ptr<const data::FrameFolder> folder,
+                           std::shared_ptr<const vision::Camera> camera, int camera_index)
     : folder_(std::move(folder)), camera_(std::move(camera)) {
   if (!folder_ || !camera_) throw std::invalid_argument("a frames camera needs its folder and its calibration");
   params_.camera = camera_index;
@@ -58,8 +58,8 @@ std::optional<FramesFrame> FramesCamera::detect(std::size_t index) {
   if (image.cols != camera_->width() || image.rows != camera_->height())
     throw data::DataFileError(path, 0,
                               "image is " + std::to_string(image.cols) + "x" + std::to_string(image.rows) +
-                                  ", calibration " + camera_->name() + " is " + std::to_string(camera_->width()) +
-                                  "x" + std::to_string(camera_->height()));
+                                  ", calibration " + camera_->name() + " is " + std::to_string(camera_->width()) + "x" +
+                                  std::to_string(camera_->height()));
   out.detections = detector_->detect(image);
   // Each person's colours inside the foreground only (the floor around them is not them).
   for (tracking::Detection& d : out.detections)

@@ -32,9 +32,9 @@ bool hasDdsRobot(const SiteConfig& site) {
 
 DdsBridge::DdsBridge(PipelineRunner& runner, observability::Log& log, const DdsBridgeParams& params)
     : runner_(runner), fleet_(runner.fleet()), log_(log), params_(params) {
-  for (const auto fault : {tracking::BeliefFault::kVersion, tracking::BeliefFault::kTooManyComponents,
-                           tracking::BeliefFault::kNonFinite, tracking::BeliefFault::kWeight,
-                           tracking::BeliefFault::kCovariance, tracking::BeliefFault::kOutOfRange})
+  for (const auto fault :
+       {tracking::BeliefFault::kVersion, tracking::BeliefFault::kTooManyComponents, tracking::BeliefFault::kNonFinite,
+        tracking::BeliefFault::kWeight, tracking::BeliefFault::kCovariance, tracking::BeliefFault::kOutOfRange})
     rejected_[tracking::faultName(fault)];
   const SiteConfig& site = runner_.site();
   for (std::size_t i = 0; i < site.cameras.size(); ++i)
@@ -42,9 +42,10 @@ DdsBridge::DdsBridge(PipelineRunner& runner, observability::Log& log, const DdsB
 
   participant_ = dds::createParticipant(site.dds_enclave);
   for (const auto& [camera, index] : dds_cameras_)
-    beliefs_.push_back({camera, index,
-                        std::make_unique<dds::Reader<intent_dds_Belief>>(participant_, &intent_dds_Belief_desc, "intent/beliefs",
-                                                                         dds::QosKind::kBeliefs, dds::beliefPartition(camera))});
+    beliefs_.push_back(
+        {camera, index,
+         std::make_unique<dds::Reader<intent_dds_Belief>>(participant_, &intent_dds_Belief_desc, "intent/beliefs",
+                                                          dds::QosKind::kBeliefs, dds::beliefPartition(camera))});
   for (const auto& r : site.robots) {
     if (r.source != "dds") continue;  // the demo world's: the API reads them from the snapshot
     Robot robot;
@@ -103,7 +104,8 @@ void DdsBridge::run() {
   };
   for (const auto& b : beliefs_) attach(b.reader->handle());
   for (auto& [id, r] : robots_) attach(r.poses->handle());
-  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / params_.share_hz));
+  const auto period =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / params_.share_hz));
   // Bounds how long stop() waits for this thread.
   const auto max_wait = std::chrono::milliseconds(50);
   auto next_share = Clock::now();
@@ -224,10 +226,8 @@ void DdsBridge::share() {
   // the next clock tick's commands go out.
   fleet_->setExternalDriven(driving);
   driving_.store(driving);
-  if (driving)
-    sharePlans();
-  else
-    followDriver();
+  if (driving) sharePlans();
+  else followDriver();
   if (goals_share_) shareGoals(snapshot.get(), driving);
 }
 

@@ -31,19 +31,19 @@
 #include <thread>
 #include <vector>
 
+#include "belief.h"  // idlc-generated
 #include "dds/failover.h"
 #include "dds/robot_plans.h"
 #include "dds/site_goals_share.h"
 #include "intent/dds/dds_entity.h"
 #include "intent/observability/log.h"
 #include "intent/observability/metrics.h"
-#include "runner/pipeline_runner.h"
-#include "robots/robot_command.h"
 #include "planning/goal_plan.h"
+#include "robots/robot_command.h"
 #include "robots/robot_control.h"
 #include "robots/robot_fleet.h"
-#include "belief.h"  // idlc-generated
 #include "ros2_geometry.h"
+#include "runner/pipeline_runner.h"
 #include "tracking/belief_check.h"
 
 namespace intent::server {
@@ -53,7 +53,7 @@ struct DdsBridgeParams {
   // site's tracking_hz, with the pipeline's clock ticks).
   double share_hz = 10.0;
   tracking::BeliefLimits belief_limits{};
-  FailoverParams failover{};              // hot standby (failover.h): who of the site's servers drives
+  FailoverParams failover{};  // hot standby (failover.h): who of the site's servers drives
 };
 
 // Whether the site needs DDS at all (a "dds" camera or robot).
@@ -117,7 +117,7 @@ class DdsBridge : public RobotControl {
   // mutex held; a zero command outside a tick, at site time stamp_s, reported to the sink
   void sendStop(Robot& r, double stamp_s);
   void write(Robot& r, Vec2 velocity);  // mutex held
-  double latestStamp() const;  // the latest snapshot's site time, 0 before the first
+  double latestStamp() const;           // the latest snapshot's site time, 0 before the first
 
   PipelineRunner& runner_;
   std::shared_ptr<RobotFleet> fleet_;  // the pipeline's: plans, poses, statuses
@@ -132,16 +132,16 @@ class DdsBridge : public RobotControl {
   std::unique_ptr<RobotPlans> plans_;
   std::unique_ptr<SiteGoalsShare> goals_share_;
   std::optional<std::vector<inference::Goal>> shared_goals_;  // the set last published or taken
-  bool was_driving_ = false;                                   // at the last share period
-  std::atomic<bool> driving_{false};                           // now: the tick's commands go out
+  bool was_driving_ = false;                                  // at the last share period
+  std::atomic<bool> driving_{false};                          // now: the tick's commands go out
   CommandSink sink_;
   std::atomic<bool> running_{false};
   std::thread thread_;
 
   // Counters (Prometheus).
   // unknown_camera: names no camera of the site; camera_mismatch: names another camera than its partition's.
-  std::atomic<std::uint64_t> beliefs_received_{0}, beliefs_unknown_camera_{0}, beliefs_camera_mismatch_{0}, beliefs_queue_full_{0},
-      poses_received_{0}, poses_queue_full_{0}, commands_sent_{0};
+  std::atomic<std::uint64_t> beliefs_received_{0}, beliefs_unknown_camera_{0}, beliefs_camera_mismatch_{0},
+      beliefs_queue_full_{0}, poses_received_{0}, poses_queue_full_{0}, commands_sent_{0};
   // Counted on the pipeline thread when a queued belief is taken (fused, or refused beyond
   // Pipeline::kMaxArrivalsPerTick); shared so that a queued belief never outlives its counters.
   struct PipelineCounts {
@@ -149,7 +149,7 @@ class DdsBridge : public RobotControl {
   };
   std::shared_ptr<PipelineCounts> pipeline_counts_ = std::make_shared<PipelineCounts>();
   std::map<std::string, std::atomic<std::uint64_t>> rejected_;  // by fault name, fixed at construction
-  observability::LatencyHistogram belief_latency_;                              // camera's write -> taken here
+  observability::LatencyHistogram belief_latency_;              // camera's write -> taken here
 };
 
 }  // namespace intent::server

@@ -19,7 +19,8 @@ std::string hostAndPid() {
 
 }  // namespace
 
-Failover::Failover(const dds::Entity& participant, const std::string& site, const FailoverParams& params, observability::Log& log)
+Failover::Failover(const dds::Entity& participant, const std::string& site, const FailoverParams& params,
+                   observability::Log& log)
     : params_(params),
       log_(log),
       site_(site.substr(0, 64)),
@@ -45,8 +46,7 @@ void Failover::beat(Clock::time_point now) {
     if (dds::fromBounded(m.site) != site_) return;
     owner = dds::fromBounded(m.server);
     owner_seq = m.seq;
-  }) > 0) {
-  }
+  }) > 0) {}
   std::string previous;
   {
     std::lock_guard lock(mutex_);
@@ -67,8 +67,8 @@ void Failover::beat(Clock::time_point now) {
   // still starting keeps driving until that one's next beat is its first drive, so that a
   // handback leaves the robots neither with two drivers nor with none for a second.
   const bool owner_starting = owner_seq_ + 1 < params_.startup_beats;
-  const bool drive = owner_fresh && (current == self_ ? seq_ > params_.startup_beats
-                                                      : driving_.load() && owner_starting);
+  const bool drive =
+      owner_fresh && (current == self_ ? seq_ > params_.startup_beats : driving_.load() && owner_starting);
   const bool was = driving_.exchange(drive);
   if (drive && !was) {
     const bool took_over = !previous.empty() && previous != self_;

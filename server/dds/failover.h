@@ -27,19 +27,19 @@
 
 #include "intent/dds/dds_entity.h"
 #include "intent/observability/log.h"
-#include "standby.h"  // idlc-generated from schemas/idl/standby.idl
 #include "robots/robot_control.h"
+#include "standby.h"  // idlc-generated from schemas/idl/standby.idl
 
 namespace intent::server {
 
 struct FailoverParams {
-  bool standby = false;              // intentd --standby
+  bool standby = false;  // intentd --standby
   std::int32_t primary_strength = 100;
   std::int32_t standby_strength = 50;
   // Heartbeats (one per command period, 10 Hz) before a server drives: discovery has found a
   // stronger server by then.
   std::uint64_t startup_beats = 10;
-  double owner_timeout_s = 0.5;      // no heartbeat read for this long: not driving
+  double owner_timeout_s = 0.5;  // no heartbeat read for this long: not driving
 };
 
 class Failover {
@@ -47,7 +47,8 @@ class Failover {
   using Clock = std::chrono::steady_clock;
 
   // Throws dds::DdsError when the topic cannot be created.
-  Failover(const dds::Entity& participant, const std::string& site, const FailoverParams& params, observability::Log& log);
+  Failover(const dds::Entity& participant, const std::string& site, const FailoverParams& params,
+           observability::Log& log);
 
   // Writes this server's heartbeat and reads the owner's; once per command period.
   void beat(Clock::time_point now);
@@ -67,7 +68,7 @@ class Failover {
   std::atomic<bool> driving_{false};
   std::atomic<std::uint64_t> takeovers_{0};
   mutable std::mutex mutex_;
-  std::string owner_;  // the server named in the last heartbeat read
+  std::string owner_;            // the server named in the last heartbeat read
   std::uint64_t owner_seq_ = 0;  // and its seq: how many times it has beaten
 };
 

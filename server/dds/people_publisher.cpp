@@ -34,7 +34,8 @@ geometry_msgs_msg_dds__Point_ point(Vec2 v) { return {v.x, v.y, 0.0}; }
 // "p<track>" -> track; an id of any other form (none today) -> 0.
 std::uint64_t trackId(const std::string& agent_id) {
   std::uint64_t id = 0;
-  if (agent_id.size() > 1 && agent_id[0] == 'p') std::from_chars(agent_id.data() + 1, agent_id.data() + agent_id.size(), id);
+  if (agent_id.size() > 1 && agent_id[0] == 'p')
+    std::from_chars(agent_id.data() + 1, agent_id.data() + agent_id.size(), id);
   return id;
 }
 

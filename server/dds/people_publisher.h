@@ -27,8 +27,8 @@
 #include "intent/dds/dds_entity.h"
 #include "intent/observability/log.h"
 #include "intent_msgs.h"  // idlc-generated
-#include "snapshot/snapshot.h"
 #include "ros2_geometry.h"
+#include "snapshot/snapshot.h"
 
 namespace intent::server {
 
@@ -47,7 +47,7 @@ class PeoplePublisher {
   PeoplePublisher& operator=(const PeoplePublisher&) = delete;
 
   void start();
-  void stop();  // idempotent; joins the thread
+  void stop();                              // idempotent; joins the thread
   void offer(const SnapshotPtr& snapshot);  // any thread; never blocks on DDS
 
   std::uint64_t published() const;  // snapshots written (all three topics)

@@ -54,8 +54,7 @@ void RobotPlans::take(const std::function<void(const std::string&, planning::Goa
     } catch (const std::invalid_argument&) {
       ++rejected_;  // not a plan: counted (intent_dds_plans_rejected_total), never applied
     }
-  }) > 0) {
-  }
+  }) > 0) {}
 }
 
 }  // namespace intent::server

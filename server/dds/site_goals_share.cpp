@@ -5,8 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "intent/dds/bounded_string.h"
 #include "intent/data/goals_json.h"
+#include "intent/dds/bounded_string.h"
 #include "intent/json/json_check.h"
 #include "site/site_config.h"
 
@@ -61,8 +61,7 @@ void SiteGoalsShare::take(const std::function<void(std::vector<inference::Goal>)
       return;
     }
     apply(std::move(goals));
-  }) > 0) {
-  }
+  }) > 0) {}
 }
 
 }  // namespace intent::server

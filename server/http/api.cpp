@@ -44,9 +44,9 @@ std::optional<json> parseBody(std::string_view body, Reply& error) {
 Reply fromJsonError(const JsonError& e) { return errorReply(400, e.reason(), &e.path()); }
 
 Reply unauthorised(bool server_has_no_token) {
-  Reply r = errorReply(401, server_has_no_token
-                                ? "state changes are disabled: the server has no token (set INTENT_TOKEN)"
-                                : "missing or wrong bearer token");
+  Reply r =
+      errorReply(401, server_has_no_token ? "state changes are disabled: the server has no token (set INTENT_TOKEN)"
+                                          : "missing or wrong bearer token");
   r.headers.emplace_back("WWW-Authenticate", "Bearer");
   return r;
 }
@@ -155,7 +155,10 @@ Reply Api::health() const {
   body["cameras_live"] = live;
   body["cameras"] = runner_.site().cameras.size();
   if (const auto f = robots_ ? robots_->failover() : std::nullopt) {
-    body["failover"] = {{"role", f->role}, {"driving", f->driving}, {"driver", f->driver}, {"self", f->self},
+    body["failover"] = {{"role", f->role},
+                        {"driving", f->driving},
+                        {"driver", f->driver},
+                        {"self", f->self},
                         {"takeovers", f->takeovers}};
   }
   if (s && s->accuracy.available) {
@@ -174,7 +177,8 @@ Reply Api::cameras() const {
   const auto s = runner_.latest();
   if (s) return Reply::json(200, camerasJson(*s).dump());
   Snapshot empty;
-  for (const auto& c : runner_.site().cameras) empty.cameras.push_back({c.id, cameraKindName(c.source), false, 0.0, std::nullopt, 0});
+  for (const auto& c : runner_.site().cameras)
+    empty.cameras.push_back({c.id, cameraKindName(c.source), false, 0.0, std::nullopt, 0});
   return Reply::json(200, camerasJson(empty).dump());
 }
 

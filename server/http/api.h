@@ -10,9 +10,9 @@
 #include "http/reply.h"
 #include "intent/observability/memory_metrics.h"
 #include "intent/observability/metrics.h"
-#include "runner/pipeline_runner.h"
 #include "recording/recording_control.h"
 #include "robots/robot_control.h"
+#include "runner/pipeline_runner.h"
 
 namespace intent::server {
 
@@ -51,7 +51,7 @@ class Api {
   Reply robotsRequest(const ApiRequest& request, std::string_view path) const;  // robots_api.cpp
   std::vector<RobotStatus> robotStatuses() const;
   std::optional<RobotStatus> findRobot(const std::string& id) const;
-  Reply recordings(const ApiRequest& request) const;  // http/recordings_route.cpp
+  Reply recordings(const ApiRequest& request) const;   // http/recordings_route.cpp
   Reply recordingFile(const std::string& name) const;  // GET /v1/recordings/{name}: the file
 
   PipelineRunner& runner_;

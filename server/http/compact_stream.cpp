@@ -69,7 +69,9 @@ std::string CompactStream::next(const Snapshot& s, const Subscription& sub) {
     if (a.command) cmd = {quantised(a.command->x, r.velocity_mps), quantised(a.command->y, r.velocity_mps)};
     const Member members[] = {
         {"p", {quantised(a.position.x, r.position_m), quantised(a.position.y, r.position_m)}, &h.p, wants("position")},
-        {"v", {quantised(a.velocity.x, r.velocity_mps), quantised(a.velocity.y, r.velocity_mps)}, &h.v,
+        {"v",
+         {quantised(a.velocity.x, r.velocity_mps), quantised(a.velocity.y, r.velocity_mps)},
+         &h.v,
          wants("velocity")},
         {"c",
          {quantised(a.covariance.xx, r.covariance_m2), quantised(a.covariance.xy, r.covariance_m2),
@@ -125,10 +127,10 @@ std::string CompactStream::next(const Snapshot& s, const Subscription& sub) {
     for (int id : goal_ids) out.integer(id);
     out.text("scale");
     out.map(6);
-    for (const auto& [name, value] : {std::pair{"position_m", r.position_m}, std::pair{"velocity_mps", r.velocity_mps},
-                                      std::pair{"covariance_m2", r.covariance_m2},
-                                      std::pair{"probability", r.probability}, std::pair{"time_s", r.time_s},
-                                      std::pair{"path_m", r.path_m}}) {
+    for (const auto& [name, value] :
+         {std::pair{"position_m", r.position_m}, std::pair{"velocity_mps", r.velocity_mps},
+          std::pair{"covariance_m2", r.covariance_m2}, std::pair{"probability", r.probability},
+          std::pair{"time_s", r.time_s}, std::pair{"path_m", r.path_m}}) {
       out.text(name);
       out.number(value);
     }

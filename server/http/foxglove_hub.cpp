@@ -14,14 +14,15 @@ std::uint64_t nanos(double s) { return static_cast<std::uint64_t>(std::llround(s
 // Distinguishes one intentd run from the next (the spec's sessionId: a client that reconnects
 // to a new session drops what it cached).
 std::string sessionId() {
-  return std::to_string(std::chrono::duration_cast<std::chrono::microseconds>(
-                            std::chrono::system_clock::now().time_since_epoch())
-                            .count());
+  return std::to_string(
+      std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch())
+          .count());
 }
 
 }  // namespace
 
-FoxgloveHub::FoxgloveHub(const SiteConfig& site, boost::asio::io_context& io, std::size_t max_clients, observability::Log& log)
+FoxgloveHub::FoxgloveHub(const SiteConfig& site, boost::asio::io_context& io, std::size_t max_clients,
+                         observability::Log& log)
     : channels_(foxgloveChannels(recording::sessionChannels(site))),
       server_info_(serverInfoMessage(site.name, sessionId()).dump()),
       advertise_(advertiseMessage(channels_).dump()),
@@ -72,8 +73,8 @@ void FoxgloveHub::closeAll() {
 
 std::size_t FoxgloveHub::size() { return live().size(); }
 
-void FoxgloveHub::onTick(const TickInputs* inputs, const SnapshotPtr& snapshot,
-                         const std::vector<CameraImage>& images, const std::vector<RobotCommand>& commands) {
+void FoxgloveHub::onTick(const TickInputs* inputs, const SnapshotPtr& snapshot, const std::vector<CameraImage>& images,
+                         const std::vector<RobotCommand>& commands) {
   const double stamp_s = inputs ? inputs->stamp_s : snapshot ? snapshot->stamp_s : last_stamp_s_.load();
   last_stamp_s_.store(stamp_s);
   if (client_count_.load() == 0) return;
@@ -114,8 +115,8 @@ void FoxgloveHub::encodeAndOffer(const Work& work) {
     tick->arrived = work.snapshot->arrived;
   }
   try {
-    for (auto& m : encoder_.tick(work.inputs ? &*work.inputs : nullptr, work.snapshot.get(), work.images,
-                                 work.commands))
+    for (auto& m :
+         encoder_.tick(work.inputs ? &*work.inputs : nullptr, work.snapshot.get(), work.images, work.commands))
       tick->messages.push_back({channelId(m.topic), std::move(m.data)});
   } catch (const std::exception& e) {
     // Encoding fails only on a bug (an unknown schema): the tick is lost to Foxglove clients,

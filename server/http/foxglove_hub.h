@@ -21,14 +21,14 @@
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/strand.hpp>
 
+#include "cameras/frames_camera.h"
 #include "http/foxglove_protocol.h"
 #include "intent/observability/log.h"
-#include "cameras/frames_camera.h"
-#include "robots/robot_command.h"
-#include "snapshot/snapshot.h"
 #include "pipeline/tick_inputs.h"
 #include "recording/session_messages.h"
+#include "robots/robot_command.h"
 #include "site/site_config.h"
+#include "snapshot/snapshot.h"
 
 namespace intent::server {
 

@@ -35,7 +35,8 @@ std::string base64(std::string_view bytes) {
   out.reserve((bytes.size() + 2) / 3 * 4);
   std::size_t i = 0;
   for (; i + 2 < bytes.size(); i += 3) {
-    const std::uint32_t v = (std::uint8_t(bytes[i]) << 16) | (std::uint8_t(bytes[i + 1]) << 8) | std::uint8_t(bytes[i + 2]);
+    const std::uint32_t v =
+        (std::uint8_t(bytes[i]) << 16) | (std::uint8_t(bytes[i + 1]) << 8) | std::uint8_t(bytes[i + 2]);
     for (int shift : {18, 12, 6, 0}) out.push_back(kAlphabet[(v >> shift) & 63]);
   }
   if (i < bytes.size()) {
@@ -103,8 +104,10 @@ FoxgloveRequest parseFoxgloveRequest(const nlohmann::json& m) {
   if (op == "unsubscribe") {
     r.op = FoxgloveRequest::Op::kUnsubscribe;
     onlyMembers(m, {"op", "subscriptionIds"}, "");
-    const auto& ids = requireArray(member(m, "subscriptionIds", ""), "/subscriptionIds", 0, kMaxSubscriptionsPerRequest);
-    for (std::size_t i = 0; i < ids.size(); ++i) r.subscription_ids.push_back(id(ids[i], childPath("/subscriptionIds", i)));
+    const auto& ids =
+        requireArray(member(m, "subscriptionIds", ""), "/subscriptionIds", 0, kMaxSubscriptionsPerRequest);
+    for (std::size_t i = 0; i < ids.size(); ++i)
+      r.subscription_ids.push_back(id(ids[i], childPath("/subscriptionIds", i)));
     return r;
   }
   throw JsonError("/op", "op '" + op.get<std::string>() + "' is not served (intentd advertises no capabilities)");

@@ -83,10 +83,8 @@ void FoxgloveSession::onRead(const beast::error_code& ec) {
   const bool binary = ws_.got_binary();
   const std::string text = beast::buffers_to_string(in_.data());
   in_.consume(in_.size());
-  if (binary)
-    status(FoxgloveStatus::kError, "binary client messages (publish, service calls) are not served");
-  else
-    handle(text);
+  if (binary) status(FoxgloveStatus::kError, "binary client messages (publish, service calls) are not served");
+  else handle(text);
   writeNext();
   doRead();
 }
@@ -105,7 +103,8 @@ void FoxgloveSession::handle(const std::string& text) {
 }
 
 void FoxgloveSession::subscribe(std::uint32_t subscription, std::uint32_t channel) {
-  if (!hub_.hasChannel(channel)) return status(FoxgloveStatus::kError, "channel " + std::to_string(channel) + " is not advertised");
+  if (!hub_.hasChannel(channel))
+    return status(FoxgloveStatus::kError, "channel " + std::to_string(channel) + " is not advertised");
   if (subscriptions_.count(subscription))
     return status(FoxgloveStatus::kError, "subscription " + std::to_string(subscription) + " is already in use");
   if (subscriptions_.size() >= kMaxSubscriptions)
@@ -151,9 +150,8 @@ void FoxgloveSession::writeNext() {
       ws_.binary(true);
       const std::array<boost::asio::const_buffer, 2> buffers{boost::asio::buffer(header_),
                                                              boost::asio::buffer(payload)};
-      ws_.async_write(buffers, [self = shared_from_this()](const beast::error_code& ec, std::size_t) {
-        self->onWrite(ec);
-      });
+      ws_.async_write(buffers,
+                      [self = shared_from_this()](const beast::error_code& ec, std::size_t) { self->onWrite(ec); });
       return;
     }
     current_.reset();

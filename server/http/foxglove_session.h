@@ -57,12 +57,12 @@ class FoxgloveSession final : public FoxgloveClient, public std::enable_shared_f
   FoxgloveHub& hub_;
   observability::Log& log_;
   boost::beast::flat_buffer in_;
-  std::map<std::uint32_t, std::uint32_t> subscriptions_;  // subscription id -> channel id
+  std::map<std::uint32_t, std::uint32_t> subscriptions_;    // subscription id -> channel id
   std::deque<std::shared_ptr<const std::string>> control_;  // serverInfo, advertise, status; bounded
-  std::deque<FoxgloveTickPtr> one_off_;  // the site message for a new /intent/site subscription
-  FoxgloveTickPtr pending_;               // the newest tick not yet started
-  FoxgloveTickPtr current_;               // the tick being written
-  std::vector<Frame> frames_;             // current_'s frames, in order
+  std::deque<FoxgloveTickPtr> one_off_;                     // the site message for a new /intent/site subscription
+  FoxgloveTickPtr pending_;                                 // the newest tick not yet started
+  FoxgloveTickPtr current_;                                 // the tick being written
+  std::vector<Frame> frames_;                               // current_'s frames, in order
   std::size_t next_frame_ = 0;
   std::shared_ptr<const std::string> in_flight_text_;
   MessageDataHeader header_{};

@@ -23,12 +23,11 @@ void HttpSession::run() {
     if (!self->stream_.isTls()) return self->doRead();
     // The handshake is part of the first request: it gets the request timeout, not the idle one.
     self->stream_.expires_after(self->context_.limits.request_timeout);
-    self->stream_.tls().async_handshake(boost::asio::ssl::stream_base::server,
-                                        [self](const beast::error_code& ec) {
-                                          if (ec && self->context_.log.enabled(observability::LogLevel::kDebug))
-                                            self->context_.log.debug("TLS handshake failed: " + ec.message());
-                                          if (!ec) self->doRead();
-                                        });
+    self->stream_.tls().async_handshake(boost::asio::ssl::stream_base::server, [self](const beast::error_code& ec) {
+      if (ec && self->context_.log.enabled(observability::LogLevel::kDebug))
+        self->context_.log.debug("TLS handshake failed: " + ec.message());
+      if (!ec) self->doRead();
+    });
   });
 }
 
@@ -39,12 +38,12 @@ void HttpSession::doRead() {
   if (buffer_.size() > 0) return readRequest();  // a pipelined request is already here
   // Idle until a request's first byte arrives; from then on the request timeout runs.
   stream_.expires_after(context_.limits.idle_timeout);
-  stream_.async_read_some(buffer_.prepare(1024), [self = shared_from_this()](const beast::error_code& ec,
-                                                                             std::size_t n) {
-    if (ec) return self->onRead(ec);
-    self->buffer_.commit(n);
-    self->readRequest();
-  });
+  stream_.async_read_some(buffer_.prepare(1024),
+                          [self = shared_from_this()](const beast::error_code& ec, std::size_t n) {
+                            if (ec) return self->onRead(ec);
+                            self->buffer_.commit(n);
+                            self->readRequest();
+                          });
 }
 
 void HttpSession::readRequest() {
@@ -122,7 +121,8 @@ void HttpSession::onRead(const beast::error_code& ec) {
 
 void HttpSession::startFoxglove(http::request<http::string_body>&& request) {
   const auto offered = request.find(http::field::sec_websocket_protocol);
-  if (offered == request.end() || !offersFoxgloveSubprotocol(std::string_view(offered->value().data(), offered->value().size()))) {
+  if (offered == request.end() ||
+      !offersFoxgloveSubprotocol(std::string_view(offered->value().data(), offered->value().size()))) {
     send(errorReply(400, std::string("WS /v1/foxglove needs Sec-WebSocket-Protocol: ") + kFoxgloveSubprotocol), false,
          false);
     return;
@@ -177,10 +177,10 @@ void HttpSession::drain() {
   // Lingering close: a client still sending a body we refused (413) would get a reset, and could
   // lose our answer with it, if we closed with its bytes unread. Discard them for up to a second.
   stream_.expires_after(std::chrono::seconds(1));
-  stream_.async_read_some(boost::asio::buffer(discard_), [self = shared_from_this()](const beast::error_code& ec,
-                                                                                     std::size_t) {
-    if (!ec) self->drain();
-  });
+  stream_.async_read_some(boost::asio::buffer(discard_),
+                          [self = shared_from_this()](const beast::error_code& ec, std::size_t) {
+                            if (!ec) self->drain();
+                          });
 }
 
 }  // namespace intent::server

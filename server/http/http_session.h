@@ -32,7 +32,7 @@ struct HttpContext {
   const PipelineRunner& runner;
   HttpLimits limits;
   boost::asio::ssl::context* tls = nullptr;  // set: every connection is TLS (HTTPS, WSS)
-  FoxgloveHub* foxglove = nullptr;  // WS /v1/foxglove; null: not served
+  FoxgloveHub* foxglove = nullptr;           // WS /v1/foxglove; null: not served
 };
 
 class HttpSession : public std::enable_shared_from_this<HttpSession> {

@@ -16,7 +16,10 @@ json jsonResponse(const char* description, const char* schema_file) {
 
 json errorResponse(const char* description) { return jsonResponse(description, "error.schema.json"); }
 json queryParameter(const char* name, const char* description) {
-  return {{"name", name}, {"in", "query"}, {"required", false}, {"description", description},
+  return {{"name", name},
+          {"in", "query"},
+          {"required", false},
+          {"description", description},
           {"schema", {{"type", "string"}}}};
 }
 
@@ -52,8 +55,9 @@ std::string openApiDocument() {
       {"/v1/recordings",
        {{"get",
          {{"summary", "The recordings directory's MCAP files and the active recording (docs/visual-log.md)"},
-          {"responses", {{"200", jsonResponse("the directory's recordings and the active one (null/empty in a plain replay)",
-                                              "recordings.schema.json")}}}}},
+          {"responses",
+           {{"200", jsonResponse("the directory's recordings and the active one (null/empty in a plain replay)",
+                                 "recordings.schema.json")}}}}},
         {"post",
          {{"summary", "Start ({action: start, name}) or stop ({action: stop}) a recording"},
           {"security", bearer},
@@ -61,7 +65,8 @@ std::string openApiDocument() {
            {{"required", true},
             {"content", {{"application/json", {{"schema", schemaRef("recording_control.schema.json")}}}}}}},
           {"responses",
-           {{"200", jsonResponse("{recording: path, state: recording} or {state: stopped}", "recording_state.schema.json")},
+           {{"200",
+             jsonResponse("{recording: path, state: recording} or {state: stopped}", "recording_state.schema.json")},
             {"400", errorResponse("malformed JSON, unknown action or a bad name")},
             {"401", errorResponse("missing or wrong bearer token")},
             {"409", errorResponse("already recording, or nothing to stop")},
@@ -104,7 +109,8 @@ std::string openApiDocument() {
        {{"get",
          {{"summary", "One robot"},
           {"parameters", id_parameter},
-          {"responses", {{"200", jsonResponse("the robot", "robot.schema.json")}, {"404", errorResponse("unknown robot")}}}}}}},
+          {"responses",
+           {{"200", jsonResponse("the robot", "robot.schema.json")}, {"404", errorResponse("unknown robot")}}}}}}},
       {"/v1/robots/{id}/goal",
        {{"post",
          {{"summary",
@@ -146,8 +152,9 @@ std::string openApiDocument() {
            "\"rate_hz\": r, \"region\": {\"min\", \"max\"}}, or give it in the query. A slow "
            "client gets only the newest snapshot."},
           {"parameters",
-           json::array({queryParameter("encoding", "json (default), cbor (the same documents, binary) or "
-                                                   "compact (CBOR deltas at fixed resolutions, docs/api.md)"),
+           json::array({queryParameter("encoding",
+                                       "json (default), cbor (the same documents, binary) or "
+                                       "compact (CBOR deltas at fixed resolutions, docs/api.md)"),
                         queryParameter("agents", "agent ids, comma-separated"),
                         queryParameter("fields", "agent fields, comma-separated (subscription.schema.json)"),
                         queryParameter("rate_hz", "at most this many messages a second"),

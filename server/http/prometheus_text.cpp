@@ -11,7 +11,8 @@ std::string prometheusText(const observability::ServerMetrics& m, const Snapshot
   out << "# HELP intent_http_responses_total HTTP responses by status code (code 0: any other).\n"
          "# TYPE intent_http_responses_total counter\n";
   for (std::size_t i = 0; i < observability::ServerMetrics::kCodes.size(); ++i)
-    out << "intent_http_responses_total{code=\"" << observability::ServerMetrics::kCodes[i] << "\"} " << m.responses[i].load() << '\n';
+    out << "intent_http_responses_total{code=\"" << observability::ServerMetrics::kCodes[i] << "\"} "
+        << m.responses[i].load() << '\n';
   out << "# HELP intent_http_connections Open HTTP connections.\n# TYPE intent_http_connections gauge\n"
       << "intent_http_connections " << m.http_connections.load() << '\n'
       << "# HELP intent_stream_clients Connected WebSocket /v1/stream clients.\n# TYPE intent_stream_clients gauge\n"

@@ -95,8 +95,7 @@ Reply Api::robotsRequest(const ApiRequest& req, std::string_view path) const {
   if (!authorised(req.authorization)) return unauthorised(token_.empty());
   const auto robot = findRobot(id);
   if (!robot) return errorReply(404, "no robot '" + id + "'");
-  if (robot->source != "dds")
-    return errorReply(409, "robot '" + id + "' is simulated: it walks the demo's own goals");
+  if (robot->source != "dds") return errorReply(409, "robot '" + id + "' is simulated: it walks the demo's own goals");
   if (!robots_) return errorReply(409, "robot '" + id + "' is not commanded here: this is a replay");
   if (const auto refusal = robots_->commandRefusal(); !refusal.empty()) return errorReply(409, refusal);
 
@@ -146,10 +145,7 @@ Reply Api::robotsRequest(const ApiRequest& req, std::string_view path) const {
       robots_->setPlan(id, plan);
     }
     const auto goal = plan.current();
-    return Reply::json(202, json{{"robot", id},
-                                 {"plan", plan.kindName()},
-                                 {"goal", point(goal)}}
-                                .dump());
+    return Reply::json(202, json{{"robot", id}, {"plan", plan.kindName()}, {"goal", point(goal)}}.dump());
   } catch (const JsonError& e) {
     return fromJsonError(e);
   }

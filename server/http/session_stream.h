@@ -25,10 +25,8 @@ class SessionStream {
 
   // tls: the listener's server context, or null for plain TCP. The context outlives every stream.
   SessionStream(boost::asio::ip::tcp::socket&& socket, boost::asio::ssl::context* tls) {
-    if (tls)
-      tls_.emplace(std::move(socket), *tls);
-    else
-      plain_.emplace(std::move(socket));
+    if (tls) tls_.emplace(std::move(socket), *tls);
+    else plain_.emplace(std::move(socket));
   }
 
   bool isTls() const { return tls_.has_value(); }
@@ -42,18 +40,14 @@ class SessionStream {
 
   template <class MutableBuffers, class Handler>
   void async_read_some(const MutableBuffers& buffers, Handler&& handler) {
-    if (tls_)
-      tls_->async_read_some(buffers, std::forward<Handler>(handler));
-    else
-      plain_->async_read_some(buffers, std::forward<Handler>(handler));
+    if (tls_) tls_->async_read_some(buffers, std::forward<Handler>(handler));
+    else plain_->async_read_some(buffers, std::forward<Handler>(handler));
   }
 
   template <class ConstBuffers, class Handler>
   void async_write_some(const ConstBuffers& buffers, Handler&& handler) {
-    if (tls_)
-      tls_->async_write_some(buffers, std::forward<Handler>(handler));
-    else
-      plain_->async_write_some(buffers, std::forward<Handler>(handler));
+    if (tls_) tls_->async_write_some(buffers, std::forward<Handler>(handler));
+    else plain_->async_write_some(buffers, std::forward<Handler>(handler));
   }
 
  private:
@@ -67,18 +61,14 @@ inline void beast_close_socket(SessionStream& stream) { stream.tcp().close(); }
 // WebSocket close for either layer (found by argument-dependent lookup from websocket::stream):
 // TLS sends its close_notify first, TCP shuts the socket down.
 inline void teardown(boost::beast::role_type role, SessionStream& stream, boost::beast::error_code& ec) {
-  if (stream.isTls())
-    boost::beast::teardown(role, stream.tls(), ec);
-  else
-    boost::beast::websocket::teardown(role, stream.socket(), ec);
+  if (stream.isTls()) boost::beast::teardown(role, stream.tls(), ec);
+  else boost::beast::websocket::teardown(role, stream.socket(), ec);
 }
 
 template <class Handler>
 void async_teardown(boost::beast::role_type role, SessionStream& stream, Handler&& handler) {
-  if (stream.isTls())
-    boost::beast::async_teardown(role, stream.tls(), std::forward<Handler>(handler));
-  else
-    boost::beast::websocket::async_teardown(role, stream.socket(), std::forward<Handler>(handler));
+  if (stream.isTls()) boost::beast::async_teardown(role, stream.tls(), std::forward<Handler>(handler));
+  else boost::beast::websocket::async_teardown(role, stream.socket(), std::forward<Handler>(handler));
 }
 
 }  // namespace intent::server

@@ -31,7 +31,7 @@ bool safe(std::string_view path) {
     start = end + 1;
   }
   // Dev files stay private: package manifests and the Node test tree.
-  return !path.starts_with("/package") && !path.starts_with("/node_modules/.") ;
+  return !path.starts_with("/package") && !path.starts_with("/node_modules/.");
 }
 
 }  // namespace

@@ -3,8 +3,8 @@
 #include <string>
 #include <vector>
 
-#include "intent/json/json_check.h"
 #include "common/finite_number.h"
+#include "intent/json/json_check.h"
 
 namespace intent::server {
 
@@ -58,9 +58,12 @@ double number(const std::string& s, const std::string& name) {
 
 const char* encodingName(StreamEncoding e) {
   switch (e) {
-    case StreamEncoding::kCbor: return "cbor";
-    case StreamEncoding::kCompact: return "compact";
-    case StreamEncoding::kJson: break;
+    case StreamEncoding::kCbor:
+      return "cbor";
+    case StreamEncoding::kCompact:
+      return "compact";
+    case StreamEncoding::kJson:
+      break;
   }
   return "json";
 }

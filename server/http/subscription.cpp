@@ -10,9 +10,9 @@ namespace {
 
 using nlohmann::json;
 
-constexpr const char* kAgentFields[] = {
-    "kind",  "position",         "velocity",         "command", "covariance", "goals", "most_likely_goal",
-    "expected_time_to_goal_s", "predicted_path"};
+constexpr const char* kAgentFields[] = {"kind",          "position", "velocity",         "command",
+                                        "covariance",    "goals",    "most_likely_goal", "expected_time_to_goal_s",
+                                        "predicted_path"};
 
 }  // namespace
 
@@ -47,8 +47,7 @@ Subscription parseSubscription(const nlohmann::json& m) {
 
 nlohmann::json Subscription::toJson() const {
   nlohmann::json out = {{"agents", agents}, {"fields", fields}, {"rate_hz", rate_hz}, {"region", nullptr}};
-  if (region)
-    out["region"] = {{"min", {region->min.x, region->min.y}}, {"max", {region->max.x, region->max.y}}};
+  if (region) out["region"] = {{"min", {region->min.x, region->min.y}}, {"max", {region->max.x, region->max.y}}};
   return out;
 }
 

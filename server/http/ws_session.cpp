@@ -20,7 +20,8 @@ constexpr std::size_t kMaxIncomingBytes = 4096;
 constexpr int kSendBufferBytes = 64 * 1024;
 }  // namespace
 
-WsSession::WsSession(SessionStream&& stream, StreamHub& hub, observability::ServerMetrics& metrics, observability::Log& log)
+WsSession::WsSession(SessionStream&& stream, StreamHub& hub, observability::ServerMetrics& metrics,
+                     observability::Log& log)
     : ws_(std::move(stream)), hub_(hub), metrics_(metrics), log_(log) {}
 
 WsSession::~WsSession() {
@@ -147,14 +148,15 @@ std::shared_ptr<const std::string> WsSession::encode(const Snapshot& s) {
       return std::make_shared<const std::string>(compact_.next(s, subscription_));
     case StreamEncoding::kCbor: {
       const auto bytes = nlohmann::json::to_cbor(subscription_.filters() ? filtered(streamDocument(s), subscription_)
-                                                                          : streamDocument(s));
+                                                                         : streamDocument(s));
       return std::make_shared<const std::string>(bytes.begin(), bytes.end());
     }
     case StreamEncoding::kJson:
       break;
   }
-  return subscription_.filters() ? std::make_shared<const std::string>(filtered(streamDocument(s), subscription_).dump())
-                                 : s.stream_json;
+  return subscription_.filters()
+             ? std::make_shared<const std::string>(filtered(streamDocument(s), subscription_).dump())
+             : s.stream_json;
 }
 
 void WsSession::onWrite(const beast::error_code& ec) {

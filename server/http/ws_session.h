@@ -55,8 +55,8 @@ class WsSession final : public StreamClient, public std::enable_shared_from_this
   SnapshotPtr pending_;                                     // the one waiting snapshot
   std::deque<std::shared_ptr<const std::string>> control_;  // replies to subscriptions, bounded
   std::shared_ptr<const std::string> in_flight_;
-  std::size_t in_flight_bytes_ = 0;  // its payload, for the bytes-sent counter
-  std::optional<std::chrono::steady_clock::time_point> in_flight_inputs_;  // a snapshot's, not a control message's
+  std::size_t in_flight_bytes_ = 0;                                         // its payload, for the bytes-sent counter
+  std::optional<std::chrono::steady_clock::time_point> in_flight_inputs_;   // a snapshot's, not a control message's
   std::optional<std::chrono::steady_clock::time_point> in_flight_arrived_;  // when its outside data arrived
   bool writing_ = false;
   bool open_ = false;

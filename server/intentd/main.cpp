@@ -22,38 +22,51 @@ int main(int argc, char** argv) {
   bool reprocess = false, demo = false;
   double speed = 1.0, duration_s = 0.0;
   std::string level_name = "info";
-  CLI::App app{"intentd: the service. Tracks people across the site's cameras, infers where each is heading,\n"
-               "steers the robots around them and serves all of it over REST and WebSocket.\n"
-               "INTENT_TOKEN: bearer token that state changes (PUT /v1/goals, POST /v1/detections, robot goals) require.",
-               "intentd"};
+  CLI::App app{
+      "intentd: the service. Tracks people across the site's cameras, infers where each is heading,\n"
+      "steers the robots around them and serves all of it over REST and WebSocket.\n"
+      "INTENT_TOKEN: bearer token that state changes (PUT /v1/goals, POST /v1/detections, robot goals) require.",
+      "intentd"};
   const auto path = intent::cli::nonEmpty();
   auto* demo_flag = app.add_flag("--demo", demo, "the built-in demo site (default)");
   app.add_option("--site", site_file, "a site file (schemas/site.schema.json)")->excludes(demo_flag)->check(path);
-  app.add_option("--port", options.port, "TCP port, 0 for an ephemeral one")->capture_default_str()->check(CLI::Range(0, 65535));
+  app.add_option("--port", options.port, "TCP port, 0 for an ephemeral one")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 65535));
   app.add_option("--bind", options.bind, "address to listen on; any other than loopback without TLS is warned about")
       ->capture_default_str();
-  app.add_option("--tls-cert", options.tls_cert, "PEM certificate (chain); with --tls-key: serve HTTPS and WSS only")->check(path);
+  app.add_option("--tls-cert", options.tls_cert, "PEM certificate (chain); with --tls-key: serve HTTPS and WSS only")
+      ->check(path);
   app.add_option("--tls-key", options.tls_key, "the certificate's PEM private key")->check(path);
   app.add_option("--dds-enclave", options.dds_enclave,
                  "DDS Security: join the domain with this SROS2 enclave (scripts/site-pki.sh); overrides the site "
-                 "file's dds.security.enclave")->check(path);
-  app.add_option("--data", options.data_dir, "data root that site files' data paths are relative to")->capture_default_str();
-  auto* duration = app.add_option("--duration", duration_s, "stop cleanly after S seconds")
-                       ->check(intent::cli::nonNegative());
-  app.add_option("--threads", options.http_threads, "HTTP I/O threads")->capture_default_str()->check(CLI::Range(1, 64));
+                 "file's dds.security.enclave")
+      ->check(path);
+  app.add_option("--data", options.data_dir, "data root that site files' data paths are relative to")
+      ->capture_default_str();
+  auto* duration =
+      app.add_option("--duration", duration_s, "stop cleanly after S seconds")->check(intent::cli::nonNegative());
+  app.add_option("--threads", options.http_threads, "HTTP I/O threads")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
   app.add_option("--pipeline-threads", options.pipeline_threads,
                  "workers for the tick's independent work (per camera, per agent); 0: one per core; results are "
-                 "the same for any N")->capture_default_str()->check(CLI::Range(0, 64));
-  app.add_option("--log-level", level_name, "debug, info, warn or error")->capture_default_str()
+                 "the same for any N")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 64));
+  app.add_option("--log-level", level_name, "debug, info, warn or error")
+      ->capture_default_str()
       ->check(CLI::IsMember({"debug", "info", "warn", "error"}));
   app.add_option("--robot", options.dds_robots,
-                 "add an external DDS robot NAME (rt/NAME/cmd_vel, rt/NAME/amcl_pose); repeatable")->check(path);
+                 "add an external DDS robot NAME (rt/NAME/cmd_vel, rt/NAME/amcl_pose); repeatable")
+      ->check(path);
   app.add_flag("--standby", options.standby,
                "hot standby for the site's DDS robots: follows the driving intentd's plans, drives them when it "
                "dies (docs/dds.md, Hot standby); GET /v1/health says the role");
   app.add_option("--inference-params", options.inference_params_file,
                  "fitted goal-inference parameters (intent-eval fit --out); the site file's \"inference_params\" "
-                 "does the same")->check(path);
+                 "does the same")
+      ->check(path);
   app.add_option("--web", options.web_dir, "the dashboard's files, served at / ('' for none)")->capture_default_str();
   auto* record = app.add_option("--record", options.record_file,
                                 "record every tick to an MCAP file (Foxglove/Rerun channels and replayable inputs)")
@@ -62,7 +75,9 @@ int main(int argc, char** argv) {
   auto* replay_opt = app.add_option("--replay", replay, "serve a recorded session instead of the site")->check(path);
   app.add_flag("--reprocess", reprocess, "run the recording's inputs through the pipeline again")->needs(replay_opt);
   app.add_option("--speed", speed, "site seconds per second of a replay (0: as fast as possible)")
-      ->capture_default_str()->needs(replay_opt)->check(intent::cli::finite() & CLI::Range(0.0, 1e9));
+      ->capture_default_str()
+      ->needs(replay_opt)
+      ->check(intent::cli::finite() & CLI::Range(0.0, 1e9));
   app.add_flag("--exit-at-end", options.exit_at_end, "stop after a replay's last tick")->needs(replay_opt);
   if (const auto exit_code = intent::cli::parse(app, argc, argv)) return *exit_code;
   options.site_file = site_file;

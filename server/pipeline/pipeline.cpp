@@ -266,7 +266,8 @@ SnapshotPtr Pipeline::process(TickInputs in) {
   auto t0 = Clock::now();
   // A camera node's beliefs arrived by this tick: on its camera's clock, placed in site time by
   // when they arrived (this tick's stamp), in arrival order.
-  for (const auto& b : inputs_.beliefs) tracking_->addRemoteBelief(b.camera, b.belief.stamp_s, stamp, b.belief.components);
+  for (const auto& b : inputs_.beliefs)
+    tracking_->addRemoteBelief(b.camera, b.belief.stamp_s, stamp, b.belief.components);
   // Each camera's filter has its own particles and generator: stepped in parallel, fused in
   // camera order (MultiCameraTracker::addFrames).
   std::vector<tracking::CameraFrame> frames;

@@ -33,18 +33,18 @@
 #include <string>
 #include <vector>
 
+#include "cameras/camera_source.h"
 #include "common/parallel_for.h"
 #include "inference/goal_inference.h"
 #include "inference/prediction.h"
-#include "cameras/camera_source.h"
 #include "pipeline/latency_window.h"
-#include "snapshot/posterior_history.h"
+#include "pipeline/tick_inputs.h"
 #include "robots/robot_command.h"
 #include "robots/robot_fleet.h"
-#include "snapshot/snapshot.h"
-#include "pipeline/tick_inputs.h"
 #include "sim/demo_world.h"
 #include "site/site_config.h"
+#include "snapshot/posterior_history.h"
+#include "snapshot/snapshot.h"
 #include "tracking/multi_camera_tracker.h"
 
 namespace intent::server {
@@ -121,7 +121,7 @@ class Pipeline {
   const std::shared_ptr<RobotFleet>& fleet() const { return fleet_; }
   double time() const { return stamp_; }  // the last tick's site time, s (0 before the first)
   double nextClockStamp() const { return static_cast<double>(clock_ticks_ + 1) / site_.rates.tracking_hz; }
-  std::uint64_t ticks() const { return ticks_; }             // clock and arrival ticks
+  std::uint64_t ticks() const { return ticks_; }  // clock and arrival ticks
   std::uint64_t clockTicks() const { return clock_ticks_; }
 
  private:
@@ -199,14 +199,14 @@ class Pipeline {
   std::vector<inference::PredictedPath> paths_;
   std::map<std::uint64_t, std::string> agent_ids_;  // inference id -> API id, last inference tick
   PosteriorHistory history_;
-  Accuracy accuracy_;                                        // measured on inference ticks
-  double stamp_ = 0.0;                                       // the last tick's site time
-  double inference_stamp_ = 0.0;                             // the last inference tick's
+  Accuracy accuracy_;             // measured on inference ticks
+  double stamp_ = 0.0;            // the last tick's site time
+  double inference_stamp_ = 0.0;  // the last inference tick's
   std::uint64_t ticks_ = 0, clock_ticks_ = 0;
   std::uint64_t snapshots_ = 0;
   std::uint64_t ticks_per_inference_ = 3;
   std::uint64_t goal_samples_ = 0, goal_hits_ = 0;
-  bool arrived_ = false;  // data from outside since the last tick
+  bool arrived_ = false;                                                  // data from outside since the last tick
   std::optional<std::chrono::steady_clock::time_point> arrived_at_;       // earliest, since the last tick
   std::optional<std::chrono::steady_clock::time_point> tick_arrived_at_;  // the current tick's
   std::chrono::steady_clock::time_point inputs_taken_{};                  // of the current tick

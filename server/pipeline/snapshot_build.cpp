@@ -63,9 +63,7 @@ SnapshotPtr Pipeline::buildSnapshot(double stamp, bool inference_tick) {
   if (inference_tick) history_.update(stamp, s->agents);
   s->history = history_.entries();
 
-  for (const auto& t : tracks_)
-    s->tracks.push_back(
-        {t.id, t.position_m, t.velocity_mps, t.covariance_m2, t.age_s});
+  for (const auto& t : tracks_) s->tracks.push_back({t.id, t.position_m, t.velocity_mps, t.covariance_m2, t.age_s});
 
   s->cameras = cameraViews(stamp);
 

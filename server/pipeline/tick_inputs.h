@@ -24,8 +24,8 @@ struct CameraInput {
 };
 
 struct RobotInput {
-  std::size_t body = 0;  // the robot's index among the site's bodies (its inference id offset)
-  std::string id;        // API id, e.g. "youbot-1"
+  std::size_t body = 0;     // the robot's index among the site's bodies (its inference id offset)
+  std::string id;           // API id, e.g. "youbot-1"
   Vec2 position, velocity;  // m, m/s
   // m/s, the velocity its planner commanded this tick (the base then reaches `velocity` under
   // its acceleration limit); nullopt in recordings from before commands were kept with poses.

@@ -22,7 +22,6 @@ namespace intent::recording {
 
 namespace {
 
-
 void point(foxglove::Point3* p, Vec2 v, double z = 0.0) {
   p->set_x(v.x);
   p->set_y(v.y);
@@ -139,7 +138,8 @@ std::string scene(const server::Snapshot& s, const server::SiteConfig& site) {
   for (const auto& c : site.cameras) {
     const auto fp = server::cameraFootprint(c);
     if (fp.size() >= 3)
-      line(entity(u, s.stamp_s, "camera/" + c.id), foxglove::LinePrimitive_Type_LINE_LOOP, fp, 0.0, 0.02, 0.2, 0.5, 1.0);
+      line(entity(u, s.stamp_s, "camera/" + c.id), foxglove::LinePrimitive_Type_LINE_LOOP, fp, 0.0, 0.02, 0.2, 0.5,
+           1.0);
   }
   for (const auto& a : s.agents) {
     if (a.predicted_path.empty()) continue;
@@ -163,9 +163,9 @@ const google::protobuf::Descriptor* descriptorOf(const std::string& schema) {
 }  // namespace
 
 std::vector<FoxgloveTopic> foxgloveTopics() {
-  return {{"/tf", "foxglove.FrameTransform"},     {"/agents/people", "foxglove.PosesInFrame"},
+  return {{"/tf", "foxglove.FrameTransform"},          {"/agents/people", "foxglove.PosesInFrame"},
           {"/agents/robots", "foxglove.PosesInFrame"}, {"/agents/points", "foxglove.PointCloud"},
-          {"/scene", "foxglove.SceneUpdate"},     {"/log", "foxglove.Log"},
+          {"/scene", "foxglove.SceneUpdate"},          {"/log", "foxglove.Log"},
           {"/robots/commands", "foxglove.SceneUpdate"}};
 }
 

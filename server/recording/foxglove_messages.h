@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "robots/robot_command.h"
-#include "snapshot/snapshot.h"
 #include "site/site_config.h"
+#include "snapshot/snapshot.h"
 
 namespace google::protobuf {
 class Descriptor;

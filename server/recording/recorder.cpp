@@ -124,8 +124,8 @@ void Recorder::open() {
 
 void Recorder::write(const Item& item) {
   const std::uint64_t t = item.log_time_ns;
-  for (const auto& m : encoder_.tick(item.inputs ? &*item.inputs : nullptr, item.snapshot.get(), item.images,
-                                     item.commands))
+  for (const auto& m :
+       encoder_.tick(item.inputs ? &*item.inputs : nullptr, item.snapshot.get(), item.images, item.commands))
     writer_.write(channel_[m.topic], t, t, bytes(m.data));
 }
 

@@ -15,21 +15,21 @@
 #include <string>
 #include <thread>
 
+#include "cameras/frames_camera.h"
 #include "intent/mcap/mcap_writer.h"
 #include "intent/observability/log.h"
-#include "cameras/frames_camera.h"
-#include "robots/robot_command.h"
-#include "snapshot/snapshot.h"
 #include "pipeline/tick_inputs.h"
 #include "recording/session_messages.h"
+#include "robots/robot_command.h"
 #include "site/site_config.h"
+#include "snapshot/snapshot.h"
 
 namespace intent::recording {
 
 struct RecorderParams {
   std::string path;
   McapWriterParams mcap{};
-  std::size_t max_queued_ticks = 3000;  // about 100 s at 30 Hz before ticks are dropped
+  std::size_t max_queued_ticks = 3000;      // about 100 s at 30 Hz before ticks are dropped
   std::size_t max_queued_commands = 10000;  // DDS commands: 100 s of 10 robots at 10 Hz
   // What the queue may hold in inputs (detections, beliefs, images; estimated): a flood of
   // posted detections or DDS beliefs drops ticks before it exhausts memory.
@@ -66,7 +66,7 @@ class Recorder {
   void stop();
 
   bool failed() const;
-  std::uint64_t dropped() const;           // ticks
+  std::uint64_t dropped() const;  // ticks
   std::uint64_t droppedCommands() const;
   RecorderQueueStats queueStats() const;
 
@@ -87,15 +87,15 @@ class Recorder {
   const server::SiteConfig& site_;
   observability::Log& log_;
   McapWriter writer_;
-  SessionEncoder encoder_;                         // recorder thread only
+  SessionEncoder encoder_;                        // recorder thread only
   std::map<std::string, std::uint16_t> channel_;  // topic -> channel id
 
   mutable std::mutex mutex_;
   std::condition_variable wake_;
   std::deque<Item> queue_;
   std::size_t queued_ticks_ = 0, queued_commands_ = 0, queued_bytes_ = 0;  // in queue_
-  std::size_t peak_ticks_ = 0, peak_bytes_ = 0;                              // since start
-  std::uint64_t last_tick_ns_ = 0;                      // the latest tick queued
+  std::size_t peak_ticks_ = 0, peak_bytes_ = 0;                            // since start
+  std::uint64_t last_tick_ns_ = 0;                                         // the latest tick queued
   bool stopping_ = false, failed_ = false;
   std::uint64_t dropped_ = 0, dropped_commands_ = 0;
   std::thread thread_;

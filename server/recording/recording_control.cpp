@@ -18,15 +18,15 @@ void RecordingControl::start(const std::string& path) {
 }
 
 bool RecordingControl::validName(const std::string& name) {
-  return !name.empty() && name.size() <= 64 && name.front() != '.' &&
-         std::all_of(name.begin(), name.end(), [](char c) {
-           return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' ||
-                  c == '.';
-         });
+  return !name.empty() && name.size() <= 64 && name.front() != '.' && std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' ||
+           c == '.';
+  });
 }
 
 std::string RecordingControl::startNamed(const std::string& name) {
-  if (!validName(name)) throw std::invalid_argument("name must be 1 to 64 of A-Z a-z 0-9 _ - . and not start with a dot");
+  if (!validName(name))
+    throw std::invalid_argument("name must be 1 to 64 of A-Z a-z 0-9 _ - . and not start with a dot");
   std::error_code ec;
   std::filesystem::create_directories(directory_, ec);
   std::string file = name;

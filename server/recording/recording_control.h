@@ -14,9 +14,9 @@
 #include <nlohmann/json.hpp>
 
 #include "intent/observability/log.h"
-#include "robots/robot_command.h"
 #include "pipeline/tick_inputs.h"
 #include "recording/recorder.h"
+#include "robots/robot_command.h"
 #include "site/site_config.h"
 
 namespace intent::server {

@@ -4,8 +4,8 @@
 #include <stdexcept>
 
 #include "intent/mcap/mcap_reader.h"
-#include "snapshot/snapshot_json.h"
 #include "recording/session_record.h"
+#include "snapshot/snapshot_json.h"
 
 namespace intent::recording {
 
@@ -14,7 +14,8 @@ Recording loadRecording(const std::string& path) {
   const Channel* site = c.channel(kSiteTopic);
   const Channel* inputs = c.channel(kInputsTopic);
   const Channel* snapshot = c.channel(kSnapshotTopic);
-  if (!site || !inputs || !snapshot) throw std::runtime_error(path + ": not an intentd recording (no /intent/ channels)");
+  if (!site || !inputs || !snapshot)
+    throw std::runtime_error(path + ": not an intentd recording (no /intent/ channels)");
   Recording r;
   r.truncated = c.truncated;
   bool have_site = false;

@@ -11,9 +11,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "pipeline/tick_inputs.h"
 #include "snapshot/posterior_history.h"
 #include "snapshot/snapshot.h"
-#include "pipeline/tick_inputs.h"
 
 namespace intent::recording {
 

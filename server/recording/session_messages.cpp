@@ -29,7 +29,8 @@ std::vector<EncodedMessage> SessionEncoder::tick(const server::TickInputs* input
     const auto& camera = site_.cameras.at(image.camera);
     // The calibration goes with every image: a reader joining anywhere (or seeking) has it.
     // Only a frames camera gives images.
-    for (auto& m : cameraMessages(image, camera.id, camera.as<server::FramesCameraConfig>()->tsai)) out.push_back(std::move(m));
+    for (auto& m : cameraMessages(image, camera.id, camera.as<server::FramesCameraConfig>()->tsai))
+      out.push_back(std::move(m));
   }
   if (!snapshot) return out;
   const auto& s = *snapshot;

@@ -8,11 +8,11 @@
 #include <vector>
 
 #include "cameras/frames_camera.h"
-#include "robots/robot_command.h"
-#include "snapshot/snapshot.h"
 #include "pipeline/tick_inputs.h"
 #include "recording/foxglove_messages.h"
+#include "robots/robot_command.h"
 #include "site/site_config.h"
+#include "snapshot/snapshot.h"
 
 namespace intent::recording {
 

@@ -1,9 +1,9 @@
 #include "recording/session_record.h"
 
 #include "intent/data/goals_json.h"
-#include "snapshot/snapshot_json.h"
 #include "recording/channel_schemas.h"
 #include "site/site_config.h"
+#include "snapshot/snapshot_json.h"
 
 namespace intent::recording {
 
@@ -20,12 +20,14 @@ Vec2 vec(const json& j) { return {j.at(0).get<double>(), j.at(1).get<double>()};
 std::vector<inference::Goal> goalsFromJson(const json& goals) {
   std::vector<inference::Goal> out;
   for (const auto& g : goals)
-    out.push_back({g.at("id").get<int>(), g.at("name").get<std::string>(), vec(g.at("position")),
-                   g.at("radius").get<double>()});
+    out.push_back(
+        {g.at("id").get<int>(), g.at("name").get<std::string>(), vec(g.at("position")), g.at("radius").get<double>()});
   return out;
 }
 json cov(const inference::Covariance2& c) { return json::array({c.xx, c.xy, c.yy}); }
-inference::Covariance2 cov(const json& j) { return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()}; }
+inference::Covariance2 cov(const json& j) {
+  return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()};
+}
 // The API writes covariances as a 2 x 2 matrix.
 inference::Covariance2 matrix(const json& j) {
   return {j.at(0).at(0).get<double>(), j.at(0).at(1).get<double>(), j.at(1).at(1).get<double>()};
@@ -110,8 +112,8 @@ json inputsJson(const TickInputs& in, const std::vector<std::string>& camera_ids
     if (r.command) robot["command"] = vec(*r.command);
     robots.push_back(std::move(robot));
   }
-  json j = {{"tick", in.tick},         {"stamp", in.stamp_s},  {"on_clock", in.on_clock},
-            {"arrived", in.arrived}, {"cameras", cameras}, {"robots", robots}};
+  json j = {{"tick", in.tick},       {"stamp", in.stamp_s}, {"on_clock", in.on_clock},
+            {"arrived", in.arrived}, {"cameras", cameras},  {"robots", robots}};
   // Only when something arrived: most ticks carry none, and old readers never see the keys.
   if (in.goals) j["goals"] = data::goalsJson(*in.goals)["goals"];
   if (!in.beliefs.empty()) {
@@ -162,8 +164,12 @@ TickInputs inputsFromJson(const json& j) {
 }
 
 json commandJson(const server::RobotCommand& c) {
-  return {{"robot", c.robot},           {"source", c.source},        {"stamp", c.stamp_s},
-          {"position", optionalVec(c.position)}, {"velocity", vec(c.velocity)}, {"plan", c.plan},
+  return {{"robot", c.robot},
+          {"source", c.source},
+          {"stamp", c.stamp_s},
+          {"position", optionalVec(c.position)},
+          {"velocity", vec(c.velocity)},
+          {"plan", c.plan},
           {"goal", optionalVec(c.goal)}};
 }
 
@@ -185,15 +191,13 @@ json snapshotRecordJson(const Snapshot& s) {
   j["goals"] = data::goalsJson(s.goals)["goals"];
   json lat = json::array();
   for (const auto& l : s.latencies)
-    lat.push_back({{"stage", l.stage}, {"last_ms", l.last_ms}, {"mean_ms", l.mean_ms}, {"max_ms", l.max_ms}, {"runs", l.runs}});
+    lat.push_back(
+        {{"stage", l.stage}, {"last_ms", l.last_ms}, {"mean_ms", l.mean_ms}, {"max_ms", l.max_ms}, {"runs", l.runs}});
   j["latencies"] = lat;
   const auto& a = s.accuracy;
-  j["accuracy"] = {{"available", a.available},
-                   {"truth_people", a.truth_people},
-                   {"matched_people", a.matched_people},
-                   {"mean_position_error_m", a.mean_position_error_m},
-                   {"goal_accuracy", a.goal_accuracy},
-                   {"goal_accuracy_cumulative", a.goal_accuracy_cumulative},
+  j["accuracy"] = {{"available", a.available},           {"truth_people", a.truth_people},
+                   {"matched_people", a.matched_people}, {"mean_position_error_m", a.mean_position_error_m},
+                   {"goal_accuracy", a.goal_accuracy},   {"goal_accuracy_cumulative", a.goal_accuracy_cumulative},
                    {"goal_samples", a.goal_samples}};
   return j;
 }
@@ -237,9 +241,12 @@ Snapshot snapshotFromRecord(const json& j) {
                            l.at("mean_ms").get<double>(), l.at("max_ms").get<double>(),
                            l.at("runs").get<std::uint64_t>()});
   const json& a = j.at("accuracy");
-  s.accuracy = {a.at("available").get<bool>(),        a.at("truth_people").get<std::size_t>(),
-                a.at("matched_people").get<std::size_t>(), a.at("mean_position_error_m").get<double>(),
-                a.at("goal_accuracy").get<double>(),    a.at("goal_accuracy_cumulative").get<double>(),
+  s.accuracy = {a.at("available").get<bool>(),
+                a.at("truth_people").get<std::size_t>(),
+                a.at("matched_people").get<std::size_t>(),
+                a.at("mean_position_error_m").get<double>(),
+                a.at("goal_accuracy").get<double>(),
+                a.at("goal_accuracy_cumulative").get<double>(),
                 a.at("goal_samples").get<std::uint64_t>()};
   return s;
 }

@@ -18,9 +18,9 @@
 #include <nlohmann/json.hpp>
 
 #include "intent/mcap/intent_topics.h"
+#include "pipeline/tick_inputs.h"
 #include "robots/robot_command.h"
 #include "snapshot/snapshot.h"
-#include "pipeline/tick_inputs.h"
 
 namespace intent::recording {
 

@@ -11,13 +11,13 @@
 namespace intent::server {
 
 struct RobotCommand {
-  std::string robot;          // the site's robot id
-  std::string source;         // "simulated" (the demo world's robots) | "dds"
-  double stamp_s = 0.0;       // site time of the state it was planned from, s
+  std::string robot;             // the site's robot id
+  std::string source;            // "simulated" (the demo world's robots) | "dds"
+  double stamp_s = 0.0;          // site time of the state it was planned from, s
   std::optional<Vec2> position;  // m, where the robot was (nullopt: no pose yet)
-  Vec2 velocity;              // m/s, the commanded velocity (zero: stop)
-  std::string plan = "stop";  // "stop" | "single" | "cycle"
-  std::optional<Vec2> goal;   // m, where the plan heads now; nullopt when stopped
+  Vec2 velocity;                 // m/s, the commanded velocity (zero: stop)
+  std::string plan = "stop";     // "stop" | "single" | "cycle"
+  std::optional<Vec2> goal;      // m, where the plan heads now; nullopt when stopped
 };
 
 }  // namespace intent::server

@@ -32,10 +32,10 @@ struct RobotStatus {
 
 // A server of a hot-standby pair (server/dds/failover.h), for GET /v1/health.
 struct FailoverStatus {
-  std::string role;      // "primary" | "standby", as started
-  bool driving = false;  // this server commands the robots now
-  std::string driver;    // the server that does ("host/pid"), as DDS ownership says; "" unknown
-  std::string self;      // this server
+  std::string role;             // "primary" | "standby", as started
+  bool driving = false;         // this server commands the robots now
+  std::string driver;           // the server that does ("host/pid"), as DDS ownership says; "" unknown
+  std::string self;             // this server
   std::uint64_t takeovers = 0;  // times this server started driving after another had
 };
 

@@ -89,8 +89,7 @@ void PipelineRunner::runLive(TickSchedule::Kind kind, Clock::time_point now) {
                                                        : Clock::duration{0};
   SnapshotPtr snapshot;
   try {
-    if (kind == TickSchedule::Kind::kClock)
-      snapshot = pipeline_->tick();
+    if (kind == TickSchedule::Kind::kClock) snapshot = pipeline_->tick();
     else
       snapshot = pipeline_->tickOnArrival(schedule_->arrivalStamp(now, pipeline_->time(), pipeline_->nextClockStamp()));
   } catch (const std::exception& e) {

@@ -96,7 +96,7 @@ class PipelineRunner {
   Listener listener_;
   boost::asio::io_context io_;
   boost::asio::steady_timer timer_;
-  std::uint64_t timer_generation_ = 0;  // a handler from an earlier arm() does nothing
+  std::uint64_t timer_generation_ = 0;    // a handler from an earlier arm() does nothing
   std::optional<TickSchedule> schedule_;  // live
   bool wake_posted_ = false;              // live: a wake() is queued behind the arrivals
   // Replay pacing: wall time of site time anchor_stamp_ (re-anchored when far behind).

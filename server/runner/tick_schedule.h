@@ -23,8 +23,8 @@
 namespace intent::server {
 
 struct TickScheduleParams {
-  double tracking_hz = 30.0;                    // clock ticks per second of site time
-  double speed = 1.0;                           // site seconds per wall second, > 0
+  double tracking_hz = 30.0;                         // clock ticks per second of site time
+  double speed = 1.0;                                // site seconds per wall second, > 0
   std::chrono::nanoseconds min_interval{5'000'000};  // wall time between two ticks, at least
   std::chrono::nanoseconds max_lag{1'000'000'000};   // behind the clock by more: resume from now
 };

@@ -9,7 +9,7 @@
 namespace intent::server {
 
 struct HttpLimits {
-  std::size_t body_bytes = 64 * 1024;  // larger bodies get 413
+  std::size_t body_bytes = 64 * 1024;   // larger bodies get 413
   std::size_t header_bytes = 8 * 1024;  // larger headers get 431
   // From a request's first byte (or the TLS handshake's) to its last: a client trickling bytes
   // (slowloris) is closed when this runs out, however often it sends.

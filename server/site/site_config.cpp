@@ -97,8 +97,9 @@ AlgorithmConfig parseParams(const json& p) {
 }  // namespace
 
 SiteConfig parseSite(const json& doc) {
-  onlyMembers(doc, {"$schema", "name", "floor", "walls", "goals", "cameras", "robots", "simulation", "rates", "params", "http", "dds",
-                    "inference_params"},
+  onlyMembers(doc,
+              {"$schema", "name", "floor", "walls", "goals", "cameras", "robots", "simulation", "rates", "params",
+               "http", "dds", "inference_params"},
               "");
   SiteConfig site;
   site.document = doc;

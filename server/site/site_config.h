@@ -12,11 +12,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "inference/goal_set.h"
+#include "motion/agent.h"
 #include "site/camera_config.h"
 #include "site/http_limits.h"
-#include "inference/goal_set.h"
 #include "site/site_inference_params.h"
-#include "motion/agent.h"
 
 namespace intent::server {
 
@@ -71,7 +71,7 @@ struct SiteConfig {
   // "dds": {"security": {"enclave"}}, relative to the site file's directory); "" none.
   std::string dds_enclave;
   SiteInferenceParams inference;  // fitted goal-inference parameters, if the site names them
-  nlohmann::json document;  // the file as given, for GET /v1/site
+  nlohmann::json document;        // the file as given, for GET /v1/site
 };
 
 // How many of the site's robots are bodies of the simulated world.
@@ -81,7 +81,8 @@ std::size_t simulatedRobots(const SiteConfig& site);
 // (a goal off the floor, duplicate ids, inference faster than tracking, ...).
 SiteConfig parseSite(const nlohmann::json& document);
 // Reads every camera's calibration, every replay camera's detections and lists every frames
-// camera's folder (paths relative to data_dir). Throws data::DataFileError naming the file (and line) on a bad or missing file.
+// camera's folder (paths relative to data_dir). Throws data::DataFileError naming the file (and line) on a bad or
+// missing file.
 void loadSiteData(SiteConfig& site, const std::string& data_dir);
 
 // The site file's "http" object (path: its JSON path); throws JsonError.

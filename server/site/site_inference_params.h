@@ -14,7 +14,7 @@
 namespace intent::server {
 
 struct SiteInferenceParams {
-  std::string file;                                 // as named in the site, empty if inline/none
+  std::string file;                                  // as named in the site, empty if inline/none
   std::optional<inference::InferenceParams> params;  // set once known (inline, or file read)
 };
 

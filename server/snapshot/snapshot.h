@@ -43,7 +43,8 @@ struct TrackView {
 
 struct CameraView {
   std::string id;
-  std::string source;  // its kind as the site file names it (cameraKindName): "simulated", "external", "replay", "frames", "dds"
+  std::string source;  // its kind as the site file names it (cameraKindName): "simulated", "external", "replay",
+                       // "frames", "dds"
   bool live = false;
   double rate_hz = 0.0;                // measured over the last two seconds of site time
   std::optional<double> last_stamp_s;  // the last frame's stamp (as the source gave it)

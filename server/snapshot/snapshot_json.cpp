@@ -273,8 +273,10 @@ void serialise(Snapshot& s, ParallelFor& executor) {
   executor.run(3, [&](std::size_t, std::size_t begin, std::size_t end) {
     for (std::size_t k = begin; k < end; ++k) {
       if (k == 0)
-        agents = objectOf({{"agents", nullptr, &agent_text}, {"inference_stamp", &inference_stamp},
-                           {"stamp", &stamp}, {"tick", &tick}});
+        agents = objectOf({{"agents", nullptr, &agent_text},
+                           {"inference_stamp", &inference_stamp},
+                           {"stamp", &stamp},
+                           {"tick", &tick}});
       if (k == 1) tracks = objectOf({{"stamp", &stamp}, {"tracks", nullptr, &track_text}});
       if (k == 2)
         stream = objectOf({{"agents", nullptr, &agent_text},

@@ -29,15 +29,14 @@ using intent::server::Pipeline;
 // The concourse with its first `cameras` cameras as DDS nodes (each with the floor it sees) and
 // its robots on DDS; no simulation in intentd.
 nlohmann::json remoteSite(std::size_t cameras, std::size_t people, nlohmann::json& simulated_cameras) {
-  nlohmann::json doc = intent::data::readJsonFile(std::string(INTENT_SOURCE_DIR) +
-                                                  "/tests/bench/sites/concourse1000.json");
+  nlohmann::json doc =
+      intent::data::readJsonFile(std::string(INTENT_SOURCE_DIR) + "/tests/bench/sites/concourse1000.json");
   simulated_cameras = nlohmann::json::array();
   nlohmann::json remote = nlohmann::json::array();
   for (std::size_t c = 0; c < cameras && c < doc["cameras"].size(); ++c) {
     const auto& cam = doc["cameras"][c];
     simulated_cameras.push_back(cam);
-    remote.push_back({{"id", cam["id"]}, {"source", "dds"},
-                      {"field_of_view", cam["simulated"]["field_of_view"]}});
+    remote.push_back({{"id", cam["id"]}, {"source", "dds"}, {"field_of_view", cam["simulated"]["field_of_view"]}});
   }
   doc["cameras"] = remote;
   for (auto& r : doc["robots"]) r["source"] = "dds";
@@ -56,8 +55,8 @@ class CameraNodes {
     wp.seed = 18;
     world_ = std::make_unique<intent::sim::DemoWorld>(site.floor, site.goals, site.walls, wp);
     // The simulated cameras as intentd would read them from the original site.
-    nlohmann::json sim_site = intent::data::readJsonFile(std::string(INTENT_SOURCE_DIR) +
-                                                         "/tests/bench/sites/concourse1000.json");
+    nlohmann::json sim_site =
+        intent::data::readJsonFile(std::string(INTENT_SOURCE_DIR) + "/tests/bench/sites/concourse1000.json");
     sim_site["cameras"] = cameras;
     const auto parsed = intent::server::parseSite(sim_site);
     for (std::size_t c = 0; c < parsed.cameras.size(); ++c) {
@@ -82,8 +81,9 @@ class CameraNodes {
     });
     for (std::size_t c = 0; c < trackers_.size(); ++c) {
       const auto components = trackers_[c].belief();
-      p.receiveBelief(c, intent::tracking::Belief{intent::tracking::kBeliefVersion, static_cast<int>(c), stamp,
-                                                  {components.begin(), components.end()}});
+      p.receiveBelief(
+          c, intent::tracking::Belief{
+                 intent::tracking::kBeliefVersion, static_cast<int>(c), stamp, {components.begin(), components.end()}});
     }
     std::size_t robot = 0;
     for (const auto& b : world_->bodies())

@@ -50,19 +50,25 @@ void runSteps(benchmark::State& state, Scenario scenario, SelectionMethod method
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(agents));
-  state.counters["ns_per_agent_step"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * static_cast<double>(agents) * 1e-9,
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_agent_step"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * static_cast<double>(agents) * 1e-9,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["threads"] = static_cast<double>(executor.workerCount());
 }
 
 void BM_HrvoStep(benchmark::State& s) { runSteps(s, Scenario::kCircle, SelectionMethod::kFast, Threads::kOne); }
-void BM_HrvoStepParallel(benchmark::State& s) { runSteps(s, Scenario::kCircle, SelectionMethod::kFast, Threads::kAllCores); }
+void BM_HrvoStepParallel(benchmark::State& s) {
+  runSteps(s, Scenario::kCircle, SelectionMethod::kFast, Threads::kAllCores);
+}
 void BM_HrvoDense(benchmark::State& s) { runSteps(s, Scenario::kLattice, SelectionMethod::kFast, Threads::kOne); }
 // Baselines for the ratios: the same steps with the reference candidate search (every candidate
 // built and stored, sorted by distance, tested in order), as public HRVO implementations choose.
-void BM_HrvoStepExhaustive(benchmark::State& s) { runSteps(s, Scenario::kCircle, SelectionMethod::kExhaustive, Threads::kOne); }
-void BM_HrvoDenseExhaustive(benchmark::State& s) { runSteps(s, Scenario::kLattice, SelectionMethod::kExhaustive, Threads::kOne); }
+void BM_HrvoStepExhaustive(benchmark::State& s) {
+  runSteps(s, Scenario::kCircle, SelectionMethod::kExhaustive, Threads::kOne);
+}
+void BM_HrvoDenseExhaustive(benchmark::State& s) {
+  runSteps(s, Scenario::kLattice, SelectionMethod::kExhaustive, Threads::kOne);
+}
 
 // The counterfactual query as goal inference will use it: one agent in a converging circle
 // crowd, G goals, neighbourhood shared by all goals.

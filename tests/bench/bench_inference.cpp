@@ -31,8 +31,7 @@ Crowd makeCrowd(std::size_t agent_count, std::size_t goal_count) {
   std::uniform_real_distribution<double> jitter(-0.5, 0.5), pos(-0.2 * side, 1.2 * side);
   std::uniform_int_distribution<std::size_t> pick(0, goal_count - 1);
   Crowd c;
-  for (std::size_t g = 0; g < goal_count; ++g)
-    c.goals.push_back({static_cast<int>(g), "", {pos(rng), pos(rng)}, 0.5});
+  for (std::size_t g = 0; g < goal_count; ++g) c.goals.push_back({static_cast<int>(g), "", {pos(rng), pos(rng)}, 0.5});
   for (std::size_t i = 0; i < agent_count; ++i) {
     const Vec2 p{spacing * (static_cast<double>(i % per_row) + jitter(rng)),
                  spacing * (static_cast<double>(i / per_row) + jitter(rng))};
@@ -76,9 +75,9 @@ void runUpdates(benchmark::State& state, CounterfactualMethod method, bool fitte
     benchmark::DoNotOptimize(inference.beliefs().data());
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(agents * goals));
-  state.counters["ns_per_agent_goal"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * static_cast<double>(agents * goals) * 1e-9,
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_agent_goal"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * static_cast<double>(agents * goals) * 1e-9,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void BM_GoalInference(benchmark::State& s) { runUpdates(s, CounterfactualMethod::kSharedNeighbourhood); }
@@ -90,12 +89,22 @@ void BM_GoalInferenceNaive(benchmark::State& s) { runUpdates(s, CounterfactualMe
 }  // namespace
 
 BENCHMARK(BM_GoalInference)
-    ->Args({5, 3})->Args({20, 3})->Args({100, 10})->Args({100, 100})->Args({1000, 10})
+    ->Args({5, 3})
+    ->Args({20, 3})
+    ->Args({100, 10})
+    ->Args({100, 100})
+    ->Args({1000, 10})
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_GoalInferenceFitted)
-    ->Args({5, 3})->Args({100, 10})->Args({100, 100})->Args({1000, 10})
+    ->Args({5, 3})
+    ->Args({100, 10})
+    ->Args({100, 100})
+    ->Args({1000, 10})
     ->Unit(benchmark::kMicrosecond);
 // 1000 x 10 would take about 15 s per update: left out.
 BENCHMARK(BM_GoalInferenceNaive)
-    ->Args({5, 3})->Args({20, 3})->Args({100, 10})->Args({100, 100})
+    ->Args({5, 3})
+    ->Args({20, 3})
+    ->Args({100, 10})
+    ->Args({100, 100})
     ->Unit(benchmark::kMicrosecond);

@@ -32,7 +32,8 @@ std::vector<std::vector<Detection>> walkers(std::size_t people, int frames, int 
   // Every camera sees the same people; its foot points carry its own noise and a covariance
   // long along a direction of its own, as a real view's would.
   const double ray = 0.7 * camera;
-  const intent::Covariance2 covariance{0.09 + 0.16 * std::cos(ray) * std::cos(ray), 0.16 * std::cos(ray) * std::sin(ray),
+  const intent::Covariance2 covariance{0.09 + 0.16 * std::cos(ray) * std::cos(ray),
+                                       0.16 * std::cos(ray) * std::sin(ray),
                                        0.09 + 0.16 * std::sin(ray) * std::sin(ray)};
   std::vector<std::vector<Detection>> out(static_cast<std::size_t>(frames));
   for (auto& frame : out) {
@@ -66,7 +67,7 @@ void BM_LocalEstimation(benchmark::State& s) { run<intent::tracking::LocalTracke
 void BM_KalmanBaseline(benchmark::State& s) { run<intent::tracking::KalmanTracker>(s); }
 
 struct Site {
-  std::vector<std::vector<std::vector<Detection>>> detections;  // [camera][frame]
+  std::vector<std::vector<std::vector<Detection>>> detections;                       // [camera][frame]
   std::vector<std::vector<std::vector<intent::tracking::BeliefComponent>>> beliefs;  // [camera][frame]
 };
 

@@ -20,8 +20,8 @@ namespace {
 
 std::string petsDir() { return test::dataDir() + "/pets09_s2l1"; }
 
-#define REQUIRE_PETS()                                                                  \
-  if (!std::filesystem::exists(petsDir() + "/calibration_tsai/View_001.xml"))           \
+#define REQUIRE_PETS()                                                        \
+  if (!std::filesystem::exists(petsDir() + "/calibration_tsai/View_001.xml")) \
   GTEST_SKIP() << "PETS 2009 data not found at " << petsDir() << " (set INTENT_DATA_DIR)"
 
 double median(std::vector<double> v) {
@@ -66,8 +66,8 @@ TEST(Cameras, PixelToGroundInvertsGroundToPixelForViews1_3_8InBothModels) {
       // Distortion models hold inside the image only; views 3 and 8 do not see everyone.
       const auto seen = tsai->worldToImage({world.x, world.y, 0.0});
       if (!seen || seen->x < 0 || seen->y < 0 || seen->x >= tsai->width() || seen->y >= tsai->height()) continue;
-      for (const vision::Camera* cam : {static_cast<const vision::Camera*>(tsai.get()),
-                                        static_cast<const vision::Camera*>(&pinhole)}) {
+      for (const vision::Camera* cam :
+           {static_cast<const vision::Camera*>(tsai.get()), static_cast<const vision::Camera*>(&pinhole)}) {
         const auto px = cam->worldToImage({world.x, world.y, 0.0});
         ASSERT_TRUE(px.has_value()) << view;
         const auto back = cam->imageToGround(*px);
@@ -112,7 +112,7 @@ TEST(Detections, BoxFeetThroughTheCalibrationAgreeWithTheFilesOwnWorldPoints) {
       petsDir() + "/detections_mot3d_keypointrcnn/keypointsrcnn_resnet50_fpn_View_001_finetuned_2.json", *camera,
       {0, 0.5, 1.0 / 7.0, 795});
   ASSERT_EQ(kp.size(), 795u);
-  EXPECT_EQ(kp.front().frame, 1);  // PETS frame 0 is MOT frame 1
+  EXPECT_EQ(kp.front().frame, 1);               // PETS frame 0 is MOT frame 1
   EXPECT_GE(kp.front().detections.size(), 3u);  // the ground truth has 3 people in frame 1
 }
 
@@ -123,7 +123,8 @@ TEST(Detections, TheSizeGateDropsBoxesThatAreNotPeopleAndKeepsThePeople) {
   REQUIRE_PETS();
   const auto camera = readTsaiCamera(petsDir() + "/calibration_tsai/View_001.xml");
   const auto gt = readMot3d(petsDir() + "/motchallenge_3dmot2015/gt/gt.txt");
-  const std::string path = petsDir() + "/detections_mot3d_keypointrcnn/keypointsrcnn_resnet50_fpn_View_001_finetuned_2.json";
+  const std::string path =
+      petsDir() + "/detections_mot3d_keypointrcnn/keypointsrcnn_resnet50_fpn_View_001_finetuned_2.json";
   DetectionSourceParams gated{0, 0.5, 1.0 / 7.0, 795};
   DetectionSourceParams all = gated;
   all.person_size.reset();
@@ -143,14 +144,16 @@ TEST(Detections, TheSizeGateDropsBoxesThatAreNotPeopleAndKeepsThePeople) {
   };
   const auto [near_all, far_all] = classify(readKeypointDetections(path, *camera, all));
   const auto [near_kept, far_kept] = classify(readKeypointDetections(path, *camera, gated));
-  std::printf("near a person: %zu of %zu kept; far from everyone: %zu of %zu kept\n", near_kept, near_all, far_kept, far_all);
+  std::printf("near a person: %zu of %zu kept; far from everyone: %zu of %zu kept\n", near_kept, near_all, far_kept,
+              far_all);
   ASSERT_GT(near_all, 4000u);
   EXPECT_GT(static_cast<double>(near_kept), 0.98 * static_cast<double>(near_all));
   EXPECT_LT(static_cast<double>(far_kept), 0.75 * static_cast<double>(far_all));
 }
 
 TEST(Calibration, AMissingValueNamesFileLineAndField) {
-  const std::string path = (std::filesystem::temp_directory_path() / ("intent_bad_tsai_" + std::to_string(::getpid()) + ".xml")).string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("intent_bad_tsai_" + std::to_string(::getpid()) + ".xml")).string();
   std::ofstream(path) << "<Camera name=\"x\">\n<Geometry width=\"768\" height=\"576\" dpx=\"0.005\" dpy=\"0.005\"/>\n"
                          "<Intrinsic kappa1=\"0\" cx=\"1\" cy=\"1\" sx=\"1\"/>\n<Extrinsic tx=\"0\"/>\n</Camera>\n";
   try {
@@ -167,11 +170,13 @@ TEST(Calibration, AMissingValueNamesFileLineAndField) {
 // breaks around '=', words that are no attribute, a quoted value holding '=' and spaces, and a
 // repeated name (the later wins) all read as the regex read them.
 TEST(Calibration, AttributesReadAsTheRegexReadThem) {
-  const std::string path = (std::filesystem::temp_directory_path() / ("intent_odd_tsai_" + std::to_string(::getpid()) + ".xml")).string();
-  std::ofstream(path) << "<Camera stray name\n=\t\"View 1 = left\">\n"
-                         "<Geometry width =\"768\" height= \"576\" junk \"x\" dpx=\"0.005\" dpy=\"0.003\" dpy=\"0.004\"/>\n"
-                         "<Intrinsic focal=\"5.5\" kappa1=\"0\" cx=\"1\" cy=\"2\" sx=\"1\"/>\n"
-                         "<Extrinsic tx=\"1\" ty=\"2\" tz=\"3\" rx=\"0.1\" ry=\"0.2\" rz=\"0.3\" unclosed=\"/>\n</Camera>\n";
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("intent_odd_tsai_" + std::to_string(::getpid()) + ".xml")).string();
+  std::ofstream(path)
+      << "<Camera stray name\n=\t\"View 1 = left\">\n"
+         "<Geometry width =\"768\" height= \"576\" junk \"x\" dpx=\"0.005\" dpy=\"0.003\" dpy=\"0.004\"/>\n"
+         "<Intrinsic focal=\"5.5\" kappa1=\"0\" cx=\"1\" cy=\"2\" sx=\"1\"/>\n"
+         "<Extrinsic tx=\"1\" ty=\"2\" tz=\"3\" rx=\"0.1\" ry=\"0.2\" rz=\"0.3\" unclosed=\"/>\n</Camera>\n";
   std::string name;
   const vision::TsaiCalibration c = readTsaiCalibration(path, &name);
   EXPECT_EQ(name, "View 1 = left");
@@ -186,7 +191,8 @@ TEST(Calibration, AttributesReadAsTheRegexReadThem) {
 // fuzz_tsai_calibration's finding: height="57422149053e+02" was cast to int (undefined
 // behaviour, UBSan stopped the run); an image side is now a whole number of pixels in range.
 TEST(Calibration, AnImageSideBeyondRangeNamesFileLineAndField) {
-  const std::string path = (std::filesystem::temp_directory_path() / ("intent_big_tsai_" + std::to_string(::getpid()) + ".xml")).string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("intent_big_tsai_" + std::to_string(::getpid()) + ".xml")).string();
   for (const char* height : {"57422149053e+02", "576.5", "0"}) {
     std::ofstream(path) << "<Camera name=\"x\">\n<Geometry width=\"768\" height=\"" << height
                         << "\" dpx=\"0.005\" dpy=\"0.005\"/>\n</Camera>\n";
@@ -195,7 +201,8 @@ TEST(Calibration, AnImageSideBeyondRangeNamesFileLineAndField) {
       FAIL() << height;
     } catch (const DataFileError& e) {
       EXPECT_EQ(e.line(), 2u);
-      EXPECT_NE(std::string(e.what()).find("<Geometry> height must be a whole number of pixels in 1..100000"), std::string::npos)
+      EXPECT_NE(std::string(e.what()).find("<Geometry> height must be a whole number of pixels in 1..100000"),
+                std::string::npos)
           << e.what();
     }
   }

@@ -38,7 +38,9 @@ class TempDir {
   fs::path path_;
 };
 
-void writeImage(const fs::path& p) { ASSERT_TRUE(cv::imwrite(p.string(), cv::Mat(6, 8, CV_8UC3, cv::Scalar(10, 20, 30)))); }
+void writeImage(const fs::path& p) {
+  ASSERT_TRUE(cv::imwrite(p.string(), cv::Mat(6, 8, CV_8UC3, cv::Scalar(10, 20, 30))));
+}
 
 TEST(FrameFolder, ListsNumberedFramesAndReportsGapsAsGaps) {
   TempDir dir;
@@ -85,8 +87,8 @@ TEST(FrameFolder, NoFolderOrNoFramesIsAnError) {
 
 std::string petsDir() { return test::dataDir() + "/pets09_s2l1"; }
 
-#define REQUIRE_PETS_FRAMES()                                                            \
-  if (!fs::is_directory(petsDir() + "/img1"))                                            \
+#define REQUIRE_PETS_FRAMES()                 \
+  if (!fs::is_directory(petsDir() + "/img1")) \
   GTEST_SKIP() << "PETS 2009 frames not found at " << petsDir() << "/img1 (set INTENT_DATA_DIR)"
 
 TEST(PetsFrames, View1HasFrames1To795WithFrame689Missing) {

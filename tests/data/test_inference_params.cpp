@@ -10,9 +10,15 @@ namespace {
 using nlohmann::json;
 
 TEST(InferenceParamsJson, AFittedFileSetsTheProductsParametersAndRoundTrips) {
-  const json doc = {{"params", {{"velocity_sigma_mps", 0.3}, {"evidence_time_s", 0.8}, {"outlier_weight", 0.15},
-                                {"goal_switch_rate_per_s", 0.03}, {"preferred_speed_from_observed", true},
-                                {"obstacle_horizon_s", 2.0}, {"cone_horizon_s", 3.0}, {"companion_distance_m", 1.5}}}};
+  const json doc = {{"params",
+                     {{"velocity_sigma_mps", 0.3},
+                      {"evidence_time_s", 0.8},
+                      {"outlier_weight", 0.15},
+                      {"goal_switch_rate_per_s", 0.03},
+                      {"preferred_speed_from_observed", true},
+                      {"obstacle_horizon_s", 2.0},
+                      {"cone_horizon_s", 3.0},
+                      {"companion_distance_m", 1.5}}}};
   const inference::InferenceParams p = inferenceParamsFromJson(doc, "p.json");
   EXPECT_FALSE(p.fit_velocity_noise);
   EXPECT_DOUBLE_EQ(p.fixed_velocity_sigma_mps, 0.3);

@@ -45,10 +45,13 @@ std::string refusal(const std::string& text, const char* key, std::size_t count)
 const std::string kHead = "<?xml version=\"1.0\"?>\n<opencv_storage>\n";  // lines 1-2
 
 TEST(OpenCvXml, ReadsPlainListsAndMatricesInRowMajorOrder) {
-  const std::string path = writeTemp("good.xml", kHead +
-      "<rvec>\n  1.5 -2 +3e-1\n</rvec>  <!-- a comment -->\n"
-      "<m type_id=\"opencv-matrix\"><rows>2</rows><cols>2</cols><dt>d</dt>\n<data>1 2\n 3 4</data></m>\n"
-      "<f type_id=\"opencv-matrix\"><rows>1</rows><cols>1</cols><dt>f</dt><data>0.1</data></f>\n</opencv_storage>\n");
+  const std::string path = writeTemp(
+      "good.xml",
+      kHead +
+          "<rvec>\n  1.5 -2 +3e-1\n</rvec>  <!-- a comment -->\n"
+          "<m type_id=\"opencv-matrix\"><rows>2</rows><cols>2</cols><dt>d</dt>\n<data>1 2\n 3 4</data></m>\n"
+          "<f "
+          "type_id=\"opencv-matrix\"><rows>1</rows><cols>1</cols><dt>f</dt><data>0.1</data></f>\n</opencv_storage>\n");
   const OpenCvXmlFile file(path);
   EXPECT_EQ(file.numbers("rvec", 3), (std::vector<double>{1.5, -2.0, 0.3}));
   EXPECT_EQ(file.numbers("m", 4), (std::vector<double>{1, 2, 3, 4}));
@@ -58,43 +61,71 @@ TEST(OpenCvXml, ReadsPlainListsAndMatricesInRowMajorOrder) {
 }
 
 TEST(OpenCvXml, BadNumbersAreNamedByFileLineAndNode) {
-  const std::string bad = refusal(kHead + "<m type_id=\"opencv-matrix\">\n<rows>1</rows><cols>3</cols><dt>d</dt>\n<data>\n1\n2\nx\n</data></m>\n</opencv_storage>\n", "m", 3);
+  const std::string bad = refusal(kHead +
+                                      "<m "
+                                      "type_id=\"opencv-matrix\">\n<rows>1</rows><cols>3</cols><dt>d</"
+                                      "dt>\n<data>\n1\n2\nx\n</data></m>\n</opencv_storage>\n",
+                                  "m", 3);
   EXPECT_NE(bad.find("bad.xml:8: <m> is not a finite number: 'x'"), std::string::npos) << bad;
   const std::string nan = refusal(kHead + "<tvec>1 nan 2</tvec></opencv_storage>", "tvec", 3);
   EXPECT_NE(nan.find("bad.xml:3: <tvec> is not a finite number: 'nan'"), std::string::npos) << nan;
-  const std::string few = refusal(kHead + "<m type_id=\"opencv-matrix\"><rows>3</rows><cols>3</cols><dt>d</dt>\n<data>1 2</data></m></opencv_storage>", "m", 9);
+  const std::string few = refusal(
+      kHead +
+          "<m type_id=\"opencv-matrix\"><rows>3</rows><cols>3</cols><dt>d</dt>\n<data>1 2</data></m></opencv_storage>",
+      "m", 9);
   EXPECT_NE(few.find("bad.xml:4: <m>: <data> holds 2 numbers, rows x cols is 3 x 3"), std::string::npos) << few;
-  const std::string shape = refusal(kHead + "<m type_id=\"opencv-matrix\"><rows>1</rows><cols>2</cols><dt>d</dt><data>1 2</data></m></opencv_storage>", "m", 9);
+  const std::string shape = refusal(
+      kHead +
+          "<m type_id=\"opencv-matrix\"><rows>1</rows><cols>2</cols><dt>d</dt><data>1 2</data></m></opencv_storage>",
+      "m", 9);
   EXPECT_NE(shape.find("bad.xml:3: <m>: expected 9 numbers, found 2"), std::string::npos) << shape;
-  const std::string rows = refusal(kHead + "<m type_id=\"opencv-matrix\"><rows>-1</rows><cols>2</cols><dt>d</dt><data>1 2</data></m></opencv_storage>", "m", 2);
+  const std::string rows = refusal(
+      kHead +
+          "<m type_id=\"opencv-matrix\"><rows>-1</rows><cols>2</cols><dt>d</dt><data>1 2</data></m></opencv_storage>",
+      "m", 2);
   EXPECT_NE(rows.find("bad.xml:3: <m><rows> must be 1..1000000"), std::string::npos) << rows;
-  const std::string dt = refusal(kHead + "<m type_id=\"opencv-matrix\"><rows>1</rows><cols>1</cols>\n<dt>u</dt><data>1</data></m></opencv_storage>", "m", 1);
+  const std::string dt = refusal(
+      kHead +
+          "<m type_id=\"opencv-matrix\"><rows>1</rows><cols>1</cols>\n<dt>u</dt><data>1</data></m></opencv_storage>",
+      "m", 1);
   EXPECT_NE(dt.find("bad.xml:4: <m>: <dt> 'u' is not read (only d or f)"), std::string::npos) << dt;
-  const std::string big = refusal(kHead + "<m type_id=\"opencv-matrix\"><rows>1</rows><cols>1</cols><dt>f</dt><data>1e300</data></m></opencv_storage>", "m", 1);
+  const std::string big = refusal(
+      kHead +
+          "<m type_id=\"opencv-matrix\"><rows>1</rows><cols>1</cols><dt>f</dt><data>1e300</data></m></opencv_storage>",
+      "m", 1);
   EXPECT_NE(big.find("<m>: a number beyond float's range"), std::string::npos) << big;
 }
 
 TEST(OpenCvXml, BadStructureIsNamedByFileAndLine) {
   EXPECT_NE(refusal(kHead + "<rvec>1 2 3</rvec>\n<rvec>1 2 3</rvec></opencv_storage>", "rvec", 3)
-                .find("bad.xml:4: <rvec>: given twice (first at line 3)"), std::string::npos);
+                .find("bad.xml:4: <rvec>: given twice (first at line 3)"),
+            std::string::npos);
   EXPECT_NE(refusal(kHead + "</opencv_storage>", "rvec", 3).find("bad.xml:2: <rvec>: missing"), std::string::npos);
-  EXPECT_NE(refusal(kHead + "<rvec>1 <x/> 2</rvec></opencv_storage>", "rvec", 2).find("bad.xml:3: <rvec>: <x> inside a list of numbers"),
+  EXPECT_NE(refusal(kHead + "<rvec>1 <x/> 2</rvec></opencv_storage>", "rvec", 2)
+                .find("bad.xml:3: <rvec>: <x> inside a list of numbers"),
             std::string::npos);
-  EXPECT_NE(refusal(kHead + "<rvec type_id=\"opencv-seq\">1</rvec></opencv_storage>", "rvec", 1).find("type_id 'opencv-seq' is not read"),
+  EXPECT_NE(refusal(kHead + "<rvec type_id=\"opencv-seq\">1</rvec></opencv_storage>", "rvec", 1)
+                .find("type_id 'opencv-seq' is not read"),
             std::string::npos);
-  EXPECT_NE(refusal("<?xml version=\"1.0\"?>\n<storage/>", "rvec", 3).find("bad.xml:2: the root element is <storage>"), std::string::npos);
+  EXPECT_NE(refusal("<?xml version=\"1.0\"?>\n<storage/>", "rvec", 3).find("bad.xml:2: the root element is <storage>"),
+            std::string::npos);
   const std::string unclosed = refusal(kHead + "<rvec>1 2 3</tvec>\n</opencv_storage>", "rvec", 3);
-  EXPECT_NE(unclosed.find("bad.xml:3: not well-formed XML (XML_ERROR_MISMATCHED_ELEMENT: XMLElement name=rvec)"), std::string::npos) << unclosed;
-  EXPECT_NE(refusal(kHead + std::string("\n<rvec>1\0 2</rvec>", 16), "rvec", 3).find("bad.xml:4: a NUL byte"), std::string::npos);
+  EXPECT_NE(unclosed.find("bad.xml:3: not well-formed XML (XML_ERROR_MISMATCHED_ELEMENT: XMLElement name=rvec)"),
+            std::string::npos)
+      << unclosed;
+  EXPECT_NE(refusal(kHead + std::string("\n<rvec>1\0 2</rvec>", 16), "rvec", 3).find("bad.xml:4: a NUL byte"),
+            std::string::npos);
   EXPECT_NE(refusal("", "rvec", 3).find("bad.xml: not well-formed XML (XML_ERROR_EMPTY_DOCUMENT)"), std::string::npos);
   EXPECT_NE(refusal("<?xml version=\"1.0\"?>\n<!-- no element -->", "rvec", 3).find("bad.xml: "), std::string::npos);
-  EXPECT_NE(refusal(std::string(OpenCvXmlFile::kMaxBytes + 1, ' '), "rvec", 3).find("larger than 1 MiB"), std::string::npos);
+  EXPECT_NE(refusal(std::string(OpenCvXmlFile::kMaxBytes + 1, ' '), "rvec", 3).find("larger than 1 MiB"),
+            std::string::npos);
 }
 
 // fuzz_wildtrack_calibration's input that made OpenCV 4.6's cv::FileStorage dereference NULL:
 // split at its first NUL into the extrinsic and the intrinsic file, as the fuzz target does.
 TEST(OpenCvXml, FuzzFindingOpenCvFileStorageSegvIsARefusal) {
-  std::ifstream in(std::string(INTENT_FUZZ_FINDINGS_DIR) + "/wildtrack_calibration-opencv-filestorage-segv", std::ios::binary);
+  std::ifstream in(std::string(INTENT_FUZZ_FINDINGS_DIR) + "/wildtrack_calibration-opencv-filestorage-segv",
+                   std::ios::binary);
   ASSERT_TRUE(in) << INTENT_FUZZ_FINDINGS_DIR;
   const std::string input((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::size_t split = input.find('\0');

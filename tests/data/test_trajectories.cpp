@@ -18,9 +18,9 @@ class TempFile {
   explicit TempFile(const std::string& text) {
     // Unique across the test processes ctest runs in parallel (pid) and the files one test
     // holds at once (this object's address).
-    path_ = (std::filesystem::temp_directory_path() /
-             ("intent_test_" + std::to_string(::getpid()) + "_" +
-              std::to_string(reinterpret_cast<std::uintptr_t>(this)) + ".txt")).string();
+    path_ = (std::filesystem::temp_directory_path() / ("intent_test_" + std::to_string(::getpid()) + "_" +
+                                                       std::to_string(reinterpret_cast<std::uintptr_t>(this)) + ".txt"))
+                .string();
     std::ofstream(path_) << text;
   }
   ~TempFile() { std::filesystem::remove(path_); }

@@ -95,7 +95,8 @@ metrics::ClearMotResult uneven(const Pets& p, std::span<const double> delay_s, s
       const double jitter = static_cast<double>(rng() >> 11) * 0x1.0p-53 * kFrame_s;
       arrivals.push_back({static_cast<double>(f) * kFrame_s + jitter + delay_s[c], c, f});
     }
-  std::stable_sort(arrivals.begin(), arrivals.end(), [](const Arrival& a, const Arrival& b) { return a.at_s < b.at_s; });
+  std::stable_sort(arrivals.begin(), arrivals.end(),
+                   [](const Arrival& a, const Arrival& b) { return a.at_s < b.at_s; });
   MultiCameraTracker tracker({}, p.cameras);
   std::vector<data::MotRow> hypotheses;
   std::vector<Track> latest;
@@ -127,9 +128,10 @@ TEST(UnevenArrival, JitterAndALateCameraTrackAsWellAsCamerasInStep) {
   const double delays[] = {0.0, 0.0, 0.2};  // view 8 200 ms behind the others
   for (const std::uint64_t seed : {1u, 2u}) {
     const metrics::ClearMotResult late = uneven(p, delays, seed);
-    std::printf("in step: MOTA %.1f %% IDF1 %.1f %%; jitter + view 8 200 ms late (seed %llu): MOTA %.1f %% IDF1 %.1f %%\n",
-                100.0 * in_step.mota, 100.0 * in_step.idf1, static_cast<unsigned long long>(seed), 100.0 * late.mota,
-                100.0 * late.idf1);
+    std::printf(
+        "in step: MOTA %.1f %% IDF1 %.1f %%; jitter + view 8 200 ms late (seed %llu): MOTA %.1f %% IDF1 %.1f %%\n",
+        100.0 * in_step.mota, 100.0 * in_step.idf1, static_cast<unsigned long long>(seed), 100.0 * late.mota,
+        100.0 * late.idf1);
     EXPECT_GT(in_step.mota, 0.8);
     EXPECT_NEAR(late.mota, in_step.mota, 0.01) << "seed " << seed;
   }

@@ -19,8 +19,8 @@ namespace {
 
 std::string wildtrackDir() { return test::dataDir() + "/wildtrack"; }
 
-#define REQUIRE_WILDTRACK()                                                                    \
-  if (!std::filesystem::exists(wildtrackDir() + "/calibrations/extrinsic/extr_CVLab1.xml"))    \
+#define REQUIRE_WILDTRACK()                                                                 \
+  if (!std::filesystem::exists(wildtrackDir() + "/calibrations/extrinsic/extr_CVLab1.xml")) \
   GTEST_SKIP() << "WILDTRACK data not found at " << wildtrackDir() << " (set INTENT_DATA_DIR)"
 
 double median(std::vector<double> v) {
@@ -61,7 +61,8 @@ TEST(Wildtrack, AnnotatedGroundPositionsLandOnTheBoxFeetInEveryView) {
   for (const auto& step : steps)
     for (const auto& person : step.people)
       for (const auto& b : person.boxes) {
-        const auto px = cameras[static_cast<std::size_t>(b.view)]->worldToImage({person.ground_m.x, person.ground_m.y, 0.0});
+        const auto px =
+            cameras[static_cast<std::size_t>(b.view)]->worldToImage({person.ground_m.x, person.ground_m.y, 0.0});
         ASSERT_TRUE(px.has_value()) << kWildtrackViews[static_cast<std::size_t>(b.view)];
         errors[static_cast<std::size_t>(b.view)].push_back(
             norm(*px - Vec2{b.box.left + 0.5 * b.box.width, b.box.top + b.box.height}));
@@ -76,7 +77,8 @@ TEST(Wildtrack, AnnotatedGroundPositionsLandOnTheBoxFeetInEveryView) {
 TEST(Wildtrack, FootPointsThroughEachCameraLandNearTheAnnotatedPosition) {
   REQUIRE_WILDTRACK();
   const auto cameras = readWildtrackCameras(wildtrackDir());
-  const std::vector<WildtrackStep> steps{readWildtrackAnnotation(wildtrackDir() + "/annotations_positions/00000000.json")};
+  const std::vector<WildtrackStep> steps{
+      readWildtrackAnnotation(wildtrackDir() + "/annotations_positions/00000000.json")};
   const auto views = wildtrackDetections(steps, cameras);
   ASSERT_EQ(views.size(), 7u);
   std::vector<double> errors;
@@ -91,8 +93,9 @@ TEST(Wildtrack, FootPointsThroughEachCameraLandNearTheAnnotatedPosition) {
 }
 
 TEST(Wildtrack, BadAnnotationNamesFileAndJsonPath) {
-  const auto path = writeTemp("00000005.json",
-                              R"([{"personID": 1, "positionID": 10, "views": [{"viewNum": 9, "xmin": 0, "ymin": 0, "xmax": 1, "ymax": 1}]}])");
+  const auto path = writeTemp(
+      "00000005.json",
+      R"([{"personID": 1, "positionID": 10, "views": [{"viewNum": 9, "xmin": 0, "ymin": 0, "xmax": 1, "ymax": 1}]}])");
   try {
     readWildtrackAnnotation(path);
     FAIL() << "accepted viewNum 9";
@@ -106,13 +109,15 @@ TEST(Wildtrack, BadAnnotationNamesFileAndJsonPath) {
 }
 
 TEST(Wildtrack, BadCalibrationNamesFileAndNode) {
-  const auto intrinsic = writeTemp("intr_bad.xml",
-                                   "<?xml version=\"1.0\"?>\n<opencv_storage>\n<camera_matrix>1 2 3</camera_matrix>\n</opencv_storage>\n");
+  const auto intrinsic =
+      writeTemp("intr_bad.xml",
+                "<?xml version=\"1.0\"?>\n<opencv_storage>\n<camera_matrix>1 2 3</camera_matrix>\n</opencv_storage>\n");
   try {
     readWildtrackCalibration("/nonexistent/extr.xml", intrinsic);
     FAIL() << "accepted a 3-number camera matrix";
   } catch (const DataFileError& e) {
-    EXPECT_NE(std::string(e.what()).find(intrinsic + ":3: <camera_matrix>: expected 9 numbers"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(intrinsic + ":3: <camera_matrix>: expected 9 numbers"), std::string::npos)
+        << e.what();
   }
   std::filesystem::remove(intrinsic);
 }

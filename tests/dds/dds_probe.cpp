@@ -51,7 +51,8 @@ using Clock = std::chrono::steady_clock;
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
-  const auto i = static_cast<std::size_t>(std::min<double>(v.size() - 1, std::floor(q * static_cast<double>(v.size()))));
+  const auto i =
+      static_cast<std::size_t>(std::min<double>(v.size() - 1, std::floor(q * static_cast<double>(v.size()))));
   return v[i];
 }
 
@@ -178,11 +179,12 @@ int beliefs(const dds::Entity& p, const std::string& partition, double seconds) 
   bool first = true;
   for (const auto& [camera, s] : per_camera) {
     const double n = static_cast<double>(s.latency_ms.size());
-    std::printf("%s{\"camera\":\"%s\",\"beliefs\":%zu,\"latency_p50_ms\":%.3f,\"latency_p99_ms\":%.3f,"
-                "\"cdr_bytes_per_belief\":%.1f,\"cdr_bytes_per_s\":%.1f}",
-                first ? "" : ",", camera.c_str(), s.latency_ms.size(), percentile(s.latency_ms, 0.5),
-                percentile(s.latency_ms, 0.99), n > 0 ? static_cast<double>(s.bytes) / n : 0.0,
-                static_cast<double>(s.bytes) / seconds);
+    std::printf(
+        "%s{\"camera\":\"%s\",\"beliefs\":%zu,\"latency_p50_ms\":%.3f,\"latency_p99_ms\":%.3f,"
+        "\"cdr_bytes_per_belief\":%.1f,\"cdr_bytes_per_s\":%.1f}",
+        first ? "" : ",", camera.c_str(), s.latency_ms.size(), percentile(s.latency_ms, 0.5),
+        percentile(s.latency_ms, 0.99), n > 0 ? static_cast<double>(s.bytes) / n : 0.0,
+        static_cast<double>(s.bytes) / seconds);
     first = false;
   }
   std::printf("]}\n");

@@ -27,7 +27,7 @@ class DdsOwnership : public dds_test::ParticipantTest {};
 TEST_F(DdsOwnership, ExclusiveWriterDoesNotReachASharedReader) {
   // The robot's side: our cmd_vel reader QoS, which is ROS 2's (no ownership policy: SHARED).
   dds::Reader<geometry_msgs_msg_dds__Twist_> robot(participant_, &geometry_msgs_msg_dds__Twist__desc,
-                                                    "rt/owntest/cmd_vel", dds::QosKind::kCommands);
+                                                   "rt/owntest/cmd_vel", dds::QosKind::kCommands);
   const dds::Entity topic = dds::createTopic(participant_, &geometry_msgs_msg_dds__Twist__desc, "rt/owntest/cmd_vel",
                                              dds::QosKind::kCommands);
   dds_qos_t* qos = dds_create_qos();

@@ -9,14 +9,14 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <sstream>
-#include <string_view>
-#include <cmath>
 #include <map>
+#include <sstream>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -121,9 +121,14 @@ TEST(Ros2Topics, PeopleIntentsAndPosesMatchTheApi) {
       auto& v = people_at[ns(m.header.stamp)];
       for (std::uint32_t i = 0; i < m.people._length; ++i) {
         const auto& p = m.people._buffer[i];
-        v.push_back({p.id, p.track_id, p.position.x, p.position.y, p.velocity.x, p.velocity.y,
-                     {p.position_covariance[0], p.position_covariance[1], p.position_covariance[2],
-                      p.position_covariance[3]}});
+        v.push_back(
+            {p.id,
+             p.track_id,
+             p.position.x,
+             p.position.y,
+             p.velocity.x,
+             p.velocity.y,
+             {p.position_covariance[0], p.position_covariance[1], p.position_covariance[2], p.position_covariance[3]}});
       }
     });
     intents.take([&](const intent_msgs_msg_dds__Intents_& m, std::int64_t) {
@@ -146,7 +151,8 @@ TEST(Ros2Topics, PeopleIntentsAndPosesMatchTheApi) {
       if (!infos[i].valid_data) continue;
       const auto& m = *static_cast<const geometry_msgs_msg_dds__PoseArray_*>(samples[i]);
       auto& v = poses_at[ns(m.header.stamp)];
-      for (std::uint32_t k = 0; k < m.poses._length; ++k) v.emplace_back(m.poses._buffer[k].position.x, m.poses._buffer[k].position.y);
+      for (std::uint32_t k = 0; k < m.poses._length; ++k)
+        v.emplace_back(m.poses._buffer[k].position.x, m.poses._buffer[k].position.y);
     }
     if (n > 0) dds_return_loan(poses.get(), samples, n);
     if (Clock::now() >= next_get) {
@@ -208,9 +214,10 @@ TEST(Ros2Topics, PeopleIntentsAndPosesMatchTheApi) {
     }
     ++intents_matched;
   }
-  std::printf("%zu API answers; %d matched by people and poses samples (%d with people), %d by an intents sample; "
-              "%zu people, %zu intents, %zu poses samples taken\n",
-              answers.size(), matched, with_people, intents_matched, people_at.size(), intents_at.size(), poses_at.size());
+  std::printf(
+      "%zu API answers; %d matched by people and poses samples (%d with people), %d by an intents sample; "
+      "%zu people, %zu intents, %zu poses samples taken\n",
+      answers.size(), matched, with_people, intents_matched, people_at.size(), intents_at.size(), poses_at.size());
   EXPECT_GE(matched, 10) << "API answers matched by a people and a poses sample";
   EXPECT_GE(with_people, 5);
   EXPECT_GE(intents_matched, 5);

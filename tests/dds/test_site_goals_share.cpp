@@ -69,8 +69,8 @@ TEST_F(SiteGoalsShareTest, WhatIsNotAGoalSetOnTheFloorIsCountedAndNeverApplied) 
                                             dds::QosKind::kPlans);
   const char* documents[] = {
       "not json",
-      R"({"goals": []})",                                                 // none
-      R"({"goals": [{"id": 1, "position": [20, 1]}]})",                   // off the floor
+      R"({"goals": []})",                                                              // none
+      R"({"goals": [{"id": 1, "position": [20, 1]}]})",                                // off the floor
       R"({"goals": [{"id": 1, "position": [1, 1]}, {"id": 1, "position": [2, 2]}]})",  // duplicate id
       R"({"other": 1})",
   };

@@ -56,9 +56,9 @@ class DdsLoopback : public dds_test::ParticipantTest {};
 
 TEST_F(DdsLoopback, TwistCdrBytesAreRos2s) {
   dds::Writer<geometry_msgs_msg_dds__Twist_> writer(participant_, &geometry_msgs_msg_dds__Twist__desc,
-                                                     "rt/wiretest/cmd_vel", dds::QosKind::kCommands);
+                                                    "rt/wiretest/cmd_vel", dds::QosKind::kCommands);
   dds::Reader<geometry_msgs_msg_dds__Twist_> reader(participant_, &geometry_msgs_msg_dds__Twist__desc,
-                                                     "rt/wiretest/cmd_vel", dds::QosKind::kCommands);
+                                                    "rt/wiretest/cmd_vel", dds::QosKind::kCommands);
   geometry_msgs_msg_dds__Twist_ t{{0.5, -0.25, 0.0}, {0.0, 0.0, 1.5}};
   ASSERT_TRUE(writer.write(t));
   const auto bytes = takeCdr(reader.handle());

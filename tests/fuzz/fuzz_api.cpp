@@ -21,15 +21,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../core/vision/pets_view1_camera.h"
 #include "fuzz_input.h"
 #include "http/api.h"
 #include "http/stream_options.h"
 #include "intent/observability/log.h"
 #include "intent/observability/metrics.h"
-#include "../core/vision/pets_view1_camera.h"
 #include "pipeline/pipeline.h"
-#include "runner/pipeline_runner.h"
 #include "recording/recording_control.h"
+#include "runner/pipeline_runner.h"
 #include "site/site_config.h"
 
 namespace {
@@ -77,7 +77,8 @@ std::string recordingsDirectory() {
 struct Fixture {
   intent::observability::Log log{intent::observability::LogLevel::kError};
   intent::observability::ServerMetrics metrics;
-  std::unique_ptr<PipelineRunner> runner = std::make_unique<PipelineRunner>(std::make_unique<Pipeline>(fuzzSite()), log);
+  std::unique_ptr<PipelineRunner> runner =
+      std::make_unique<PipelineRunner>(std::make_unique<Pipeline>(fuzzSite()), log);
   PlanKeeper robots;
   RecordingControl recordings{runner->site(), log, recordingsDirectory()};
   Api api{*runner, metrics, "fuzz-token"};

@@ -2,13 +2,13 @@
 // JSON and CSV, trajectories CSV, MOTChallenge and keypoint detection files (through PETS view
 // 1's camera), the Tsai XML and pinhole JSON calibrations, ETH/UCY obsmat, mot3d ground truth.
 // DataFileError (file and line) is the expected refusal.
+#include "../core/vision/pets_view1_camera.h"
 #include "fuzz_input.h"
 #include "intent/data/calibration.h"
 #include "intent/data/data_file_error.h"
 #include "intent/data/detections.h"
 #include "intent/data/mot_files.h"
 #include "intent/data/trajectories.h"
-#include "../core/vision/pets_view1_camera.h"
 
 namespace {
 
@@ -44,7 +44,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   intent::fuzz::MemoryInput file("reader");
   try {
     read(file.write(intent::fuzz::text(data, size)));
-  } catch (const intent::data::DataFileError&) {
-  }
+  } catch (const intent::data::DataFileError&) {}
   return 0;
 }

@@ -12,7 +12,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const auto request = intent::server::parseFoxgloveRequest(doc);
     for (const auto& [subscription, channel] : request.subscriptions)
-      intent::server::statusMessage(FoxgloveStatus::kError, "channel " + std::to_string(channel) + " is not advertised").dump();
+      intent::server::statusMessage(FoxgloveStatus::kError, "channel " + std::to_string(channel) + " is not advertised")
+          .dump();
   } catch (const intent::json_check::JsonError& e) {
     intent::server::statusMessage(FoxgloveStatus::kError, e.what()).dump();
   }

@@ -17,7 +17,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 #else
     intent::recording::readMcap(in.path());
 #endif
-  } catch (const intent::recording::McapFormatError&) {
-  }
+  } catch (const intent::recording::McapFormatError&) {}
   return 0;
 }

@@ -9,7 +9,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (doc.is_discarded()) return 0;
   try {
     intent::server::parseSite(doc);
-  } catch (const intent::json_check::JsonError&) {
-  }
+  } catch (const intent::json_check::JsonError&) {}
   return 0;
 }

@@ -15,7 +15,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         {"agents", {{{"id", "p1"}, {"position", {1.0, 2.0}}, {"goals", nlohmann::json::array()}}}},
         {"tracks", nlohmann::json::array()}};
     intent::server::filtered(message, subscription);
-  } catch (const intent::json_check::JsonError&) {
-  }
+  } catch (const intent::json_check::JsonError&) {}
   return 0;
 }

@@ -12,7 +12,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   intrinsic.write(split == std::string_view::npos ? std::string_view{} : all.substr(split + 1));
   try {
     intent::data::readWildtrackCalibration(extrinsic.path(), intrinsic.path());
-  } catch (const intent::data::DataFileError&) {
-  }
+  } catch (const intent::data::DataFileError&) {}
   return 0;
 }

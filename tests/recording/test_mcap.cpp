@@ -119,7 +119,8 @@ TEST(Mcap, CrashedFileIsRepaired) {
 // repairMcap throw std::out_of_range, which no caller expects; each is a McapFormatError naming
 // what is missing, and nothing is written.
 TEST(Mcap, RepairRefusesARecordNamingWhatTheFileDoesNotHave) {
-  for (const char* finding : {"mcap_repair-unknown-schema-out-of-range", "mcap_repair-message-without-channel-out-of-range"}) {
+  for (const char* finding :
+       {"mcap_repair-unknown-schema-out-of-range", "mcap_repair-message-without-channel-out-of-range"}) {
     std::ifstream in(std::string(INTENT_FUZZ_FINDINGS_DIR) + "/" + finding, std::ios::binary);
     ASSERT_TRUE(in) << INTENT_FUZZ_FINDINGS_DIR << "/" << finding;
     const std::string input = tempPath("finding.mcap"), output = tempPath("finding-repaired.mcap");
@@ -128,7 +129,8 @@ TEST(Mcap, RepairRefusesARecordNamingWhatTheFileDoesNotHave) {
       repairMcap(input, output);
       FAIL() << finding << ": repaired";
     } catch (const McapFormatError& e) {
-      EXPECT_NE(std::string(e.what()).find("which the file does not have"), std::string::npos) << finding << ": " << e.what();
+      EXPECT_NE(std::string(e.what()).find("which the file does not have"), std::string::npos)
+          << finding << ": " << e.what();
     }
     EXPECT_FALSE(std::filesystem::exists(output)) << finding;
     EXPECT_FALSE(std::filesystem::exists(output + ".repairing")) << finding;

@@ -86,12 +86,13 @@ TEST(RecordedArrivals, AGoalChangeMidwayIsReplayedAtItsTick) {
 }
 
 json ddsSite() {
-  return {{"name", "dds"},
-          {"floor", {{"min", {0, 0}}, {"max", {10, 10}}}},
-          {"goals", {{{"id", 1}, {"name", "a"}, {"position", {1, 1}}}, {{"id", 2}, {"name", "b"}, {"position", {9, 9}}}}},
-          {"cameras", {{{"id", "remote"}, {"source", "dds"}}}},
-          {"robots", {{{"id", "yb"}, {"source", "dds"}}}},
-          {"rates", {{"tracking_hz", 30}, {"inference_hz", 10}}}};
+  return {
+      {"name", "dds"},
+      {"floor", {{"min", {0, 0}}, {"max", {10, 10}}}},
+      {"goals", {{{"id", 1}, {"name", "a"}, {"position", {1, 1}}}, {{"id", 2}, {"name", "b"}, {"position", {9, 9}}}}},
+      {"cameras", {{{"id", "remote"}, {"source", "dds"}}}},
+      {"robots", {{{"id", "yb"}, {"source", "dds"}}}},
+      {"rates", {{"tracking_hz", 30}, {"inference_hz", 10}}}};
 }
 
 tracking::Belief peopleAt(double t) {

@@ -53,7 +53,7 @@ TEST(Reprocess, ASessionWithArrivalTicksIsReproducedExactly) {
     if (s) outputs.push_back(*s->stream_json);  // all of it: agents, tracks, cameras, stamps
   };
   for (int i = 0; i < 150; ++i) {
-    take(live.tick());          // clock tick i + 1; inference on every third
+    take(live.tick());         // clock tick i + 1; inference on every third
     if (i % 3 == 0) continue;  // the detector at 20 Hz against the clock's 30
     PostedDetections d;
     d.camera = 2;
@@ -91,7 +91,8 @@ TEST(Reprocess, InputsSurviveTheirJsonFormExactly) {
     ASSERT_EQ(out.cameras[c].detections.size(), in.cameras[c].detections.size());
     for (std::size_t d = 0; d < in.cameras[c].detections.size(); ++d) {
       EXPECT_EQ(out.cameras[c].detections[d].ground_m.x, in.cameras[c].detections[d].ground_m.x);  // bitwise
-      EXPECT_EQ(out.cameras[c].detections[d].ground_covariance_m2.xy, in.cameras[c].detections[d].ground_covariance_m2.xy);
+      EXPECT_EQ(out.cameras[c].detections[d].ground_covariance_m2.xy,
+                in.cameras[c].detections[d].ground_covariance_m2.xy);
     }
   }
   ASSERT_EQ(out.robots.size(), 1u);

@@ -10,11 +10,11 @@
 #include <gtest/gtest.h>
 
 #include "../test_data_dir.h"
+#include "cameras/frames_camera.h"
 #include "intent/data/calibration.h"
 #include "intent/data/data_file_error.h"
 #include "intent/data/frame_folder.h"
 #include "intent/json/json_check.h"
-#include "cameras/frames_camera.h"
 #include "pipeline/pipeline.h"
 #include "site/site_config.h"
 #include "site_refusal.h"
@@ -114,7 +114,8 @@ TEST(FramesSite, AFrameThatDoesNotDecodeIsAnErrorNamingIt) {
   const fs::path dir = fs::temp_directory_path() / ("intent-frames-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::ofstream(dir / "000001.jpg") << "not a JPEG";
-  fs::copy_file(fs::path(data) / "pets09_s2l1/img1/000001.jpg", dir / "000002.jpg", fs::copy_options::overwrite_existing);
+  fs::copy_file(fs::path(data) / "pets09_s2l1/img1/000001.jpg", dir / "000002.jpg",
+                fs::copy_options::overwrite_existing);
   FramesCamera camera(std::make_shared<const data::FrameFolder>(dir.string()),
                       data::readTsaiCamera(data + "/pets09_s2l1/calibration_tsai/View_001.xml"), 0);
   ASSERT_EQ(camera.frames(), 2u);

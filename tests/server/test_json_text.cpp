@@ -75,7 +75,7 @@ TEST(JsonText, SnapshotTextsAreTheTreesDumped) {
   EXPECT_EQ(*s.tracks_json, tracksJson(s).dump());
   EXPECT_EQ(*s.stream_json, streamJson(s).dump());
   EXPECT_EQ(streamDocument(s).dump(), streamJson(s).dump());  // by text: NaN is no NaN's equal
-  EXPECT_EQ(&streamDocument(s), &streamDocument(s));  // built once
+  EXPECT_EQ(&streamDocument(s), &streamDocument(s));          // built once
 }
 
 }  // namespace

@@ -7,8 +7,8 @@
 
 #include <gtest/gtest.h>
 
-#include "test_support.h"
 #include "../test_data_dir.h"
+#include "test_support.h"
 
 namespace intent::test {
 namespace {

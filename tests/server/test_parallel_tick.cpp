@@ -9,8 +9,8 @@
 
 #include "intent/runtime/thread_pool.h"
 #include "pipeline/pipeline.h"
-#include "snapshot/snapshot_json.h"
 #include "site/site_config.h"
+#include "snapshot/snapshot_json.h"
 
 namespace intent::server {
 namespace {

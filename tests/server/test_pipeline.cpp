@@ -8,9 +8,9 @@
 #include "http/subscription.h"
 #include "intent/json/json_check.h"
 #include "pipeline/pipeline.h"
-#include "snapshot/snapshot_json.h"
 #include "site/site_config.h"
 #include "site_refusal.h"
+#include "snapshot/snapshot_json.h"
 
 namespace intent::server {
 

@@ -15,12 +15,13 @@ using namespace intent::server;
 using intent::json_check::JsonError;
 
 nlohmann::json ddsSite() {
-  return {{"name", "dds"},
-          {"floor", {{"min", {0, 0}}, {"max", {10, 10}}}},
-          {"goals", {{{"id", 1}, {"name", "a"}, {"position", {1, 1}}}, {{"id", 2}, {"name", "b"}, {"position", {9, 9}}}}},
-          {"cameras", {{{"id", "remote"}, {"source", "dds"}}}},
-          {"robots", {{{"id", "yb"}, {"source", "dds"}}}},
-          {"rates", {{"tracking_hz", 10}, {"inference_hz", 10}}}};
+  return {
+      {"name", "dds"},
+      {"floor", {{"min", {0, 0}}, {"max", {10, 10}}}},
+      {"goals", {{{"id", 1}, {"name", "a"}, {"position", {1, 1}}}, {{"id", 2}, {"name", "b"}, {"position", {9, 9}}}}},
+      {"cameras", {{{"id", "remote"}, {"source", "dds"}}}},
+      {"robots", {{{"id", "yb"}, {"source", "dds"}}}},
+      {"rates", {{"tracking_hz", 10}, {"inference_hz", 10}}}};
 }
 
 tracking::Belief personAt(Vec2 p) {

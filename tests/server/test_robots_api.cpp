@@ -15,8 +15,8 @@ using nlohmann::json;
 
 TEST(RobotsApi, SimulatedRobotsAreListedButNotCommandable) {
   ServerProcess s({"--demo", "--port", "0"}, {{"INTENT_TOKEN", kToken}});
-  ASSERT_TRUE(waitUntil([&] { return !json::parse(get(s, "/v1/agents").body)["agents"].empty(); },
-                        std::chrono::seconds(5)));
+  ASSERT_TRUE(
+      waitUntil([&] { return !json::parse(get(s, "/v1/agents").body)["agents"].empty(); }, std::chrono::seconds(5)));
   const json robots = json::parse(get(s, "/v1/robots").body)["robots"];
   ASSERT_EQ(robots.size(), 1u);
   EXPECT_EQ(robots[0]["id"], "youbot-1");
@@ -38,8 +38,9 @@ TEST(RobotsApi, DdsRobotGoalsAreCheckedAndStopIsImmediate) {
   try {
     s = std::make_unique<ServerProcess>(
         std::vector<std::string>{"--demo", "--robot", "yb", "--port", "0"},
-        std::map<std::string, std::string>{{"INTENT_TOKEN", kToken},
-                                           {"CYCLONEDDS_URI", "file://" + sourceDir() + "/tests/dds/cyclonedds-loopback.xml"}});
+        std::map<std::string, std::string>{
+            {"INTENT_TOKEN", kToken},
+            {"CYCLONEDDS_URI", "file://" + sourceDir() + "/tests/dds/cyclonedds-loopback.xml"}});
   } catch (const std::exception& e) {
     GTEST_SKIP() << "intentd with DDS did not start here: " << e.what();
   }
@@ -49,7 +50,7 @@ TEST(RobotsApi, DdsRobotGoalsAreCheckedAndStopIsImmediate) {
   EXPECT_EQ(r["source"], "dds");
   EXPECT_EQ(r["plan"], "single");
   EXPECT_EQ(r["goal"], json::array({2.0, 2.0}));
-  EXPECT_FALSE(r["connected"]);  // no robot process: no pose
+  EXPECT_FALSE(r["connected"]);                           // no robot process: no pose
   EXPECT_EQ(goal(R"({"position":[-1,2]})").status, 400);  // off the 8 x 6 m floor
   EXPECT_EQ(goal(R"({"position":[2]})").status, 400);
   EXPECT_EQ(goal(R"({"goal":"desk"})").status, 202);

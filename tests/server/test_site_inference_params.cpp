@@ -18,8 +18,9 @@ namespace {
 
 using nlohmann::json;
 
-const json kFitted = {{"params", {{"velocity_sigma_mps", 1.0}, {"obstacle_horizon_s", 1.0}, {"companion_distance_m", 2.5}}},
-                      {"fit", {{"trained_on", {"eth"}}}}};
+const json kFitted = {
+    {"params", {{"velocity_sigma_mps", 1.0}, {"obstacle_horizon_s", 1.0}, {"companion_distance_m", 2.5}}},
+    {"fit", {{"trained_on", {"eth"}}}}};
 
 TEST(SiteInferenceParams, InlineValuesAreParsedAndAbsentMeansNone) {
   EXPECT_FALSE(parseSite(demoSiteDocument()).inference.params.has_value());

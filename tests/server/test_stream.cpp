@@ -141,8 +141,7 @@ TEST(Stream, TwentyFourClientsAllReceive) {
         int n = 0;
         while (n < 5 && !nextTick(ws).is_null()) ++n;
         if (n == 5) complete++;
-      } catch (const std::exception&) {
-      }
+      } catch (const std::exception&) {}
     });
   for (auto& t : threads) t.join();
   EXPECT_EQ(complete.load(), 24);

@@ -26,7 +26,8 @@ std::string slurp(const std::string& path) {
 }
 
 std::size_t lineOf(const std::string& text, std::size_t offset) {
-  return 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+  return 1 +
+         static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
 }
 
 // The classic locale's \w and \s, which is what std::regex used: ASCII only.
@@ -91,8 +92,9 @@ int pixels(const std::map<std::string, std::string>& attrs, const std::string& k
            std::size_t line, const std::string& tag) {
   const double v = number(attrs, key, path, line, tag);
   if (v != std::floor(v) || v < 1.0 || v > 100000.0)
-    throw DataFileError(path, line, "<" + tag + "> " + key + " must be a whole number of pixels in 1..100000, got '" +
-                                        attrs.at(key) + "'");
+    throw DataFileError(
+        path, line,
+        "<" + tag + "> " + key + " must be a whole number of pixels in 1..100000, got '" + attrs.at(key) + "'");
   return static_cast<int>(v);
 }
 
@@ -151,11 +153,13 @@ vision::PinholeCalibration readPinholeCalibration(const std::string& path, const
       flat.push_back(v.get<double>());
     };
     for (const json& row : j) {
-      if (row.is_array()) for (const json& v : row) take(v);
+      if (row.is_array())
+        for (const json& v : row) take(v);
       else take(row);
     }
     if (flat.size() != count)
-      throw DataFileError(path, 0, where + ": expected " + std::to_string(count) + " numbers, found " + std::to_string(flat.size()));
+      throw DataFileError(
+          path, 0, where + ": expected " + std::to_string(count) + " numbers, found " + std::to_string(flat.size()));
     for (std::size_t i = 0; i < count; ++i) {
       if (!std::isfinite(flat[i])) throw DataFileError(path, 0, where + ": not finite");
       out[i] = flat[i];

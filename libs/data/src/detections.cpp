@@ -70,24 +70,29 @@ std::vector<tracking::DetectionFrame> readKeypointDetections(const std::string& 
   using nlohmann::json;
   const json doc = readJsonFile(path);
   for (const char* key : {"bboxes", "scores"})
-    if (!doc.contains(key) || !doc[key].is_array()) throw DataFileError(path, 0, std::string("/") + key + ": expected an array per frame");
+    if (!doc.contains(key) || !doc[key].is_array())
+      throw DataFileError(path, 0, std::string("/") + key + ": expected an array per frame");
   const json& boxes = doc["bboxes"];
   const json& scores = doc["scores"];
   if (boxes.size() != scores.size()) throw DataFileError(path, 0, "/bboxes and /scores differ in length");
   const auto count = params.frames > 0 ? params.frames : static_cast<std::int64_t>(boxes.size());
   if (static_cast<std::int64_t>(boxes.size()) > count)
-    throw DataFileError(path, 0, "/bboxes: " + std::to_string(boxes.size()) + " frames, more than the sequence's " + std::to_string(count));
+    throw DataFileError(
+        path, 0,
+        "/bboxes: " + std::to_string(boxes.size()) + " frames, more than the sequence's " + std::to_string(count));
   auto frames = emptyFrames(count, params.seconds_per_frame);
   for (std::size_t f = 0; f < boxes.size(); ++f) {
     if (boxes[f].size() != scores[f].size())
-      throw DataFileError(path, 0, "/bboxes/" + std::to_string(f) + " and /scores/" + std::to_string(f) + " differ in length");
+      throw DataFileError(path, 0,
+                          "/bboxes/" + std::to_string(f) + " and /scores/" + std::to_string(f) + " differ in length");
     for (std::size_t d = 0; d < boxes[f].size(); ++d) {
       const json& b = boxes[f][d];
       const std::string where = "/bboxes/" + std::to_string(f) + "/" + std::to_string(d);
       if (!b.is_array() || b.size() != 4) throw DataFileError(path, 0, where + ": expected [x1, y1, x2, y2]");
       for (const json& v : b)
         if (!v.is_number()) throw DataFileError(path, 0, where + ": expected numbers");
-      if (!scores[f][d].is_number()) throw DataFileError(path, 0, "/scores/" + std::to_string(f) + "/" + std::to_string(d) + ": expected a number");
+      if (!scores[f][d].is_number())
+        throw DataFileError(path, 0, "/scores/" + std::to_string(f) + "/" + std::to_string(d) + ": expected a number");
       const double score = scores[f][d].get<double>();
       if (score <= params.min_score) continue;
       const double x1 = b[0].get<double>(), y1 = b[1].get<double>(), x2 = b[2].get<double>(), y2 = b[3].get<double>();

@@ -38,7 +38,8 @@ FrameFolder::FrameFolder(const std::string& dir, const std::string& extension) {
     const auto n = frameNumber(entry.path().filename().string(), extension);
     if (!n) continue;
     const auto [it, inserted] = found.emplace(*n, entry.path().string());
-    if (!inserted) throw DataFileError(entry.path().string(), 0, "frame " + std::to_string(*n) + " is also " + it->second);
+    if (!inserted)
+      throw DataFileError(entry.path().string(), 0, "frame " + std::to_string(*n) + " is also " + it->second);
   }
   if (ec) throw DataFileError(dir, 0, "cannot list: " + ec.message());
   if (found.empty()) throw DataFileError(dir, 0, "no frames named <number>" + extension);

@@ -21,8 +21,9 @@ std::vector<MotRow> readMot3d(const std::string& path) {
     std::istringstream s(line);
     for (std::string field; std::getline(s, field, ',');) f.push_back(field);
     if (f.size() != 10)
-      throw DataFileError(path, n, "expected 10 columns frame,id,bb_left,bb_top,bb_width,bb_height,conf,x,y,z, found " +
-                                       std::to_string(f.size()));
+      throw DataFileError(path, n,
+                          "expected 10 columns frame,id,bb_left,bb_top,bb_width,bb_height,conf,x,y,z, found " +
+                              std::to_string(f.size()));
     MotRow r{parseInteger(f[0], path, n, "frame"),
              parseInteger(f[1], path, n, "id"),
              parseFiniteNumber(f[2], path, n, "bb_left"),
@@ -36,7 +37,8 @@ std::vector<MotRow> readMot3d(const std::string& path) {
              n};
     if (r.frame < 1) throw DataFileError(path, n, "frame numbers start at 1 (MOTChallenge), got " + f[0]);
     if (r.frame > kMaxMotFrame)
-      throw DataFileError(path, n, "frame " + f[0] + " is beyond " + std::to_string(kMaxMotFrame) + ", the most a sequence may have");
+      throw DataFileError(
+          path, n, "frame " + f[0] + " is beyond " + std::to_string(kMaxMotFrame) + ", the most a sequence may have");
     rows.push_back(r);
   }
   if (rows.empty()) throw DataFileError(path, 0, "no rows");
@@ -52,8 +54,9 @@ std::vector<metrics::Frame> alignFrames(const std::vector<MotRow>& truth, const 
   }
   for (const MotRow& r : hypotheses)
     if (r.frame < first || r.frame > last)
-      throw DataFileError(hyp_path, r.line, "frame " + std::to_string(r.frame) + " is not in the ground truth (" +
-                                                std::to_string(first) + ".." + std::to_string(last) + ", " + truth_path + ")");
+      throw DataFileError(hyp_path, r.line,
+                          "frame " + std::to_string(r.frame) + " is not in the ground truth (" + std::to_string(first) +
+                              ".." + std::to_string(last) + ", " + truth_path + ")");
   for (const auto* set : {&truth, &hypotheses}) {
     std::map<std::pair<std::int64_t, std::int64_t>, std::size_t> seen;
     for (const MotRow& r : *set) {

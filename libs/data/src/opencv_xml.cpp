@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <cfloat>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -41,7 +41,8 @@ std::string tags(std::string_view a, std::string_view b = {}) {
 std::size_t lineOf(const XMLNode& node) { return static_cast<std::size_t>(std::max(node.GetLineNum(), 0)); }
 
 std::size_t lineAt(std::string_view text, std::size_t offset) {
-  return 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+  return 1 +
+         static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
 }
 
 constexpr std::string_view kBlanks = " \t\r\n";
@@ -53,18 +54,19 @@ std::vector<double> listNumbers(const XMLElement& node, std::string_view key, co
     if (child->ToComment() != nullptr) continue;
     if (child->ToText() == nullptr) {
       const XMLElement* element = child->ToElement();
-      throw DataFileError(path, lineOf(*child),
-                          nodeProblem(key, element != nullptr ? tags(element->Name()) + " inside a list of numbers"
-                                                              : std::string("unexpected markup inside a list of numbers")));
+      throw DataFileError(
+          path, lineOf(*child),
+          nodeProblem(key, element != nullptr ? tags(element->Name()) + " inside a list of numbers"
+                                              : std::string("unexpected markup inside a list of numbers")));
     }
     // tinyxml2 numbers a text node by its first non-blank character's line.
     const std::string_view text = child->Value();
     const std::size_t first = text.find_first_not_of(kBlanks);
     for (std::size_t b = first; b != std::string_view::npos;) {
       const std::size_t e = std::min(text.find_first_of(kBlanks, b), text.size());
-      const std::size_t line = lineOf(*child) + static_cast<std::size_t>(std::count(
-                                                    text.begin() + static_cast<std::ptrdiff_t>(first),
-                                                    text.begin() + static_cast<std::ptrdiff_t>(b), '\n'));
+      const std::size_t line =
+          lineOf(*child) + static_cast<std::size_t>(std::count(text.begin() + static_cast<std::ptrdiff_t>(first),
+                                                               text.begin() + static_cast<std::ptrdiff_t>(b), '\n'));
       values.push_back(parseFiniteNumber(text.substr(b, e - b), path, line, tags(key)));
       b = text.find_first_not_of(kBlanks, e);
     }
@@ -109,7 +111,8 @@ std::vector<double> matrixNumbers(const XMLElement& node, std::string_view key, 
   }
   if (trimmed == "f")
     for (double& v : values) {
-      if (std::abs(v) > static_cast<double>(FLT_MAX)) throw DataFileError(path, lineOf(data), nodeProblem(key, "a number beyond float's range"));
+      if (std::abs(v) > static_cast<double>(FLT_MAX))
+        throw DataFileError(path, lineOf(data), nodeProblem(key, "a number beyond float's range"));
       v = static_cast<double>(static_cast<float>(v));
     }
   return values;
@@ -161,15 +164,15 @@ std::vector<double> OpenCvXmlFile::numbers(const char* key, std::size_t count) c
   const XMLElement* node = parsed_->root->FirstChildElement(key);
   if (node == nullptr) throw DataFileError(path_, lineOf(*parsed_->root), nodeProblem(key, "missing"));
   if (const XMLElement* again = node->NextSiblingElement(key))
-    throw DataFileError(path_, lineOf(*again), nodeProblem(key, "given twice (first at line " + std::to_string(lineOf(*node)) + ")"));
+    throw DataFileError(path_, lineOf(*again),
+                        nodeProblem(key, "given twice (first at line " + std::to_string(lineOf(*node)) + ")"));
   const char* type = node->Attribute("type_id");
   std::vector<double> values;
-  if (type == nullptr)
-    values = listNumbers(*node, key, path_);
-  else if (std::string_view(type) == "opencv-matrix")
-    values = matrixNumbers(*node, key, path_);
+  if (type == nullptr) values = listNumbers(*node, key, path_);
+  else if (std::string_view(type) == "opencv-matrix") values = matrixNumbers(*node, key, path_);
   else
-    throw DataFileError(path_, lineOf(*node), nodeProblem(key, "type_id '" + std::string(type) + "' is not read (only opencv-matrix)"));
+    throw DataFileError(path_, lineOf(*node),
+                        nodeProblem(key, "type_id '" + std::string(type) + "' is not read (only opencv-matrix)"));
   if (values.size() != count) {
     std::ostringstream problem;
     problem << "expected " << count << " numbers, found " << values.size();

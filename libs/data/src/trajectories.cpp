@@ -56,13 +56,13 @@ bool looksLikeHeader(const std::vector<std::string>& f) {
 }
 
 void sortAndCheck(TrajectorySet& set) {
-  std::sort(set.samples.begin(), set.samples.end(), [](const auto& a, const auto& b) {
-    return a.t_s < b.t_s || (a.t_s == b.t_s && a.id < b.id);
-  });
+  std::sort(set.samples.begin(), set.samples.end(),
+            [](const auto& a, const auto& b) { return a.t_s < b.t_s || (a.t_s == b.t_s && a.id < b.id); });
   for (std::size_t i = 1; i < set.samples.size(); ++i)
     if (set.samples[i].t_s == set.samples[i - 1].t_s && set.samples[i].id == set.samples[i - 1].id)
-      throw DataFileError(set.source, 0, "id " + std::to_string(set.samples[i].id) +
-                                             " appears twice at t = " + std::to_string(set.samples[i].t_s) + " s");
+      throw DataFileError(set.source, 0,
+                          "id " + std::to_string(set.samples[i].id) +
+                              " appears twice at t = " + std::to_string(set.samples[i].t_s) + " s");
   if (set.samples.empty()) throw DataFileError(set.source, 0, "no samples");
 }
 
@@ -78,7 +78,8 @@ TrajectorySet readObsmat(const std::string& path, double seconds_per_frame) {
     if (f.size() != 8) throw DataFileError(path, n, "expected 8 columns, found " + std::to_string(f.size()));
     const double frame = parseFiniteNumber(f[0], path, n, "frame");
     const std::uint64_t id = identifier(parseFiniteNumber(f[1], path, n, "id"), path, n);
-    set.samples.push_back({frame * seconds_per_frame, id,
+    set.samples.push_back({frame * seconds_per_frame,
+                           id,
                            {parseFiniteNumber(f[2], path, n, "x"), parseFiniteNumber(f[4], path, n, "y")}});
   }
   sortAndCheck(set);
@@ -92,7 +93,8 @@ TrajectorySet readSganText(const std::string& path, double seconds_per_frame) {
   for (std::size_t n = 1; std::getline(in, line); ++n) {
     if (isBlank(line)) continue;
     const auto f = fields(line, ' ');
-    if (f.size() != 4) throw DataFileError(path, n, "expected 4 columns frame id x y, found " + std::to_string(f.size()));
+    if (f.size() != 4)
+      throw DataFileError(path, n, "expected 4 columns frame id x y, found " + std::to_string(f.size()));
     set.samples.push_back({parseFiniteNumber(f[0], path, n, "frame") * seconds_per_frame,
                            identifier(parseFiniteNumber(f[1], path, n, "id"), path, n),
                            {parseFiniteNumber(f[2], path, n, "x"), parseFiniteNumber(f[3], path, n, "y")}});
@@ -111,8 +113,10 @@ TrajectorySet readTrajectoriesCsv(const std::string& path, bool dedupe) {
     const auto f = fields(line, ',');
     if (n == 1 && looksLikeHeader(f)) continue;
     if (f.size() != 4) throw DataFileError(path, n, "expected 4 columns t,id,x,y, found " + std::to_string(f.size()));
-    rows.push_back({{parseFiniteNumber(f[0], path, n, "t"), identifier(parseFiniteNumber(f[1], path, n, "id"), path, n),
-                     {parseFiniteNumber(f[2], path, n, "x"), parseFiniteNumber(f[3], path, n, "y")}}, n});
+    rows.push_back({{parseFiniteNumber(f[0], path, n, "t"),
+                     identifier(parseFiniteNumber(f[1], path, n, "id"), path, n),
+                     {parseFiniteNumber(f[2], path, n, "x"), parseFiniteNumber(f[3], path, n, "y")}},
+                    n});
   }
   // Sorted by (t, id, line): the first row of a repeated (id, t) comes first.
   std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) {
@@ -124,8 +128,8 @@ TrajectorySet readTrajectoriesCsv(const std::string& path, bool dedupe) {
     if (i > 0 && rows[i].first.t_s == rows[i - 1].first.t_s && rows[i].first.id == rows[i - 1].first.id) {
       if (!dedupe)
         throw DataFileError(path, rows[i].second,
-                            "id " + std::to_string(rows[i].first.id) + " appears twice at t = " +
-                                std::to_string(rows[i].first.t_s) + " s (first on line " +
+                            "id " + std::to_string(rows[i].first.id) +
+                                " appears twice at t = " + std::to_string(rows[i].first.t_s) + " s (first on line " +
                                 std::to_string(rows[i - 1].second) + "; --dedupe keeps the first)");
       ++set.duplicates_dropped;
       continue;
@@ -145,8 +149,10 @@ std::vector<inference::Goal> readDestinations(const std::string& path, double ra
     const auto f = fields(line, ' ');
     if (f.size() != 2) throw DataFileError(path, n, "expected 2 columns x y, found " + std::to_string(f.size()));
     const int id = static_cast<int>(goals.size());
-    goals.push_back({id, "destination " + std::to_string(id),
-                     {parseFiniteNumber(f[0], path, n, "x"), parseFiniteNumber(f[1], path, n, "y")}, radius_m});
+    goals.push_back({id,
+                     "destination " + std::to_string(id),
+                     {parseFiniteNumber(f[0], path, n, "x"), parseFiniteNumber(f[1], path, n, "y")},
+                     radius_m});
   }
   if (goals.empty()) throw DataFileError(path, 0, "no destinations");
   return goals;
@@ -161,14 +167,17 @@ std::vector<inference::Goal> readGoalsCsv(const std::string& path) {
     if (isBlank(line)) continue;
     const auto f = fields(line, ',');
     if (n == 1 && looksLikeHeader(f)) continue;
-    if (f.size() != 4) throw DataFileError(path, n, "expected 4 columns id,x,y,radius, found " + std::to_string(f.size()));
+    if (f.size() != 4)
+      throw DataFileError(path, n, "expected 4 columns id,x,y,radius, found " + std::to_string(f.size()));
     const double id = parseFiniteNumber(f[0], path, n, "id");
     if (id != std::floor(id) || std::abs(id) > 1e9) throw DataFileError(path, n, "id must be an integer");
     if (!ids.insert(static_cast<int>(id)).second) throw DataFileError(path, n, "duplicate goal id " + f[0]);
     const double radius = parseFiniteNumber(f[3], path, n, "radius");
     if (!(radius > 0.0)) throw DataFileError(path, n, "radius must be > 0, got " + f[3]);
-    goals.push_back({static_cast<int>(id), "goal " + f[0],
-                     {parseFiniteNumber(f[1], path, n, "x"), parseFiniteNumber(f[2], path, n, "y")}, radius});
+    goals.push_back({static_cast<int>(id),
+                     "goal " + f[0],
+                     {parseFiniteNumber(f[1], path, n, "x"), parseFiniteNumber(f[2], path, n, "y")},
+                     radius});
   }
   if (goals.empty()) throw DataFileError(path, 0, "no goals");
   return goals;

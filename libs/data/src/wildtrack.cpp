@@ -23,7 +23,8 @@ namespace {
 // "00000995.json" -> 995, or nothing when the name is not all digits.
 std::optional<std::int64_t> videoFrame(const std::filesystem::path& file) {
   const std::string stem = file.stem().string();
-  if (stem.empty() || stem.size() > 12 || !std::all_of(stem.begin(), stem.end(), [](char c) { return c >= '0' && c <= '9'; }))
+  if (stem.empty() || stem.size() > 12 ||
+      !std::all_of(stem.begin(), stem.end(), [](char c) { return c >= '0' && c <= '9'; }))
     return std::nullopt;
   return std::stoll(stem);
 }
@@ -44,8 +45,8 @@ Vec2 wildtrackPosition(std::int64_t position_id) {
           -9.0 + kCell_m * static_cast<double>(position_id / kColumns)};
 }
 
-vision::PinholeCalibration readWildtrackCalibration(const std::string& extrinsic_path, const std::string& intrinsic_path,
-                                                    const WildtrackParams& params) {
+vision::PinholeCalibration readWildtrackCalibration(const std::string& extrinsic_path,
+                                                    const std::string& intrinsic_path, const WildtrackParams& params) {
   vision::PinholeCalibration c;
   c.width = params.image_width;
   c.height = params.image_height;
@@ -73,7 +74,8 @@ std::vector<std::unique_ptr<vision::PinholeCamera>> readWildtrackCameras(const s
   std::vector<std::unique_ptr<vision::PinholeCamera>> cameras;
   for (const char* view : kWildtrackViews) {
     const std::string extrinsic = (root / "calibrations/extrinsic" / ("extr_" + std::string(view) + ".xml")).string();
-    const std::string intrinsic = (root / "calibrations/intrinsic_zero" / ("intr_" + std::string(view) + ".xml")).string();
+    const std::string intrinsic =
+        (root / "calibrations/intrinsic_zero" / ("intr_" + std::string(view) + ".xml")).string();
     const auto c = readWildtrackCalibration(extrinsic, intrinsic, params);
     try {
       cameras.push_back(std::make_unique<vision::PinholeCamera>(view, c));
@@ -88,8 +90,9 @@ WildtrackStep readWildtrackAnnotation(const std::string& path, const WildtrackPa
   using nlohmann::json;
   const auto frame = videoFrame(path);
   if (!frame || *frame % params.frames_per_step != 0)
-    throw DataFileError(path, 0, "the file name should be a video frame number divisible by " +
-                                     std::to_string(params.frames_per_step) + " (as 00000995.json)");
+    throw DataFileError(path, 0,
+                        "the file name should be a video frame number divisible by " +
+                            std::to_string(params.frames_per_step) + " (as 00000995.json)");
   WildtrackStep step;
   step.index = *frame / params.frames_per_step;
   step.stamp_s = static_cast<double>(step.index) * params.seconds_per_step;
@@ -103,7 +106,8 @@ WildtrackStep readWildtrackAnnotation(const std::string& path, const WildtrackPa
     if (!person.is_object()) throw DataFileError(path, 0, where + ": expected an object");
     WildtrackPerson out;
     out.id = integer(person, "personID", path, where);
-    if (!ids.insert(out.id).second) throw DataFileError(path, 0, where + "/personID: " + std::to_string(out.id) + " twice");
+    if (!ids.insert(out.id).second)
+      throw DataFileError(path, 0, where + "/personID: " + std::to_string(out.id) + " twice");
     const std::int64_t position = integer(person, "positionID", path, where);
     if (position < 0) throw DataFileError(path, 0, where + "/positionID: negative");
     out.ground_m = wildtrackPosition(position);

@@ -103,7 +103,7 @@ DdsSecurityError::DdsSecurityError(const std::string& file, const std::string& r
 
 EnclaveFiles enclaveFiles(const std::string& enclave_dir) {
   const std::filesystem::path d(enclave_dir);
-  return {(d / "identity_ca.cert.pem").string(), (d / "cert.pem").string(),       (d / "key.pem").string(),
+  return {(d / "identity_ca.cert.pem").string(),    (d / "cert.pem").string(),       (d / "key.pem").string(),
           (d / "permissions_ca.cert.pem").string(), (d / "governance.p7s").string(), (d / "permissions.p7s").string()};
 }
 

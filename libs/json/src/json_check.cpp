@@ -18,12 +18,9 @@ std::string describe(double v) {
 std::string childPath(const std::string& path, const std::string& key) {
   std::string escaped;
   for (char c : key) {
-    if (c == '~')
-      escaped += "~0";
-    else if (c == '/')
-      escaped += "~1";
-    else
-      escaped += c;
+    if (c == '~') escaped += "~0";
+    else if (c == '/') escaped += "~1";
+    else escaped += c;
   }
   return path + "/" + escaped;
 }

@@ -183,7 +183,8 @@ RepairReport repairMcap(const std::string& in, const std::string& out, McapWrite
                             ", which the file does not have");
   for (const auto& m : c.messages)
     if (c.channels.count(m.channel_id) == 0)
-      throw McapFormatError("a message names channel " + std::to_string(m.channel_id) + ", which the file does not have");
+      throw McapFormatError("a message names channel " + std::to_string(m.channel_id) +
+                            ", which the file does not have");
   RepairReport report{c.messages.size(), c.chunks, c.truncated};
   const std::string tmp = out + ".repairing";
   {
@@ -194,8 +195,8 @@ RepairReport repairMcap(const std::string& in, const std::string& out, McapWrite
     std::map<std::uint16_t, std::uint16_t> schema_id, channel_id;
     for (const auto& [id, s] : c.schemas) schema_id[id] = w.addSchema(s.name, s.encoding, s.data);
     for (const auto& [id, ch] : c.channels)
-      channel_id[id] = w.addChannel(ch.schema_id ? schema_id.at(ch.schema_id) : 0, ch.topic, ch.message_encoding,
-                                    ch.metadata);
+      channel_id[id] =
+          w.addChannel(ch.schema_id ? schema_id.at(ch.schema_id) : 0, ch.topic, ch.message_encoding, ch.metadata);
     for (const auto& m : c.messages) w.write(channel_id.at(m.channel_id), m.log_time_ns, m.publish_time_ns, m.data);
     w.finish();
   }

@@ -61,8 +61,9 @@ void McapWriter::putSpilledChunkIndexes(std::uint32_t& summary_crc) {
     const ssize_t n = ::pread(index_fd_, block.data(), std::min<std::uint64_t>(block.size(), index_bytes_ - at),
                               static_cast<off_t>(at));
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw McapIoError("cannot read back " + path_ + "'s chunk indexes: " +
-                                  (n < 0 ? std::strerror(errno) : "the scratch file is short"));
+    if (n <= 0)
+      throw McapIoError("cannot read back " + path_ +
+                        "'s chunk indexes: " + (n < 0 ? std::strerror(errno) : "the scratch file is short"));
     block.resize(static_cast<std::size_t>(n));
     summary_crc = crc32Update(summary_crc, block);
     put(block, false);
@@ -101,8 +102,7 @@ std::uint16_t McapWriter::addSchema(const std::string& name, const std::string& 
 }
 
 std::uint16_t McapWriter::addChannel(std::uint16_t schema_id, const std::string& topic,
-                                     const std::string& message_encoding,
-                                     std::map<std::string, std::string> metadata) {
+                                     const std::string& message_encoding, std::map<std::string, std::string> metadata) {
   Channel c{static_cast<std::uint16_t>(channels_.size() + 1), schema_id, topic, message_encoding, std::move(metadata)};
   appendChannel(chunk_records_, c);
   channels_.push_back(std::move(c));

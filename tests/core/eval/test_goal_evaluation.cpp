@@ -18,15 +18,14 @@ std::vector<TrajectorySample> straightWalkers(const std::vector<inference::Goal>
     const int first_frame = 5 * static_cast<int>(id);  // everyone on one 0.4 s frame clock
     for (int k = 0; k < 20; ++k) samples.push_back({0.4 * (first_frame + k), id, start + step * k});
   }
-  std::sort(samples.begin(), samples.end(), [](const auto& a, const auto& b) {
-    return a.t_s < b.t_s || (a.t_s == b.t_s && a.id < b.id);
-  });
+  std::sort(samples.begin(), samples.end(),
+            [](const auto& a, const auto& b) { return a.t_s < b.t_s || (a.t_s == b.t_s && a.id < b.id); });
   return samples;
 }
 
 TEST(GoalEvaluation, StraightWalkersAreReadByEveryMethodLateInTheirWalk) {
-  const std::vector<inference::Goal> goals{{0, "e", {12, 0}, 1}, {1, "w", {-12, 0}, 1},
-                                           {2, "n", {0, 12}, 1}, {3, "s", {0, -12}, 1}};
+  const std::vector<inference::Goal> goals{
+      {0, "e", {12, 0}, 1}, {1, "w", {-12, 0}, 1}, {2, "n", {0, 12}, 1}, {3, "s", {0, -12}, 1}};
   const auto samples = straightWalkers(goals);
   const SceneResult r = evaluateGoals(samples, goals, allIds(samples), standardMethods());
   EXPECT_EQ(r.trajectories, 12u);
@@ -52,9 +51,8 @@ TEST(GoalEvaluation, OnlyPeopleOnACollisionCourseAreInteracting) {
     samples.push_back({t, 2, {10 - d, 0.2}});
     samples.push_back({t, 3, {-10 + d, 30.0}});
   }
-  std::sort(samples.begin(), samples.end(), [](const auto& a, const auto& b) {
-    return a.t_s < b.t_s || (a.t_s == b.t_s && a.id < b.id);
-  });
+  std::sort(samples.begin(), samples.end(),
+            [](const auto& a, const auto& b) { return a.t_s < b.t_s || (a.t_s == b.t_s && a.id < b.id); });
   GoalEvalParams params;
   params.max_goal_distance_m = 100.0;
   const SceneResult r = evaluateGoals(samples, goals, allIds(samples), standardMethods(), params);

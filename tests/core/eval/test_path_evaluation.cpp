@@ -17,9 +17,8 @@ std::vector<TrajectorySample> straightWalkers() {
     samples.push_back({t, 1, {-10.0 + 1.3 * t, 0.0}});
     samples.push_back({t, 2, {20.0, -10.0 + 1.3 * t}});  // 15 m or more to the side
   }
-  std::sort(samples.begin(), samples.end(), [](const auto& a, const auto& b) {
-    return a.t_s < b.t_s || (a.t_s == b.t_s && a.id < b.id);
-  });
+  std::sort(samples.begin(), samples.end(),
+            [](const auto& a, const auto& b) { return a.t_s < b.t_s || (a.t_s == b.t_s && a.id < b.id); });
   return samples;
 }
 
@@ -53,7 +52,8 @@ TEST(PathEvaluation, OnlyTheNamedPeopleAndFullWindowsCount) {
 // j(j + 1)/2 m whatever i is.
 std::vector<TrajectorySample> accelerating(std::uint64_t id, int samples, int from = 0) {
   std::vector<TrajectorySample> out;
-  for (int k = 0; k < samples; ++k) out.push_back({0.4 * (from + k), id, {0.5 * k * k, 10.0 * static_cast<double>(id)}});
+  for (int k = 0; k < samples; ++k)
+    out.push_back({0.4 * (from + k), id, {0.5 * k * k, 10.0 * static_cast<double>(id)}});
   return out;
 }
 
@@ -84,9 +84,8 @@ TEST(PathEvaluation, PartialWindowsArePerPersonAndHoldTheFullOnesToo) {
   // samples later with 11 samples adds 2 partial windows and no full one.
   auto samples = accelerating(1, 25);
   for (const auto& s : accelerating(2, 11, 3)) samples.push_back(s);
-  std::sort(samples.begin(), samples.end(), [](const auto& a, const auto& b) {
-    return a.t_s < b.t_s || (a.t_s == b.t_s && a.id < b.id);
-  });
+  std::sort(samples.begin(), samples.end(),
+            [](const auto& a, const auto& b) { return a.t_s < b.t_s || (a.t_s == b.t_s && a.id < b.id); });
   PathEvalParams only_first;
   only_first.scored_ids = {1};
   const PathErrors full = evaluatePaths(samples, {}, {}, only_first).constant_velocity;

@@ -21,8 +21,7 @@ std::vector<Goal> goalsAt(std::initializer_list<Vec2> positions, double radius =
 
 std::vector<ObservedAgent> observe(const motion::HrvoSimulator& sim) {
   std::vector<ObservedAgent> out;
-  for (std::size_t i = 0; i < sim.agentCount(); ++i)
-    out.push_back({i, sim.agent(i).position, sim.agent(i).velocity});
+  for (std::size_t i = 0; i < sim.agentCount(); ++i) out.push_back({i, sim.agent(i).position, sim.agent(i).velocity});
   return out;
 }
 
@@ -35,9 +34,7 @@ motion::AgentParams personParams(const InferenceParams& ip) {
   return p;
 }
 
-double angleBetween(Vec2 a, Vec2 b) {
-  return std::acos(std::clamp(dot(normalized(a), normalized(b)), -1.0, 1.0));
-}
+double angleBetween(Vec2 a, Vec2 b) { return std::acos(std::clamp(dot(normalized(a), normalized(b)), -1.0, 1.0)); }
 
 TEST(GoalInference, ThePapersFaceToFaceExample) {
   // Agents 1 and 2 walk between goals 1 and 2, head on, 3 m apart. To evade, agent 1 veers so
@@ -126,7 +123,10 @@ TEST(GoalInference, APersonWhoChangesTheirMindIsFollowedWithGoalSwitching) {
   const auto after = changeOfMind(0.1);
   std::size_t first = after.size();
   for (std::size_t i = 1; i < after.size(); ++i)
-    if (after[i] > 0.5) { first = i; break; }
+    if (after[i] > 0.5) {
+      first = i;
+      break;
+    }
   EXPECT_LE(first, 30u) << "not followed within 3 s";
   EXPECT_GT(after.back(), 0.9);
 }
@@ -336,7 +336,7 @@ TEST(GoalInference, ACompanionAndANeighbourBeyondTheHorizonAreNoObstacles) {
 TEST(ConeHorizon, TimeToContact) {
   // Head on, closing at 2 m/s, 5 m apart, touching at 1 m: 2 s.
   EXPECT_DOUBLE_EQ(timeToContact({0, 0}, {1, 0}, {5, 0}, {-1, 0}, 1.0), 2.0);
-  EXPECT_EQ(timeToContact({0, 0}, {1, 0}, {0.5, 0}, {1, 0}, 1.0), 0.0);  // already touching
+  EXPECT_EQ(timeToContact({0, 0}, {1, 0}, {0.5, 0}, {1, 0}, 1.0), 0.0);          // already touching
   EXPECT_TRUE(std::isinf(timeToContact({0, 0}, {1, 0}, {5, 0}, {1, 0}, 1.0)));   // same velocity
   EXPECT_TRUE(std::isinf(timeToContact({0, 0}, {-1, 0}, {5, 0}, {0, 0}, 1.0)));  // walking away
   EXPECT_TRUE(std::isinf(timeToContact({0, 0}, {1, 0}, {5, 2}, {0, 0}, 1.0)));   // passes 2 m by

@@ -36,8 +36,10 @@ TEST(Hungarian, MatchesBruteForceOnRandomMatrices) {
     std::iota(perm.begin(), perm.end(), 0);
     do {
       double total = 0.0;
-      if (rows <= cols) for (std::size_t r = 0; r < rows; ++r) total += cost[r * cols + perm[r]];
-      else for (std::size_t c = 0; c < cols; ++c) total += cost[perm[c] * cols + c];
+      if (rows <= cols)
+        for (std::size_t r = 0; r < rows; ++r) total += cost[r * cols + perm[r]];
+      else
+        for (std::size_t c = 0; c < cols; ++c) total += cost[perm[c] * cols + c];
       best = std::min(best, total);
     } while (std::next_permutation(perm.begin(), perm.end()));
     ASSERT_NEAR(got, best, 1e-9) << rows << "x" << cols;

@@ -36,8 +36,8 @@ Outcome outcome(const std::vector<int>& assign, const std::vector<double>& d, st
 // Distances between tracks scattered on a square floor of floor_m and detections each near the
 // track stride * c (mod rows), jittered by up to noise_m; with alone_every > 0 every alone_every-th
 // detection is anywhere instead. Row-major, rows x cols.
-std::vector<double> floorScene(std::mt19937_64& rng, std::size_t rows, std::size_t cols, double floor_m,
-                               double noise_m, std::size_t stride, std::size_t alone_every) {
+std::vector<double> floorScene(std::mt19937_64& rng, std::size_t rows, std::size_t cols, double floor_m, double noise_m,
+                               std::size_t stride, std::size_t alone_every) {
   std::uniform_real_distribution<double> coord(0.0, floor_m), noise(-noise_m, noise_m);
   std::vector<double> tx(rows), ty(rows), cx(cols), cy(cols);
   for (std::size_t r = 0; r < rows; ++r) tx[r] = coord(rng), ty[r] = coord(rng);
@@ -136,7 +136,8 @@ TEST(GatedAssignment, SparsePairsGiveTheDenseAssignment) {
     EXPECT_EQ(gatedAssignment(d, rows, cols, 1.0), before) << "trial " << trial;
   }
   EXPECT_EQ(sparseGatedAssignment(std::vector<GatedPair>{}, 3, 2, 1.0), (std::vector<int>{-1, -1, -1}));
-  EXPECT_EQ(sparseGatedAssignment(std::vector<GatedPair>{{1, 0, 0.5}, {0, 0, 2.0}}, 2, 1, 1.0), (std::vector<int>{-1, 0}));
+  EXPECT_EQ(sparseGatedAssignment(std::vector<GatedPair>{{1, 0, 0.5}, {0, 0, 2.0}}, 2, 1, 1.0),
+            (std::vector<int>{-1, 0}));
 }
 
 TEST(GatedAssignment, NothingInsideTheGateMatchesNothing) {

@@ -71,16 +71,14 @@ TEST(Counterfactual, DifferentGoalsGiveDifferentVelocities) {
   const std::vector<Vec2> goals{{100, 0}, {-100, 0}, {0, 100}, {0, -100}};
   const auto answers = sim.counterfactualVelocities(3, goals);
   for (std::size_t a = 0; a < goals.size(); ++a)
-    for (std::size_t b = a + 1; b < goals.size(); ++b)
-      EXPECT_GT(norm(answers[a].velocity - answers[b].velocity), 0.1);
+    for (std::size_t b = a + 1; b < goals.size(); ++b) EXPECT_GT(norm(answers[a].velocity - answers[b].velocity), 0.1);
 }
 
 TEST(Counterfactual, DoesNotDependOnEarlierQueriesOrOnOtherAgents) {
   const HrvoSimulator sim = crowdInMotion();
   const std::vector<Vec2> goal{{5.0, 5.0}};
   const Vec2 first = sim.counterfactualVelocities(11, goal).front().velocity;
-  for (std::size_t other = 0; other < sim.agentCount(); ++other)
-    (void)sim.counterfactualVelocities(other, goalGrid());
+  for (std::size_t other = 0; other < sim.agentCount(); ++other) (void)sim.counterfactualVelocities(other, goalGrid());
   EXPECT_EQ(sim.counterfactualVelocities(11, goal).front().velocity, first);
 }
 

@@ -36,8 +36,8 @@ Crowd randomCrowd(std::size_t n, double half_width_m, std::uint64_t seed, std::s
   return crowd;
 }
 
-std::vector<Decision> decideAll(const WorldView& world, const std::vector<std::size_t>& order,
-                                DecisionScratch& scratch, SelectionMethod method = SelectionMethod::kFast) {
+std::vector<Decision> decideAll(const WorldView& world, const std::vector<std::size_t>& order, DecisionScratch& scratch,
+                                SelectionMethod method = SelectionMethod::kFast) {
   std::vector<Decision> out(world.agents.size());
   for (std::size_t i : order) out[i] = decide(world, i, scratch, method);
   return out;

@@ -8,8 +8,8 @@
 namespace intent::motion {
 namespace {
 
-std::vector<NeighbourHit> bruteForce(const std::vector<Vec2>& points, Vec2 q, std::size_t exclude,
-                                     double radius, std::size_t k) {
+std::vector<NeighbourHit> bruteForce(const std::vector<Vec2>& points, Vec2 q, std::size_t exclude, double radius,
+                                     std::size_t k) {
   std::vector<NeighbourHit> all;
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (i == exclude) continue;

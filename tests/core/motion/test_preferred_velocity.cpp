@@ -24,9 +24,7 @@ TEST(PreferredVelocity, LandsExactlyOnANearGoalInsteadOfOvershooting) {
   EXPECT_LE(norm(v), 1.0);
 }
 
-TEST(PreferredVelocity, AtTheGoalItStands) {
-  EXPECT_EQ(preferredVelocity({3, 4}, {3, 4}, 1.0, 0.1), Vec2{});
-}
+TEST(PreferredVelocity, AtTheGoalItStands) { EXPECT_EQ(preferredVelocity({3, 4}, {3, 4}, 1.0, 0.1), Vec2{}); }
 
 }  // namespace
 }  // namespace intent::motion

@@ -10,13 +10,14 @@ namespace intent::motion {
 namespace {
 
 VelocityObstacle cone(Vec2 apex, double centre_angle, double half_angle) {
-  return {apex, {std::cos(centre_angle - half_angle), std::sin(centre_angle - half_angle)},
+  return {apex,
+          {std::cos(centre_angle - half_angle), std::sin(centre_angle - half_angle)},
           {std::cos(centre_angle + half_angle), std::sin(centre_angle + half_angle)}};
 }
 
 std::vector<VelocityObstacle> randomObstacles(std::mt19937_64& rng, std::size_t count) {
-  std::uniform_real_distribution<double> apex(-2.0, 2.0), angle(-std::numbers::pi, std::numbers::pi),
-      half(0.05, 1.4), kind(0.0, 1.0);
+  std::uniform_real_distribution<double> apex(-2.0, 2.0), angle(-std::numbers::pi, std::numbers::pi), half(0.05, 1.4),
+      kind(0.0, 1.0);
   std::vector<VelocityObstacle> out;
   for (std::size_t i = 0; i < count; ++i) {
     const Vec2 a{apex(rng), apex(rng)};

@@ -47,7 +47,8 @@ Run drive(Vec2 start, Vec2 goal, const std::vector<motion::WallSegment>& walls, 
   Run run;
   for (int step = 0; step < 600; ++step) {
     const auto others = others_at ? others_at(step) : std::vector<planning::PlannedAgent>{};
-    for (const auto& o : others) run.min_separation_m = std::min(run.min_separation_m, norm(o.position - base.position));
+    for (const auto& o : others)
+      run.min_separation_m = std::min(run.min_separation_m, norm(o.position - base.position));
     const auto cmd = planning::planOnFloor({base.position, base.velocity}, goal, others, kFloor, walls, limits, params);
     if (step == 0) run.first = cmd.check.place;
     run.last = cmd.check.place;
@@ -85,7 +86,8 @@ TEST(FloorGuard, FromEveryCornerAndEdgeNeverFurtherOutAndReachesTheGoal) {
     for (const double inward : {-0.5, -0.05, 0.0, 0.1, 0.25}) {  // m from the boundary, < 0 outside
       const Vec2 out = normalized(b - centre);
       const Vec2 start = b + Vec2{std::abs(out.x) > 0.3 ? (out.x > 0 ? 1.0 : -1.0) : 0.0,
-                                  std::abs(out.y) > 0.3 ? (out.y > 0 ? 1.0 : -1.0) : 0.0} * -inward;
+                                  std::abs(out.y) > 0.3 ? (out.y > 0 ? 1.0 : -1.0) : 0.0} *
+                                 -inward;
       for (const Vec2 goal : goals) {
         SCOPED_TRACE(testing::Message() << "start (" << start.x << ", " << start.y << ") goal (" << goal.x << ", "
                                         << goal.y << ")");

@@ -47,10 +47,8 @@ TEST(DemoWorld, PeopleReachGoalsAndPickAnotherOneRobotCyclesClockwise) {
       EXPECT_LE(b.position.y, 6.0);
       if (b.goal != last[b.index]) {
         EXPECT_NE(b.goal, last[b.index]);  // a new goal is another goal
-        if (!b.robot)
-          ++person_changes;
-        else
-          robot_goals.push_back(b.goal);
+        if (!b.robot) ++person_changes;
+        else robot_goals.push_back(b.goal);
         last[b.index] = b.goal;
       }
     }
@@ -104,10 +102,8 @@ TEST(SimulatedCamera, NoiseMissesAndClutterAtTheirRates) {
   double sq = 0.0;
   for (int f = 0; f < 4000; ++f)
     for (const auto& d : cam.observe(person)) {
-      if (d.score == 1.0)
-        ++hits, sq += normSq(d.ground_m - person[0]);
-      else
-        ++clutter;
+      if (d.score == 1.0) ++hits, sq += normSq(d.ground_m - person[0]);
+      else ++clutter;
     }
   EXPECT_NEAR(static_cast<double>(hits) / 4000.0, 0.8, 0.03);
   EXPECT_NEAR(static_cast<double>(clutter) / 4000.0, 0.5, 0.05);

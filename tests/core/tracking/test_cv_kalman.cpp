@@ -165,8 +165,8 @@ TEST(CvKalman, CorrectOfAFullCovarianceEqualsTheJosephForm) {
     for (int j = 0; j < 4; ++j) {
       ikh[i * 4 + j] = (i == j ? 1.0 : 0.0) - (j == 0 ? gain[i][0] : j == 1 ? gain[i][1] : 0.0);
       p[i * 4 + j] = k.p[i * 4 + j];
-      krk[i * 4 + j] = gain[i][0] * (r.xx * gain[j][0] + r.xy * gain[j][1]) +
-                       gain[i][1] * (r.xy * gain[j][0] + r.yy * gain[j][1]);
+      krk[i * 4 + j] =
+          gain[i][0] * (r.xx * gain[j][0] + r.xy * gain[j][1]) + gain[i][1] * (r.xy * gain[j][0] + r.yy * gain[j][1]);
     }
   const Mat4 joseph = matmul(matmul(ikh, p), transpose(ikh));
   k.correct(z, r);

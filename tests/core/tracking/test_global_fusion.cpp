@@ -19,7 +19,8 @@ TEST(GlobalFusion, TwoViewsOfTheSamePeopleGiveOneTrackEach) {
     const Vec2 a{1.3 * t, 0.0}, b{10.0 - 1.3 * t, 4.0};
     // Camera 1 sees both 0.3 m off where camera 0 does (calibration error).
     const std::vector<BeliefComponent> cam0{person(a, {1.3, 0}), person(b, {-1.3, 0})};
-    const std::vector<BeliefComponent> cam1{person(a + Vec2{0.3, -0.1}, {1.3, 0}), person(b + Vec2{-0.2, 0.3}, {-1.3, 0})};
+    const std::vector<BeliefComponent> cam1{person(a + Vec2{0.3, -0.1}, {1.3, 0}),
+                                            person(b + Vec2{-0.2, 0.3}, {-1.3, 0})};
     fusion.receive(0, t, cam0);
     fusion.receive(1, t, cam1);
     const auto tracks = fusion.update(t);
@@ -154,7 +155,8 @@ TEST(GlobalFusion, ASecondPersonBesideATrackedOneIsBornWhenTheCameraTellsThemApa
   std::size_t tracks = 0;
   for (int f = 0; f < 6; ++f) {
     const double t = f / 7.0;
-    fusion.receive(0, t, std::vector<BeliefComponent>{person({0.2 * f, 0}, {1.4, 0}), person({0.2 * f, 0.5}, {1.4, 0})});
+    fusion.receive(0, t,
+                   std::vector<BeliefComponent>{person({0.2 * f, 0}, {1.4, 0}), person({0.2 * f, 0.5}, {1.4, 0})});
     tracks = fusion.update(t).size();
   }
   EXPECT_EQ(tracks, 2u);

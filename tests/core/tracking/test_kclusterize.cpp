@@ -62,9 +62,7 @@ TEST(KClusterize, SplitsAClusterWiderThanQAndMergesCloseOnes) {
   EXPECT_LT(norm(comps[0].mean), 0.02);
 }
 
-TEST(KClusterize, EmptyInputGivesAnEmptyMixture) {
-  EXPECT_TRUE(kclusterize({}).empty());
-}
+TEST(KClusterize, EmptyInputGivesAnEmptyMixture) { EXPECT_TRUE(kclusterize({}).empty()); }
 
 }  // namespace
 }  // namespace intent::tracking

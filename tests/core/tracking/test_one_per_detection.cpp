@@ -26,7 +26,7 @@ TEST(OnePerDetection, PiecesOfOneDetectionsCloudBecomeOneComponent) {
   ASSERT_EQ(comps.size(), 3u);
   ASSERT_EQ(velocities.size(), 3u);
   EXPECT_DOUBLE_EQ(comps[0].weight, 0.4);
-  EXPECT_NEAR(comps[0].mean.x, 0.1, 1e-12);            // weighted 3:1
+  EXPECT_NEAR(comps[0].mean.x, 0.1, 1e-12);                 // weighted 3:1
   EXPECT_NEAR(comps[0].covariance.xx, 0.01 + 0.03, 1e-12);  // the pieces' spread is the union's
   EXPECT_NEAR(comps[0].covariance.yy, 0.01, 1e-12);
   EXPECT_NEAR(velocities[0].x, 1.25, 1e-12);

@@ -71,8 +71,8 @@ TEST(SeededClusters, EachParticleJoinsItsNearestDetectionWithinQ) {
   std::vector<WeightedPoint> points;
   addCloud(points, {0.0, 0.0});
   addCloud(points, {1.0, 0.0});
-  points.push_back({{0.4, 0.0}, 5.0});   // 0.40 from the first, 0.60 from the second: the first's
-  points.push_back({{0.5, 0.3}, 3.0});   // 0.58 from both, beyond q: neither's
+  points.push_back({{0.4, 0.0}, 5.0});  // 0.40 from the first, 0.60 from the second: the first's
+  points.push_back({{0.5, 0.3}, 3.0});  // 0.58 from both, beyond q: neither's
   const std::vector<Detection> detections{at({0.0, 0.0}), at({1.0, 0.0})};
   const auto comps = clustersAtDetections(points, detections, params);
   ASSERT_EQ(comps.size(), 2u);  // the lone particle is too few for a cluster of its own
@@ -141,8 +141,7 @@ TEST(SeededClusters, ADetectionWithTooFewParticlesGivesNoCluster) {
   ASSERT_EQ(comps.size(), 1u);
   EXPECT_NEAR(comps[0].mean.x, 0.0, 1e-12);
   points.push_back({{2.04, 0.0}, 1.0});  // the fifth
-  EXPECT_EQ(clustersAtDetections(points, std::vector<Detection>{at({0.0, 0.0}), at({2.0, 0.0})}, params).size(),
-            2u);
+  EXPECT_EQ(clustersAtDetections(points, std::vector<Detection>{at({0.0, 0.0}), at({2.0, 0.0})}, params).size(), 2u);
 }
 
 TEST(SeededClusters, ADetectionWithNoParticlesNearGivesNoCluster) {

@@ -10,8 +10,8 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "vision/tsai_camera.h"
 #include "pets_view1_camera.h"
+#include "vision/tsai_camera.h"
 
 namespace intent::vision {
 namespace {
@@ -38,8 +38,8 @@ cv::Mat background() {
 }
 
 struct Rect {
-  double foot_u, foot_v;   // bottom centre, px
-  double width, height;    // px
+  double foot_u, foot_v;  // bottom centre, px
+  double width, height;   // px
 };
 
 // One frame: the background with saturated blue rectangles (not a shadow: MOG2 calls a pixel a

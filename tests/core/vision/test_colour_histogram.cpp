@@ -25,7 +25,8 @@ TEST(ColourHistogram, IsNormalisedAndLaidOutAsDocumented) {
   EXPECT_EQ(h.mass.size(), static_cast<std::size_t>(p.hue_bins * p.saturation_bins + p.grey_value_bins));
   EXPECT_NEAR(sum(h), 1.0, 1e-12);
   double grey = 0.0;
-  for (int i = p.hue_bins * p.saturation_bins; i < static_cast<int>(h.mass.size()); ++i) grey += h.mass[static_cast<std::size_t>(i)];
+  for (int i = p.hue_bins * p.saturation_bins; i < static_cast<int>(h.mass.size()); ++i)
+    grey += h.mass[static_cast<std::size_t>(i)];
   EXPECT_NEAR(grey, 0.1, 1e-12) << "the grey strip has no hue";
 }
 

@@ -7,8 +7,8 @@
 
 #include <stdexcept>
 
-#include "vision/tsai_camera.h"
 #include "pets_view1_camera.h"
+#include "vision/tsai_camera.h"
 
 namespace intent::vision {
 namespace {

@@ -16,10 +16,10 @@
 namespace intent::data {
 
 struct DetectionSourceParams {
-  int camera = 0;                    // index reported in each Detection
-  double min_score = 0.0;            // detections scoring at or below this are dropped
+  int camera = 0;                        // index reported in each Detection
+  double min_score = 0.0;                // detections scoring at or below this are dropped
   double seconds_per_frame = 1.0 / 7.0;  // PETS09-S2L1: 7 fps
-  std::int64_t frames = 0;           // frames 1..frames are returned, empty or not (0: as in the file)
+  std::int64_t frames = 0;               // frames 1..frames are returned, empty or not (0: as in the file)
   vision::FootUncertaintyParams foot{};  // each foot point's covariance
   // Boxes not a standing person's height at their foot point are dropped (a cone, a bag, legs
   // hidden); nullopt keeps every box. The same gate as the frames detector's.

@@ -12,11 +12,11 @@ namespace intent::data {
 
 struct MotRow {
   std::int64_t frame;
-  std::int64_t id;     // -1 in detection files
+  std::int64_t id;                                  // -1 in detection files
   double box_left, box_top, box_width, box_height;  // px
   double confidence;
-  double x, y, z;      // m
-  std::size_t line;    // 1-based, for messages
+  double x, y, z;    // m
+  std::size_t line;  // 1-based, for messages
 };
 
 // The largest frame number a file may hold: the readers lay out every frame from the first to

@@ -23,7 +23,7 @@ namespace intent::data {
 
 // viewNum 0..6 in the annotations.
 inline constexpr std::array<const char*, 7> kWildtrackViews = {"CVLab1", "CVLab2", "CVLab3", "CVLab4",
-                                                                "IDIAP1", "IDIAP2", "IDIAP3"};
+                                                               "IDIAP1", "IDIAP2", "IDIAP3"};
 
 struct WildtrackParams {
   int image_width = 1920, image_height = 1080;  // px; the files do not say
@@ -58,7 +58,8 @@ struct WildtrackStep {
 Vec2 wildtrackPosition(std::int64_t position_id);
 
 // One camera from its two XML files (world unit: centimetres).
-vision::PinholeCalibration readWildtrackCalibration(const std::string& extrinsic_path, const std::string& intrinsic_path,
+vision::PinholeCalibration readWildtrackCalibration(const std::string& extrinsic_path,
+                                                    const std::string& intrinsic_path,
                                                     const WildtrackParams& params = {});
 // The seven cameras in viewNum order, named as kWildtrackViews.
 std::vector<std::unique_ptr<vision::PinholeCamera>> readWildtrackCameras(const std::string& dir,

@@ -20,7 +20,8 @@ inline constexpr std::string_view kBeliefPartitionPrefix = "intent/camera/";
 // What a reader of every camera's beliefs uses (a pattern).
 inline constexpr const char* kAllBeliefPartitions = "intent/camera/*";
 
-inline constexpr const char* kBeliefCameraIdRule = "1..64 letters, digits, '_', '-' and '.', starting with a letter or digit";
+inline constexpr const char* kBeliefCameraIdRule =
+    "1..64 letters, digits, '_', '-' and '.', starting with a letter or digit";
 
 inline bool isBeliefCameraId(std::string_view id) {
   if (id.empty() || id.size() > 64 || !std::isalnum(static_cast<unsigned char>(id.front()))) return false;

@@ -133,15 +133,15 @@ Entity createGroup(const Entity& participant, const std::string& partition, bool
 }  // namespace detail
 
 template <class T>
-Writer<T>::Writer(const Entity& participant, const dds_topic_descriptor_t* type, const std::string& topic,
-                  QosKind kind, std::int32_t ownership_strength, const std::string& partition)
+Writer<T>::Writer(const Entity& participant, const dds_topic_descriptor_t* type, const std::string& topic, QosKind kind,
+                  std::int32_t ownership_strength, const std::string& partition)
     : topic_(createTopic(participant, type, topic, kind)),
       publisher_(detail::createGroup(participant, partition, false)),
       writer_(detail::createWriter(publisher_ ? publisher_ : participant, topic_, kind, ownership_strength)) {}
 
 template <class T>
-Reader<T>::Reader(const Entity& participant, const dds_topic_descriptor_t* type, const std::string& topic,
-                  QosKind kind, const std::string& partition)
+Reader<T>::Reader(const Entity& participant, const dds_topic_descriptor_t* type, const std::string& topic, QosKind kind,
+                  const std::string& partition)
     : topic_(createTopic(participant, type, topic, kind)),
       subscriber_(detail::createGroup(participant, partition, true)),
       reader_(detail::createReader(subscriber_ ? subscriber_ : participant, topic_, kind)) {}

@@ -21,8 +21,8 @@ struct McapContents {
   std::vector<Message> messages;  // in file order
   std::size_t chunks = 0;
   std::size_t message_indexes = 0;
-  bool truncated = false;      // ended before the footer (no summary, or a cut chunk)
-  bool has_summary = false;    // a footer whose summary CRC matched
+  bool truncated = false;    // ended before the footer (no summary, or a cut chunk)
+  bool has_summary = false;  // a footer whose summary CRC matched
   std::optional<Statistics> statistics;
   std::vector<ChunkIndex> chunk_indexes;  // from the summary
 

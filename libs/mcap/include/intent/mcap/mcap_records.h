@@ -81,7 +81,7 @@ class RecordBuilder {
   void u16(std::uint16_t v) { le(v, 2); }
   void u32(std::uint32_t v) { le(v, 4); }
   void u64(std::uint64_t v) { le(v, 8); }
-  void str(std::string_view s);             // uint32 length + bytes
+  void str(std::string_view s);                   // uint32 length + bytes
   void bytes32(std::span<const std::uint8_t> b);  // uint32 length + bytes
   void raw(std::span<const std::uint8_t> b) { out_.insert(out_.end(), b.begin(), b.end()); }
   Bytes& buffer() { return out_; }
@@ -100,7 +100,8 @@ void appendChannel(Bytes& out, const Channel& c);
 void appendMessage(Bytes& out, const Message& m);
 void appendChunk(Bytes& out, std::uint64_t start, std::uint64_t end, std::uint64_t uncompressed_size,
                  std::uint32_t uncompressed_crc, std::string_view compression, std::span<const std::uint8_t> records);
-void appendMessageIndex(Bytes& out, std::uint16_t channel, const std::vector<std::pair<std::uint64_t, std::uint64_t>>& entries);
+void appendMessageIndex(Bytes& out, std::uint16_t channel,
+                        const std::vector<std::pair<std::uint64_t, std::uint64_t>>& entries);
 void appendChunkIndex(Bytes& out, const ChunkIndex& c);
 void appendStatistics(Bytes& out, const Statistics& s);
 void appendSummaryOffset(Bytes& out, Op group, std::uint64_t start, std::uint64_t length);

@@ -61,8 +61,8 @@ class McapWriter {
   McapWriterParams params_;
   std::string path_;
   int fd_ = -1;
-  std::uint64_t offset_ = 0;       // file bytes written so far
-  std::uint32_t data_crc_ = 0;     // over magic, header and the data section, as the spec's readers check
+  std::uint64_t offset_ = 0;    // file bytes written so far
+  std::uint32_t data_crc_ = 0;  // over magic, header and the data section, as the spec's readers check
   std::vector<Schema> schemas_;
   std::vector<Channel> channels_;
   std::map<std::uint16_t, std::uint32_t> sequence_;

@@ -21,7 +21,7 @@
 namespace intent::observability {
 
 struct HeapTrimParams {
-  std::chrono::milliseconds period{5000};             // how often the free heap is looked at
+  std::chrono::milliseconds period{5000};                   // how often the free heap is looked at
   std::size_t free_held_threshold = std::size_t{32} << 20;  // bytes of growth that trigger malloc_trim(0)
 };
 
@@ -43,7 +43,8 @@ class HeapTrimmer {
   void schedule();
   HeapTrimParams params_;
   boost::asio::steady_timer timer_;
-  std::size_t baseline_ = std::numeric_limits<std::size_t>::max();  // free_held at the last trim, or its least since (timer only)
+  std::size_t baseline_ =
+      std::numeric_limits<std::size_t>::max();   // free_held at the last trim, or its least since (timer only)
   std::size_t last_in_use_ = 0, last_held_ = 0;  // at the previous period (timer only)
   std::atomic<std::uint64_t> trims_{0}, released_bytes_{0};
 };

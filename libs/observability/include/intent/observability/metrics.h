@@ -57,8 +57,8 @@ struct ServerMetrics {
   // Live pipeline ticks: how long each took (wall time, fine buckets around a 10-30 Hz period),
   // clock ticks that started more than a period after they were due, and clock periods given
   // up when the clock fell more than a second behind (runner/tick_schedule.h).
-  static constexpr std::array<double, 17> kTickBucketsMs = {1, 2, 5, 10, 15, 20, 25, 30, 40, 50,
-                                                            60, 75, 100, 150, 250, 500, 1000};
+  static constexpr std::array<double, 17> kTickBucketsMs = {1,  2,  5,  10,  15,  20,  25,  30,  40,
+                                                            50, 60, 75, 100, 150, 250, 500, 1000};
   LatencyHistogram tick_duration{kTickBucketsMs};
   std::atomic<std::uint64_t> ticks_late{0};
   std::atomic<std::uint64_t> tick_periods_dropped{0};
