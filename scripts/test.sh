@@ -25,7 +25,7 @@ data_args=()
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release "${data_args[@]}"
 cmake --build build -j "$jobs"
 echo "== clang-tidy on the C++ files changed (scripts/tidy.sh)"
-./scripts/tidy.sh --build-dir build
+./scripts/tidy.sh --build-dir build --format
 ctest --test-dir build -j "$jobs" --output-on-failure --timeout 600
 
 echo "== sanitizer build (core unit tests)"

@@ -7,7 +7,7 @@
 # through the .cpp beside it of the same name. Files changed by formatting only (whitespace,
 # include order: scripts/format_only.py) are not re-checked. Translation units not in the build
 # (not configured here) are listed and skipped.
-# --format: also clang-format --dry-run on the changed files (off until the tree is formatted).
+# --format: also clang-format --dry-run on the changed files (test.sh passes it: the tree is formatted).
 # DIR: default build.
 set -euo pipefail
 cd "$(dirname "$0")/.."
