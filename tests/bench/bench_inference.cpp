@@ -33,8 +33,9 @@ Crowd makeCrowd(std::size_t agent_count, std::size_t goal_count) {
   Crowd c;
   for (std::size_t g = 0; g < goal_count; ++g) c.goals.push_back({static_cast<int>(g), "", {pos(rng), pos(rng)}, 0.5});
   for (std::size_t i = 0; i < agent_count; ++i) {
-    const Vec2 p{spacing * (static_cast<double>(i % per_row) + jitter(rng)),
-                 spacing * (static_cast<double>(i / per_row) + jitter(rng))};
+    const std::size_t row = i / per_row, column = i % per_row;  // a grid, row by row
+    const Vec2 p{spacing * (static_cast<double>(column) + jitter(rng)),
+                 spacing * (static_cast<double>(row) + jitter(rng))};
     const Vec2 v = intent::normalized(c.goals[pick(rng)].position - p) * 1.3;
     c.agents.push_back({i, p, v});
   }
