@@ -1,0 +1,132 @@
+#!/usr/bin/env python3
+"""Function bodies over 80 lines (CONTRIBUTING.md, "Style"), as a ratchet.
+
+    check_function_length.py SOURCE_DIR    fails on a body over 80 lines that is not in KNOWN,
+                                           or on one in KNOWN that has grown past its length there
+    check_function_length.py --self-test   the scan finds a planted long function and skips
+                                           namespaces, classes and short bodies
+
+The scan matches braces in the .cpp and .h files of core/, libs/, server/ and clients/ (not
+tests/, not generated code), with comments, strings and character literals blanked: a body is a
+brace block whose enclosing blocks are all namespaces, classes, structs or enums. It is a scan,
+not a parser, and it is meant for this tree's style (one function a block, clang-format's
+layout). KNOWN lists what was over the limit when the check came in (2026-12-18); shrink it as
+they are split, never add to it.
+"""
+
+import os
+import re
+import sys
+import tempfile
+
+LIMIT = 80
+# (file, first line of the body as it reads after strip(), at most 60 characters): lines then.
+KNOWN = {
+    ("server/http/openapi.cpp", "std::string openApiDocument() {"): 159,  # the OpenAPI document: a table
+    ("clients/camera/intent_camera.cpp", "int main(int argc, char** argv) {"): 126,
+    ("core/metrics/clear_mot.cpp", "std::vector<FrameMatching>* matching) {"): 118,
+    ("core/eval/goal_evaluation.cpp", "const GoalEvalParams& params) {"): 109,
+    ("server/http/compact_stream.cpp", "std::string CompactStream::next(const Snapshot& s, const Sub"): 106,
+    ("core/vision/background_detector.cpp", "std::vector<tracking::Detection> BackgroundDetector::detect("): 104,
+    ("server/intentd/main.cpp", "int main(int argc, char** argv) {"): 98,
+    ("clients/youbot_sim/intent_youbot_sim.cpp", "int main(int argc, char** argv) {"): 96,
+    ("libs/mcap/src/mcap_reader.cpp", "McapContents readMcap(const std::string& path) {"): 94,
+    ("server/http/prometheus_text.cpp", "std::string prometheusText(const observability::ServerMetric"): 88,
+    ("clients/eval/pets_eval.cpp", "const PTrackingParams& ptracking, const FrameRange& asked) {"): 88,
+    ("server/app/service.cpp", ": options_(std::move(options)), log_(log), hub_(options_.max"): 86,
+    ("clients/eval/recording_eval.cpp", "const RecordingEvalParams& params) {"): 82,
+    ("core/tracking/global_fusion.cpp", "std::vector<Track> GlobalFusion::update(double stamp_s) {"): 81,
+}
+ROOTS = ("core", "libs", "server", "clients")
+SCOPE = re.compile(r"(namespace\b|extern \"C\"|(template\s*<[^>]*>\s*)?(struct|class|enum|union)\b)")
+
+
+def blank(line):
+    line = re.sub(r'"(\\.|[^"\\])*"', '""', line)
+    line = re.sub(r"'(\\.|[^'\\])'", "''", line)
+    return re.sub(r"//.*", "", line)
+
+
+def long_bodies(text):
+    """(first line of the body, its length in lines) for each function body over LIMIT lines."""
+    found, stack, in_comment = [], [], False
+    lines = text.split("\n")
+    for i, raw in enumerate(lines):
+        line = raw
+        if in_comment:
+            end = line.find("*/")
+            if end < 0:
+                continue
+            line, in_comment = line[end + 2:], False
+        line = re.sub(r"/\*.*?\*/", "", blank(line))
+        if "/*" in line:
+            line, in_comment = line[:line.index("/*")], True
+        for ch in line:
+            if ch == "{":
+                head = raw.strip()
+                stack.append(("scope" if SCOPE.match(head) else "block", i, head[:60]))
+            elif ch == "}" and stack:
+                kind, start, head = stack.pop()
+                if kind == "block" and all(k == "scope" for k, _, _ in stack) and i - start + 1 > LIMIT:
+                    found.append((head, i - start + 1))
+    return found
+
+
+def scan(source_dir):
+    results = []
+    for root in ROOTS:
+        for folder, _, files in os.walk(os.path.join(source_dir, root)):
+            if "/gen" in folder or "node_modules" in folder:
+                continue
+            for name in sorted(files):
+                if name.endswith((".cpp", ".h")):
+                    path = os.path.join(folder, name)
+                    rel = os.path.relpath(path, source_dir)
+                    with open(path, encoding="utf-8") as f:
+                        results += [(rel, head, n) for head, n in long_bodies(f.read())]
+    return results
+
+
+def check(source_dir):
+    problems = []
+    for rel, head, n in scan(source_dir):
+        known = KNOWN.get((rel, head))
+        if known is None:
+            problems.append(f"{rel}: a function of {n} lines (over {LIMIT}): {head}")
+        elif n > known:
+            problems.append(f"{rel}: {head} grew to {n} lines (it was {known}; split it, do not grow it)")
+    return problems
+
+
+def self_test():
+    long_body = "int f() {\n" + "  x();\n" * (LIMIT + 5) + "}\n"
+    short = "int g() {\n  return 1;\n}\n"
+    text = "namespace a {\nstruct S {\n" + long_body + "};\n" + short + "}  // namespace a\n"
+    text += "// not code: {\n/* nor { this */\nconst char* s = \"{\";\n"
+    found = long_bodies(text)
+    assert found == [("int f() {", LIMIT + 7)], found
+    with tempfile.TemporaryDirectory() as d:
+        os.makedirs(os.path.join(d, "core", "x"))
+        with open(os.path.join(d, "core", "x", "planted.cpp"), "w") as f:
+            f.write(text)
+        problems = check(d)
+        assert len(problems) == 1 and "planted.cpp" in problems[0], problems
+    print("self-test: a planted long function is found; namespaces, classes, comments and strings are not")
+
+
+def main():
+    if sys.argv[1:] == ["--self-test"]:
+        self_test()
+        return 0
+    if len(sys.argv) != 2:
+        print(__doc__, file=sys.stderr)
+        return 2
+    problems = check(sys.argv[1])
+    for p in problems:
+        print(p)
+    print(f"{len(problems)} functions over {LIMIT} lines beyond the known list ({len(KNOWN)} known)")
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
