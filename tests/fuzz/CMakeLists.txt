@@ -19,7 +19,7 @@ endfunction()
 # two targets reach none of it.
 find_package(nlohmann_json 3 REQUIRED)
 set(server_dir ${PROJECT_SOURCE_DIR}/server)
-add_library(intent_fuzz_parsers STATIC ${server_dir}/site/site_config.cpp
+add_library(intent_fuzz_parsers STATIC ${server_dir}/site/site_config.cpp ${server_dir}/site/camera_config.cpp ${server_dir}/site/site_region.cpp
             ${server_dir}/site/site_inference_params.cpp ${server_dir}/site/site_network.cpp ${server_dir}/site/demo_site.cpp ${server_dir}/http/subscription.cpp)
 target_include_directories(intent_fuzz_parsers PUBLIC ${server_dir})
 target_link_libraries(intent_fuzz_parsers PUBLIC intent_core intent_data intent_dds intent_json nlohmann_json::nlohmann_json)
