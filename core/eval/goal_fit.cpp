@@ -1,8 +1,21 @@
 #include "eval/goal_fit.h"
 
 #include <limits>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace intent::eval {
+
+namespace {
+
+// A parameter that is one double member of InferenceParams, written and read as it is.
+FitParameter plain(std::string name, std::vector<double> candidates, double inference::InferenceParams::*member) {
+  return {std::move(name), std::move(candidates), [member](inference::InferenceParams& p, double v) { p.*member = v; },
+          [member](const inference::InferenceParams& p) { return p.*member; }};
+}
+
+}  // namespace
 
 std::vector<FitParameter> fittedParameters() {
   using P = inference::InferenceParams;
@@ -15,30 +28,12 @@ std::vector<FitParameter> fittedParameters() {
                    if (v > 0.0) p.fixed_velocity_sigma_mps = v;
                  },
                  [](const P& p) { return p.fit_velocity_noise ? 0.0 : p.fixed_velocity_sigma_mps; }});
-  out.push_back({"evidence_time_s",
-                 {0.4, 0.8, 1.6},
-                 [](P& p, double v) { p.evidence_time_s = v; },
-                 [](const P& p) { return p.evidence_time_s; }});
-  out.push_back({"outlier_weight",
-                 {0.0, 0.1, 0.3, 0.5},
-                 [](P& p, double v) { p.outlier_weight = v; },
-                 [](const P& p) { return p.outlier_weight; }});
-  out.push_back({"goal_switch_rate_per_s",
-                 {0.0, 0.03, 0.1, 0.3, 1.0},
-                 [](P& p, double v) { p.goal_switch_rate_per_s = v; },
-                 [](const P& p) { return p.goal_switch_rate_per_s; }});
-  out.push_back({"obstacle_horizon_s",
-                 {0.0, 1.0, 2.0, 4.0},
-                 [](P& p, double v) { p.obstacle_horizon_s = v; },
-                 [](const P& p) { return p.obstacle_horizon_s; }});
-  out.push_back({"cone_horizon_s",
-                 {0.0, 1.0, 2.0, 3.0, 5.0},
-                 [](P& p, double v) { p.cone_horizon_s = v; },
-                 [](const P& p) { return p.cone_horizon_s; }});
-  out.push_back({"companion_distance_m",
-                 {0.0, 1.0, 1.5, 2.5},
-                 [](P& p, double v) { p.companion_distance_m = v; },
-                 [](const P& p) { return p.companion_distance_m; }});
+  out.push_back(plain("evidence_time_s", {0.4, 0.8, 1.6}, &P::evidence_time_s));
+  out.push_back(plain("outlier_weight", {0.0, 0.1, 0.3, 0.5}, &P::outlier_weight));
+  out.push_back(plain("goal_switch_rate_per_s", {0.0, 0.03, 0.1, 0.3, 1.0}, &P::goal_switch_rate_per_s));
+  out.push_back(plain("obstacle_horizon_s", {0.0, 1.0, 2.0, 4.0}, &P::obstacle_horizon_s));
+  out.push_back(plain("cone_horizon_s", {0.0, 1.0, 2.0, 3.0, 5.0}, &P::cone_horizon_s));
+  out.push_back(plain("companion_distance_m", {0.0, 1.0, 1.5, 2.5}, &P::companion_distance_m));
   out.push_back({"preferred_speed_from_observed",
                  {0.0, 1.0},
                  [](P& p, double v) { p.preferred_speed_from_observed = v != 0.0; },
