@@ -10,6 +10,7 @@ add_library(intent_core
   inference/motion_fit.cpp
   inference/goal_inference.cpp
   inference/cone_horizon.cpp
+  inference/inference_stage.cpp
   inference/prediction.cpp
   eval/goal_evaluation.cpp
   eval/goal_scores.cpp

@@ -7,6 +7,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -31,26 +32,29 @@ constexpr const char* kPathsFooter =
     "  --windows partial: also a track's last windows, holding 2 to 11 future samples, scored on the\n"
     "  future samples they hold (Schoeller et al.'s evaluation; reproduces their 0.39 / 0.83 m).\n"
     "  constant_velocity_all: constant velocity on every window of every person.\n"
-    "  The comparison (constant_velocity, most_likely_goal, posterior_weighted) is on the people of\n"
-    "  each recording's second half: its goals are discovered from the endpoints of the first half.\n"
+    "  The comparison (constant_velocity, served, most_likely_goal, posterior_weighted) is on the\n"
+    "  people of each recording's second half: its goals are discovered from the endpoints of the\n"
+    "  first half. served: what GET /v1/agents serves (intentd's inference stage, replayed).\n"
     "  leave-one-scene-out (the default): the product's parameters for a scene are fitted\n"
-    "  (intent-eval fit's objective) on the four other scenes; as-is: --params or the defaults.";
+    "  (intent-eval fit's objective) on the four other scenes, and the served path's turn time is\n"
+    "  the one with the lowest mean ADE there; as-is: --params or the defaults (turn time 4 s).";
 
-constexpr const char* kMethods[] = {"constant_velocity_all", "constant_velocity", "most_likely_goal",
+constexpr const char* kMethods[] = {"constant_velocity_all", "constant_velocity", "served", "most_likely_goal",
                                     "posterior_weighted"};
+
+// The served model's turn times a fold chooses from (s): the one with the lowest mean ADE over
+// the training scenes' windows.
+constexpr double kTurnTimes[] = {1.0, 2.0, 3.0, 4.0, 6.0, 8.0};
 
 json errorsJson(const eval::PathErrors& e) { return {{"ade", e.ade()}, {"fde", e.fde()}, {"windows", e.windows}}; }
 
-// One scene's four methods' errors into block (and the sums over scenes), with parameters `used`.
-void scorePathScene(const PathScene& scene, const inference::InferenceParams& used, eval::WindowRule rule, json& block,
-                    std::map<std::string, double>& ade_sum, std::map<std::string, double>& fde_sum) {
-  eval::PathResult all, comparison;
-  std::size_t goals = 0;
-  eval::PathEvalParams windows;
-  windows.windows = rule;
+// A scene's people of each recording's second half (their goals discovered from the first
+// half's endpoints), every method; goals: how many were discovered.
+eval::PathResult comparisonOf(const PathScene& scene, const inference::InferenceParams& used,
+                              const eval::PathEvalParams& windows, std::size_t& goals) {
+  eval::PathResult comparison;
+  comparison.candidates.resize(windows.candidates.size());
   for (const auto& recording : scene.recordings) {
-    const eval::PathResult every = eval::evaluatePaths(recording, {}, used, windows);
-    all.constant_velocity.merge(every.constant_velocity);
     const auto split = eval::splitForDiscovery(recording);
     const auto found = inference::discoverGoals(split.endpoints);
     goals += found.size();
@@ -58,18 +62,66 @@ void scorePathScene(const PathScene& scene, const inference::InferenceParams& us
     half.scored_ids = split.evaluate;
     const eval::PathResult r = eval::evaluatePaths(recording, found, used, half);
     comparison.constant_velocity.merge(r.constant_velocity);
+    comparison.served.merge(r.served);
     comparison.most_likely_goal.merge(r.most_likely_goal);
     comparison.posterior_weighted.merge(r.posterior_weighted);
+    for (std::size_t c = 0; c < r.candidates.size(); ++c) comparison.candidates[c].merge(r.candidates[c]);
   }
-  const eval::PathErrors* by_name[] = {&all.constant_velocity, &comparison.constant_velocity,
+  return comparison;
+}
+
+// The served turn time for a fold: the lowest mean ADE over the other scenes (not `held_out`),
+// with the fold's inference parameters; into `fit` the training ADE of every candidate.
+double chooseTurnTime(const std::vector<PathScene>& scenes, const std::string& held_out,
+                      const inference::InferenceParams& used, eval::WindowRule rule, json& fit) {
+  eval::PathEvalParams windows;
+  windows.windows = rule;
+  for (double tau : kTurnTimes) {
+    inference::PredictionParams c;
+    c.turn_time_s = tau;
+    windows.candidates.push_back(c);
+  }
+  std::vector<double> ade(windows.candidates.size(), 0.0);
+  std::size_t training = 0, goals = 0;
+  for (const PathScene& scene : scenes) {
+    if (scene.name == held_out) continue;
+    ++training;
+    const eval::PathResult r = comparisonOf(scene, used, windows, goals);
+    for (std::size_t c = 0; c < ade.size(); ++c) ade[c] += r.candidates[c].ade();
+  }
+  std::size_t best = 0;
+  for (std::size_t c = 0; c < ade.size(); ++c) {
+    fit["candidates"].push_back(
+        {{"turn_time_s", kTurnTimes[c]}, {"training_ade", ade[c] / static_cast<double>(training)}});
+    if (ade[c] < ade[best]) best = c;
+  }
+  fit["turn_time_s"] = kTurnTimes[best];
+  return kTurnTimes[best];
+}
+
+// One scene's methods' errors into block (and the sums over scenes), with parameters `used`
+// and the served path model `served`.
+void scorePathScene(const PathScene& scene, const inference::InferenceParams& used,
+                    const inference::PredictionParams& served, eval::WindowRule rule, json& block,
+                    std::map<std::string, double>& ade_sum, std::map<std::string, double>& fde_sum) {
+  eval::PathResult all;
+  std::size_t goals = 0;
+  eval::PathEvalParams windows;
+  windows.windows = rule;
+  windows.served = served;
+  for (const auto& recording : scene.recordings)
+    all.constant_velocity.merge(eval::evaluatePaths(recording, {}, used, windows).constant_velocity);
+  const eval::PathResult comparison = comparisonOf(scene, used, windows, goals);
+  const eval::PathErrors* by_name[] = {&all.constant_velocity, &comparison.constant_velocity, &comparison.served,
                                        &comparison.most_likely_goal, &comparison.posterior_weighted};
-  for (std::size_t m = 0; m < 4; ++m) {
+  for (std::size_t m = 0; m < std::size(kMethods); ++m) {
     block[kMethods[m]] = errorsJson(*by_name[m]);
     ade_sum[kMethods[m]] += by_name[m]->ade();
     fde_sum[kMethods[m]] += by_name[m]->fde();
   }
   block["goals"] = goals;
   block["params"] = data::inferenceParamsJson(used);
+  block["turn_time_s"] = served.turn_time_s;
 }
 
 void printPathsText(const std::string& chosen, const std::string& windows, const std::vector<PathScene>& scenes,
@@ -140,13 +192,16 @@ int runPaths(const PathsOptions& o) {
   std::map<std::string, double> ade_sum, fde_sum;
   for (const PathScene& scene : scenes) {
     inference::InferenceParams used = product;
+    inference::PredictionParams served;  // intentd's path model
+    json& block = out["scenes"][scene.name];
     if (chosen == "leave-one-scene-out") {
       std::vector<eval::FitScene> training;
       for (const GoalScene& g : goal_scenes)
         if (g.name != scene.name) training.push_back({g.name, &g.samples, &g.goals, &g.scored});
       used = eval::fitInferenceParams(training, {}, eval::fitStart()).params;
+      served.turn_time_s = chooseTurnTime(scenes, scene.name, used, rule, block["path_fit"]);
     }
-    scorePathScene(scene, used, rule, out["scenes"][scene.name], ade_sum, fde_sum);
+    scorePathScene(scene, used, served, rule, block, ade_sum, fde_sum);
   }
   for (const char* m : kMethods)
     out["methods"][m] = {{"ade", ade_sum[m] / static_cast<double>(scenes.size())},

@@ -94,20 +94,24 @@ DiscoverySplit splitForDiscovery(const std::vector<TrajectorySample>& samples) {
   return split;
 }
 
-SceneResult evaluateGoals(const std::vector<TrajectorySample>& samples, const std::vector<inference::Goal>& goals,
-                          const std::vector<std::uint64_t>& scored_ids, const std::vector<Method>& methods,
-                          const GoalEvalParams& params) {
-  const auto tracks = indexTracks(samples);
-  const auto frame_ranges = frames(samples);
-  const std::size_t fractions = params.observed_fractions.size();
-  SceneResult result;
-  result.interacting.assign(fractions, 0);
+namespace {
 
-  // Which trajectories count, their true goals and their checkpoints.
+// What every method is scored on: the trajectories that count and each sample's place.
+struct Prepared {
+  TrackIndex tracks;
+  std::vector<std::pair<std::size_t, std::size_t>> frame_ranges;
   std::unordered_map<std::uint64_t, Scored> scored;
+  std::vector<std::size_t> rank;  // of each sample within its track
+  std::vector<Vec2> velocity;     // each sample's causal velocity (zero at rank 0)
+};
+
+// Which trajectories count, their true goals and their checkpoints; the skipped ones counted.
+void selectScored(const std::vector<TrajectorySample>& samples, const std::vector<inference::Goal>& goals,
+                  const std::vector<std::uint64_t>& scored_ids, const GoalEvalParams& params, Prepared& p,
+                  SceneResult& result) {
   for (std::uint64_t id : scored_ids) {
-    const auto it = tracks.find(id);
-    if (it == tracks.end()) continue;
+    const auto it = p.tracks.find(id);
+    if (it == p.tracks.end()) continue;
     const auto& idx = it->second;
     if (idx.size() < params.min_samples) {
       ++result.skipped_short;
@@ -126,83 +130,115 @@ SceneResult evaluateGoals(const std::vector<TrajectorySample>& samples, const st
       const auto seen = static_cast<std::size_t>(std::ceil(f * static_cast<double>(idx.size())));
       s.checkpoints.push_back(std::max<std::size_t>(seen, 1) - 1);
     }
-    scored.emplace(id, std::move(s));
+    p.scored.emplace(id, std::move(s));
   }
-  result.trajectories = scored.size();
+}
 
-  // Rank of each sample within its track, and its causal velocity.
-  std::vector<std::size_t> rank(samples.size());
-  std::vector<Vec2> velocity(samples.size());
-  for (const auto& [id, track] : tracks) {
+// Rank of each sample within its track, and its causal velocity.
+void rankSamples(const std::vector<TrajectorySample>& samples, Prepared& p) {
+  p.rank.assign(samples.size(), 0);
+  p.velocity.assign(samples.size(), Vec2{0.0, 0.0});
+  for (const auto& [id, track] : p.tracks) {
     for (std::size_t r = 0; r < track.size(); ++r) {
       const std::size_t i = track[r];
-      rank[i] = r;
+      p.rank[i] = r;
       if (r > 0) {
-        const std::size_t p = track[r - 1];
-        velocity[i] = (samples[i].position - samples[p].position) / (samples[i].t_s - samples[p].t_s);
+        const std::size_t prev = track[r - 1];
+        p.velocity[i] = (samples[i].position - samples[prev].position) / (samples[i].t_s - samples[prev].t_s);
       }
     }
   }
-  // Interaction: the first rank at which someone's constant-velocity closest approach comes
-  // near (both need a velocity, i.e. a second sample).
-  for (const auto& [b, e] : frame_ranges)
+}
+
+// Interaction: the first rank at which someone's constant-velocity closest approach comes
+// near (both need a velocity, i.e. a second sample).
+void markInteractions(const std::vector<TrajectorySample>& samples, const GoalEvalParams& params, Prepared& p) {
+  for (const auto& [b, e] : p.frame_ranges)
     for (std::size_t i = b; i < e; ++i) {
-      const auto it = scored.find(samples[i].id);
-      if (it == scored.end() || rank[i] == 0 || it->second.first_interaction <= rank[i]) continue;
+      const auto it = p.scored.find(samples[i].id);
+      if (it == p.scored.end() || p.rank[i] == 0 || it->second.first_interaction <= p.rank[i]) continue;
       for (std::size_t j = b; j < e; ++j) {
-        if (j == i || rank[j] == 0) continue;
-        if (closestApproach(samples[j].position - samples[i].position, velocity[j] - velocity[i],
+        if (j == i || p.rank[j] == 0) continue;
+        if (closestApproach(samples[j].position - samples[i].position, p.velocity[j] - p.velocity[i],
                             params.interaction_horizon_s) < params.interaction_distance_m) {
-          it->second.first_interaction = rank[i];
+          it->second.first_interaction = p.rank[i];
           break;
         }
       }
     }
-  for (const auto& [id, s] : scored)
-    for (std::size_t f = 0; f < fractions; ++f)
-      if (s.first_interaction <= s.checkpoints[f]) ++result.interacting[f];
+}
 
+// One method replayed over the recording: each scored trajectory's posterior at its checkpoints.
+// A checkpoint never reached (the person never became an agent) keeps the uniform posterior.
+std::unordered_map<std::uint64_t, std::vector<std::vector<double>>> posteriorsAtCheckpoints(
+    const std::vector<TrajectorySample>& samples, const std::vector<inference::Goal>& goals, const Method& method,
+    std::size_t fractions, const Prepared& p) {
   const std::vector<double> uniform(goals.size(), 1.0 / static_cast<double>(goals.size()));
-  for (const Method& method : methods) {
-    inference::GoalInference inference(goals, method.params);
-    // A checkpoint never reached (the person never became an agent) scores the uniform posterior.
-    std::unordered_map<std::uint64_t, std::vector<std::vector<double>>> at_checkpoint;
-    for (const auto& [id, s] : scored) at_checkpoint[id].assign(fractions, uniform);
-    std::vector<inference::ObservedAgent> agents;
-    for (const auto& [b, e] : frame_ranges) {
-      agents.clear();
-      for (std::size_t i = b; i < e; ++i)
-        if (rank[i] > 0) agents.push_back({samples[i].id, samples[i].position, velocity[i]});
-      if (!agents.empty()) inference.update(samples[b].t_s, agents);
-      for (std::size_t i = b; i < e; ++i) {
-        const auto it = scored.find(samples[i].id);
-        if (it == scored.end()) continue;
-        const inference::AgentBelief* belief = inference.belief(samples[i].id);
-        if (belief == nullptr) continue;
-        for (std::size_t f = 0; f < fractions; ++f)
-          if (it->second.checkpoints[f] == rank[i]) at_checkpoint[samples[i].id][f] = belief->posterior;
-      }
-    }
-    Scores all, inter;
-    all.at.resize(fractions);
-    inter.at.resize(fractions);
-    for (const auto& [id, s] : scored)
-      for (std::size_t f = 0; f < fractions; ++f) {
-        all.at[f].add(at_checkpoint[id][f], s.true_goal);
-        if (s.first_interaction <= s.checkpoints[f]) inter.at[f].add(at_checkpoint[id][f], s.true_goal);
-      }
-    result.methods[method.name] = all;
-    result.interacting_methods[method.name] = inter;
-    if (params.keep_posteriors) {
-      auto& kept = result.posteriors[method.name];
-      for (const auto& [id, s] : scored) {
-        TrajectoryPosteriors t{id, s.true_goal, {}, at_checkpoint[id]};
-        for (std::size_t f = 0; f < fractions; ++f) t.interacting.push_back(s.first_interaction <= s.checkpoints[f]);
-        kept.push_back(std::move(t));
-      }
-      std::sort(kept.begin(), kept.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+  inference::GoalInference inference(goals, method.params);
+  std::unordered_map<std::uint64_t, std::vector<std::vector<double>>> at_checkpoint;
+  for (const auto& [id, s] : p.scored) at_checkpoint[id].assign(fractions, uniform);
+  std::vector<inference::ObservedAgent> agents;
+  for (const auto& [b, e] : p.frame_ranges) {
+    agents.clear();
+    for (std::size_t i = b; i < e; ++i)
+      if (p.rank[i] > 0) agents.push_back({samples[i].id, samples[i].position, p.velocity[i]});
+    if (!agents.empty()) inference.update(samples[b].t_s, agents);
+    for (std::size_t i = b; i < e; ++i) {
+      const auto it = p.scored.find(samples[i].id);
+      if (it == p.scored.end()) continue;
+      const inference::AgentBelief* belief = inference.belief(samples[i].id);
+      if (belief == nullptr) continue;
+      for (std::size_t f = 0; f < fractions; ++f)
+        if (it->second.checkpoints[f] == p.rank[i]) at_checkpoint[samples[i].id][f] = belief->posterior;
     }
   }
+  return at_checkpoint;
+}
+
+// A method's scores (all and interacting) and, when asked, its posteriors, into result.
+void scoreMethod(const std::vector<TrajectorySample>& samples, const std::vector<inference::Goal>& goals,
+                 const Method& method, const GoalEvalParams& params, const Prepared& p, SceneResult& result) {
+  const std::size_t fractions = params.observed_fractions.size();
+  auto at_checkpoint = posteriorsAtCheckpoints(samples, goals, method, fractions, p);
+  Scores all, inter;
+  all.at.resize(fractions);
+  inter.at.resize(fractions);
+  for (const auto& [id, s] : p.scored)
+    for (std::size_t f = 0; f < fractions; ++f) {
+      all.at[f].add(at_checkpoint[id][f], s.true_goal);
+      if (s.first_interaction <= s.checkpoints[f]) inter.at[f].add(at_checkpoint[id][f], s.true_goal);
+    }
+  result.methods[method.name] = all;
+  result.interacting_methods[method.name] = inter;
+  if (!params.keep_posteriors) return;
+  auto& kept = result.posteriors[method.name];
+  for (const auto& [id, s] : p.scored) {
+    TrajectoryPosteriors t{id, s.true_goal, {}, at_checkpoint[id]};
+    for (std::size_t f = 0; f < fractions; ++f) t.interacting.push_back(s.first_interaction <= s.checkpoints[f]);
+    kept.push_back(std::move(t));
+  }
+  std::sort(kept.begin(), kept.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+}
+
+}  // namespace
+
+SceneResult evaluateGoals(const std::vector<TrajectorySample>& samples, const std::vector<inference::Goal>& goals,
+                          const std::vector<std::uint64_t>& scored_ids, const std::vector<Method>& methods,
+                          const GoalEvalParams& params) {
+  Prepared p;
+  p.tracks = indexTracks(samples);
+  p.frame_ranges = frames(samples);
+  const std::size_t fractions = params.observed_fractions.size();
+  SceneResult result;
+  result.interacting.assign(fractions, 0);
+  selectScored(samples, goals, scored_ids, params, p, result);
+  result.trajectories = p.scored.size();
+  rankSamples(samples, p);
+  markInteractions(samples, params, p);
+  for (const auto& [id, s] : p.scored)
+    for (std::size_t f = 0; f < fractions; ++f)
+      if (s.first_interaction <= s.checkpoints[f]) ++result.interacting[f];
+  for (const Method& method : methods) scoreMethod(samples, goals, method, params, p, result);
   return result;
 }
 

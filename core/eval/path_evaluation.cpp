@@ -4,9 +4,11 @@
 #include <cmath>
 #include <optional>
 #include <stdexcept>
+#include <string>
 #include <unordered_map>
 #include <unordered_set>
 
+#include "inference/inference_stage.h"
 #include "inference/prediction.h"
 
 namespace intent::eval {
@@ -106,6 +108,57 @@ std::vector<Vec2> posteriorWeighted(const std::vector<inference::Goal>& goals, c
 
 }  // namespace
 
+namespace {
+
+// The product's frame: everyone with a sample one step back (a velocity), in id order.
+void agentsAt(const Frames& f, std::size_t t, std::vector<inference::ObservedAgent>& agents) {
+  agents.clear();
+  if (t == 0) return;
+  for (const auto& [id, p] : f.at[t])
+    if (const auto prev = f.at[t - 1].find(id); prev != f.at[t - 1].end())
+      agents.push_back({id, p, (p - prev->second) / (f.stamps[t] - f.stamps[t - 1])});
+  std::sort(agents.begin(), agents.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+}
+
+// This frame's predictions: the served paths (the stage's), the old rollout and the candidates,
+// each by agent id.
+struct FramePaths {
+  std::unordered_map<std::uint64_t, std::size_t> index;  // into the stage's paths
+  std::vector<inference::PredictedPath> most_likely;
+  std::vector<std::vector<inference::PredictedPath>> candidates;
+};
+
+// Windows whose last observed sample is frame t, scored for every method.
+void scoreFrame(const Frames& f, const Tracks& tracks, std::size_t t, const std::unordered_set<std::uint64_t>& scored,
+                const PathEvalParams& eval, const inference::InferenceStage* stage, const FramePaths& paths,
+                PathResult& result) {
+  for (const auto& entry : f.at[t]) {
+    const std::uint64_t id = entry.first;
+    if (!scored.empty() && scored.count(id) == 0) continue;
+    const std::vector<std::size_t>& track = tracks.at(id);
+    const auto index = static_cast<std::size_t>(std::lower_bound(track.begin(), track.end(), t) - track.begin());
+    const std::optional<Window> w = windowAt(f, track, index, id, eval);
+    if (!w) continue;
+    const Vec2 step = w->now - w->before;
+    std::vector<Vec2> cv;
+    for (std::size_t k = 1; k <= w->truth.size(); ++k) cv.push_back(w->now + step * static_cast<double>(k));
+    score(result.constant_velocity, cv, w->truth);
+    if (stage == nullptr) continue;
+    const auto it = paths.index.find(id);
+    const inference::AgentBelief* b = stage->inference().belief(id);
+    if (it == paths.index.end() || b == nullptr) continue;
+    score(result.served, stage->paths()[it->second].positions, w->truth);
+    score(result.most_likely_goal, paths.most_likely[it->second].positions, w->truth);
+    for (std::size_t c = 0; c < paths.candidates.size(); ++c)
+      score(result.candidates[c], paths.candidates[c][it->second].positions, w->truth);
+    const std::vector<inference::Goal> goals(stage->inference().goals().begin(), stage->inference().goals().end());
+    score(result.posterior_weighted, posteriorWeighted(goals, b->posterior, w->now, norm(step) / eval.step_s, eval),
+          w->truth);
+  }
+}
+
+}  // namespace
+
 PathResult evaluatePaths(const std::vector<TrajectorySample>& samples, const std::vector<inference::Goal>& goals,
                          const inference::InferenceParams& params, const PathEvalParams& eval) {
   if (eval.observed < 2 || eval.predicted == 0 || eval.min_predicted == 0 || eval.min_predicted > eval.predicted)
@@ -113,50 +166,36 @@ PathResult evaluatePaths(const std::vector<TrajectorySample>& samples, const std
   const Frames f = framesOf(samples);
   const Tracks tracks = tracksOf(f);
   PathResult result;
-  std::optional<inference::GoalInference> inference;
-  if (!goals.empty()) inference.emplace(goals, params);
-  const inference::PredictionParams prediction{eval.step_s * static_cast<double>(eval.predicted), eval.step_s};
+  // The served model at the protocol's horizon and spacing, and the rollouts it is compared with.
+  const auto protocol = [&](inference::PredictionParams p) {
+    p.horizon_s = eval.step_s * static_cast<double>(eval.predicted);
+    p.step_s = eval.step_s;
+    return p;
+  };
+  inference::PredictionParams old_rollout = protocol({});
+  old_rollout.model = inference::PathModel::kMostLikelyGoal;
+  std::vector<inference::PredictionParams> candidates;
+  for (const auto& c : eval.candidates) candidates.push_back(protocol(c));
+  result.candidates.resize(candidates.size());
+  std::optional<inference::InferenceStage> stage;
+  if (!goals.empty()) stage.emplace(goals, params, protocol(eval.served));
   const std::unordered_set<std::uint64_t> scored(eval.scored_ids.begin(), eval.scored_ids.end());
   std::vector<inference::ObservedAgent> agents;
+  SerialFor serial;
+  FramePaths paths;
   for (std::size_t t = 0; t < f.stamps.size(); ++t) {
-    // The product sees this frame (everyone with a previous sample one step back: a velocity).
-    std::unordered_map<std::uint64_t, std::size_t> path_index;
-    std::vector<inference::PredictedPath> paths;
-    if (inference) {
-      agents.clear();
-      if (t > 0)
-        for (const auto& [id, p] : f.at[t])
-          if (const auto prev = f.at[t - 1].find(id); prev != f.at[t - 1].end())
-            agents.push_back({id, p, (p - prev->second) / (f.stamps[t] - f.stamps[t - 1])});
-      std::sort(agents.begin(), agents.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
-      if (!agents.empty()) {
-        inference->update(f.stamps[t], agents);
-        paths = inference::predictPaths(*inference, prediction);
-        for (std::size_t i = 0; i < paths.size(); ++i) path_index[paths[i].id] = i;
-      }
+    // The product sees this frame: intentd's inference tick (InferenceStage), then the others.
+    paths = {};
+    agentsAt(f, t, agents);
+    if (stage && !agents.empty()) {
+      if (!stage->infer(f.stamps[t], agents, serial) || !stage->predict(serial))
+        throw std::invalid_argument("evaluatePaths: the inference stage refused frame " + std::to_string(t));
+      for (std::size_t i = 0; i < stage->paths().size(); ++i) paths.index[stage->paths()[i].id] = i;
+      paths.most_likely = inference::predictPaths(stage->inference(), old_rollout);
+      for (const auto& c : candidates) paths.candidates.push_back(inference::predictPaths(stage->inference(), c));
     }
-    // Windows whose last observed sample is frame t.
     if (f.stamps[t] < eval.score_from_s) continue;
-    for (const auto& entry : f.at[t]) {
-      const std::uint64_t id = entry.first;
-      if (!scored.empty() && scored.count(id) == 0) continue;
-      const std::vector<std::size_t>& track = tracks.at(id);
-      const std::size_t index =
-          static_cast<std::size_t>(std::lower_bound(track.begin(), track.end(), t) - track.begin());
-      const std::optional<Window> w = windowAt(f, track, index, id, eval);
-      if (!w) continue;
-      const Vec2 step = w->now - w->before;
-      std::vector<Vec2> cv;
-      for (std::size_t k = 1; k <= w->truth.size(); ++k) cv.push_back(w->now + step * static_cast<double>(k));
-      score(result.constant_velocity, cv, w->truth);
-      if (!inference) continue;
-      const auto it = path_index.find(id);
-      const inference::AgentBelief* b = inference->belief(id);
-      if (it == path_index.end() || b == nullptr) continue;
-      score(result.most_likely_goal, paths[it->second].positions, w->truth);
-      score(result.posterior_weighted, posteriorWeighted(goals, b->posterior, w->now, norm(step) / eval.step_s, eval),
-            w->truth);
-    }
+    scoreFrame(f, tracks, t, scored, eval, stage ? &*stage : nullptr, paths, result);
   }
   return result;
 }

@@ -2,8 +2,9 @@
 // The trajectory-forecasting benchmark protocol on one recording: windows of `observed`
 // + `predicted` samples of a person (WindowRule says which), ADE (mean displacement over the
 // predicted steps the window holds) and FDE (the last of them), in metres, for constant velocity (the last observed
-// displacement, extrapolated) and the product's predicted path (GoalInference replayed over the whole recording,
-// everyone an agent, then inference::predictPaths: the joint HRVO rollout toward each person's most likely goal).
+// displacement, extrapolated) and the product's predicted path (inference::InferenceStage, intentd's inference
+// tick, replayed over the whole recording at every frame, everyone an agent: GoalInference, then the served
+// joint HRVO rollout of core/inference/prediction.h).
 
 #include <cstddef>
 #include <cstdint>
@@ -11,6 +12,7 @@
 
 #include "eval/trajectory.h"
 #include "inference/goal_inference.h"
+#include "inference/prediction.h"
 
 namespace intent::eval {
 
@@ -39,6 +41,12 @@ struct PathEvalParams {
   double score_from_s = -1e300;
   // Only these people are scored (their endpoints were not used to find the goals); empty: all.
   std::vector<std::uint64_t> scored_ids;
+  // The served path model (intentd's: core/inference/prediction.h's defaults), run through
+  // inference::InferenceStage as the pipeline runs it; its horizon and step are the protocol's.
+  inference::PredictionParams served;
+  // Other rollouts scored on the same windows (their horizon and step are the protocol's):
+  // PathResult::candidates, in this order.
+  std::vector<inference::PredictionParams> candidates;
 };
 
 struct PathErrors {
@@ -55,8 +63,10 @@ struct PathErrors {
 
 struct PathResult {
   PathErrors constant_velocity;
-  PathErrors most_likely_goal;    // the served path
-  PathErrors posterior_weighted;  // each goal's straight walk at the current speed, weighted by the posterior
+  PathErrors served;                   // what GET /v1/agents serves (PathEvalParams::served)
+  PathErrors most_likely_goal;         // the rollout served before: straight for the most likely goal, stopping on it
+  PathErrors posterior_weighted;       // each goal's straight walk at the current speed, weighted by the posterior
+  std::vector<PathErrors> candidates;  // PathEvalParams::candidates'
 };
 
 // samples sorted by (t, id). goals empty: only constant velocity is scored.

@@ -1,9 +1,9 @@
 // An inference tick's inference and prediction: the agents (external robots as their poses say,
-// fused tracks that are not on one, the demo world's robots), their goal posteriors, and one
-// joint HRVO rollout toward everyone's most likely goal.
+// fused tracks that are not on one, the demo world's robots), then core's InferenceStage (their
+// goal posteriors and one joint HRVO rollout of everyone's predicted path), the code and rules
+// `intent-eval paths` replays.
 
 #include <chrono>
-#include <stdexcept>
 
 #include "pipeline/pipeline.h"
 
@@ -41,23 +41,11 @@ void Pipeline::runInference(double stamp) {
   inference_stamp_ = stamp;
   // Inputs come from our own tracker, so a refusal would be a bug upstream; it must still not
   // take the service down: this tick then has no new beliefs, and the refusal is counted.
-  try {
-    inference_->update(stamp, observed, *executor_);
-  } catch (const std::invalid_argument&) {
-    ++inference_refusals_;
-  }
+  if (!inference_->infer(stamp, observed, *executor_)) ++inference_refusals_;
   inference_ms_.add(msSince(t0));
 
   t0 = Clock::now();
-  paths_.clear();
-  if (site_.params.prediction_horizon_s > 0.0 && !inference_->beliefs().empty()) {
-    inference::PredictionParams pp{site_.params.prediction_horizon_s, site_.params.prediction_step_s};
-    try {
-      paths_ = inference::predictPaths(*inference_, pp, *executor_);
-    } catch (const std::invalid_argument&) {
-      ++prediction_refusals_;
-    }
-  }
+  if (!inference_->predict(*executor_)) ++prediction_refusals_;
   prediction_ms_.add(msSince(t0));
 }
 

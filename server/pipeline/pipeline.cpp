@@ -21,6 +21,14 @@ inference::InferenceParams inferenceParams(const SiteConfig& site) {
   return p;
 }
 
+// The site's horizon and spacing; the rest is core's served path model (prediction.h).
+inference::PredictionParams predictionParams(const SiteConfig& site) {
+  inference::PredictionParams p;
+  p.horizon_s = site.params.prediction_horizon_s;
+  p.step_s = site.params.prediction_step_s;
+  return p;
+}
+
 }  // namespace
 
 Pipeline::Pipeline(SiteConfig site) : site_(std::move(site)), history_(site_.params.history_length) {
@@ -56,7 +64,8 @@ Pipeline::Pipeline(SiteConfig site) : site_(std::move(site)), history_(site_.par
     wp.seed = site_.simulation.seed;
     world_.emplace(site_.floor, site_.goals, site_.walls, wp);
   }
-  inference_ = std::make_unique<inference::GoalInference>(site_.goals, inferenceParams(site_));
+  inference_ =
+      std::make_unique<inference::InferenceStage>(site_.goals, inferenceParams(site_), predictionParams(site_));
   fleet_ = std::make_shared<RobotFleet>(site_);
   // External robots take ids after the simulated world's bodies, so the two never meet.
   std::uint64_t next_robot = kRobotIdBase + (std::uint64_t{1} << 32);
@@ -107,11 +116,10 @@ void Pipeline::noteArrival(std::chrono::steady_clock::time_point at) {
 
 void Pipeline::setGoals(std::vector<inference::Goal> goals) {
   // Construct first: a bad set throws here and the running inference is untouched.
-  auto fresh = std::make_unique<inference::GoalInference>(goals, inferenceParams(site_));
+  auto fresh = std::make_unique<inference::InferenceStage>(goals, inferenceParams(site_), predictionParams(site_));
   inference_ = std::move(fresh);
   site_.goals = std::move(goals);
   history_.clear();
-  paths_.clear();
   arrivals_.goals = site_.goals;  // a second change before the next tick supersedes this one
 }
 

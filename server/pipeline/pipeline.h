@@ -35,8 +35,7 @@
 
 #include "cameras/camera_source.h"
 #include "common/parallel_for.h"
-#include "inference/goal_inference.h"
-#include "inference/prediction.h"
+#include "inference/inference_stage.h"
 #include "pipeline/latency_window.h"
 #include "pipeline/tick_inputs.h"
 #include "robots/robot_command.h"
@@ -188,15 +187,15 @@ class Pipeline {
   std::optional<sim::DemoWorld> world_;
   std::vector<CameraState> cameras_;
   std::optional<tracking::MultiCameraTracker> tracking_;  // set by the constructor
-  std::unique_ptr<inference::GoalInference> inference_;
-  TickInputs inputs_;                    // the current (last) tick's
-  std::vector<RobotInput> robots_;       // the last clock tick's (arrival ticks move no robot)
-  std::vector<CameraImage> images_;      // the current (last) tick's, for the recorder
-  std::vector<RobotCommand> commands_;   // the current (last) tick's robot commands
-  TickInputs arrivals_;                  // goals, beliefs, robot poses since the last tick
-  bool reprocessing_ = false;            // inputs come from a recording
-  std::vector<tracking::Track> tracks_;  // the last fusion's output
-  std::vector<inference::PredictedPath> paths_;
+  // Goal inference and prediction, the tick rules intent-eval paths replays (core/inference/inference_stage.h).
+  std::unique_ptr<inference::InferenceStage> inference_;
+  TickInputs inputs_;                               // the current (last) tick's
+  std::vector<RobotInput> robots_;                  // the last clock tick's (arrival ticks move no robot)
+  std::vector<CameraImage> images_;                 // the current (last) tick's, for the recorder
+  std::vector<RobotCommand> commands_;              // the current (last) tick's robot commands
+  TickInputs arrivals_;                             // goals, beliefs, robot poses since the last tick
+  bool reprocessing_ = false;                       // inputs come from a recording
+  std::vector<tracking::Track> tracks_;             // the last fusion's output
   std::map<std::uint64_t, std::string> agent_ids_;  // inference id -> API id, last inference tick
   PosteriorHistory history_;
   Accuracy accuracy_;             // measured on inference ticks

@@ -26,7 +26,7 @@ void Pipeline::commandRobots() {
       fleet_->steerTo(id, world_->goals()[body.goal].position);
     }
   std::map<std::uint64_t, const inference::PredictedPath*> path_of;
-  for (const auto& p : paths_) path_of[p.id] = &p;
+  for (const auto& p : inference_->paths()) path_of[p.id] = &p;
   FleetTick tick;
   tick.stamp_s = time();
   tick.dt_s = 1.0 / site_.rates.tracking_hz;

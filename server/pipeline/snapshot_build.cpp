@@ -23,14 +23,14 @@ SnapshotPtr Pipeline::buildSnapshot(double stamp, bool inference_tick) {
   std::map<std::uint64_t, const tracking::Track*> track_of;
   for (const auto& t : tracks_) track_of[t.id] = &t;
   std::map<std::uint64_t, const inference::PredictedPath*> path_of;
-  for (const auto& p : paths_) path_of[p.id] = &p;
+  for (const auto& p : inference_->paths()) path_of[p.id] = &p;
   std::map<std::uint64_t, FleetRobotView> external_of;
   for (auto& r : fleet_->posedRobots())
     if (r.source == "dds") external_of[external_ids_.at(r.id)] = std::move(r);
   std::map<std::uint64_t, const RobotInput*> robot_of;
   for (const auto& r : robots_) robot_of[kRobotIdBase + r.body] = &r;
 
-  for (const auto& b : inference_->beliefs()) {
+  for (const auto& b : inference_->inference().beliefs()) {
     const auto id = agent_ids_.find(b.id);
     if (id == agent_ids_.end()) continue;
     AgentView a;

@@ -21,6 +21,7 @@ assert abs(cv["ade"] - 0.39) <= 0.03 and abs(cv["fde"] - 0.83) <= 0.05, cv
 for name, scene in partial["scenes"].items():
     assert scene["constant_velocity_all"]["windows"] > full["scenes"][name]["constant_velocity_all"]["windows"], name
     n = scene["constant_velocity"]["windows"]
-    assert n > 0 and scene["most_likely_goal"]["windows"] == n == scene["posterior_weighted"]["windows"], scene
+    assert n > 0 and scene["served"]["windows"] == n == scene["most_likely_goal"]["windows"], scene
+    assert scene["posterior_weighted"]["windows"] == n, scene
 print("ok: constant velocity, partial windows", cv, "full", full["methods"]["constant_velocity_all"])
 PY

@@ -25,7 +25,6 @@ KNOWN = {
     ("server/http/openapi.cpp", "std::string openApiDocument() {"): 159,  # the OpenAPI document: a table
     ("clients/camera/intent_camera.cpp", "int main(int argc, char** argv) {"): 126,
     ("core/metrics/clear_mot.cpp", "std::vector<FrameMatching>* matching) {"): 118,
-    ("core/eval/goal_evaluation.cpp", "const GoalEvalParams& params) {"): 109,
     ("server/http/compact_stream.cpp", "std::string CompactStream::next(const Snapshot& s, const Sub"): 106,
     ("core/vision/background_detector.cpp", "std::vector<tracking::Detection> BackgroundDetector::detect("): 104,
     ("server/intentd/main.cpp", "int main(int argc, char** argv) {"): 98,

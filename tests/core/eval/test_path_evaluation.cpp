@@ -29,9 +29,11 @@ TEST(PathEvaluation, EveryFullWindowIsScoredAndAStraightWalkIsPredictedExactly) 
   EXPECT_EQ(r.constant_velocity.windows, 22u);
   EXPECT_NEAR(r.constant_velocity.ade(), 0.0, 1e-9);
   EXPECT_NEAR(r.constant_velocity.fde(), 0.0, 1e-9);
+  EXPECT_EQ(r.served.windows, 22u);
   EXPECT_EQ(r.most_likely_goal.windows, 22u);
-  // Far from each other and heading straight at their goals: the rollout walks straight too,
+  // Far from each other and heading straight at their goals: the rollouts walk straight too,
   // at the fitted preferred speed (1.3 m/s, the speed walked).
+  EXPECT_LT(r.served.ade(), 0.05);
   EXPECT_LT(r.most_likely_goal.ade(), 0.05);
   EXPECT_LT(r.posterior_weighted.fde(), 0.2);
 }
@@ -98,6 +100,7 @@ TEST(PathEvaluation, PartialWindowsArePerPersonAndHoldTheFullOnesToo) {
   const PathResult r = evaluatePaths(samples, goals, {}, partial);
   EXPECT_EQ(r.constant_velocity.windows, 16u + 2u);
   // The product is scored on the same windows, on the future samples they hold.
+  EXPECT_EQ(r.served.windows, r.constant_velocity.windows);
   EXPECT_EQ(r.most_likely_goal.windows, r.constant_velocity.windows);
   EXPECT_EQ(r.posterior_weighted.windows, r.constant_velocity.windows);
   partial.scored_ids = {1};
