@@ -9,6 +9,7 @@ add_library(intent_core
   inference/goal_discovery.cpp
   inference/motion_fit.cpp
   inference/goal_inference.cpp
+  inference/goal_prior.cpp
   inference/cone_horizon.cpp
   inference/inference_stage.cpp
   inference/prediction.cpp

@@ -14,6 +14,7 @@
 #include "eval/goal_fit.h"
 #include "goal_scenes.h"
 #include "goals_report.h"
+#include "inference/goal_prior.h"
 #include "intent/cli/cli.h"
 #include "intent/data/data_file_error.h"
 #include "intent/data/inference_params_json.h"
@@ -68,6 +69,23 @@ std::optional<int> readGoalsInput(const GoalsOptions& o, inference::InferencePar
   return std::nullopt;
 }
 
+// The standard methods and, beside them, the product's and constant velocity's with a goal prior
+// from the scene's unscored history (inference/goal_prior.h; uniform where it has none): evidence
+// the standard constant_velocity does not use, reported apart.
+std::vector<eval::Method> withHistoryPrior(std::vector<eval::Method> methods, const GoalScene& scene,
+                                           const eval::GoalEvalParams& params) {
+  const auto prior = inference::goalPriorFromEnds(scene.goals, scene.history_ends, params.max_goal_distance_m);
+  const std::size_t standard = methods.size();
+  for (std::size_t m = 0; m < standard; ++m) {
+    if (methods[m].name != "counterfactual" && methods[m].name != "constant_velocity") continue;
+    eval::Method with = methods[m];
+    with.name += "_history_prior";
+    with.params.initial_prior = prior;
+    methods.push_back(std::move(with));
+  }
+  return methods;
+}
+
 // Scores every scene into results and out["scenes"] (under leave-one-scene-out with the
 // parameters fitted on the other scenes), each scene's posteriors to `posteriors` when open.
 std::optional<int> scoreGoalScenes(const std::vector<GoalScene>& scenes, const std::string& chosen,
@@ -87,8 +105,8 @@ std::optional<int> scoreGoalScenes(const std::vector<GoalScene>& scenes, const s
       used = fit.params;
       block["fit"] = fitJson(fit);
     }
-    results.push_back(
-        eval::evaluateGoals(scene.samples, scene.goals, scene.scored, eval::standardMethods(used), params));
+    results.push_back(eval::evaluateGoals(scene.samples, scene.goals, scene.scored,
+                                          withHistoryPrior(eval::standardMethods(used), scene, params), params));
     if (posteriors) writePosteriors(*posteriors, scene.name, results.back(), params.observed_fractions);
     const json scored = goalResultJson(results.back(), params.observed_fractions);
     for (const auto& [k, v] : scored.items()) block[k] = v;
