@@ -10,11 +10,18 @@ namespace intent::eval_cli {
 
 GoalScene withDiscoveredGoals(std::string name, std::vector<eval::TrajectorySample> samples, std::string why) {
   const auto split = eval::splitForDiscovery(samples);
-  GoalScene s{std::move(name),    std::move(why),
-              std::move(samples), inference::discoverGoals(split.endpoints),
-              split.evaluate,     {}};
+  GoalScene s{std::move(name),
+              std::move(why),
+              std::move(samples),
+              inference::discoverGoals(split.endpoints),
+              split.evaluate,
+              {},
+              {}};
   // endpoints holds each first-half track's start and end, in that order.
-  for (std::size_t i = 1; i < split.endpoints.size(); i += 2) s.history_ends.push_back(split.endpoints[i]);
+  for (std::size_t i = 0; i + 1 < split.endpoints.size(); i += 2) {
+    s.history_starts.push_back(split.endpoints[i]);
+    s.history_ends.push_back(split.endpoints[i + 1]);
+  }
   s.goal_source +=
       " (" + std::to_string(s.goals.size()) + " goals from the endpoints of the first half; the second half is scored)";
   return s;
@@ -23,7 +30,7 @@ GoalScene withDiscoveredGoals(std::string name, std::vector<eval::TrajectorySamp
 GoalScene withListedGoals(std::string name, std::vector<eval::TrajectorySample> samples,
                           std::vector<inference::Goal> goals, std::string why) {
   auto ids = eval::allIds(samples);
-  return {std::move(name), std::move(why), std::move(samples), std::move(goals), std::move(ids), {}};
+  return {std::move(name), std::move(why), std::move(samples), std::move(goals), std::move(ids), {}, {}};
 }
 
 namespace {

@@ -16,9 +16,9 @@ struct GoalScene {
   std::vector<eval::TrajectorySample> samples;
   std::vector<inference::Goal> goals;
   std::vector<std::uint64_t> scored;
-  // Where the tracks that are not scored ended (the first half's, with discovered goals; none
+  // Where the tracks that are not scored started and ended (the first half's, with discovered goals; none
   // with listed goals, where every track is scored): the history a goal prior may learn from.
-  std::vector<Vec2> history_ends;
+  std::vector<Vec2> history_starts, history_ends;
 };
 
 // Goals discovered from the endpoints of the trajectories starting in the first half; only the

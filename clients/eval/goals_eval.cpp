@@ -74,13 +74,18 @@ std::optional<int> readGoalsInput(const GoalsOptions& o, inference::InferencePar
 // the standard constant_velocity does not use, reported apart.
 std::vector<eval::Method> withHistoryPrior(std::vector<eval::Method> methods, const GoalScene& scene,
                                            const eval::GoalEvalParams& params) {
-  const auto prior = inference::goalPriorFromEnds(scene.goals, scene.history_ends, params.max_goal_distance_m);
+  const double d = params.max_goal_distance_m;
+  const auto prior = inference::goalPriorFromEnds(scene.goals, scene.history_ends, d);
+  const auto transitions = inference::goalTransitions(scene.goals, scene.history_starts, scene.history_ends, d);
   const std::size_t standard = methods.size();
   for (std::size_t m = 0; m < standard; ++m) {
     if (methods[m].name != "counterfactual" && methods[m].name != "constant_velocity") continue;
     eval::Method with = methods[m];
     with.name += "_history_prior";
     with.params.initial_prior = prior;
+    methods.push_back(with);
+    with.name = methods[m].name + "_transition_prior";
+    if (!scene.history_ends.empty()) with.params.prior_from_goal = transitions;
     methods.push_back(std::move(with));
   }
   return methods;

@@ -26,6 +26,26 @@ double logGaussian(Vec2 x, Vec2 mean, const Covariance2& cov) {
 
 bool finite(Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
 
+// The log of weights (one per goal) normalised, a zero weight held at the floor `gap` nats below
+// the best, never at exactly 0; empty weights: uniform. `what` names the weights in an error.
+std::vector<double> logPrior(const std::vector<double>& weights, std::size_t n, double gap, const std::string& what) {
+  if (weights.empty()) return std::vector<double>(n, -std::log(static_cast<double>(n)));
+  if (weights.size() != n)
+    throw std::invalid_argument(what + " has " + std::to_string(weights.size()) + " weights for " + std::to_string(n) +
+                                " goals");
+  double sum = 0.0;
+  for (double w : weights) {
+    if (!(w >= 0.0) || !std::isfinite(w)) throw std::invalid_argument(what + " weights must be finite and >= 0");
+    sum += w;
+  }
+  if (!(sum > 0.0)) throw std::invalid_argument(what + " weights are all zero");
+  std::vector<double> log_prior;
+  for (double w : weights) log_prior.push_back(w > 0.0 ? std::log(w / sum) : -gap);
+  const double best = *std::max_element(log_prior.begin(), log_prior.end());
+  for (double& v : log_prior) v = std::max(v, best - gap);
+  return log_prior;
+}
+
 }  // namespace
 
 GoalInference::GoalInference(std::vector<Goal> goals, InferenceParams params)
@@ -51,25 +71,15 @@ GoalInference::GoalInference(std::vector<Goal> goals, InferenceParams params)
     throw std::invalid_argument("InferenceParams.fit.velocity_sigma_floor_mps must be > 0");
   for (const Goal& g : goals_) goal_positions_.push_back(g.position);
   const std::size_t n = goals_.size();
-  if (params_.initial_prior.empty()) {
-    log_initial_.assign(n, -std::log(static_cast<double>(n)));
-  } else {
-    if (params_.initial_prior.size() != n)
-      throw std::invalid_argument("InferenceParams.initial_prior has " + std::to_string(params_.initial_prior.size()) +
-                                  " weights for " + std::to_string(n) + " goals");
-    double sum = 0.0;
-    for (double w : params_.initial_prior) {
-      if (!(w >= 0.0) || !std::isfinite(w))
-        throw std::invalid_argument("InferenceParams.initial_prior weights must be finite and >= 0");
-      sum += w;
-    }
-    if (!(sum > 0.0)) throw std::invalid_argument("InferenceParams.initial_prior weights are all zero");
-    // A zero weight is held at the same floor as any ruled-out goal, never at exactly 0.
-    const double floor = -params_.max_log_posterior_gap;
-    for (double w : params_.initial_prior) log_initial_.push_back(w > 0.0 ? std::log(w / sum) : floor);
-    const double best = *std::max_element(log_initial_.begin(), log_initial_.end());
-    for (double& v : log_initial_) v = std::max(v, best + floor);
-  }
+  const double gap = params_.max_log_posterior_gap;
+  log_initial_ = logPrior(params_.initial_prior, n, gap, "InferenceParams.initial_prior");
+  if (!params_.prior_from_goal.empty() && params_.prior_from_goal.size() != n)
+    throw std::invalid_argument("InferenceParams.prior_from_goal needs one row per goal");
+  if (!(params_.prior_from_goal_distance_m >= 0.0))
+    throw std::invalid_argument("InferenceParams.prior_from_goal_distance_m must be >= 0");
+  for (std::size_t h = 0; h < params_.prior_from_goal.size(); ++h)
+    log_from_goal_.push_back(
+        logPrior(params_.prior_from_goal[h], n, gap, "InferenceParams.prior_from_goal[" + std::to_string(h) + "]"));
 }
 
 const AgentBelief* GoalInference::belief(std::uint64_t id) const {
@@ -99,10 +109,21 @@ motion::AgentState GoalInference::modelState(Vec2 position, Vec2 velocity, const
   return {position, velocity, position, p};
 }
 
-bool GoalInference::insideAnyGoal(Vec2 p) const {
-  for (const Goal& g : goals_)
-    if (normSq(p - g.position) <= g.radius_m * g.radius_m) return true;
-  return false;
+bool GoalInference::insideAnyGoal(Vec2 p) const { return insideGoal(p) < goals_.size(); }
+
+std::size_t GoalInference::insideGoal(Vec2 p) const {
+  for (std::size_t g = 0; g < goals_.size(); ++g)
+    if (normSq(p - goals_[g].position) <= goals_[g].radius_m * goals_[g].radius_m) return g;
+  return goals_.size();
+}
+
+const std::vector<double>& GoalInference::startingPrior(Vec2 first_position) const {
+  if (log_from_goal_.empty()) return log_initial_;
+  std::size_t nearest = 0;
+  for (std::size_t g = 1; g < goals_.size(); ++g)
+    if (normSq(goal_positions_[g] - first_position) < normSq(goal_positions_[nearest] - first_position)) nearest = g;
+  return norm(goal_positions_[nearest] - first_position) <= params_.prior_from_goal_distance_m ? log_from_goal_[nearest]
+                                                                                               : log_initial_;
 }
 
 void GoalInference::expectedVelocities(const Snapshot& previous, std::size_t k, const ObservedAgent& now, double dt,
@@ -221,7 +242,7 @@ void GoalInference::updateAgent(const ObservedAgent& a, AgentUpdate& u, double s
   AgentBelief& b = u.belief;
   b.id = a.id;
   if (!seen_before) {
-    track.log_posterior = log_initial_;
+    track.log_posterior = startingPrior(a.position);
     track.inside_goal = insideAnyGoal(a.position);
   } else if (u.in_last_update) {
     expectedVelocities(snapshot_, u.previous_index, a, dt, b.expected_velocities, scratch);
@@ -230,12 +251,17 @@ void GoalInference::updateAgent(const ObservedAgent& a, AgentUpdate& u, double s
     // Reaching a goal (entering its radius from outside) says where this person was going;
     // only leaving it again says they are heading somewhere new. Starting over on entry
     // (as before) wiped the belief just as the person arrived at the goal it named.
-    const bool inside = insideAnyGoal(a.position);
-    if (inside && !track.inside_goal) track.reached_goal = true;
+    const std::size_t inside_index = insideGoal(a.position);
+    const bool inside = inside_index < n;
+    if (inside && !track.inside_goal) {
+      track.reached_goal = true;
+      track.reached_index = inside_index;
+    }
     if (!inside && track.reached_goal) {
       track.reached_goal = false;
       if (params_.reset_on_reaching_goal) {
-        track.log_posterior = log_initial_;
+        // Leaving goal h: where people who leave h go, when the site knows (prior_from_goal).
+        track.log_posterior = log_from_goal_.empty() ? log_initial_ : log_from_goal_[track.reached_index];
         track.updates = 0;
       }
     }

@@ -90,6 +90,12 @@ struct InferenceParams {
   // Where new agents (and agents that reached a goal) start: one weight per goal, in goal
   // order, normalised here; empty means uniform. Zero weights are allowed; all zero is not.
   std::vector<double> initial_prior;
+  // Where people go from each goal, from a site's history (goal_prior.h goalTransitions): row h,
+  // one weight per goal, normalised here like initial_prior. An agent first seen within
+  // prior_from_goal_distance_m of goal h (the nearest), or leaving goal h after reaching it,
+  // starts from row h; others from initial_prior. Empty: off (the paper's prior).
+  std::vector<std::vector<double>> prior_from_goal;
+  double prior_from_goal_distance_m = 6.0;
   // Start over from initial_prior when a person leaves a goal they reached (entered its radius
   // from outside): they are heading somewhere new. Not on entering: that wiped the belief just
   // as the person arrived where it said (the top-1 drop from 0.75 to 0.9 observed).
@@ -151,6 +157,7 @@ class GoalInference {
     bool reached_goal = false;  // entered a goal's radius from outside and not left it since
     std::size_t updates = 0;
     double last_seen_s = 0.0;
+    std::size_t reached_index = 0;  // which goal, when reached_goal
   };
   struct Snapshot {
     std::vector<std::uint64_t> ids;
@@ -188,11 +195,16 @@ class GoalInference {
   void updatePosterior(Track& track, std::span<const Vec2> expected, Vec2 observed, const FittedMotion& fit,
                        double dt_s) const;
   bool insideAnyGoal(Vec2 p) const;
+  // The first goal whose radius holds p; goals_.size() for none.
+  std::size_t insideGoal(Vec2 p) const;
+  // The log prior a new agent first seen at first_position starts from.
+  const std::vector<double>& startingPrior(Vec2 first_position) const;
   motion::AgentState modelState(Vec2 position, Vec2 velocity, const FittedMotion& fit) const;
 
   std::vector<Goal> goals_;
   std::vector<Vec2> goal_positions_;
-  std::vector<double> log_initial_;  // log of the normalised initial prior, floored
+  std::vector<double> log_initial_;                 // log of the normalised initial prior, floored
+  std::vector<std::vector<double>> log_from_goal_;  // the same of each prior_from_goal row
   InferenceParams params_;
   double last_stamp_ = 0.0;
   bool started_ = false;

@@ -16,4 +16,11 @@ namespace intent::inference {
 // std::invalid_argument for no goals or a max_distance_m that is not positive.
 std::vector<double> goalPriorFromEnds(std::span<const Goal> goals, std::span<const Vec2> ends, double max_distance_m);
 
+// Where people went from each goal: row h counts, per goal g, 1 + the earlier tracks that started
+// nearest h and ended nearest g (both within max_distance_m). For InferenceParams::prior_from_goal.
+// starts[i] and ends[i] are one track's; throws std::invalid_argument when their sizes differ,
+// for no goals, or a max_distance_m that is not positive.
+std::vector<std::vector<double>> goalTransitions(std::span<const Goal> goals, std::span<const Vec2> starts,
+                                                 std::span<const Vec2> ends, double max_distance_m);
+
 }  // namespace intent::inference
