@@ -48,7 +48,7 @@ constexpr const char* kTrackingFooter =
     "  annotated, outside view 1's floor, duplicates, displaced tracks, ghosts.\n"
     "  --wildtrack DIR (../shared/data/wildtrack): 7 views' annotated boxes, a filter per view and\n"
     "  global fusion against all views in one Kalman tracker; --drop P drops each box with\n"
-    "  probability P (seeded by --seed, default 1).\n"
+    "  probability P; --seed N seeds the drops and the particle filters (default 1).\n"
     "  --mcap FILE: the fused tracks of an intentd recording (/intent/snapshot, live or --reprocess)\n"
     "  against --gt; a snapshot at site time t is frame round(t * F) + 1 (--frames-per-second,\n"
     "  default 7); only frames with a snapshot are scored, hypotheses inside the truth's area.";
@@ -199,6 +199,7 @@ int runWildtrackCommand(const TrackingOptions& o) {
   WildtrackEvalParams params;
   params.drop_probability = o.drop_probability;
   params.seed = o.seed;
+  params.ptracking.local.seed = o.seed;  // the filters' too, as with --pets
   params.threshold_m = o.clear_mot.threshold_m;
   const std::optional<std::string> out_path = o.given("--out") ? std::optional(o.out_path) : std::nullopt;
   try {

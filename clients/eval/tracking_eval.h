@@ -19,7 +19,7 @@ struct TrackingOptions {
   std::string gt, hyp, pets, setup, wildtrack, mcap, frames, out_path;
   std::string tracker = "ptracking";  // the product; kalman is the baseline it must beat
   double drop_probability = 0.0;      // --wildtrack's boxes dropped, 0..1
-  std::uint64_t seed = 1;             // the particle filters' (--pets) or the drops' (--wildtrack)
+  std::uint64_t seed = 1;             // the particle filters' (and with --wildtrack the drops')
   bool as_json = false, no_merge = false, no_split = false;
   metrics::ClearMotParams clear_mot{};
   RecordingEvalParams recording{};
