@@ -86,7 +86,7 @@ std::vector<int> gatedAssignment(const std::vector<double>& distance, std::size_
 }
 
 std::vector<int> sparseGatedAssignment(std::span<const GatedPair> all_pairs, std::size_t rows, std::size_t cols,
-                                       double gate) {
+                                       double gate, bool most_pairs_first) {
   // Pairs beyond the gate never match, so rows and columns fall apart into groups linked by no
   // pair inside it (the gate graph's connected components), and the objective (most pairs, then
   // least distance) adds up over the groups: each is solved on its own. A site of 1000 people
@@ -133,7 +133,8 @@ std::vector<int> sparseGatedAssignment(std::span<const GatedPair> all_pairs, std
       else slot[k] = gc.size(), gc.push_back(k - rows);
     }
     begin = end;
-    const double forbidden = 1e6 * gate * static_cast<double>(std::min(gr.size(), gc.size()) + 1);
+    const double forbidden =
+        most_pairs_first ? 1e6 * gate * static_cast<double>(std::min(gr.size(), gc.size()) + 1) : gate;
     cost.assign(gr.size() * gc.size(), forbidden);
     allowed.assign(cost.size(), false);
     for (; next_pair < pairs.size() && root(pairs[next_pair].row) == group; ++next_pair) {

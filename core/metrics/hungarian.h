@@ -30,7 +30,11 @@ struct GatedPair {
 // the rows x cols matrix that has these distances and every other pair beyond the gate. Each
 // (row, col) at most once, in any order. For a camera's few dozen components against a
 // thousand tracks, the pairs inside the gate are a few dozen too.
+// most_pairs_first false: no preference for more pairs; a row and a column left unmatched cost
+// `gate` together, so the matching minimises the distances of its pairs plus gate for every
+// pair it leaves out (global nearest neighbour with a non-assignment cost): a pair matched at
+// the gate's edge is never taken just to make one match more.
 std::vector<int> sparseGatedAssignment(std::span<const GatedPair> pairs, std::size_t rows, std::size_t cols,
-                                       double gate);
+                                       double gate, bool most_pairs_first = true);
 
 }  // namespace intent::metrics

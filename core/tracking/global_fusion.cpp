@@ -105,7 +105,11 @@ void GlobalFusion::associate(int camera, std::span<const BeliefComponent> compon
   std::vector<metrics::GatedPair> pairs, chosen_from;
   gatedPairs(components, track_position, track_trace, gate, pairs);
   // Confirmed tracks choose first, so a candidate born a moment ago cannot take the component
-  // of a person it happens to stand next to.
+  // of a person it happens to stand next to. A pair is matched only where that costs less than
+  // leaving both the track and the component unexplained (the gate, the cost of a pair at its
+  // edge), not wherever it makes one match more: in a crowd, a track whose person this camera
+  // missed would otherwise take a neighbour's component at the gate's edge and push that
+  // neighbour's track onto the next person's, and the identities slide along the chain.
   std::vector<bool> taken(nc, false);
   std::vector<std::size_t> updated;  // rows, confirmed ones first, each in increasing order
   std::vector<std::size_t> component_of(nt);
@@ -113,7 +117,7 @@ void GlobalFusion::associate(int camera, std::span<const BeliefComponent> compon
     chosen_from.clear();
     for (const metrics::GatedPair& p : pairs)
       if (tracks_[p.row].confirmed == confirmed && !taken[p.col]) chosen_from.push_back(p);
-    const auto assign = metrics::sparseGatedAssignment(chosen_from, nt, nc, gate);
+    const auto assign = metrics::sparseGatedAssignment(chosen_from, nt, nc, gate, /*most_pairs_first=*/false);
     for (std::size_t i = 0; i < nt; ++i) {
       if (assign[i] < 0) continue;
       component_of[i] = static_cast<std::size_t>(assign[i]);

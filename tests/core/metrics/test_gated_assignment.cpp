@@ -140,6 +140,49 @@ TEST(GatedAssignment, SparsePairsGiveTheDenseAssignment) {
             (std::vector<int>{-1, 0}));
 }
 
+// The least of (distances of the pairs + gate for each column left out) over every partial
+// matching inside the gate, by trying them all (rows x cols small). Up to a constant this is the
+// distances plus gate for every pair fewer.
+double leastWithNonAssignmentCost(const std::vector<double>& d, std::size_t rows, std::size_t cols, double gate,
+                                  std::size_t row = 0, std::vector<bool> used = {}) {
+  if (used.empty()) used.assign(cols, false);
+  if (row == rows) return static_cast<double>(std::count(used.begin(), used.end(), false)) * gate;
+  double best = leastWithNonAssignmentCost(d, rows, cols, gate, row + 1, used);
+  for (std::size_t c = 0; c < cols; ++c) {
+    if (used[c] || d[row * cols + c] > gate) continue;
+    used[c] = true;
+    best = std::min(best, d[row * cols + c] + leastWithNonAssignmentCost(d, rows, cols, gate, row + 1, used));
+    used[c] = false;
+  }
+  return best;
+}
+
+// Without most_pairs_first, a pair at the gate's edge is not taken only to make one match more:
+// two tracks each 0.9 from their own component, track 0 0.1 from track 1's: track 0 takes the
+// near one and the rest stay unexplained (0.1 + 1 < 0.9 + 0.9). On random scenes its total
+// (distances + gate per column left out) is the least over all matchings, tried exhaustively.
+TEST(GatedAssignment, WithANonAssignmentCostAPairIsMatchedOnlyWhereItPays) {
+  const std::vector<double> chain = {0.9, 0.1, 5.0, 0.9};
+  EXPECT_EQ(gatedAssignment(chain, 2, 2, 1.0), (std::vector<int>{0, 1}));
+  std::vector<GatedPair> pairs{{0, 0, 0.9}, {0, 1, 0.1}, {1, 1, 0.9}};
+  EXPECT_EQ(sparseGatedAssignment(pairs, 2, 2, 1.0, false), (std::vector<int>{1, -1}));
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> distance(0.0, 1.6);
+  for (int trial = 0; trial < 200; ++trial) {
+    const std::size_t rows = 1 + trial % 4, cols = 1 + (trial / 4) % 4;
+    std::vector<double> d(rows * cols);
+    pairs.clear();
+    for (std::size_t k = 0; k < d.size(); ++k) {
+      d[k] = distance(rng);
+      if (d[k] <= 1.0) pairs.push_back({k / cols, k % cols, d[k]});
+    }
+    const auto assign = sparseGatedAssignment(pairs, rows, cols, 1.0, false);
+    const Outcome o = outcome(assign, d, cols, 1.0);
+    const double total = o.total + static_cast<double>(cols - static_cast<std::size_t>(o.pairs)) * 1.0;
+    EXPECT_NEAR(total, leastWithNonAssignmentCost(d, rows, cols, 1.0), 1e-9) << "trial " << trial;
+  }
+}
+
 TEST(GatedAssignment, NothingInsideTheGateMatchesNothing) {
   const std::vector<double> d = {5, 6, 7, 8};
   EXPECT_EQ(gatedAssignment(d, 2, 2, 1.0), (std::vector<int>{-1, -1}));
