@@ -18,6 +18,34 @@
 
 namespace intent::eval_cli {
 
+namespace {
+
+// The ground truth's last frame and its extent plus a margin: where hypotheses are counted.
+struct TruthExtent {
+  std::int64_t frames = 0;
+  double min_x = 1e18, max_x = -1e18, min_y = 1e18, max_y = -1e18;
+  bool contains(Vec2 p) const { return p.x >= min_x && p.x <= max_x && p.y >= min_y && p.y <= max_y; }
+};
+
+TruthExtent truthExtent(const std::vector<data::MotRow>& truth, double margin_m) {
+  TruthExtent e;
+  for (const auto& r : truth) {
+    e.frames = std::max(e.frames, r.frame);
+    e.min_x = std::min(e.min_x, r.x), e.max_x = std::max(e.max_x, r.x);
+    e.min_y = std::min(e.min_y, r.y), e.max_y = std::max(e.max_y, r.y);
+  }
+  e.min_x -= margin_m, e.max_x += margin_m, e.min_y -= margin_m, e.max_y += margin_m;
+  return e;
+}
+
+void writeHypotheses(const std::string& path, const std::vector<data::MotRow>& hypotheses) {
+  std::ofstream out(path);
+  if (!out) throw data::DataFileError(path, 0, "cannot write");
+  for (const auto& h : hypotheses) out << h.frame << ',' << h.id << ",-1,-1,-1,-1,1," << h.x << ',' << h.y << ",0\n";
+}
+
+}  // namespace
+
 // Runs the tracker over PETS09-S2L1 on one setup's detections and lines its output up with the
 // ground truth. Only where the detections come from depends on the setup.
 PetsRun runPets(const std::filesystem::path& dir, const std::string& setup, const std::string& tracker_name,
@@ -26,19 +54,13 @@ PetsRun runPets(const std::filesystem::path& dir, const std::string& setup, cons
   namespace d = data;
   const std::string gt_path = (dir / "motchallenge_3dmot2015/gt/gt.txt").string();
   const auto truth = d::readMot3d(gt_path);
-  std::int64_t frames = 0;
-  double min_x = 1e18, max_x = -1e18, min_y = 1e18, max_y = -1e18;
-  for (const auto& r : truth) {
-    frames = std::max(frames, r.frame);
-    min_x = std::min(min_x, r.x), max_x = std::max(max_x, r.x);
-    min_y = std::min(min_y, r.y), max_y = std::max(max_y, r.y);
-  }
+  const double margin = 1.0;
+  const TruthExtent extent = truthExtent(truth, margin);
+  const std::int64_t frames = extent.frames;
   const FrameRange range{asked.first, asked.last.value_or(frames)};
   if (range.first < 1 || *range.last > frames || range.first > *range.last)
     throw std::invalid_argument("--frames " + std::to_string(range.first) + ":" + std::to_string(*range.last) +
                                 " is not within the ground truth's frames 1.." + std::to_string(frames));
-  const double margin = 1.0;
-  min_x -= margin, max_x += margin, min_y -= margin, max_y += margin;
 
   const PetsDetections detections = petsDetections(dir, setup, frames, detector, ptracking.foot);
   const auto& sources = detections.per_camera;
@@ -77,8 +99,7 @@ PetsRun runPets(const std::filesystem::path& dir, const std::string& setup, cons
     const double stamp = sources.front()[static_cast<std::size_t>(f - 1)].stamp_s;
     frame_index = static_cast<std::size_t>(f - 1);
     for (const auto& t : track(stamp, all)) {
-      if (t.position_m.x < min_x || t.position_m.x > max_x || t.position_m.y < min_y || t.position_m.y > max_y)
-        continue;
+      if (!extent.contains(t.position_m)) continue;
       hypotheses.push_back(
           {f, static_cast<std::int64_t>(t.id), -1, -1, -1, -1, 1.0, t.position_m.x, t.position_m.y, 0.0, 0});
       if (insidePolygon(view1, t.position_m)) hypotheses_in_view1.push_back(hypotheses.back());
@@ -89,14 +110,10 @@ PetsRun runPets(const std::filesystem::path& dir, const std::string& setup, cons
   run.tracker_fps = static_cast<double>(*range.last - range.first + 1) /
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   char area[160];
-  std::snprintf(area, sizeof area, "x %.2f..%.2f m, y %.2f..%.2f m (ground truth's extent plus %.0f m)", min_x, max_x,
-                min_y, max_y, margin);
+  std::snprintf(area, sizeof area, "x %.2f..%.2f m, y %.2f..%.2f m (ground truth's extent plus %.0f m)", extent.min_x,
+                extent.max_x, extent.min_y, extent.max_y, margin);
   run.area = area;
-  if (out_path) {
-    std::ofstream out(*out_path);
-    if (!out) throw d::DataFileError(*out_path, 0, "cannot write");
-    for (const auto& h : hypotheses) out << h.frame << ',' << h.id << ",-1,-1,-1,-1,1," << h.x << ',' << h.y << ",0\n";
-  }
+  if (out_path) writeHypotheses(*out_path, hypotheses);
   if (hypotheses.empty()) return run;
   // Only the frames tracked are scored.
   const auto in_range = [&](std::vector<metrics::Frame> all) {

@@ -59,24 +59,21 @@ double dataStamp(const json& snapshot, bool& from_cameras) {
   return latest.value_or(snapshot.at("stamp").get<double>());
 }
 
-}  // namespace
-
-RecordingEvalRun runRecordingEval(const std::string& mcap_path, const std::string& gt_path,
-                                  const RecordingEvalParams& params) {
-  const auto truth = data::readMot3d(gt_path);
-  if (truth.empty()) throw data::DataFileError(gt_path, 0, "no ground truth rows");
+// The ground truth's extent plus a margin: where hypotheses are counted.
+Area truthArea(const std::vector<data::MotRow>& truth, double margin_m) {
   Area area;
   for (const auto& r : truth) {
     area.min_x = std::min(area.min_x, r.x), area.max_x = std::max(area.max_x, r.x);
     area.min_y = std::min(area.min_y, r.y), area.max_y = std::max(area.max_y, r.y);
   }
-  area.min_x -= params.area_margin_m, area.max_x += params.area_margin_m;
-  area.min_y -= params.area_margin_m, area.max_y += params.area_margin_m;
-  // Every truth frame, checked (duplicate ids, ...) by the same code as --gt/--hyp; hypotheses
-  // are attached below to the frames the recording covers.
-  std::vector<metrics::Frame> truth_frames = data::alignFrames(truth, gt_path, {}, mcap_path);
+  area.min_x -= margin_m, area.max_x += margin_m;
+  area.min_y -= margin_m, area.max_y += margin_m;
+  return area;
+}
 
-  recording::McapContents contents;
+// The recording's snapshot channel (JSON), read into `contents`; a DataFileError naming the file
+// when it is not an intentd recording.
+const recording::Channel& snapshotChannel(const std::string& mcap_path, recording::McapContents& contents) {
   try {
     contents = recording::readMcap(mcap_path);
   } catch (const std::exception& e) {  // McapFormatError, McapIoError: neither names the file
@@ -89,6 +86,22 @@ RecordingEvalRun runRecordingEval(const std::string& mcap_path, const std::strin
   if (channel->message_encoding != "json")
     throw data::DataFileError(
         mcap_path, 0, std::string(kSnapshotTopic) + " is encoded as '" + channel->message_encoding + "', not json");
+  return *channel;
+}
+
+}  // namespace
+
+RecordingEvalRun runRecordingEval(const std::string& mcap_path, const std::string& gt_path,
+                                  const RecordingEvalParams& params) {
+  const auto truth = data::readMot3d(gt_path);
+  if (truth.empty()) throw data::DataFileError(gt_path, 0, "no ground truth rows");
+  const Area area = truthArea(truth, params.area_margin_m);
+  // Every truth frame, checked (duplicate ids, ...) by the same code as --gt/--hyp; hypotheses
+  // are attached below to the frames the recording covers.
+  std::vector<metrics::Frame> truth_frames = data::alignFrames(truth, gt_path, {}, mcap_path);
+
+  recording::McapContents contents;
+  const recording::Channel& channel = snapshotChannel(mcap_path, contents);
 
   RecordingEvalRun run;
   run.truth_first = truth_frames.front().number;
@@ -97,7 +110,7 @@ RecordingEvalRun runRecordingEval(const std::string& mcap_path, const std::strin
       hypotheses;  // by frame: ordered, so frames stay in time order
   for (std::size_t m = 0; m < contents.messages.size(); ++m) {
     const auto& msg = contents.messages[m];
-    if (msg.channel_id != channel->id) continue;
+    if (msg.channel_id != channel.id) continue;
     ++run.snapshots;
     // Errors name the snapshot by its position on the channel (there are no lines in MCAP).
     const auto bad = [&](const std::string& why) {

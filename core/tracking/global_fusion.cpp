@@ -204,6 +204,42 @@ std::span<const BeliefComponent> GlobalFusion::shiftedTo(const Belief& belief, d
   return shifted_;
 }
 
+void GlobalFusion::judge(GlobalTrack& t, double stamp_s, std::vector<Track>& out) {
+  const bool seen_now = t.last_seen_s == stamp_s;
+  // Nothing new about this place (no camera fused now watches it): its state stands.
+  const double watched_now = seen_now ? 0.0 : watchedSeconds(t.filter.position());
+  const bool news = seen_now || watched_now > 0.0;
+  // Hidden behind the nearest person seen now, if any is that close (an occlusion group).
+  const GlobalTrack* occluder = nullptr;
+  double nearest_m = params_.occlusion_distance_m;
+  // Only a track whose colours are known can be given its identity back when the group
+  // splits; without images, a missed track next to another is as likely a duplicate of it.
+  if (news && !seen_now && !t.appearance.empty())
+    for (const GlobalTrack& other : tracks_)
+      if (const double d = norm(other.filter.position() - t.filter.position());
+          other.last_seen_s == stamp_s && d < nearest_m)
+        nearest_m = d, occluder = &other;
+  if (news) t.occluded = occluder != nullptr;
+  // A hidden person stays with the group, not on their own last heading: the occluder's
+  // position is a pseudo-measurement as uncertain as the group is wide.
+  if (occluder) {
+    const double r = params_.occlusion_distance_m * params_.occlusion_distance_m;
+    t.filter.correct(occluder->filter.position(), {r, 0.0, r});
+  }
+  if (seen_now) {
+    t.existence = params_.existence_on_update;
+    if (!t.confirmed) t.confirmed = confirmable(t);
+  } else if (const double watched = t.occluded ? 0.0 : watched_now; watched > 0.0) {
+    const double odds = t.existence / (1.0 - t.existence) * std::exp2(-watched / params_.miss_halving_s);
+    t.existence = odds / (1.0 + odds);
+  }
+  // A hidden person is kept, not reported: next to someone seen, a duplicate of that person
+  // (a view's calibration error) looks just the same, and reporting both would count twice.
+  if (t.confirmed && !t.occluded && t.existence >= params_.report_existence)
+    out.push_back({kTrackVersion, t.id, t.filter.position(), t.filter.velocity(), t.filter.positionCovariance(),
+                   stamp_s - t.born_s, t.support, t.existence});
+}
+
 std::vector<Track> GlobalFusion::update(double stamp_s) {
   if (!std::isfinite(stamp_s) || (started_ && !(stamp_s > last_stamp_)))
     throw std::invalid_argument("GlobalFusion::update: stamp " + std::to_string(stamp_s) + " does not advance");
@@ -237,41 +273,7 @@ std::vector<Track> GlobalFusion::update(double stamp_s) {
   updateSupport();
   mergeDuplicates(stamp_s);
   std::vector<Track> out;
-  for (GlobalTrack& t : tracks_) {
-    const bool seen_now = t.last_seen_s == stamp_s;
-    // Nothing new about this place (no camera fused now watches it): its state stands.
-    const double watched_now = seen_now ? 0.0 : watchedSeconds(t.filter.position());
-    const bool news = seen_now || watched_now > 0.0;
-    // Hidden behind the nearest person seen now, if any is that close (an occlusion group).
-    const GlobalTrack* occluder = nullptr;
-    double nearest_m = params_.occlusion_distance_m;
-    // Only a track whose colours are known can be given its identity back when the group
-    // splits; without images, a missed track next to another is as likely a duplicate of it.
-    if (news && !seen_now && !t.appearance.empty())
-      for (const GlobalTrack& other : tracks_)
-        if (const double d = norm(other.filter.position() - t.filter.position());
-            other.last_seen_s == stamp_s && d < nearest_m)
-          nearest_m = d, occluder = &other;
-    if (news) t.occluded = occluder != nullptr;
-    // A hidden person stays with the group, not on their own last heading: the occluder's
-    // position is a pseudo-measurement as uncertain as the group is wide.
-    if (occluder) {
-      const double r = params_.occlusion_distance_m * params_.occlusion_distance_m;
-      t.filter.correct(occluder->filter.position(), {r, 0.0, r});
-    }
-    if (seen_now) {
-      t.existence = params_.existence_on_update;
-      if (!t.confirmed) t.confirmed = confirmable(t);
-    } else if (const double watched = t.occluded ? 0.0 : watched_now; watched > 0.0) {
-      const double odds = t.existence / (1.0 - t.existence) * std::exp2(-watched / params_.miss_halving_s);
-      t.existence = odds / (1.0 + odds);
-    }
-    // A hidden person is kept, not reported: next to someone seen, a duplicate of that person
-    // (a view's calibration error) looks just the same, and reporting both would count twice.
-    if (t.confirmed && !t.occluded && t.existence >= params_.report_existence)
-      out.push_back({kTrackVersion, t.id, t.filter.position(), t.filter.velocity(), t.filter.positionCovariance(),
-                     stamp_s - t.born_s, t.support, t.existence});
-  }
+  for (GlobalTrack& t : tracks_) judge(t, stamp_s, out);
   birth(unexplained, stamp_s);
   std::erase_if(tracks_, [&](const GlobalTrack& t) {
     return stamp_s - t.last_seen_s > (t.occluded ? params_.max_occluded_s : params_.max_coast_s);

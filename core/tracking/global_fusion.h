@@ -163,6 +163,9 @@ class GlobalFusion {
   // Fuses pairs of tracks that have been one person's duplicates for merge_after_s, in one
   // MergePass (global_fusion_merge.cpp).
   void mergeDuplicates(double stamp_s);
+  // After the association at stamp_s: whether the track is hidden behind someone, its existence
+  // from this update's evidence, its confirmation; appends it to `out` when it is reported.
+  void judge(GlobalTrack& t, double stamp_s, std::vector<Track>& out);
   class MergePass;
 
   GlobalFusionParams params_;

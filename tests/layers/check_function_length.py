@@ -32,10 +32,7 @@ KNOWN = {
     ("clients/youbot_sim/intent_youbot_sim.cpp", "int main(int argc, char** argv) {"): 96,
     ("libs/mcap/src/mcap_reader.cpp", "McapContents readMcap(const std::string& path) {"): 94,
     ("server/http/prometheus_text.cpp", "std::string prometheusText(const observability::ServerMetric"): 88,
-    ("clients/eval/pets_eval.cpp", "const PTrackingParams& ptracking, const FrameRange& asked) {"): 88,
     ("server/app/service.cpp", ": options_(std::move(options)), log_(log), hub_(options_.max"): 86,
-    ("clients/eval/recording_eval.cpp", "const RecordingEvalParams& params) {"): 82,
-    ("core/tracking/global_fusion.cpp", "std::vector<Track> GlobalFusion::update(double stamp_s) {"): 81,
 }
 ROOTS = ("core", "libs", "server", "clients")
 SCOPE = re.compile(r"(namespace\b|extern \"C\"|(template\s*<[^>]*>\s*)?(struct|class|enum|union)\b)")
