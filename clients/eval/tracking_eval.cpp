@@ -17,6 +17,7 @@
 #include "intent/data/trajectories.h"
 #include "metrics/error_breakdown.h"
 #include "pets_eval.h"
+#include "seed_summary.h"
 #include "wildtrack_eval.h"
 
 namespace intent::eval_cli {
@@ -49,6 +50,8 @@ constexpr const char* kTrackingFooter =
     "  --wildtrack DIR (../shared/data/wildtrack): 7 views' annotated boxes, a filter per view and\n"
     "  global fusion against all views in one Kalman tracker; --drop P drops each box with\n"
     "  probability P; --seed N seeds the drops and the particle filters (default 1).\n"
+    "  --seeds 1,2,3 (instead of --seed, with --pets or --wildtrack): the run at each seed, and the\n"
+    "  mean, least and greatest of every figure over them (one seed is one draw of the filters).\n"
     "  --mcap FILE: the fused tracks of an intentd recording (/intent/snapshot, live or --reprocess)\n"
     "  against --gt; a snapshot at site time t is frame round(t * F) + 1 (--frames-per-second,\n"
     "  default 7); only frames with a snapshot are scored, hypotheses inside the truth's area.";
@@ -77,6 +80,8 @@ CLI::Validator frameRangeText() {
 std::optional<std::string> commandProblem(const TrackingOptions& o) {
   const bool pets = o.given("--pets"), wildtrack = o.given("--wildtrack"), mcap = o.given("--mcap");
   if (o.given("--seed") && !pets && !wildtrack) return "--seed goes with --wildtrack or --pets";
+  if (o.given("--seeds") && !pets && !wildtrack) return "--seeds goes with --wildtrack or --pets";
+  if (o.given("--seeds") && o.tracker == "kalman") return "--seeds: the kalman baseline draws nothing at random";
   if (!pets && !wildtrack && !mcap && (!o.given("--gt") || !o.given("--hyp")))
     return "tracking needs either --gt and --hyp, or --pets and --setup (or --wildtrack, or --mcap and --gt)";
   if ((o.no_merge || o.no_split) && o.setup != "frames") return "--no-merge and --no-split go with --setup frames";
@@ -195,18 +200,54 @@ void printText(const TrackingOptions& o, const TrackingScores& s) {
       100.0 * a.idf1, 100.0 * a.mota, a.id_switches);
 }
 
-int runWildtrackCommand(const TrackingOptions& o) {
+WildtrackEvalParams wildtrackParams(const TrackingOptions& o) {
   WildtrackEvalParams params;
   params.drop_probability = o.drop_probability;
   params.seed = o.seed;
   params.ptracking.local.seed = o.seed;  // the filters' too, as with --pets
   params.threshold_m = o.clear_mot.threshold_m;
+  return params;
+}
+
+int runWildtrackCommand(const TrackingOptions& o) {
+  const WildtrackEvalParams params = wildtrackParams(o);
   const std::optional<std::string> out_path = o.given("--out") ? std::optional(o.out_path) : std::nullopt;
   try {
     return reportWildtrack(o.wildtrack, params, o.as_json, out_path);
   } catch (const std::invalid_argument& e) {
     return cli::refuse("intent-eval", e.what());
   }
+}
+
+// --seeds: the same run at each seed, then the spread.
+int runSeedsCommand(const TrackingOptions& o) {
+  const bool wildtrack = o.given("--wildtrack");
+  const std::vector<std::uint64_t> seeds = parseSeeds(o.seeds).value_or(std::vector<std::uint64_t>{});
+  std::vector<SeedRun> runs;
+  try {
+    for (const std::uint64_t seed : seeds) {
+      TrackingOptions one = o;
+      one.seed = seed;
+      runs.push_back({seed, wildtrack ? runWildtrack(o.wildtrack, wildtrackParams(one)).fusion : scorePets(one).all});
+    }
+  } catch (const data::DataFileError& e) {
+    std::fprintf(stderr, "intent-eval: %s\n", e.what());
+    return 1;
+  } catch (const std::invalid_argument& e) {  // a --frames range outside the ground truth
+    return cli::refuse("intent-eval", e.what());
+  }
+  if (o.as_json) {
+    json out = seedSummaryJson(runs, o.clear_mot.threshold_m);
+    out["dataset"] = wildtrack ? "wildtrack" : "pets09_s2l1";
+    if (!wildtrack) out["setup"] = o.setup;
+    out["tracker"] = o.tracker;
+    std::cout << out.dump() << "\n";
+  } else {
+    if (wildtrack) std::printf("WILDTRACK, fusion (filter per view), drop %.2f\n", o.drop_probability);
+    else std::printf("PETS09-S2L1, setup %s, tracker %s\n", o.setup.c_str(), o.tracker.c_str());
+    printSeedSummary(runs);
+  }
+  return 0;
 }
 
 }  // namespace
@@ -246,9 +287,17 @@ CLI::App* addTrackingCommand(CLI::App& app, TrackingOptions& o) {
       ->check(cli::nonNegative())
       ->check(CLI::Range(0.0, 1.0))
       ->needs(wildtrack);
-  cmd->add_option("--seed", o.seed, "with --pets or --wildtrack (default 1)")->check(cli::digits());
+  auto* seed = cmd->add_option("--seed", o.seed, "with --pets or --wildtrack (default 1)")->check(cli::digits());
+  cmd->add_option("--seeds", o.seeds, "with --pets or --wildtrack: several seeds, each and their mean (1,2,3)")
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            return parseSeeds(text) ? std::string() : "needs distinct seeds separated by commas, got '" + text + "'";
+          },
+          "S1,S2,..."))
+      ->excludes(seed);
   cmd->add_option("--out", o.out_path, "with --pets or --wildtrack: write the scored hypotheses (MOT 3D)")
-      ->check(cli::nonEmpty());
+      ->check(cli::nonEmpty())
+      ->excludes("--seeds");
   auto* mcap = cmd->add_option("--mcap", o.mcap, "an intentd recording, scored against --gt")
                    ->check(cli::nonEmpty())
                    ->needs(gt)
@@ -270,6 +319,7 @@ int runTracking(const TrackingOptions& o) {
     recording.threshold_m = o.clear_mot.threshold_m;
     return reportRecordingEval(o.mcap, o.gt, recording, o.as_json);
   }
+  if (o.given("--seeds")) return runSeedsCommand(o);
   if (o.given("--wildtrack")) return runWildtrackCommand(o);
   TrackingScores scores;
   try {

@@ -17,6 +17,7 @@ namespace intent::eval_cli {
 // What the command line gave (defaults: as documented in the option's help).
 struct TrackingOptions {
   std::string gt, hyp, pets, setup, wildtrack, mcap, frames, out_path;
+  std::string seeds;                  // --seeds: comma-separated, instead of --seed
   std::string tracker = "ptracking";  // the product; kalman is the baseline it must beat
   double drop_probability = 0.0;      // --wildtrack's boxes dropped, 0..1
   std::uint64_t seed = 1;             // the particle filters' (and with --wildtrack the drops')

@@ -11,7 +11,8 @@ if [ ! -d "$data/annotations_positions" ]; then
 fi
 # Measured 2026-12-12 with the PETS defaults: fusion MOTA 77.9, naive -204.7. The floor leaves
 # 5 points for harmless changes elsewhere in the tracker.
-"$eval_bin" tracking --wildtrack "$data" --json | python3 -c '
+one=$("$eval_bin" tracking --wildtrack "$data" --json)
+echo "$one" | python3 -c '
 import json, sys
 r = json.load(sys.stdin)
 assert r["dataset"] == "wildtrack" and r["frames"] == 200 and r["drop"] == 0, r
@@ -32,6 +33,24 @@ print("wildtrack p 0.3 seed 7: fusion", round(a["mota"], 1), "naive", round(a["n
 $a
 $b
 JSON
+# --seeds: each seed's run as --seed gives it (seed 1 is the default run above), and the spread.
+# --seed seeds the filters too, so two seeds are two different runs.
+"$eval_bin" tracking --wildtrack "$data" --seeds 1,2 --json | python3 -c '
+import json, sys
+s = json.load(sys.stdin)
+one = json.loads(sys.argv[1])
+assert [r["seed"] for r in s["runs"]] == [1, 2], s
+for k in ("mota", "motp", "idf1", "fp", "fn", "idsw"):
+    assert s["runs"][0][k] == one[k], (k, s["runs"][0][k], one[k])
+    assert s["min"][k] <= s["mean"][k] <= s["max"][k], (k, s)
+    assert abs(s["mean"][k] - (s["runs"][0][k] + s["runs"][1][k]) / 2) < 1e-9, (k, s)
+a, b = s["runs"]
+assert any(a[k] != b[k] for k in ("motp", "fp", "fn", "idsw")), s
+print("wildtrack seeds 1,2: MOTA", round(s["mean"]["mota"], 2), "IDF1", round(s["mean"]["idf1"], 2))
+' "$one"
+rc=0
+"$eval_bin" tracking --wildtrack "$data" --seeds 1,1 2>/dev/null || rc=$?
+if [ "$rc" -ne 2 ]; then echo "--seeds 1,1: exit $rc, want 2 (a usage error)"; exit 1; fi
 rc=0
 "$eval_bin" tracking --wildtrack "$data" --drop 1.5 2>/dev/null || rc=$?
 if [ "$rc" -ne 2 ]; then echo "--drop 1.5: exit $rc, want 2 (a usage error)"; exit 1; fi
