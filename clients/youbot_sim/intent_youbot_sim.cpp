@@ -32,6 +32,7 @@ namespace {
 
 using namespace intent;
 using Clock = std::chrono::steady_clock;
+using PoseWriter = dds::Writer<geometry_msgs_msg_dds__PoseWithCovarianceStamped_>;
 
 struct Options {
   std::string name;
@@ -42,14 +43,7 @@ struct Options {
   std::string enclave;  // DDS Security: SROS2 enclave directory; "" none
 };
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  Options o;
-  CLI::App app{
-      "intent-youbot-sim: a simulated KUKA YouBot on DDS. Subscribes rt/NAME/cmd_vel, publishes\n"
-      "rt/NAME/amcl_pose; CYCLONEDDS_URI configures DDS.",
-      "intent-youbot-sim"};
+void addOptions(CLI::App& app, Options& o) {
   const auto finite = intent::cli::finite();
   const auto positive = intent::cli::positive();
   app.add_option("--name", o.name, "the robot's ROS 2 name")
@@ -67,25 +61,37 @@ int main(int argc, char** argv) {
   app.add_option("--duration", o.duration_s, "stop after this long, s")->check(positive);
   app.add_option("--dds-enclave", o.enclave, "DDS Security: the SROS2 enclave directory")
       ->check(intent::cli::nonEmpty());
-  if (const auto exit_code = intent::cli::parse(app, argc, argv)) return *exit_code;
+}
 
-  clients::StopSignals stop;  // before DDS starts its threads, so they inherit the mask
-  dds::Entity participant;
-  dds::Reader<geometry_msgs_msg_dds__Twist_> commands;
-  dds::Writer<geometry_msgs_msg_dds__PoseWithCovarianceStamped_> poses;
-  try {
-    participant = dds::createParticipant(o.enclave);
-    commands = dds::Reader<geometry_msgs_msg_dds__Twist_>(participant, &geometry_msgs_msg_dds__Twist__desc,
-                                                          "rt/" + o.name + "/cmd_vel", dds::QosKind::kCommands);
-    poses = dds::Writer<geometry_msgs_msg_dds__PoseWithCovarianceStamped_>(
-        participant, &geometry_msgs_msg_dds__PoseWithCovarianceStamped__desc, "rt/" + o.name + "/amcl_pose",
-        dds::QosKind::kPoses);
-  } catch (const dds::DdsError& e) {
-    std::cerr << "intent-youbot-sim: " << e.what() << "\n";
-    return 1;
-  }
+// The base's position on rt/NAME/amcl_pose, stamped with the wall clock as a ROS 2 pose is.
+void publishPose(PoseWriter& poses, const planning::OmniBaseState& state) {
+  char frame_id[] = "map";
+  geometry_msgs_msg_dds__PoseWithCovarianceStamped_ pose{};
+  const long long ns = dds::realtimeNs();
+  pose.header.stamp.sec = static_cast<std::int32_t>(ns / 1000000000LL);
+  pose.header.stamp.nanosec = static_cast<std::uint32_t>(ns % 1000000000LL);
+  pose.header.frame_id = frame_id;
+  pose.pose.pose.position.x = state.position.x;
+  pose.pose.pose.position.y = state.position.y;
+  pose.pose.pose.orientation.w = 1.0;
+  pose.pose.covariance[0] = pose.pose.covariance[7] = 1e-4;  // x, y: about a centimetre
+  poses.write(pose);
+}
 
-  // 50 Hz integration, a JSON line and a pose every fifth step (0.1 s).
+// One JSON line; cmd_age_s is -1 before the first command.
+void printState(const Options& o, double t, const planning::OmniBaseState& state, double age, bool watchdog) {
+  std::printf(
+      "{\"t\":%.3f,\"name\":\"%s\",\"x\":%.4f,\"y\":%.4f,\"vx\":%.4f,\"vy\":%.4f,\"cmd_age_s\":%.3f,"
+      "\"watchdog\":%s}\n",
+      t, o.name.c_str(), state.position.x, state.position.y, state.velocity.x, state.velocity.y,
+      std::isfinite(age) ? age : -1.0, watchdog ? "true" : "false");
+  std::fflush(stdout);
+}
+
+// 50 Hz integration of the latest command within the limits, a JSON line and a pose every fifth
+// step (0.1 s), until a signal or --duration.
+void drive(const Options& o, dds::Reader<geometry_msgs_msg_dds__Twist_>& commands, PoseWriter& poses,
+           clients::StopSignals& stop) {
   constexpr double kDt = 0.02;
   constexpr int kReportEvery = 5;
   planning::OmniBaseState state{{o.x, o.y}, {}};
@@ -94,7 +100,6 @@ int main(int argc, char** argv) {
   bool was_watchdog = true;
   const auto start = Clock::now();
   auto next = start;
-  char frame_id[] = "map";
   for (long step = 0;; ++step) {
     if (stop.requested()) break;
     const auto now = Clock::now();
@@ -118,25 +123,39 @@ int main(int argc, char** argv) {
     state = planning::stepOmniBase(state, command, kDt, o.limits);
 
     if (step % kReportEvery == 0 || tripped) {
-      geometry_msgs_msg_dds__PoseWithCovarianceStamped_ pose{};
-      const long long ns = dds::realtimeNs();
-      pose.header.stamp.sec = static_cast<std::int32_t>(ns / 1000000000LL);
-      pose.header.stamp.nanosec = static_cast<std::uint32_t>(ns % 1000000000LL);
-      pose.header.frame_id = frame_id;
-      pose.pose.pose.position.x = state.position.x;
-      pose.pose.pose.position.y = state.position.y;
-      pose.pose.pose.orientation.w = 1.0;
-      pose.pose.covariance[0] = pose.pose.covariance[7] = 1e-4;  // x, y: about a centimetre
-      poses.write(pose);
-      std::printf(
-          "{\"t\":%.3f,\"name\":\"%s\",\"x\":%.4f,\"y\":%.4f,\"vx\":%.4f,\"vy\":%.4f,\"cmd_age_s\":%.3f,"
-          "\"watchdog\":%s}\n",
-          t, o.name.c_str(), state.position.x, state.position.y, state.velocity.x, state.velocity.y,
-          std::isfinite(age) ? age : -1.0, watchdog ? "true" : "false");
-      std::fflush(stdout);
+      publishPose(poses, state);
+      printState(o, t, state, age, watchdog);
     }
     next += std::chrono::microseconds(static_cast<long>(kDt * 1e6));
     std::this_thread::sleep_until(next);
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  CLI::App app{
+      "intent-youbot-sim: a simulated KUKA YouBot on DDS. Subscribes rt/NAME/cmd_vel, publishes\n"
+      "rt/NAME/amcl_pose; CYCLONEDDS_URI configures DDS.",
+      "intent-youbot-sim"};
+  addOptions(app, o);
+  if (const auto exit_code = intent::cli::parse(app, argc, argv)) return *exit_code;
+
+  clients::StopSignals stop;  // before DDS starts its threads, so they inherit the mask
+  dds::Entity participant;
+  dds::Reader<geometry_msgs_msg_dds__Twist_> commands;
+  PoseWriter poses;
+  try {
+    participant = dds::createParticipant(o.enclave);
+    commands = dds::Reader<geometry_msgs_msg_dds__Twist_>(participant, &geometry_msgs_msg_dds__Twist__desc,
+                                                          "rt/" + o.name + "/cmd_vel", dds::QosKind::kCommands);
+    poses = PoseWriter(participant, &geometry_msgs_msg_dds__PoseWithCovarianceStamped__desc,
+                       "rt/" + o.name + "/amcl_pose", dds::QosKind::kPoses);
+  } catch (const dds::DdsError& e) {
+    std::cerr << "intent-youbot-sim: " << e.what() << "\n";
+    return 1;
+  }
+  drive(o, commands, poses, stop);
   return 0;
 }

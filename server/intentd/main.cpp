@@ -13,23 +13,24 @@
 #include "intent/data/data_file_error.h"
 #include "intent/json/json_check.h"
 
-int main(int argc, char** argv) {
-  intent::server::ServiceOptions options;
-#ifdef INTENT_WEB_DIR
-  options.web_dir = INTENT_WEB_DIR;
-#endif
+namespace {
+
+using intent::server::ServiceOptions;
+
+// What the command line says beyond ServiceOptions' own fields.
+struct CommandLine {
   std::optional<std::string> replay, site_file;
   bool reprocess = false, demo = false;
   double speed = 1.0, duration_s = 0.0;
   std::string level_name = "info";
-  CLI::App app{
-      "intentd: the service. Tracks people across the site's cameras, infers where each is heading,\n"
-      "steers the robots around them and serves all of it over REST and WebSocket.\n"
-      "INTENT_TOKEN: bearer token that state changes (PUT /v1/goals, POST /v1/detections, robot goals) require.",
-      "intentd"};
+  CLI::Option* duration = nullptr;  // whether --duration was given
+  CLI::Option* record = nullptr;    // whether --record was given
+};
+
+void addOptions(CLI::App& app, ServiceOptions& options, CommandLine& cl) {
   const auto path = intent::cli::nonEmpty();
-  auto* demo_flag = app.add_flag("--demo", demo, "the built-in demo site (default)");
-  app.add_option("--site", site_file, "a site file (schemas/site.schema.json)")->excludes(demo_flag)->check(path);
+  auto* demo_flag = app.add_flag("--demo", cl.demo, "the built-in demo site (default)");
+  app.add_option("--site", cl.site_file, "a site file (schemas/site.schema.json)")->excludes(demo_flag)->check(path);
   app.add_option("--port", options.port, "TCP port, 0 for an ephemeral one")
       ->capture_default_str()
       ->check(CLI::Range(0, 65535));
@@ -44,8 +45,8 @@ int main(int argc, char** argv) {
       ->check(path);
   app.add_option("--data", options.data_dir, "data root that site files' data paths are relative to")
       ->capture_default_str();
-  auto* duration =
-      app.add_option("--duration", duration_s, "stop cleanly after S seconds")->check(intent::cli::nonNegative());
+  cl.duration =
+      app.add_option("--duration", cl.duration_s, "stop cleanly after S seconds")->check(intent::cli::nonNegative());
   app.add_option("--threads", options.http_threads, "HTTP I/O threads")
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
@@ -54,7 +55,7 @@ int main(int argc, char** argv) {
                  "the same for any N")
       ->capture_default_str()
       ->check(CLI::Range(0, 64));
-  app.add_option("--log-level", level_name, "debug, info, warn or error")
+  app.add_option("--log-level", cl.level_name, "debug, info, warn or error")
       ->capture_default_str()
       ->check(CLI::IsMember({"debug", "info", "warn", "error"}));
   app.add_option("--robot", options.dds_robots,
@@ -68,32 +69,44 @@ int main(int argc, char** argv) {
                  "does the same")
       ->check(path);
   app.add_option("--web", options.web_dir, "the dashboard's files, served at / ('' for none)")->capture_default_str();
-  auto* record = app.add_option("--record", options.record_file,
-                                "record every tick to an MCAP file (Foxglove/Rerun channels and replayable inputs)")
-                     ->check(path);
+  cl.record = app.add_option("--record", options.record_file,
+                             "record every tick to an MCAP file (Foxglove/Rerun channels and replayable inputs)")
+                  ->check(path);
   app.add_option("--recordings-dir", options.recordings_dir, "where POST /v1/recordings writes")->capture_default_str();
-  auto* replay_opt = app.add_option("--replay", replay, "serve a recorded session instead of the site")->check(path);
-  app.add_flag("--reprocess", reprocess, "run the recording's inputs through the pipeline again")->needs(replay_opt);
-  app.add_option("--speed", speed, "site seconds per second of a replay (0: as fast as possible)")
+  auto* replay_opt = app.add_option("--replay", cl.replay, "serve a recorded session instead of the site")->check(path);
+  app.add_flag("--reprocess", cl.reprocess, "run the recording's inputs through the pipeline again")->needs(replay_opt);
+  app.add_option("--speed", cl.speed, "site seconds per second of a replay (0: as fast as possible)")
       ->capture_default_str()
       ->needs(replay_opt)
       ->check(intent::cli::finite() & CLI::Range(0.0, 1e9));
   app.add_flag("--exit-at-end", options.exit_at_end, "stop after a replay's last tick")->needs(replay_opt);
-  if (const auto exit_code = intent::cli::parse(app, argc, argv)) return *exit_code;
-  options.site_file = site_file;
-  if (duration->count() > 0) options.duration_s = duration_s;
+}
+
+// The command line's rules CLI11 cannot state, and what it says put into the options. An exit
+// code when refused.
+std::optional<int> applyCommandLine(const CommandLine& cl, ServiceOptions& options) {
+  options.site_file = cl.site_file;
+  if (cl.duration->count() > 0) options.duration_s = cl.duration_s;
   // Re-recording a replay would record no inputs; re-recording a reprocess is how one compares.
-  if (replay && record->count() > 0 && !reprocess)
+  if (cl.replay && cl.record->count() > 0 && !cl.reprocess)
     return intent::cli::refuse("intentd", "--record with --replay needs --reprocess");
+  if (const char* token = std::getenv("INTENT_TOKEN")) options.token = token;
+  if (cl.replay)
+    options.playback = intent::server::PlaybackOptions{*cl.replay, cl.reprocess, cl.speed, options.data_dir};
+  return std::nullopt;
+}
+
+intent::observability::LogLevel logLevel(const std::string& name) {
   const std::map<std::string, intent::observability::LogLevel> levels = {
       {"debug", intent::observability::LogLevel::kDebug},
       {"info", intent::observability::LogLevel::kInfo},
       {"warn", intent::observability::LogLevel::kWarn},
       {"error", intent::observability::LogLevel::kError}};
-  const intent::observability::LogLevel level = levels.at(level_name);
-  if (const char* token = std::getenv("INTENT_TOKEN")) options.token = token;
-  if (replay) options.playback = intent::server::PlaybackOptions{*replay, reprocess, speed, options.data_dir};
+  return levels.at(name);
+}
 
+// Runs the service until it stops; the exit code.
+int serve(const ServiceOptions& options, intent::observability::LogLevel level) {
   intent::observability::Log log(level);
   try {
     intent::server::Service service(options, log);
@@ -110,4 +123,23 @@ int main(int argc, char** argv) {
     return 1;
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ServiceOptions options;
+#ifdef INTENT_WEB_DIR
+  options.web_dir = INTENT_WEB_DIR;
+#endif
+  CommandLine cl;
+  CLI::App app{
+      "intentd: the service. Tracks people across the site's cameras, infers where each is heading,\n"
+      "steers the robots around them and serves all of it over REST and WebSocket.\n"
+      "INTENT_TOKEN: bearer token that state changes (PUT /v1/goals, POST /v1/detections, robot goals) require.",
+      "intentd"};
+  addOptions(app, options, cl);
+  if (const auto exit_code = intent::cli::parse(app, argc, argv)) return *exit_code;
+  if (const auto refused = applyCommandLine(cl, options)) return *refused;
+  return serve(options, logLevel(cl.level_name));
 }
