@@ -50,6 +50,119 @@ cv::Mat ellipse(int size_px) {
   return cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(std::max(1, size_px), std::max(1, size_px)));
 }
 
+// The person-size gate on blobs: a box's height against a person standing at its foot point.
+struct HeightGate {
+  const Camera& camera;
+  double person_height_m;
+  double tol;  // relative height error accepted
+
+  std::optional<double> expected(const Blob& b) const {
+    return expectedPersonHeightPx(camera, b.foot(), person_height_m);
+  }
+  // The relative height error of a box against a person standing at its foot; nullopt when no
+  // person could stand there.
+  std::optional<double> heightError(const Blob& b) const {
+    const auto e = expected(b);
+    if (!e) return std::nullopt;
+    return b.height() / *e - 1.0;
+  }
+  bool tallEnough(const Blob& b) const {
+    const auto e = heightError(b);
+    return e && std::abs(*e) <= tol;
+  }
+};
+
+bool byBox(const Blob& a, const Blob& b) {
+  return std::tie(a.left, a.top, a.right, a.bottom) < std::tie(b.left, b.top, b.right, b.bottom);
+}
+
+// The connected components large enough to matter, in box order. Labels are numbered in scan
+// order by OpenCV; sorting by box keeps the output independent of how (or on how many threads)
+// the labelling ran.
+std::vector<Blob> componentBlobs(const cv::Mat& stats, int count, int min_area_px) {
+  std::vector<Blob> blobs;
+  for (int label = 1; label < count; ++label) {
+    if (stats.at<int>(label, cv::CC_STAT_AREA) < min_area_px) continue;
+    const int left = stats.at<int>(label, cv::CC_STAT_LEFT), top = stats.at<int>(label, cv::CC_STAT_TOP);
+    blobs.push_back({left,
+                     top,
+                     left + stats.at<int>(label, cv::CC_STAT_WIDTH),
+                     top + stats.at<int>(label, cv::CC_STAT_HEIGHT),
+                     {label}});
+  }
+  std::sort(blobs.begin(), blobs.end(), byBox);
+  return blobs;
+}
+
+// Greedy, first pair in box order first, until nothing joins. Only a piece that is not a
+// person by itself is merged: two whole people one above the other stay two.
+void mergeFragments(std::vector<Blob>& blobs, const HeightGate& gate, double min_overlap) {
+  for (bool merged = true; merged;) {
+    merged = false;
+    for (std::size_t i = 0; i < blobs.size() && !merged; ++i) {
+      for (std::size_t j = i + 1; j < blobs.size() && !merged; ++j) {
+        const Blob &a = blobs[i], &b = blobs[j];
+        const int overlap = std::min(a.right, b.right) - std::max(a.left, b.left);
+        if (overlap < min_overlap * std::min(a.width(), b.width())) continue;
+        if (gate.tallEnough(a) && gate.tallEnough(b)) continue;
+        const Blob u = joined(a, b);
+        const auto e = gate.heightError(u);
+        if (!e || std::abs(*e) > gate.tol) continue;
+        blobs[i] = u;
+        blobs.erase(blobs.begin() + static_cast<std::ptrdiff_t>(j));
+        merged = true;
+      }
+    }
+  }
+  std::sort(blobs.begin(), blobs.end(), byBox);
+}
+
+// A blob as tall as a person and at least split_min_people persons wide, cut into k boxes of
+// about one person's width, each tight around its own pixels.
+std::vector<Blob> splitWide(const std::vector<Blob>& blobs, const HeightGate& gate, const cv::Mat& labels,
+                            const BackgroundDetectorParams& params) {
+  std::vector<Blob> out;
+  for (const Blob& b : blobs) {
+    const auto expected = gate.expected(b);
+    const double person_width = expected ? params.person_width_ratio * *expected : 0.0;
+    if (!expected || !gate.tallEnough(b) || b.width() < params.split_min_people * person_width) {
+      out.push_back(b);
+      continue;
+    }
+    const int k = std::max(2, static_cast<int>(std::lround(b.width() / person_width)));
+    for (int s = 0; s < k; ++s) {
+      const int from = b.left + s * b.width() / k, to = b.left + (s + 1) * b.width() / k;
+      const Blob slice = tightWithin(b, labels, from, to);
+      if (slice.width() > 0) out.push_back(slice);
+    }
+  }
+  return out;
+}
+
+// The blobs that pass the gate, as detections on the ground.
+std::vector<tracking::Detection> toDetections(const std::vector<Blob>& blobs, const HeightGate& gate,
+                                              const BackgroundDetectorParams& params) {
+  std::vector<tracking::Detection> detections;
+  for (const Blob& b : blobs) {
+    const auto expected = gate.expected(b);
+    if (!expected) continue;
+    const double error = b.height() / *expected - 1.0;
+    if (std::abs(error) > gate.tol || b.width() > params.max_width_ratio * *expected) continue;
+    const auto ground = gate.camera.imageToGround(b.foot());
+    const auto covariance = footCovariance(gate.camera, b.foot(), b.height(), params.foot);
+    if (!ground || !covariance) continue;
+    tracking::Detection d;
+    d.camera = params.camera;
+    d.ground_m = *ground;
+    d.ground_covariance_m2 = *covariance;
+    d.score = 1.0 - std::abs(error);  // 1 for exactly a person's height, 1 - tolerance at the gate
+    d.box = {static_cast<double>(b.left), static_cast<double>(b.top), static_cast<double>(b.width()),
+             static_cast<double>(b.height())};
+    detections.push_back(d);
+  }
+  return detections;
+}
+
 }  // namespace
 
 BackgroundDetector::BackgroundDetector(const Camera& camera, const BackgroundDetectorParams& params)
@@ -83,97 +196,11 @@ std::vector<tracking::Detection> BackgroundDetector::detect(const cv::Mat& image
   cv::morphologyEx(foreground_, foreground_, cv::MORPH_CLOSE, close_kernel_);
   const int count = cv::connectedComponentsWithStats(foreground_, labels_, stats_, centroids_, 8, CV_32S);
 
-  // Labels are numbered in scan order by OpenCV; sorting by box keeps the output independent of
-  // how (or on how many threads) the labelling ran.
-  std::vector<Blob> blobs;
-  for (int label = 1; label < count; ++label) {
-    if (stats_.at<int>(label, cv::CC_STAT_AREA) < params_.min_component_area_px) continue;
-    const int left = stats_.at<int>(label, cv::CC_STAT_LEFT), top = stats_.at<int>(label, cv::CC_STAT_TOP);
-    blobs.push_back({left,
-                     top,
-                     left + stats_.at<int>(label, cv::CC_STAT_WIDTH),
-                     top + stats_.at<int>(label, cv::CC_STAT_HEIGHT),
-                     {label}});
-  }
-  const auto byBox = [](const Blob& a, const Blob& b) {
-    return std::tie(a.left, a.top, a.right, a.bottom) < std::tie(b.left, b.top, b.right, b.bottom);
-  };
-  std::sort(blobs.begin(), blobs.end(), byBox);
-
-  const double tol = params_.size.height_tolerance;
-  // The relative height error of a box against a person standing at its foot; nullopt when no
-  // person could stand there.
-  const auto heightError = [&](const Blob& b) -> std::optional<double> {
-    const auto expected = expectedHeightPx(b.foot());
-    if (!expected) return std::nullopt;
-    return b.height() / *expected - 1.0;
-  };
-  const auto tallEnough = [&](const Blob& b) {
-    const auto e = heightError(b);
-    return e && std::abs(*e) <= tol;
-  };
-
-  if (params_.merge_fragments) {
-    // Greedy, first pair in box order first, until nothing joins. Only a piece that is not a
-    // person by itself is merged: two whole people one above the other stay two.
-    for (bool merged = true; merged;) {
-      merged = false;
-      for (std::size_t i = 0; i < blobs.size() && !merged; ++i) {
-        for (std::size_t j = i + 1; j < blobs.size() && !merged; ++j) {
-          const Blob &a = blobs[i], &b = blobs[j];
-          const int overlap = std::min(a.right, b.right) - std::max(a.left, b.left);
-          if (overlap < params_.merge_min_overlap * std::min(a.width(), b.width())) continue;
-          if (tallEnough(a) && tallEnough(b)) continue;
-          const Blob u = joined(a, b);
-          const auto e = heightError(u);
-          if (!e || std::abs(*e) > tol) continue;
-          blobs[i] = u;
-          blobs.erase(blobs.begin() + static_cast<std::ptrdiff_t>(j));
-          merged = true;
-        }
-      }
-    }
-    std::sort(blobs.begin(), blobs.end(), byBox);
-  }
-
-  if (params_.split_wide) {
-    std::vector<Blob> out;
-    for (const Blob& b : blobs) {
-      const auto expected = expectedHeightPx(b.foot());
-      const double person_width = expected ? params_.person_width_ratio * *expected : 0.0;
-      if (!expected || !tallEnough(b) || b.width() < params_.split_min_people * person_width) {
-        out.push_back(b);
-        continue;
-      }
-      const int k = std::max(2, static_cast<int>(std::lround(b.width() / person_width)));
-      for (int s = 0; s < k; ++s) {
-        const int from = b.left + s * b.width() / k, to = b.left + (s + 1) * b.width() / k;
-        const Blob slice = tightWithin(b, labels_, from, to);
-        if (slice.width() > 0) out.push_back(slice);
-      }
-    }
-    blobs = std::move(out);
-  }
-
-  std::vector<tracking::Detection> detections;
-  for (const Blob& b : blobs) {
-    const auto expected = expectedHeightPx(b.foot());
-    if (!expected) continue;
-    const double error = b.height() / *expected - 1.0;
-    if (std::abs(error) > tol || b.width() > params_.max_width_ratio * *expected) continue;
-    const auto ground = camera_->imageToGround(b.foot());
-    const auto covariance = footCovariance(*camera_, b.foot(), b.height(), params_.foot);
-    if (!ground || !covariance) continue;
-    tracking::Detection d;
-    d.camera = params_.camera;
-    d.ground_m = *ground;
-    d.ground_covariance_m2 = *covariance;
-    d.score = 1.0 - std::abs(error);  // 1 for exactly a person's height, 1 - tolerance at the gate
-    d.box = {static_cast<double>(b.left), static_cast<double>(b.top), static_cast<double>(b.width()),
-             static_cast<double>(b.height())};
-    detections.push_back(d);
-  }
-  return detections;
+  std::vector<Blob> blobs = componentBlobs(stats_, count, params_.min_component_area_px);
+  const HeightGate gate{*camera_, params_.size.person_height_m, params_.size.height_tolerance};
+  if (params_.merge_fragments) mergeFragments(blobs, gate, params_.merge_min_overlap);
+  if (params_.split_wide) blobs = splitWide(blobs, gate, labels_, params_);
+  return toDetections(blobs, gate, params_);
 }
 
 }  // namespace intent::vision
