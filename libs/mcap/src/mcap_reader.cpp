@@ -69,6 +69,103 @@ void readRecords(std::span<const std::uint8_t> records, McapContents& c, bool in
   }
 }
 
+// A complete file ends with footer and magic: check the summary CRC from there first, as an
+// indexed reader would, so that a damaged length in the summary cannot pass for a cut file.
+void checkSummaryFromEnd(const std::string& path, std::span<const std::uint8_t> all) {
+  constexpr std::size_t kFooterRecord = 1 + 8 + 8 + 8 + 4;
+  if (all.size() < 8 + kFooterRecord + 8 || std::memcmp(all.data() + all.size() - 8, kMagic, 8) != 0) return;
+  const std::size_t footer = all.size() - 8 - kFooterRecord;
+  RecordParser f(all.subspan(footer, kFooterRecord));
+  if (f.u8() != static_cast<std::uint8_t>(Op::kFooter) || f.u64() != 20) return;
+  const std::uint64_t start = f.u64();
+  f.u64();
+  const std::uint32_t crc = f.u32();
+  if (start > footer) throw McapFormatError(path + ": footer's summary start is past the footer");
+  if (start != 0 && crc != 0 && crc32Update(0, all.subspan(start, footer + 25 - start)) != crc)
+    throw McapFormatError(path + ": summary CRC mismatch");
+}
+
+// A walk through the file's records, front to back.
+struct RecordWalk {
+  const std::string& path;
+  std::span<const std::uint8_t> all;  // the whole file
+  McapContents& contents;
+  bool in_summary = false;
+  std::uint64_t summary_start = 0;
+};
+
+// One record: its opcode and content; [start, end) is all of it in the file (opcode, length,
+// content), and end is where the next one starts.
+struct Record {
+  Op op;
+  std::span<const std::uint8_t> content;
+  std::size_t start, end;
+};
+
+// The footer closes the walk: its summary start and CRC checked, and the magic after it.
+void readFooter(RecordWalk& w, const Record& r) {
+  McapContents& c = w.contents;
+  RecordParser f(r.content);
+  const std::uint64_t start = f.u64();
+  f.u64();
+  const std::uint32_t crc = f.u32();
+  if (start != 0 && start != w.summary_start) throw McapFormatError(w.path + ": footer's summary start is wrong");
+  if (start != 0 && crc != 0 &&
+      crc32Update(0, w.all.subspan(w.summary_start, r.start + 9 + 16 - w.summary_start)) != crc)
+    throw McapFormatError(w.path + ": summary CRC mismatch");
+  if (r.end + 8 > w.all.size() || std::memcmp(w.all.data() + r.end, kMagic, 8) != 0) {
+    c.truncated = true;
+  } else {
+    c.has_summary = start != 0;
+  }
+}
+
+// Takes one top-level record into the contents; true after the footer, the file's last.
+bool readTopLevel(RecordWalk& w, const Record& r) {
+  McapContents& c = w.contents;
+  switch (r.op) {
+    case Op::kHeader:
+      break;
+    case Op::kChunk:
+      readRecords(decompressChunk(r.content), c, true);
+      ++c.chunks;
+      break;
+    case Op::kMessageIndex:
+      ++c.message_indexes;
+      break;
+    case Op::kSchema:
+    case Op::kChannel:
+    case Op::kMessage:
+      // Outside chunks: in the data section (unchunked writers) or repeated in the summary.
+      if (!w.in_summary || r.op != Op::kMessage) {
+        const std::size_t before = c.messages.size();
+        readRecords(w.all.subspan(r.start, r.end - r.start), c, false);
+        if (w.in_summary) c.messages.resize(before);
+      }
+      break;
+    case Op::kDataEnd: {
+      const std::uint32_t crc = RecordParser(r.content).u32();
+      if (crc != 0 && crc32Update(0, w.all.subspan(0, r.start)) != crc)
+        throw McapFormatError(w.path + ": data section CRC mismatch");
+      w.in_summary = true;
+      w.summary_start = r.end;
+      break;
+    }
+    case Op::kStatistics:
+      c.statistics = parseStatistics(r.content);
+      break;
+    case Op::kChunkIndex:
+      c.chunk_indexes.push_back(parseChunkIndex(r.content));
+      break;
+    case Op::kFooter:
+      readFooter(w, r);
+      return true;
+    default:
+      break;  // attachments, metadata and future records: skipped, as the spec asks
+  }
+  return false;
+}
+
 }  // namespace
 
 const Channel* McapContents::channel(const std::string& topic) const {
@@ -81,25 +178,10 @@ McapContents readMcap(const std::string& path) {
   const Bytes file = readFile(path);
   const std::span<const std::uint8_t> all(file);
   if (file.size() < 8 || std::memcmp(file.data(), kMagic, 8) != 0) throw McapFormatError(path + ": not an MCAP file");
-  // A complete file ends with footer and magic: check the summary CRC from there first, as an
-  // indexed reader would, so that a damaged length in the summary cannot pass for a cut file.
-  constexpr std::size_t kFooterRecord = 1 + 8 + 8 + 8 + 4;
-  if (file.size() >= 8 + kFooterRecord + 8 && std::memcmp(file.data() + file.size() - 8, kMagic, 8) == 0) {
-    const std::size_t footer = file.size() - 8 - kFooterRecord;
-    RecordParser f(all.subspan(footer, kFooterRecord));
-    if (f.u8() == static_cast<std::uint8_t>(Op::kFooter) && f.u64() == 20) {
-      const std::uint64_t start = f.u64();
-      f.u64();
-      const std::uint32_t crc = f.u32();
-      if (start > footer) throw McapFormatError(path + ": footer's summary start is past the footer");
-      if (start != 0 && crc != 0 && crc32Update(0, all.subspan(start, footer + 25 - start)) != crc)
-        throw McapFormatError(path + ": summary CRC mismatch");
-    }
-  }
+  checkSummaryFromEnd(path, all);
   McapContents c;
+  RecordWalk walk{path, all, c};
   std::size_t pos = 8;
-  bool in_summary = false;
-  std::uint64_t summary_start = 0;
   while (true) {
     if (file.size() - pos < 9) {
       c.truncated = true;
@@ -112,62 +194,10 @@ McapContents readMcap(const std::string& path) {
       c.truncated = true;  // the last record was being written when the file stopped
       break;
     }
-    const auto content = all.subspan(pos + 9, static_cast<std::size_t>(length));
-    const std::size_t record_start = pos;
-    pos += 9 + static_cast<std::size_t>(length);
-    switch (op) {
-      case Op::kHeader:
-        break;
-      case Op::kChunk:
-        readRecords(decompressChunk(content), c, true);
-        ++c.chunks;
-        break;
-      case Op::kMessageIndex:
-        ++c.message_indexes;
-        break;
-      case Op::kSchema:
-      case Op::kChannel:
-      case Op::kMessage:
-        // Outside chunks: in the data section (unchunked writers) or repeated in the summary.
-        if (!in_summary || op != Op::kMessage) {
-          const std::size_t before = c.messages.size();
-          readRecords(all.subspan(record_start, pos - record_start), c, false);
-          if (in_summary) c.messages.resize(before);
-        }
-        break;
-      case Op::kDataEnd: {
-        const std::uint32_t crc = RecordParser(content).u32();
-        if (crc != 0 && crc32Update(0, all.subspan(0, record_start)) != crc)
-          throw McapFormatError(path + ": data section CRC mismatch");
-        in_summary = true;
-        summary_start = pos;
-        break;
-      }
-      case Op::kStatistics:
-        c.statistics = parseStatistics(content);
-        break;
-      case Op::kChunkIndex:
-        c.chunk_indexes.push_back(parseChunkIndex(content));
-        break;
-      case Op::kFooter: {
-        RecordParser f(content);
-        const std::uint64_t start = f.u64();
-        f.u64();
-        const std::uint32_t crc = f.u32();
-        if (start != 0 && start != summary_start) throw McapFormatError(path + ": footer's summary start is wrong");
-        if (start != 0 && crc != 0 &&
-            crc32Update(0, all.subspan(summary_start, record_start + 9 + 16 - summary_start)) != crc)
-          throw McapFormatError(path + ": summary CRC mismatch");
-        if (pos + 8 > file.size() || std::memcmp(file.data() + pos, kMagic, 8) != 0) {
-          c.truncated = true;
-        } else {
-          c.has_summary = start != 0;
-        }
-        return c;
-      }
-      default:
-        break;  // attachments, metadata and future records: skipped, as the spec asks
-    }
+    const Record record{op, all.subspan(pos + 9, static_cast<std::size_t>(length)), pos,
+                        pos + 9 + static_cast<std::size_t>(length)};
+    pos = record.end;
+    if (readTopLevel(walk, record)) return c;
   }
   return c;
 }
