@@ -41,29 +41,50 @@ SiteConfig loadSite(const ServiceOptions& options) {
 Service::Service(ServiceOptions options, observability::Log& log)
     : options_(std::move(options)), log_(log), hub_(options_.max_stream_clients), signals_(io_), duration_timer_(io_) {
   RunnerOptions run;
-  SiteConfig site;
-  if (options_.playback) {
-    playback_ = std::make_unique<Playback>(*options_.playback, log_);
-    site = playback_->site();
-    run = playback_->runnerOptions([this] {
-      if (options_.exit_at_end) stop();
-    });
-  } else {
-    site = loadSite(options_);
-  }
+  SiteConfig site = openSite(run);
   // A plain replay has no inputs of its own to record; a live site or a reprocess does.
   const bool recordable = !options_.playback || options_.playback->reprocess;
+  addTickHooks(run, site.rates.tracking_hz, recordable);
+  startPipeline(std::move(site), std::move(run), recordable);
+  foxglove_ = std::make_unique<FoxgloveHub>(runner_->site(), io_, options_.max_stream_clients, log_);
+  if (options_.token.empty()) log_.warn("no INTENT_TOKEN: PUT /v1/goals and POST /v1/detections answer 401");
+  api_ = std::make_unique<Api>(*runner_, metrics_, options_.token);
+  startDds();
+  if (!options_.web_dir.empty()) api_->setWebRoot(options_.web_dir);
+  api_->setRecordings(recordings_.get());
+  heap_trimmer_ = std::make_unique<observability::HeapTrimmer>(io_);
+  api_->setHeapTrimmer(heap_trimmer_.get());
+  tls_ = serverTlsContext(options_);
+  context_ = std::make_unique<HttpContext>(
+      HttpContext{*api_, hub_, metrics_, log_, *runner_, runner_->site().http, tls_.get()});
+  context_->foxglove = foxglove_.get();
+  listen();
+}
+
+SiteConfig Service::openSite(RunnerOptions& run) {
+  if (!options_.playback) return loadSite(options_);
+  playback_ = std::make_unique<Playback>(*options_.playback, log_);
+  run = playback_->runnerOptions([this] {
+    if (options_.exit_at_end) stop();
+  });
+  return playback_->site();
+}
+
+void Service::addTickHooks(RunnerOptions& run, double tracking_hz, bool recordable) {
   run.after_tick = [this, recordable](const Pipeline& p, const SnapshotPtr& s) {
     if (recordable && recordings_) recordings_->onTick(p.lastInputs(), s, p.lastImages(), p.lastCommands());
     if (foxglove_) foxglove_->onTick(recordable ? &p.lastInputs() : nullptr, s, p.lastImages(), p.lastCommands());
     if (dds_) dds_->sendCommands(p.lastCommands());  // the fleet's commands for the DDS robots
   };
-  const auto period = std::chrono::nanoseconds(std::llround(1e9 / site.rates.tracking_hz));
+  const auto period = std::chrono::nanoseconds(std::llround(1e9 / tracking_hz));
   run.tick_timed = [this, period](std::chrono::nanoseconds took, std::chrono::nanoseconds late, std::uint64_t dropped) {
     metrics_.tick_duration.add(std::chrono::duration<double, std::milli>(took).count());
     if (late > period) metrics_.ticks_late.fetch_add(1, std::memory_order_relaxed);
     metrics_.tick_periods_dropped.store(dropped, std::memory_order_relaxed);
   };
+}
+
+void Service::startPipeline(SiteConfig site, RunnerOptions run, bool recordable) {
   log_.info("site '" + site.name + "': " + std::to_string(site.cameras.size()) + " cameras, " +
             std::to_string(site.goals.size()) + " goals, " + std::to_string(site.robots.size()) + " robots" +
             (site.simulation.enabled ? ", " + std::to_string(site.simulation.people) + " simulated people" : ""));
@@ -78,9 +99,9 @@ Service::Service(ServiceOptions options, observability::Log& log)
     hub_.broadcast(s);
     if (people_) people_->offer(s);
   });
-  foxglove_ = std::make_unique<FoxgloveHub>(runner_->site(), io_, options_.max_stream_clients, log_);
-  if (options_.token.empty()) log_.warn("no INTENT_TOKEN: PUT /v1/goals and POST /v1/detections answer 401");
-  api_ = std::make_unique<Api>(*runner_, metrics_, options_.token);
+}
+
+void Service::startDds() {
   // A replay's inputs are the file's: no live belief may mix into a reprocess, and no robot is
   // commanded from a recorded session.
   if (options_.standby && (options_.playback || !hasDdsRobot(runner_->site())))
@@ -101,15 +122,9 @@ Service::Service(ServiceOptions options, observability::Log& log)
   } else if (siteUsesDds(runner_->site())) {
     log_.info("DDS not started for a replay: its beliefs and robot poses come from the recording");
   }
-  if (!options_.web_dir.empty()) api_->setWebRoot(options_.web_dir);
-  api_->setRecordings(recordings_.get());
-  heap_trimmer_ = std::make_unique<observability::HeapTrimmer>(io_);
-  api_->setHeapTrimmer(heap_trimmer_.get());
-  tls_ = serverTlsContext(options_);
-  context_ = std::make_unique<HttpContext>(
-      HttpContext{*api_, hub_, metrics_, log_, *runner_, runner_->site().http, tls_.get()});
-  context_->foxglove = foxglove_.get();
+}
 
+void Service::listen() {
   try {
     const auto address = boost::asio::ip::make_address(options_.bind);
     listener_ = std::make_shared<Listener>(io_, boost::asio::ip::tcp::endpoint(address, options_.port), *context_);

@@ -76,6 +76,13 @@ class Service {
   void stop();  // thread-safe
 
  private:
+  // The constructor's steps, in order.
+  SiteConfig openSite(RunnerOptions& run);  // the site file, the demo or a replay's (and its runner options)
+  void addTickHooks(RunnerOptions& run, double tracking_hz, bool recordable);  // recorder, Foxglove, DDS, metrics
+  void startPipeline(SiteConfig site, RunnerOptions run, bool recordable);     // the runner and the recorder
+  void startDds();                                                             // the bridge, with DDS on a live site
+  void listen();                                                               // binds; signals installed
+
   ServiceOptions options_;
   observability::Log& log_;
   observability::ServerMetrics metrics_;

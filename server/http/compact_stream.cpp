@@ -39,11 +39,11 @@ void writeChanges(CborWriter& out, const Member& m) {
   *m.held = m.now;
 }
 
+bool wants(const Subscription& sub, const char* field) { return sub.fields.empty() || sub.fields.contains(field); }
+
 }  // namespace
 
 std::string CompactStream::next(const Snapshot& s, const Subscription& sub) {
-  const CompactResolution& r = resolution_;
-  const auto wants = [&](const char* field) { return sub.fields.empty() || sub.fields.contains(field); };
   std::vector<int> goal_ids;
   for (const auto& g : s.goals) goal_ids.push_back(g.id);
   if (goal_ids != goal_ids_) {  // posteriors are over other goals now: start over
@@ -58,49 +58,71 @@ std::string CompactStream::next(const Snapshot& s, const Subscription& sub) {
   for (const AgentView& a : s.agents) {
     if (!sub.keeps(a.id, a.position)) continue;
     seen.insert(a.id);
-    const auto [it, is_new] = held_.try_emplace(a.id);
-    Held& h = it->second;
-    std::vector<std::int64_t> g, path, cmd;
-    for (double p : a.posterior) g.push_back(quantised(p, r.probability));
-    for (const Vec2& p : a.predicted_path) {
-      path.push_back(quantised(p.x, r.path_m));
-      path.push_back(quantised(p.y, r.path_m));
-    }
-    if (a.command) cmd = {quantised(a.command->x, r.velocity_mps), quantised(a.command->y, r.velocity_mps)};
-    const Member members[] = {
-        {"p", {quantised(a.position.x, r.position_m), quantised(a.position.y, r.position_m)}, &h.p, wants("position")},
-        {"v",
-         {quantised(a.velocity.x, r.velocity_mps), quantised(a.velocity.y, r.velocity_mps)},
-         &h.v,
-         wants("velocity")},
-        {"c",
-         {quantised(a.covariance.xx, r.covariance_m2), quantised(a.covariance.xy, r.covariance_m2),
-          quantised(a.covariance.yy, r.covariance_m2)},
-         &h.c,
-         wants("covariance")},
-        {"g", std::move(g), &h.g, wants("goals")},
-        {"m", {a.most_likely_goal}, &h.m, wants("most_likely_goal")},
-        {"t", {quantised(a.expected_time_to_goal_s, r.time_s)}, &h.t, wants("expected_time_to_goal_s")},
-        {"path", std::move(path), &h.path, wants("predicted_path")},
-        {"cmd", std::move(cmd), &h.cmd, wants("command")},
-    };
-    std::size_t pairs = 1;
-    bool any[std::size(members)];
-    for (std::size_t i = 0; i < std::size(members); ++i) pairs += (any[i] = changed(members[i]));
-    const bool with_kind = is_new && wants("kind");
-    pairs += with_kind;
-    if (pairs == 1 && !is_new) continue;  // nothing new about this agent
-    agents.map(pairs);
-    agents.text("id");
-    agents.text(a.id);
-    if (with_kind) {
-      agents.text("kind");
-      agents.text(a.robot ? "robot" : "person");
-    }
-    for (std::size_t i = 0; i < std::size(members); ++i)
-      if (any[i]) writeChanges(agents, members[i]);
-    ++kept;
+    if (writeAgent(agents, a, sub)) ++kept;
   }
+  const std::vector<std::string> gone = forgetAllBut(seen);
+
+  std::string bytes = head(s, kept);
+  bytes += agents.bytes();
+  CborWriter tail;
+  tail.text("gone");
+  tail.array(gone.size());
+  for (const auto& id : gone) tail.text(id);
+  bytes += tail.bytes();
+  key_ = false;
+  return bytes;
+}
+
+bool CompactStream::writeAgent(CborWriter& agents, const AgentView& a, const Subscription& sub) {
+  const CompactResolution& r = resolution_;
+  const auto [it, is_new] = held_.try_emplace(a.id);
+  Held& h = it->second;
+  std::vector<std::int64_t> g, path, cmd;
+  for (double p : a.posterior) g.push_back(quantised(p, r.probability));
+  for (const Vec2& p : a.predicted_path) {
+    path.push_back(quantised(p.x, r.path_m));
+    path.push_back(quantised(p.y, r.path_m));
+  }
+  if (a.command) cmd = {quantised(a.command->x, r.velocity_mps), quantised(a.command->y, r.velocity_mps)};
+  const Member members[] = {
+      {"p",
+       {quantised(a.position.x, r.position_m), quantised(a.position.y, r.position_m)},
+       &h.p,
+       wants(sub, "position")},
+      {"v",
+       {quantised(a.velocity.x, r.velocity_mps), quantised(a.velocity.y, r.velocity_mps)},
+       &h.v,
+       wants(sub, "velocity")},
+      {"c",
+       {quantised(a.covariance.xx, r.covariance_m2), quantised(a.covariance.xy, r.covariance_m2),
+        quantised(a.covariance.yy, r.covariance_m2)},
+       &h.c,
+       wants(sub, "covariance")},
+      {"g", std::move(g), &h.g, wants(sub, "goals")},
+      {"m", {a.most_likely_goal}, &h.m, wants(sub, "most_likely_goal")},
+      {"t", {quantised(a.expected_time_to_goal_s, r.time_s)}, &h.t, wants(sub, "expected_time_to_goal_s")},
+      {"path", std::move(path), &h.path, wants(sub, "predicted_path")},
+      {"cmd", std::move(cmd), &h.cmd, wants(sub, "command")},
+  };
+  std::size_t pairs = 1;
+  bool any[std::size(members)];
+  for (std::size_t i = 0; i < std::size(members); ++i) pairs += (any[i] = changed(members[i]));
+  const bool with_kind = is_new && wants(sub, "kind");
+  pairs += with_kind;
+  if (pairs == 1 && !is_new) return false;  // nothing new about this agent
+  agents.map(pairs);
+  agents.text("id");
+  agents.text(a.id);
+  if (with_kind) {
+    agents.text("kind");
+    agents.text(a.robot ? "robot" : "person");
+  }
+  for (std::size_t i = 0; i < std::size(members); ++i)
+    if (any[i]) writeChanges(agents, members[i]);
+  return true;
+}
+
+std::vector<std::string> CompactStream::forgetAllBut(const std::unordered_set<std::string>& seen) {
   std::vector<std::string> gone;
   for (auto it = held_.begin(); it != held_.end();) {
     if (seen.contains(it->first)) {
@@ -110,7 +132,11 @@ std::string CompactStream::next(const Snapshot& s, const Subscription& sub) {
       it = held_.erase(it);
     }
   }
+  return gone;
+}
 
+std::string CompactStream::head(const Snapshot& s, std::size_t agents) const {
+  const CompactResolution& r = resolution_;
   CborWriter out;
   out.map(key_ ? 8 : 6);
   out.text("type");
@@ -123,8 +149,8 @@ std::string CompactStream::next(const Snapshot& s, const Subscription& sub) {
   out.number(s.inference_stamp_s);
   if (key_) {
     out.text("goals");
-    out.array(goal_ids.size());
-    for (int id : goal_ids) out.integer(id);
+    out.array(goal_ids_.size());
+    for (int id : goal_ids_) out.integer(id);
     out.text("scale");
     out.map(6);
     for (const auto& [name, value] :
@@ -136,16 +162,8 @@ std::string CompactStream::next(const Snapshot& s, const Subscription& sub) {
     }
   }
   out.text("agents");
-  out.array(kept);
-  std::string bytes = out.take();
-  bytes += agents.bytes();
-  CborWriter tail;
-  tail.text("gone");
-  tail.array(gone.size());
-  for (const auto& id : gone) tail.text(id);
-  bytes += tail.bytes();
-  key_ = false;
-  return bytes;
+  out.array(agents);
+  return out.take();
 }
 
 }  // namespace intent::server

@@ -17,12 +17,15 @@
 #include <cstdint>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "http/subscription.h"
 #include "snapshot/snapshot.h"
 
 namespace intent::server {
+
+class CborWriter;
 
 struct CompactResolution {
   double position_m = 0.01;     // "p" and the command "cmd" (m/s at velocity_mps)
@@ -46,6 +49,14 @@ class CompactStream {
   struct Held {
     std::vector<std::int64_t> p, v, c, g, m, t, path, cmd;
   };
+  // The agent's map into `agents` with the members that changed; false, and nothing written,
+  // when nothing about an agent the client already holds changed.
+  bool writeAgent(CborWriter& agents, const AgentView& a, const Subscription& subscription);
+  // Forgets the agents the client holds that are not in `seen`: their ids, for "gone".
+  std::vector<std::string> forgetAllBut(const std::unordered_set<std::string>& seen);
+  // The message's members before its agents, up to the agents array's head of `agents` entries.
+  std::string head(const Snapshot& s, std::size_t agents) const;
+
   CompactResolution resolution_;
   std::unordered_map<std::string, Held> held_;
   std::vector<int> goal_ids_;
