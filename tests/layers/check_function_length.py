@@ -2,7 +2,8 @@
 """Function bodies over 80 lines (CONTRIBUTING.md, "Style"), as a ratchet.
 
     check_function_length.py SOURCE_DIR    fails on a body over 80 lines that is not in KNOWN,
-                                           or on one in KNOWN that has grown past its length there
+                                           on one in KNOWN that has grown past its length there,
+                                           and on one in KNOWN that is no longer over the limit
     check_function_length.py --self-test   the scan finds a planted long function and skips
                                            namespaces, classes and short bodies
 
@@ -10,8 +11,8 @@ The scan matches braces in the .cpp and .h files of core/, libs/, server/ and cl
 tests/, not generated code), with comments, strings and character literals blanked: a body is a
 brace block whose enclosing blocks are all namespaces, classes, structs or enums. It is a scan,
 not a parser, and it is meant for this tree's style (one function a block, clang-format's
-layout). KNOWN lists what was over the limit when the check came in (2026-12-18); shrink it as
-they are split, never add to it.
+layout). KNOWN lists what was over the limit when the check came in (2026-12-18) and is not
+split yet; a split one must leave it (the check says so), and nothing is ever added to it.
 """
 
 import os
@@ -22,18 +23,8 @@ import tempfile
 LIMIT = 80
 # (file, first line of the body as it reads after strip(), at most 60 characters): lines then.
 KNOWN = {
-    ("server/http/openapi.cpp", "std::string openApiDocument() {"): 159,  # the OpenAPI document: a table
-    ("clients/camera/intent_camera.cpp", "int main(int argc, char** argv) {"): 126,
-    ("core/metrics/clear_mot.cpp", "std::vector<FrameMatching>* matching) {"): 118,
     ("core/eval/goal_evaluation.cpp", "const GoalEvalParams& params) {"): 109,
-    ("server/http/compact_stream.cpp", "std::string CompactStream::next(const Snapshot& s, const Sub"): 106,
-    ("core/vision/background_detector.cpp", "std::vector<tracking::Detection> BackgroundDetector::detect("): 104,
-    ("server/intentd/main.cpp", "int main(int argc, char** argv) {"): 98,
-    ("clients/youbot_sim/intent_youbot_sim.cpp", "int main(int argc, char** argv) {"): 96,
-    ("libs/mcap/src/mcap_reader.cpp", "McapContents readMcap(const std::string& path) {"): 94,
-    ("server/http/prometheus_text.cpp", "std::string prometheusText(const observability::ServerMetric"): 88,
     ("clients/eval/pets_eval.cpp", "const PTrackingParams& ptracking, const FrameRange& asked) {"): 88,
-    ("server/app/service.cpp", ": options_(std::move(options)), log_(log), hub_(options_.max"): 86,
     ("clients/eval/recording_eval.cpp", "const RecordingEvalParams& params) {"): 82,
     ("core/tracking/global_fusion.cpp", "std::vector<Track> GlobalFusion::update(double stamp_s) {"): 81,
 }
@@ -87,14 +78,18 @@ def scan(source_dir):
     return results
 
 
-def check(source_dir):
-    problems = []
+def check(source_dir, known_bodies=None):
+    known_bodies = KNOWN if known_bodies is None else known_bodies
+    problems, found = [], set()
     for rel, head, n in scan(source_dir):
-        known = KNOWN.get((rel, head))
+        found.add((rel, head))
+        known = known_bodies.get((rel, head))
         if known is None:
             problems.append(f"{rel}: a function of {n} lines (over {LIMIT}): {head}")
         elif n > known:
             problems.append(f"{rel}: {head} grew to {n} lines (it was {known}; split it, do not grow it)")
+    for rel, head in sorted(set(known_bodies) - found):
+        problems.append(f"{rel}: {head} is no longer over {LIMIT} lines: remove it from KNOWN")
     return problems
 
 
@@ -109,9 +104,16 @@ def self_test():
         os.makedirs(os.path.join(d, "core", "x"))
         with open(os.path.join(d, "core", "x", "planted.cpp"), "w") as f:
             f.write(text)
-        problems = check(d)
+        problems = check(d, {})
         assert len(problems) == 1 and "planted.cpp" in problems[0], problems
-    print("self-test: a planted long function is found; namespaces, classes, comments and strings are not")
+        planted = ("core/x/planted.cpp", "int f() {")
+        assert check(d, {planted: LIMIT + 7}) == [], check(d, {planted: LIMIT + 7})
+        problems = check(d, {planted: LIMIT + 6})
+        assert len(problems) == 1 and "grew" in problems[0], problems
+        problems = check(d, {planted: LIMIT + 7, ("core/x/split.cpp", "int g() {"): LIMIT + 9})
+        assert len(problems) == 1 and "split.cpp" in problems[0] and "remove it" in problems[0], problems
+    print("self-test: a planted long function is found, a listed one that grew or was split is named; "
+          "namespaces, classes, comments and strings are not")
 
 
 def main():
