@@ -54,7 +54,8 @@ class CompactStream {
   bool writeAgent(CborWriter& agents, const AgentView& a, const Subscription& subscription);
   // Forgets the agents the client holds that are not in `seen`: their ids, for "gone".
   std::vector<std::string> forgetAllBut(const std::unordered_set<std::string>& seen);
-  // The message's members before its agents, up to the agents array's head of `agents` entries.
+  // The message up to its agents: type, tick, stamps (goals and scale on a key message), and the
+  // head of the "agents" array of `agents` entries.
   std::string head(const Snapshot& s, std::size_t agents) const;
 
   CompactResolution resolution_;
