@@ -265,7 +265,7 @@ if(NOT INTENT_CORE_TESTS_ONLY)
       add_test(NAME dds.multiprocess_${scenario}
                COMMAND ${INTENT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/dds/multiprocess_test.py
                        ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${CMAKE_SOURCE_DIR} ${INTENT_DATA_DIR} ${scenario})
-      set_tests_properties(dds.multiprocess_${scenario} PROPERTIES LABELS "dds;server" SKIP_RETURN_CODE 77 TIMEOUT 60
+      set_tests_properties(dds.multiprocess_${scenario} PROPERTIES LABELS "dds;server" SKIP_RETURN_CODE 77 TIMEOUT 150
                            RESOURCE_LOCK dds_loopback)
     endforeach()
     # Faults survived: a robot started on the floor's edge, the primary server killed under a hot standby.
@@ -273,7 +273,7 @@ if(NOT INTENT_CORE_TESTS_ONLY)
       add_test(NAME dds.failover_${scenario}
                COMMAND ${INTENT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/dds/failover_test.py
                        ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${CMAKE_SOURCE_DIR} ${INTENT_DATA_DIR} ${scenario})
-      set_tests_properties(dds.failover_${scenario} PROPERTIES LABELS "dds;server" SKIP_RETURN_CODE 77 TIMEOUT 60
+      set_tests_properties(dds.failover_${scenario} PROPERTIES LABELS "dds;server" SKIP_RETURN_CODE 77 TIMEOUT 150
                            RESOURCE_LOCK dds_loopback)
     endforeach()
     # DDS Security with a keystore from scripts/site-pki.sh: identities, permissions, tampering.

@@ -165,8 +165,11 @@ def hostile_scenario():
                            capture_output=True, text=True, timeout=20)
         if r.returncode == 1:
             skip("DDS cannot start: " + r.stderr)
+    # Two samples of about 50 MB each, reliable: on a loaded 2-core machine the writer waits for
+    # intentd's reader to take the fragments, which took up to ~30 s while three builds ran. The
+    # timeout guards against a hang; what is asserted is the refusal count and that intentd lives.
     subprocess.run([probe, "hostile", "--camera", "view-001", "--kind", "million", "--count", "2"], env=ENV,
-                   capture_output=True, timeout=30)
+                   capture_output=True, timeout=75)
     subprocess.run([probe, "flood", "--camera", "view-003", "--rate", "50", "--seconds", "1"], env=ENV,
                    capture_output=True, timeout=20)
     # In view-001's partition: beliefs naming another site camera, and one the site does not have.
