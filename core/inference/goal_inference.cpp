@@ -46,6 +46,22 @@ std::vector<double> logPrior(const std::vector<double>& weights, std::size_t n, 
   return log_prior;
 }
 
+std::string idList(const std::vector<int>& ids) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < ids.size(); ++i) out += (i ? ", " : "") + std::to_string(ids[i]);
+  return out + "]";
+}
+
+// A transition prior learnt for named goals applies to exactly those goals, in that order.
+void checkPriorGoals(const std::vector<Goal>& goals, const std::vector<int>& prior_ids) {
+  if (prior_ids.empty()) return;
+  std::vector<int> ids;
+  for (const Goal& g : goals) ids.push_back(g.id);
+  if (ids != prior_ids)
+    throw std::invalid_argument("InferenceParams.prior_from_goal is over goals " + idList(prior_ids) +
+                                " but the goals are " + idList(ids));
+}
+
 }  // namespace
 
 GoalInference::GoalInference(std::vector<Goal> goals, InferenceParams params)
@@ -73,6 +89,7 @@ GoalInference::GoalInference(std::vector<Goal> goals, InferenceParams params)
   const std::size_t n = goals_.size();
   const double gap = params_.max_log_posterior_gap;
   log_initial_ = logPrior(params_.initial_prior, n, gap, "InferenceParams.initial_prior");
+  checkPriorGoals(goals_, params_.prior_from_goal_ids);
   if (!params_.prior_from_goal.empty() && params_.prior_from_goal.size() != n)
     throw std::invalid_argument("InferenceParams.prior_from_goal needs one row per goal");
   if (!(params_.prior_from_goal_distance_m >= 0.0))

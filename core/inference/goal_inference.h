@@ -95,6 +95,11 @@ struct InferenceParams {
   // prior_from_goal_distance_m of goal h (the nearest), or leaving goal h after reaching it,
   // starts from row h; others from initial_prior. Empty: off (the paper's prior).
   std::vector<std::vector<double>> prior_from_goal;
+  // The ids of the goals prior_from_goal's rows and columns are over, in that order, when it
+  // was learnt for a named goal set (a site's params file): the goals given must be exactly
+  // these, or the constructor refuses them rather than apply rows to the wrong goals. Empty: no
+  // check beyond the row count.
+  std::vector<int> prior_from_goal_ids;
   double prior_from_goal_distance_m = 6.0;
   // Start over from initial_prior when a person leaves a goal they reached (entered its radius
   // from outside): they are heading somewhere new. Not on entering: that wiped the belief just

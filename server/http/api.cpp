@@ -9,6 +9,7 @@
 #include "http/static_files.h"
 #include "intent/data/goals_json.h"
 #include "intent/json/json_check.h"
+#include "site/site_inference_params.h"
 #include "snapshot/snapshot_json.h"
 
 namespace intent::server {
@@ -206,6 +207,10 @@ Reply Api::putGoals(const ApiRequest& req) const {
   try {
     onlyMembers(*doc, {"goals"}, "");
     auto goals = parseGoals(member(*doc, "goals", ""), "/goals", runner_.site().floor);
+    // A transition prior learnt for the site's goals does not apply to others (its rows would
+    // describe the wrong places): refused here rather than dropped or misapplied later.
+    if (const std::string why = priorGoalsMismatch(runner_.site().inference, goals); !why.empty())
+      return errorReply(409, why);
     json accepted = data::goalsJson(goals);
     runner_.setGoals(std::move(goals));
     return Reply::json(200, accepted.dump());

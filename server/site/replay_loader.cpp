@@ -39,7 +39,7 @@ struct CameraData {
 
 void loadSiteData(SiteConfig& site, const std::string& data_dir) {
   const std::filesystem::path root(data_dir);
-  loadSiteInferenceParams(site.inference, site.document, data_dir);
+  loadSiteInferenceParams(site.inference, site.document, data_dir, site.goals);
   for (std::size_t i = 0; i < site.cameras.size(); ++i) {
     CameraConfig& c = site.cameras[i];
     if (const std::string calibration = cameraCalibration(c); !calibration.empty())

@@ -115,6 +115,12 @@ SiteConfig parseSite(const json& doc) {
   site.walls.push_back({{f.min.x, f.max.y}, {f.min.x, f.min.y}});
 
   site.goals = parseGoals(member(doc, "goals", ""), "/goals", site.floor);
+  if (const std::string why = priorGoalsMismatch(site.inference, site.goals); !why.empty()) {
+    const json& given = doc["inference_params"];  // inline, or --inference-params FILE inlined
+    const std::string file =
+        given.contains("file") && given["file"].is_string() ? " (" + given["file"].get<std::string>() + ")" : "";
+    throw JsonError("/inference_params/prior_from_goal/goals", why + file);
+  }
 
   // Before the cameras: a camera's rate is bounded by the clock's.
   if (doc.contains("rates")) site.rates = parseRates(doc["rates"]);

@@ -1,6 +1,7 @@
 #include "site/site_inference_params.h"
 
 #include <filesystem>
+#include <stdexcept>
 
 #include "intent/data/data_file_error.h"
 #include "intent/data/inference_params_json.h"
@@ -23,9 +24,11 @@ SiteInferenceParams parseSiteInferenceParams(const nlohmann::json& doc) {
   try {
     out.params = data::inferenceParamsFromJson(p, "site");
   } catch (const data::DataFileError& e) {
-    // The message reads "site: /params/x: reason"; the site's path is /inference_params/params/x.
+    // The message reads "site: /params/x: reason" (or /prior_from_goal/...); the site's path is
+    // /inference_params/params/x.
     const std::string what = e.what();
-    const auto at = what.find("/params");
+    const auto slash = what.find(" /");
+    const auto at = slash == std::string::npos ? std::string::npos : slash + 1;
     if (at == std::string::npos) throw JsonError("/inference_params", what);
     const auto colon = what.find(": ", at);
     throw JsonError("/inference_params" + what.substr(at, colon - at),
@@ -34,11 +37,26 @@ SiteInferenceParams parseSiteInferenceParams(const nlohmann::json& doc) {
   return out;
 }
 
-void loadSiteInferenceParams(SiteInferenceParams& site, nlohmann::json& document, const std::string& data_dir) {
+std::string priorGoalsMismatch(const SiteInferenceParams& site, const std::vector<inference::Goal>& goals) {
+  if (!site.params || site.params->prior_from_goal_ids.empty()) return "";
+  try {
+    inference::GoalInference check(goals, *site.params);
+  } catch (const std::invalid_argument& e) {
+    return std::string(e.what()) +
+           " (the site's goals, in order): learn the prior for these goals (intent-eval "
+           "fit-prior) or use the goals it was learnt for";
+  }
+  return "";
+}
+
+void loadSiteInferenceParams(SiteInferenceParams& site, nlohmann::json& document, const std::string& data_dir,
+                             const std::vector<inference::Goal>& goals) {
   if (site.file.empty()) return;
   const std::string path = (std::filesystem::path(data_dir) / site.file).string();
   data::InferenceParamsFile file = data::readInferenceParams(path);
   site.params = file.params;
+  if (const std::string why = priorGoalsMismatch(site, goals); !why.empty())
+    throw data::DataFileError(path, 0, "/prior_from_goal/goals: " + why);
   nlohmann::json inlined = file.document;
   inlined["file"] = site.file;
   document["inference_params"] = inlined;

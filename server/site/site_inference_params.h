@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -22,6 +23,12 @@ struct SiteInferenceParams {
 SiteInferenceParams parseSiteInferenceParams(const nlohmann::json& doc);
 // Reads a named file (relative to data_dir) and inlines it into document["inference_params"]
 // ({"file", "params", "fit"}). Throws data::DataFileError naming the file.
-void loadSiteInferenceParams(SiteInferenceParams& site, nlohmann::json& document, const std::string& data_dir);
+// Then checks a transition prior's goals (prior_from_goal.goals) are the site's goals, in order.
+void loadSiteInferenceParams(SiteInferenceParams& site, nlohmann::json& document, const std::string& data_dir,
+                             const std::vector<inference::Goal>& goals);
+// Why params' transition prior cannot be used with these goals (learnt for other goals, or
+// another order); empty when it can or there is none. The site refuses to load such a pair, and
+// PUT /v1/goals to change the goals under it.
+std::string priorGoalsMismatch(const SiteInferenceParams& site, const std::vector<inference::Goal>& goals);
 
 }  // namespace intent::server

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "intent/data/data_file_error.h"
 #include "intent/json/json_check.h"
 #include "site/site_config.h"
 
@@ -66,6 +67,66 @@ TEST(SiteInferenceParams, ABadValueIsRefusedByItsPath) {
   }
   doc["inference_params"] = 3;
   EXPECT_THROW(parseSite(doc), JsonError);
+}
+
+// A goal transition prior over the demo's goals (ids 1, 2, 3), or over others.
+json withPrior(std::vector<int> ids) {
+  json p = kFitted;
+  p["prior_from_goal"] = {{"goals", ids}, {"rows", {{0.1, 0.8, 0.1}, {0.5, 0.0, 0.5}, {0.3, 0.3, 0.4}}}};
+  return p;
+}
+
+TEST(SiteInferenceParams, ATransitionPriorOverTheSitesGoalsIsUsedAndOverOthersRefused) {
+  json doc = demoSiteDocument();
+  doc["inference_params"] = withPrior({1, 2, 3});
+  const SiteConfig site = parseSite(doc);
+  ASSERT_TRUE(site.inference.params.has_value());
+  EXPECT_DOUBLE_EQ(site.inference.params->prior_from_goal[0][1], 0.8);
+  EXPECT_EQ(priorGoalsMismatch(site.inference, site.goals), "");
+  EXPECT_NE(priorGoalsMismatch(site.inference, {site.goals[0], site.goals[1]}), "") << "PUT /v1/goals is refused";
+
+  doc["inference_params"] = withPrior({1, 3, 2});
+  try {
+    parseSite(doc);
+    FAIL() << "accepted a prior over the goals in another order";
+  } catch (const JsonError& e) {
+    EXPECT_EQ(e.path(), "/inference_params/prior_from_goal/goals");
+    EXPECT_NE(e.reason().find("over goals [1, 3, 2] but the goals are [1, 2, 3]"), std::string::npos) << e.reason();
+  }
+  doc["inference_params"] = withPrior({1, 2, 3});
+  doc["inference_params"]["prior_from_goal"]["rows"][1] = {0.5, 0.1, 0.5};
+  try {
+    parseSite(doc);
+    FAIL() << "accepted a row summing to 1.1";
+  } catch (const JsonError& e) {
+    EXPECT_EQ(e.path(), "/inference_params/prior_from_goal/rows/1");
+  }
+}
+
+TEST(SiteInferenceParams, ANamedPriorIsKeptForReplayAndOneOverOtherGoalsRefusedNamingTheFile) {
+  const auto dir = std::filesystem::temp_directory_path() / ("intent_site_prior_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "prior.json") << withPrior({1, 2, 3}).dump();
+  json doc = demoSiteDocument();
+  doc["inference_params"] = "prior.json";
+  SiteConfig kept = parseSite(doc);
+  loadSiteData(kept, dir.string());
+  // What a recording keeps and a replay parses: the prior with the values.
+  const SiteConfig replayed = parseSite(kept.document);
+  ASSERT_TRUE(replayed.inference.params.has_value());
+  EXPECT_EQ(replayed.inference.params->prior_from_goal, kept.inference.params->prior_from_goal);
+  EXPECT_EQ(replayed.inference.params->prior_from_goal_ids, (std::vector<int>{1, 2, 3}));
+
+  std::ofstream(dir / "prior.json") << withPrior({1, 2, 4}).dump();
+  SiteConfig site = parseSite(doc);
+  try {
+    loadSiteData(site, dir.string());
+    ADD_FAILURE() << "accepted a prior over goal 4, which the site does not have";
+  } catch (const data::DataFileError& e) {
+    EXPECT_EQ(e.path(), (dir / "prior.json").string());
+    EXPECT_NE(std::string(e.what()).find("/prior_from_goal/goals: "), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

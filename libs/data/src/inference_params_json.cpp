@@ -4,6 +4,7 @@
 
 #include "eval/goal_fit.h"
 #include "intent/data/data_file_error.h"
+#include "intent/data/goal_prior_json.h"
 #include "intent/data/json_file.h"
 
 namespace intent::data {
@@ -28,9 +29,14 @@ inference::InferenceParams inferenceParamsFromJson(const json& doc, const std::s
     if (!std::isfinite(v) || v < 0.0) throw DataFileError(source, 0, where + ": must be finite and >= 0");
     parameter->set(base, v);
   }
-  // The constructor's checks, reported against the file.
+  readGoalPrior(doc, source, base);
+  // The constructor's checks, reported against the file; over the prior's goals when it has one
+  // (where they are is not known here: the site checks its goals are these).
+  std::vector<inference::Goal> goals;
+  for (const int id : base.prior_from_goal_ids) goals.push_back({id, "", {0.0, 0.0}, 1.0});
+  if (goals.empty()) goals.push_back({0, "", {0.0, 0.0}, 1.0});
   try {
-    inference::GoalInference check({{0, "", {0.0, 0.0}, 1.0}}, base);
+    inference::GoalInference check(goals, base);
   } catch (const std::invalid_argument& e) {
     throw DataFileError(source, 0, std::string("/params: ") + e.what());
   }

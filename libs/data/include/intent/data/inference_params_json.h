@@ -4,7 +4,9 @@
 //   {"params": {"velocity_sigma_mps": 0.3, "evidence_time_s": 0.8, ...},
 //    "fit": {"trained_on": ["eth", ...], "nll": 0.61, "evaluations": 17}}
 // "params" holds the names of eval::fittedParameters() (units in the names); a missing name
-// keeps the default, an unknown one is an error. "fit" says where the values came from.
+// keeps the default, an unknown one is an error. "fit" says where the values came from. An
+// optional "prior_from_goal" (intent-eval fit-prior) is a goal transition prior over named
+// goals (goal_prior_json.h).
 
 #include <string>
 
