@@ -1,5 +1,6 @@
 #include "prior_fit.h"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -59,7 +60,7 @@ json priorFile(const FitPriorOptions& o, const std::vector<inference::Goal>& goa
   prior["learnt_from"] = {{"trajectories", o.trajectories},
                           {"goals", o.goals_file},
                           {"tracks", starts.size()},
-                          {"tracks_counted", static_cast<std::size_t>(counted + 0.5)},
+                          {"tracks_counted", std::lround(counted)},
                           {"rule",
                            "row h: 1 + the tracks that started nearest goal h and ended nearest each goal, "
                            "both within distance_m, normalised"}};

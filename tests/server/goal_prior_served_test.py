@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """A learnt goal transition prior, served: the real intentd on an ephemeral loopback port, a
 site naming a parameter file with a "prior_from_goal", one person posted standing 2 m from goal
-"west". GET /v1/agents serves the prior's row for "west" (most people seen leaving it went
-"east"), where the same site without the prior does not. A prior over other goals, named by the
+"west". The first posterior GET /v1/agents serves for them is the prior's row for "west" (most
+people seen leaving it went "east"); the same site without the prior serves another. A prior over other goals, named by the
 site or given with --inference-params, is refused at start naming the file; PUT /v1/goals that
 would change the goals under it is refused with 409.
 
@@ -56,21 +56,20 @@ def request(url, method="GET", body=None):
 
 
 def served_posterior(d, site_file):
-    """p(goal) GET /v1/agents serves for one person standing at (3.5, 4), after 3 s of posts."""
+    """p(goal) GET /v1/agents first serves for one person posted standing at (3.5, 4): the belief
+    the person starts from (a standing person's later evidence favours the nearest goal, and how
+    much of it there is by a given moment depends on the wall clock)."""
     server = Intentd(intentd, ["--site", site_file, "--data", d], token=TOKEN)
     try:
-        for k in range(30):
+        for k in range(100):
             status, _ = request(server.url + "/v1/detections", "POST",
-                                {"camera": "door", "stamp": 0.1 * k, "points": [[3.5, 4.0]]})
+                                {"camera": "door", "stamp": 0.05 * k, "points": [[3.5, 4.0]]})
             assert status == 202, status
-            time.sleep(0.1)
-        deadline = time.time() + 10
-        while time.time() < deadline:
             _, agents = request(server.url + "/v1/agents")
-            people = [a for a in agents["agents"] if a["kind"] == "person"]
-            if people and people[0]["goals"]:
+            people = [a for a in agents["agents"] if a["kind"] == "person" and a["goals"]]
+            if people:
                 return {g["id"]: g["p"] for g in people[0]["goals"]}, server
-            time.sleep(0.1)
+            time.sleep(0.05)
         raise RuntimeError("no person served")
     except BaseException:
         server.stop()
@@ -93,8 +92,8 @@ with tempfile.TemporaryDirectory() as d:
     server.stop()
     with_prior, server = served_posterior(d, os.path.join(d, "with.json"))
     print("without the prior:", without, "with it:", with_prior)
-    check(with_prior[11] > 0.7, "with the prior, the person by \"west\" is served as heading \"east\"")
-    check(without[11] < 0.6 and with_prior[11] - without[11] > 0.2, "without it, the served posterior is not that")
+    check(with_prior[11] > 0.6, "with the prior, the person by \"west\" is served as heading \"east\"")
+    check(without[11] < 0.45 and with_prior[11] - without[11] > 0.2, "without it, the served posterior is not that")
 
     # The goals under the prior cannot be changed to others; the same goals are fine.
     status, body = request(server.url + "/v1/goals", "PUT", {"goals": GOALS[:2]})
