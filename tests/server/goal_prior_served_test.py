@@ -14,10 +14,11 @@ import subprocess
 import sys
 import tempfile
 import time
-import urllib.error
-import urllib.request
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "python"))
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "clients", "python"))
+sys.path.insert(0, os.path.join(HERE, "..", "python"))
+from intent_client import IntentClient, IntentError  # noqa: E402
 from intentd_process import Intentd  # noqa: E402
 
 intentd = sys.argv[1]
@@ -45,28 +46,16 @@ def site(params_file=None):
     return doc
 
 
-def request(url, method="GET", body=None):
-    req = urllib.request.Request(url, method=method, data=None if body is None else json.dumps(body).encode(),
-                                 headers={"Authorization": f"Bearer {TOKEN}", "Content-Type": "application/json"})
-    try:
-        with urllib.request.urlopen(req, timeout=5) as r:
-            return r.status, json.loads(r.read())
-    except urllib.error.HTTPError as e:
-        return e.code, json.loads(e.read())
-
-
 def served_posterior(d, site_file):
     """p(goal) GET /v1/agents first serves for one person posted standing at (3.5, 4): the belief
     the person starts from (a standing person's later evidence favours the nearest goal, and how
     much of it there is by a given moment depends on the wall clock)."""
     server = Intentd(intentd, ["--site", site_file, "--data", d], token=TOKEN)
+    client = IntentClient(server.url, token=TOKEN)
     try:
         for k in range(100):
-            status, _ = request(server.url + "/v1/detections", "POST",
-                                {"camera": "door", "stamp": 0.05 * k, "points": [[3.5, 4.0]]})
-            assert status == 202, status
-            _, agents = request(server.url + "/v1/agents")
-            people = [a for a in agents["agents"] if a["kind"] == "person" and a["goals"]]
+            client.post_detections("door", 0.05 * k, [[3.5, 4.0]])
+            people = [a for a in client.agents() if a["kind"] == "person" and a["goals"]]
             if people:
                 return {g["id"]: g["p"] for g in people[0]["goals"]}, server
             time.sleep(0.05)
@@ -96,11 +85,16 @@ with tempfile.TemporaryDirectory() as d:
     check(without[11] < 0.45 and with_prior[11] - without[11] > 0.2, "without it, the served posterior is not that")
 
     # The goals under the prior cannot be changed to others; the same goals are fine.
-    status, body = request(server.url + "/v1/goals", "PUT", {"goals": GOALS[:2]})
-    check(status == 409 and "prior_from_goal is over goals [10, 11, 12]" in body.get("error", ""),
-          f"PUT /v1/goals with other goals is refused with 409 naming the prior's goals: {status} {body}")
-    status, _ = request(server.url + "/v1/goals", "PUT", {"goals": GOALS})
-    check(status == 200, f"PUT /v1/goals with the prior's own goals is accepted: {status}")
+    client = IntentClient(server.url, token=TOKEN)
+    try:
+        client.set_goals(GOALS[:2])
+        refusal = None
+    except IntentError as e:
+        refusal = e
+    check(refusal is not None and refusal.status == 409 and "prior_from_goal is over goals [10, 11, 12]" in refusal.error,
+          f"PUT /v1/goals with other goals is refused with 409 naming the prior's goals: {refusal}")
+    accepted = client.set_goals(GOALS)
+    check([g["id"] for g in accepted] == [10, 11, 12], f"PUT /v1/goals with the prior's own goals is accepted: {accepted}")
     server.stop()
 
     # A prior learnt for other goals: refused at start, naming the file and the JSON path.
