@@ -165,9 +165,10 @@ def hostile_scenario():
                            capture_output=True, text=True, timeout=20)
         if r.returncode == 1:
             skip("DDS cannot start: " + r.stderr)
-    # Two samples of about 50 MB each, reliable: on a loaded 2-core machine the writer waits for
-    # intentd's reader to take the fragments, which took up to ~30 s while three builds ran. The
-    # timeout guards against a hang; what is asserted is the refusal count and that intentd lives.
+    # Two reliable samples of a million components, 72 MB each in CDR (a component is a uint32,
+    # its padding and eight doubles): with three builds on the 2-core machine this step ran past
+    # 30 s, alone it takes a few. The timeout guards against a hang; what is asserted is the
+    # refusal count and that intentd lives.
     subprocess.run([probe, "hostile", "--camera", "view-001", "--kind", "million", "--count", "2"], env=ENV,
                    capture_output=True, timeout=75)
     subprocess.run([probe, "flood", "--camera", "view-003", "--rate", "50", "--seconds", "1"], env=ENV,
