@@ -27,8 +27,9 @@ struct PredictionParams {
   double step_s = 0.2;     // spacing of predicted points (and the rollout's time step)
   PathModel model = PathModel::kPosteriorHeading;
   // kPosteriorHeading: at rollout time t the heading is e^(-t/turn_time_s) of the observed
-  // velocity plus the rest toward the goals, so people turn gradually. Seconds, > 0; the
-  // leave-one-scene-out folds of `intent-eval paths` chose 4 s on ETH/UCY (docs/inference.md).
+  // velocity plus the rest toward the goals, so people turn gradually. Seconds, > 0; 4 s is what
+  // three of the five leave-one-scene-out folds of `intent-eval paths` chose on ETH/UCY (eth's
+  // fold 6 s, univ's 3 s; docs/inference.md).
   double turn_time_s = 4.0;
 };
 
