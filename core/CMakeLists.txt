@@ -10,6 +10,7 @@ add_library(intent_core
   inference/motion_fit.cpp
   inference/goal_inference.cpp
   inference/goal_prior.cpp
+  inference/route_map.cpp
   inference/cone_horizon.cpp
   inference/inference_stage.cpp
   inference/prediction.cpp

@@ -1,6 +1,8 @@
 #include "goal_scenes.h"
 
 #include <algorithm>
+#include <map>
+#include <set>
 
 #include "eval/goal_evaluation.h"
 #include "inference/goal_discovery.h"
@@ -25,6 +27,17 @@ GoalScene withDiscoveredGoals(std::string name, std::vector<eval::TrajectorySamp
   s.goal_source +=
       " (" + std::to_string(s.goals.size()) + " goals from the endpoints of the first half; the second half is scored)";
   return s;
+}
+
+std::vector<inference::RouteTrack> historyTracks(const GoalScene& scene) {
+  if (scene.history_ends.empty()) return {};
+  const std::set<std::uint64_t> scored(scene.scored.begin(), scene.scored.end());
+  std::map<std::uint64_t, inference::RouteTrack> tracks;  // samples are in time order
+  for (const eval::TrajectorySample& s : scene.samples)
+    if (!scored.contains(s.id)) tracks[s.id].push_back(s.position);
+  std::vector<inference::RouteTrack> out;
+  for (auto& [id, track] : tracks) out.push_back(std::move(track));
+  return out;
 }
 
 GoalScene withListedGoals(std::string name, std::vector<eval::TrajectorySample> samples,

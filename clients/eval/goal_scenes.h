@@ -7,6 +7,7 @@
 
 #include "eval/trajectory.h"
 #include "inference/goal_set.h"
+#include "inference/route_map.h"
 
 namespace intent::eval_cli {
 
@@ -20,6 +21,9 @@ struct GoalScene {
   // with listed goals, where every track is scored): the history a goal prior may learn from.
   std::vector<Vec2> history_starts, history_ends;
 };
+
+// The scene's unscored tracks (positions in time order), for a route map: none with listed goals.
+std::vector<inference::RouteTrack> historyTracks(const GoalScene& scene);
 
 // Goals discovered from the endpoints of the trajectories starting in the first half; only the
 // second half is scored.

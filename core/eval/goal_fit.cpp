@@ -41,11 +41,17 @@ std::vector<FitParameter> fittedParameters() {
   return out;
 }
 
-double goalNll(std::span<const FitScene> scenes, const inference::InferenceParams& params, const GoalEvalParams& eval) {
-  const std::vector<Method> method{{"counterfactual", params}};
+double goalNll(std::span<const FitScene> scenes, const inference::InferenceParams& params, const GoalEvalParams& eval,
+               bool with_history) {
+  std::vector<Method> method{{"counterfactual", params}};
   double nll = 0.0;
   std::size_t count = 0;
   for (const FitScene& s : scenes) {
+    if (with_history) {
+      if (!s.routes) continue;
+      method[0].params.routes = s.routes;
+      method[0].params.prior_from_goal = s.prior_from_goal;
+    }
     const SceneResult r = evaluateGoals(*s.samples, *s.goals, *s.scored, method, eval);
     for (const FractionScores& f : r.methods.at("counterfactual").at) {
       nll += f.nll;
@@ -84,6 +90,26 @@ FitResult fitInferenceParams(std::span<const FitScene> scenes, const GoalEvalPar
         }
       }
     }
+  return fit;
+}
+
+RouteFit fitRouteEvidence(std::span<const FitScene> scenes, const GoalEvalParams& eval,
+                          const inference::InferenceParams& params, std::span<const double> candidates) {
+  RouteFit fit;
+  for (const FitScene& s : scenes)
+    if (s.routes) fit.trained_on.push_back(s.name);
+  if (fit.trained_on.empty()) return fit;
+  fit.nll = std::numeric_limits<double>::infinity();
+  for (double v : candidates) {
+    inference::InferenceParams trial = params;
+    trial.route_evidence_time_s = v;
+    const double nll = goalNll(scenes, trial, eval, true);
+    fit.tried.emplace_back(v, nll);
+    if (nll < fit.nll) {
+      fit.nll = nll;
+      fit.route_evidence_time_s = v;
+    }
+  }
   return fit;
 }
 

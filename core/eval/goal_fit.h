@@ -6,6 +6,7 @@
 // every scored trajectory and observed fraction of the training scenes, pooled.
 
 #include <functional>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -19,7 +20,14 @@ struct FitScene {
   const std::vector<TrajectorySample>* samples;
   const std::vector<inference::Goal>* goals;
   const std::vector<std::uint64_t>* scored;
+  // The scene's own unscored history, when it has one (discovered goals): its route map and
+  // goal transition prior, which fitRouteEvidence scores with.
+  std::shared_ptr<const inference::RouteMap> routes = nullptr;
+  std::vector<std::vector<double>> prior_from_goal = {};
 };
+
+// route_evidence_time_s candidates, s (0: off).
+inline constexpr double kRouteEvidenceCandidates[] = {0.0, 0.7, 1.0, 1.5, 2.0, 3.0, 5.0};
 
 struct FitParameter {
   std::string name;                // as in the params file
@@ -38,8 +46,10 @@ struct FitResult {
   std::vector<std::string> trained_on;
 };
 
-// Mean NLL of the true goal of the counterfactual method with params over scenes.
-double goalNll(std::span<const FitScene> scenes, const inference::InferenceParams& params, const GoalEvalParams& eval);
+// Mean NLL of the true goal of the counterfactual method with params over scenes; with_history:
+// each scene's own routes and transition prior in place of params' (scenes without are skipped).
+double goalNll(std::span<const FitScene> scenes, const inference::InferenceParams& params, const GoalEvalParams& eval,
+               bool with_history = false);
 
 // Where the search starts: the defaults, but evidence counted per second (evidence_time_s
 // 0.4 s, which weighs one 2.5 fps step as the paper does).
@@ -49,5 +59,19 @@ inference::InferenceParams fitStart();
 // times over the list.
 FitResult fitInferenceParams(std::span<const FitScene> scenes, const GoalEvalParams& eval,
                              const inference::InferenceParams& start, int passes = 1);
+
+// How much a site's route map counts (InferenceParams::route_evidence_time_s), fitted on the
+// scenes that have a history (each with its own map and transition prior), the rest of params
+// as given: the candidate with the lowest mean NLL. Scenes without history are not used; with
+// none, 0 (off).
+struct RouteFit {
+  double route_evidence_time_s = 0.0;
+  double nll = 0.0;
+  std::vector<std::string> trained_on;
+  std::vector<std::pair<double, double>> tried;  // (candidate, NLL)
+};
+RouteFit fitRouteEvidence(std::span<const FitScene> scenes, const GoalEvalParams& eval,
+                          const inference::InferenceParams& params,
+                          std::span<const double> candidates = kRouteEvidenceCandidates);
 
 }  // namespace intent::eval

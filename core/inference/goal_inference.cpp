@@ -62,6 +62,16 @@ void checkPriorGoals(const std::vector<Goal>& goals, const std::vector<int>& pri
                                 " but the goals are " + idList(ids));
 }
 
+// A route map counts tracks per goal index; it applies to the goals it was learnt for only.
+void checkRouteGoals(const std::vector<Goal>& goals, const RouteMap& routes) {
+  std::vector<int> ids;
+  for (const Goal& g : goals) ids.push_back(g.id);
+  const std::vector<int> route_ids(routes.goalIds().begin(), routes.goalIds().end());
+  if (ids != route_ids)
+    throw std::invalid_argument("InferenceParams.routes is over goals " + idList(route_ids) + " but the goals are " +
+                                idList(ids));
+}
+
 }  // namespace
 
 GoalInference::GoalInference(std::vector<Goal> goals, InferenceParams params)
@@ -90,6 +100,9 @@ GoalInference::GoalInference(std::vector<Goal> goals, InferenceParams params)
   const double gap = params_.max_log_posterior_gap;
   log_initial_ = logPrior(params_.initial_prior, n, gap, "InferenceParams.initial_prior");
   checkPriorGoals(goals_, params_.prior_from_goal_ids);
+  if (!(params_.route_evidence_time_s >= 0.0) || !std::isfinite(params_.route_evidence_time_s))
+    throw std::invalid_argument("InferenceParams.route_evidence_time_s must be >= 0");
+  if (params_.routes) checkRouteGoals(goals_, *params_.routes);
   if (!params_.prior_from_goal.empty() && params_.prior_from_goal.size() != n)
     throw std::invalid_argument("InferenceParams.prior_from_goal needs one row per goal");
   if (!(params_.prior_from_goal_distance_m >= 0.0))
@@ -215,8 +228,9 @@ void GoalInference::decideAmongRelevant(const Snapshot& previous, std::size_t k,
   motion::decideForGoals(world, 0, goal_positions_, scratch.decisions, scratch.decision);
 }
 
-void GoalInference::updatePosterior(Track& track, std::span<const Vec2> expected, Vec2 observed,
-                                    const FittedMotion& fit, double dt_s) const {
+void GoalInference::updatePosterior(Track& track, std::span<const Vec2> expected, const ObservedAgent& now,
+                                    const FittedMotion& fit, double dt_s, WorkerScratch& scratch) const {
+  const Vec2 observed = now.velocity;
   const std::size_t n = goals_.size();
   const double log_uniform = -std::log(static_cast<double>(n));
   std::vector<double>& lp = track.log_posterior;
@@ -241,6 +255,11 @@ void GoalInference::updatePosterior(Track& track, std::span<const Vec2> expected
     }
     lp[g] += weight * ll;
   }
+  if (params_.routes && params_.route_evidence_time_s > 0.0) {
+    params_.routes->logShare(now.position, now.velocity, scratch.route_share);
+    const double route_weight = dt_s / params_.route_evidence_time_s;
+    for (std::size_t g = 0; g < n; ++g) lp[g] += route_weight * scratch.route_share[g];
+  }
   // Normalise (log-sum-exp), then hold every goal within the gap of the best.
   const double best = *std::max_element(lp.begin(), lp.end());
   double sum = 0.0;
@@ -263,7 +282,7 @@ void GoalInference::updateAgent(const ObservedAgent& a, AgentUpdate& u, double s
     track.inside_goal = insideAnyGoal(a.position);
   } else if (u.in_last_update) {
     expectedVelocities(snapshot_, u.previous_index, a, dt, b.expected_velocities, scratch);
-    updatePosterior(track, b.expected_velocities, a.velocity, fit, dt);
+    updatePosterior(track, b.expected_velocities, a, fit, dt, scratch);
     ++track.updates;
     // Reaching a goal (entering its radius from outside) says where this person was going;
     // only leaving it again says they are heading somewhere new. Starting over on entry

@@ -18,6 +18,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <unordered_map>
 #include <vector>
@@ -26,6 +27,7 @@
 #include "inference/cone_horizon.h"
 #include "inference/goal_set.h"
 #include "inference/motion_fit.h"
+#include "inference/route_map.h"
 #include "motion/agent.h"
 #include "motion/hrvo_decision.h"
 
@@ -74,6 +76,12 @@ struct InferenceParams {
   // A horizon per obstacle (cone_horizon.h): for goal g, a neighbour is an obstacle only when
   // the walker's straight walk toward g would touch it within this many seconds. 0: off.
   double cone_horizon_s = 0.0;
+  // The site's walkable layout (route_map.h): where the earlier people who walked here, this
+  // way, went. Each update adds dt / route_evidence_time_s times the log of that share to each
+  // goal's log posterior: the history counts as one more observation every that many seconds.
+  // Null or 0: off. The map's goal ids must be the goals'.
+  std::shared_ptr<const RouteMap> routes;
+  double route_evidence_time_s = 0.0;
   MotionFitParams fit;
   // Fields the track does not determine (radius, neighbour distance and count, uncertainty
   // offset); speed and acceleration limits come from each agent's fit. People react to the few
@@ -181,6 +189,7 @@ class GoalInference {
     std::vector<motion::AgentState> local_agents;
     std::vector<Vec2> local_preferred, local_positions;
     HorizonScratch horizon;
+    std::vector<double> route_share;  // RouteMap::logShare's answer
   };
   // One observed agent of an update: its track (taken out of tracks_), then its new belief.
   struct AgentUpdate {
@@ -197,8 +206,8 @@ class GoalInference {
                           std::vector<Vec2>& out, WorkerScratch& scratch) const;
   // expectedVelocities' HRVO decisions among k's relevant neighbours only, into scratch.decisions.
   void decideAmongRelevant(const Snapshot& previous, std::size_t k, double dt_s, WorkerScratch& scratch) const;
-  void updatePosterior(Track& track, std::span<const Vec2> expected, Vec2 observed, const FittedMotion& fit,
-                       double dt_s) const;
+  void updatePosterior(Track& track, std::span<const Vec2> expected, const ObservedAgent& now, const FittedMotion& fit,
+                       double dt_s, WorkerScratch& scratch) const;
   bool insideAnyGoal(Vec2 p) const;
   // The first goal whose radius holds p; goals_.size() for none.
   std::size_t insideGoal(Vec2 p) const;
