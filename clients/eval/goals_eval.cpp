@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,11 +27,45 @@ namespace {
 
 using nlohmann::json;
 
-std::vector<eval::FitScene> fitScenes(const std::vector<GoalScene>& scenes, std::size_t leave_out) {
+// What a scene's unscored history teaches (none for scenes with listed goals, whose every track is
+// scored): its route map and goal transition prior (inference/route_map.h, goal_prior.h).
+struct SceneHistory {
+  std::shared_ptr<const inference::RouteMap> routes;
+  std::vector<std::vector<double>> transitions;
+};
+
+std::vector<SceneHistory> sceneHistories(const std::vector<GoalScene>& scenes, const eval::GoalEvalParams& params) {
+  std::vector<SceneHistory> out;
+  for (const GoalScene& scene : scenes) {
+    SceneHistory& h = out.emplace_back();
+    if (scene.history_ends.empty()) continue;
+    inference::RouteMapParams route_params;
+    route_params.max_goal_distance_m = params.max_goal_distance_m;
+    h.routes = std::make_shared<const inference::RouteMap>(scene.goals, historyTracks(scene), route_params);
+    h.transitions = inference::goalTransitions(scene.goals, scene.history_starts, scene.history_ends,
+                                               params.max_goal_distance_m);
+  }
+  return out;
+}
+
+std::vector<eval::FitScene> fitScenes(const std::vector<GoalScene>& scenes, const std::vector<SceneHistory>& history,
+                                      std::size_t leave_out) {
   std::vector<eval::FitScene> out;
   for (std::size_t i = 0; i < scenes.size(); ++i)
-    if (i != leave_out) out.push_back({scenes[i].name, &scenes[i].samples, &scenes[i].goals, &scenes[i].scored});
+    if (i != leave_out)
+      out.push_back({scenes[i].name, &scenes[i].samples, &scenes[i].goals, &scenes[i].scored, history[i].routes,
+                     history[i].transitions});
   return out;
+}
+
+json routeFitJson(const eval::RouteFit& fit) {
+  json tried = json::array();
+  for (const auto& [v, nll] : fit.tried) tried.push_back({{"route_evidence_time_s", v}, {"nll", nll}});
+  return {{"route_evidence_time_s", fit.route_evidence_time_s},
+          {"trained_on", fit.trained_on},
+          {"nll", fit.nll},
+          {"tried", tried},
+          {"objective", "mean NLL of the true goal, with each training scene's own routes and transition prior"}};
 }
 
 json fitJson(const eval::FitResult& fit) {
@@ -72,11 +107,12 @@ std::optional<int> readGoalsInput(const GoalsOptions& o, inference::InferencePar
 // The standard methods and, beside them, the product's and constant velocity's with a goal prior
 // from the scene's unscored history (inference/goal_prior.h; uniform where it has none): evidence
 // the standard constant_velocity does not use, reported apart.
+// With a route map too (`_routes`, and `_routes_transition_prior` with both), counted at the
+// route_evidence_time_s given (the fold's fit).
 std::vector<eval::Method> withHistoryPrior(std::vector<eval::Method> methods, const GoalScene& scene,
+                                           const SceneHistory& history, double route_evidence_time_s,
                                            const eval::GoalEvalParams& params) {
-  const double d = params.max_goal_distance_m;
-  const auto prior = inference::goalPriorFromEnds(scene.goals, scene.history_ends, d);
-  const auto transitions = inference::goalTransitions(scene.goals, scene.history_starts, scene.history_ends, d);
+  const auto prior = inference::goalPriorFromEnds(scene.goals, scene.history_ends, params.max_goal_distance_m);
   const std::size_t standard = methods.size();
   for (std::size_t m = 0; m < standard; ++m) {
     if (methods[m].name != "counterfactual" && methods[m].name != "constant_velocity") continue;
@@ -85,7 +121,15 @@ std::vector<eval::Method> withHistoryPrior(std::vector<eval::Method> methods, co
     with.params.initial_prior = prior;
     methods.push_back(with);
     with.name = methods[m].name + "_transition_prior";
-    if (!scene.history_ends.empty()) with.params.prior_from_goal = transitions;
+    with.params.initial_prior.clear();
+    with.params.prior_from_goal = history.transitions;
+    methods.push_back(with);
+    with.name = methods[m].name + "_routes_transition_prior";
+    with.params.routes = history.routes;
+    with.params.route_evidence_time_s = route_evidence_time_s;
+    methods.push_back(with);
+    with.name = methods[m].name + "_routes";
+    with.params.prior_from_goal.clear();
     methods.push_back(std::move(with));
   }
   return methods;
@@ -96,22 +140,47 @@ std::vector<eval::Method> withHistoryPrior(std::vector<eval::Method> methods, co
 std::optional<int> scoreGoalScenes(const std::vector<GoalScene>& scenes, const std::string& chosen,
                                    const inference::InferenceParams& product, const eval::GoalEvalParams& params,
                                    std::ofstream* posteriors, std::vector<eval::SceneResult>& results, json& out) {
-  for (std::size_t s = 0; s < scenes.size(); ++s) {
-    const GoalScene& scene = scenes[s];
+  for (const GoalScene& scene : scenes)
     if (scene.goals.empty()) {
       std::fprintf(stderr, "intent-eval: %s: no goals\n", scene.name.c_str());
       return 1;
     }
+  const std::vector<SceneHistory> history = sceneHistories(scenes, params);
+  for (std::size_t s = 0; s < scenes.size(); ++s) {
+    const GoalScene& scene = scenes[s];
     json& block = out["scenes"][scene.name];
     inference::InferenceParams used = product;
+    double route_time = product.route_evidence_time_s;
     if (chosen == "leave-one-scene-out") {
-      const auto training = fitScenes(scenes, s);
+      const auto training = fitScenes(scenes, history, s);
       const eval::FitResult fit = eval::fitInferenceParams(training, params, eval::fitStart());
       used = fit.params;
       block["fit"] = fitJson(fit);
+      const eval::RouteFit route_fit = eval::fitRouteEvidence(training, params, used);
+      route_time = route_fit.route_evidence_time_s;
+      block["route_fit"] = routeFitJson(route_fit);
     }
-    results.push_back(eval::evaluateGoals(scene.samples, scene.goals, scene.scored,
-                                          withHistoryPrior(eval::standardMethods(used), scene, params), params));
+    double learning_time = product.learn_from_tracks ? product.route_evidence_time_s : 0.0;
+    if (chosen == "leave-one-scene-out") {
+      inference::InferenceParams learning = used;
+      learning.learn_from_tracks = true;
+      const eval::RouteFit learning_fit = eval::fitRouteEvidence(fitScenes(scenes, history, s), params, learning);
+      learning_time = learning_fit.route_evidence_time_s;
+      block["learning_fit"] = routeFitJson(learning_fit);
+    }
+    used.route_evidence_time_s = 0.0;  // the standard methods use no history
+    used.learn_from_tracks = false;
+    auto methods = withHistoryPrior(eval::standardMethods(used), scene, history[s], route_time, params);
+    for (const char* name : {"counterfactual", "constant_velocity"})
+      for (const eval::Method& m : std::vector<eval::Method>(methods))
+        if (m.name == name) {
+          eval::Method learning = m;
+          learning.name += "_learning";
+          learning.params.learn_from_tracks = true;
+          learning.params.route_evidence_time_s = learning_time;
+          methods.push_back(std::move(learning));
+        }
+    results.push_back(eval::evaluateGoals(scene.samples, scene.goals, scene.scored, methods, params));
     if (posteriors) writePosteriors(*posteriors, scene.name, results.back(), params.observed_fractions);
     const json scored = goalResultJson(results.back(), params.observed_fractions);
     for (const auto& [k, v] : scored.items()) block[k] = v;
@@ -244,10 +313,14 @@ int runFit(const FitOptions& o) {
     std::fprintf(stderr, "intent-eval: %s\n", e.what());
     return 1;
   }
-  const auto training = fitScenes(scenes, scenes.size());
-  const eval::FitResult fit = eval::fitInferenceParams(training, {}, eval::fitStart());
+  const auto training = fitScenes(scenes, sceneHistories(scenes, {}), scenes.size());
+  eval::FitResult fit = eval::fitInferenceParams(training, {}, eval::fitStart());
+  const eval::RouteFit route_fit = eval::fitRouteEvidence(training, {}, fit.params);
+  fit.params.route_evidence_time_s = route_fit.route_evidence_time_s;
+  json doc = fitJson(fit);
+  doc["fit"]["route_fit"] = routeFitJson(route_fit);
   std::ofstream file(o.out_path);
-  file << fitJson(fit).dump(2) << "\n";
+  file << doc.dump(2) << "\n";
   if (!file) return cannotWrite(o.out_path);
   std::printf("fitted on %zu scenes (%zu evaluations): NLL %.4f -> %s\n%s\n", training.size(), fit.evaluations, fit.nll,
               o.out_path.c_str(), data::inferenceParamsJson(fit.params).dump().c_str());

@@ -96,14 +96,16 @@ FitResult fitInferenceParams(std::span<const FitScene> scenes, const GoalEvalPar
 RouteFit fitRouteEvidence(std::span<const FitScene> scenes, const GoalEvalParams& eval,
                           const inference::InferenceParams& params, std::span<const double> candidates) {
   RouteFit fit;
+  // A site that learns as it runs has a history in every scene; otherwise only scenes with one.
+  const bool with_history = !params.learn_from_tracks;
   for (const FitScene& s : scenes)
-    if (s.routes) fit.trained_on.push_back(s.name);
+    if (!with_history || s.routes) fit.trained_on.push_back(s.name);
   if (fit.trained_on.empty()) return fit;
   fit.nll = std::numeric_limits<double>::infinity();
   for (double v : candidates) {
     inference::InferenceParams trial = params;
     trial.route_evidence_time_s = v;
-    const double nll = goalNll(scenes, trial, eval, true);
+    const double nll = goalNll(scenes, trial, eval, with_history);
     fit.tried.emplace_back(v, nll);
     if (nll < fit.nll) {
       fit.nll = nll;

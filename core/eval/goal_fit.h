@@ -60,10 +60,10 @@ inference::InferenceParams fitStart();
 FitResult fitInferenceParams(std::span<const FitScene> scenes, const GoalEvalParams& eval,
                              const inference::InferenceParams& start, int passes = 1);
 
-// How much a site's route map counts (InferenceParams::route_evidence_time_s), fitted on the
-// scenes that have a history (each with its own map and transition prior), the rest of params
-// as given: the candidate with the lowest mean NLL. Scenes without history are not used; with
-// none, 0 (off).
+// How much a site's route map counts (InferenceParams::route_evidence_time_s), the rest of params
+// as given: the candidate with the lowest mean NLL. With params.learn_from_tracks, on every
+// scene (each learns its own as it is replayed); otherwise on the scenes that have a history,
+// each with its own map and transition prior, and 0 (off) when none has.
 struct RouteFit {
   double route_evidence_time_s = 0.0;
   double nll = 0.0;

@@ -24,6 +24,11 @@ double logGaussian(Vec2 x, Vec2 mean, const Covariance2& cov) {
   return -std::log(2.0 * std::numbers::pi) - 0.5 * std::log(det_cov) - 0.5 * mahalanobis;
 }
 
+// learn_from_tracks: slower than this a person says no heading (RouteMap::logShare's threshold).
+constexpr double kMinLearntSpeedMps = 0.2;
+// A track's route entries are deduplicated when they pass this many (a person walking to and fro).
+constexpr std::size_t kMaxRouteEntries = 4096;
+
 bool finite(Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
 
 // The log of weights (one per goal) normalised, a zero weight held at the floor `gap` nats below
@@ -110,6 +115,38 @@ GoalInference::GoalInference(std::vector<Goal> goals, InferenceParams params)
   for (std::size_t h = 0; h < params_.prior_from_goal.size(); ++h)
     log_from_goal_.push_back(
         logPrior(params_.prior_from_goal[h], n, gap, "InferenceParams.prior_from_goal[" + std::to_string(h) + "]"));
+  if (params_.learn_from_tracks) {
+    learnt_routes_ = params_.routes ? std::make_shared<RouteMap>(*params_.routes)
+                                    : std::make_shared<RouteMap>(RouteMap::overGoals(
+                                          goals_, params_.learn_margin_m, params_.learnt_routes));
+    // Laplace's rule, as goalTransitions: a goal nobody went to yet keeps some weight.
+    if (params_.prior_from_goal.empty()) learnt_transitions_.assign(n, std::vector<double>(n, 1.0));
+  }
+}
+
+void GoalInference::rebuildTransitionPrior() {
+  log_from_goal_.clear();
+  for (const auto& row : learnt_transitions_)
+    log_from_goal_.push_back(logPrior(row, goals_.size(), params_.max_log_posterior_gap, "learnt transitions"));
+}
+
+void GoalInference::learnTrack(Track& track) {
+  const double reach = params_.prior_from_goal_distance_m;
+  auto nearest = [&](Vec2 p) {
+    std::size_t best = 0;
+    for (std::size_t g = 1; g < goals_.size(); ++g)
+      if (normSq(goal_positions_[g] - p) < normSq(goal_positions_[best] - p)) best = g;
+    return best;
+  };
+  const std::size_t to = nearest(track.last_position);
+  if (norm(goal_positions_[to] - track.last_position) > learnt_routes_->params().max_goal_distance_m) return;
+  learnt_routes_->addTrack(track.route_entries, to);
+  if (learnt_transitions_.empty()) return;
+  const std::size_t from = nearest(track.first_position);
+  if (norm(goal_positions_[from] - track.first_position) > reach || norm(goal_positions_[to] - track.last_position) > reach)
+    return;
+  learnt_transitions_[from][to] += 1.0;
+  rebuildTransitionPrior();
 }
 
 const AgentBelief* GoalInference::belief(std::uint64_t id) const {
@@ -255,8 +292,8 @@ void GoalInference::updatePosterior(Track& track, std::span<const Vec2> expected
     }
     lp[g] += weight * ll;
   }
-  if (params_.routes && params_.route_evidence_time_s > 0.0) {
-    params_.routes->logShare(now.position, now.velocity, scratch.route_share);
+  if (routes() && params_.route_evidence_time_s > 0.0) {
+    routes()->logShare(now.position, now.velocity, scratch.route_share);
     const double route_weight = dt_s / params_.route_evidence_time_s;
     for (std::size_t g = 0; g < n; ++g) lp[g] += route_weight * scratch.route_share[g];
   }
@@ -302,6 +339,17 @@ void GoalInference::updateAgent(const ObservedAgent& a, AgentUpdate& u, double s
       }
     }
     track.inside_goal = inside;
+  }
+  if (params_.learn_from_tracks) {
+    if (!seen_before) track.first_position = a.position;
+    track.last_position = a.position;
+    // Where it walks, by its observed heading (not its step, which shrinks with the frame rate).
+    if (norm(a.velocity) >= kMinLearntSpeedMps) learnt_routes_->entriesOf(a.position, a.velocity, track.route_entries);
+    if (track.route_entries.size() > kMaxRouteEntries) {
+      std::sort(track.route_entries.begin(), track.route_entries.end());
+      track.route_entries.erase(std::unique(track.route_entries.begin(), track.route_entries.end()),
+                                track.route_entries.end());
+    }
   }
   track.fit.add(stamp_s, a.velocity);
   track.last_seen_s = stamp_s;
@@ -350,7 +398,7 @@ void GoalInference::update(double stamp_s, std::span<const ObservedAgent> agents
       u.track = std::move(old->second);
       old_tracks.erase(old);
     } else {
-      u.track = Track{MotionFit(params_.fit), {}, {}, false, false, 0, 0.0};
+      u.track = Track{MotionFit(params_.fit), {}, {}, false, false, 0, 0.0, 0, {}, {}, {}};
       u.track.fitted = u.track.fit.estimate();
     }
     const auto k = snapshot_.index.find(a.id);
@@ -377,8 +425,11 @@ void GoalInference::update(double stamp_s, std::span<const ObservedAgent> agents
     beliefs.push_back(std::move(work[i].belief));
   }
   // Absent agents are kept for a while; old_tracks now holds only those not seen in this update.
-  for (auto& [id, track] : old_tracks)
+  // Counts are whole numbers of tracks, so the map is the same whatever order they are forgotten in.
+  for (auto& [id, track] : old_tracks) {
     if (stamp_s - track.last_seen_s <= params_.forget_after_s) tracks.emplace(id, std::move(track));
+    else if (learnt_routes_) learnTrack(track);
+  }
   std::vector<Vec2> positions;
   motion::positionsOf(next.agents, positions);
   next.tree = motion::KdTree(positions);

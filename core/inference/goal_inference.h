@@ -82,6 +82,14 @@ struct InferenceParams {
   // Null or 0: off. The map's goal ids must be the goals'.
   std::shared_ptr<const RouteMap> routes;
   double route_evidence_time_s = 0.0;
+  // The site learns as it runs: every track, once forgotten (forget_after_s unseen), is counted
+  // where it walked (into a route map: `routes`' counts if given, else an empty one over the
+  // goals widened by learn_margin_m) and where it went from where it started (the goal
+  // transitions, used as prior_from_goal unless that is given). Everything learnt applies to
+  // the people seen after it, never to the track itself.
+  bool learn_from_tracks = false;
+  double learn_margin_m = 10.0;
+  RouteMapParams learnt_routes;  // the map's grid and smoothing when none is given
   MotionFitParams fit;
   // Fields the track does not determine (radius, neighbour distance and count, uncertainty
   // offset); speed and acceleration limits come from each agent's fit. People react to the few
@@ -171,6 +179,10 @@ class GoalInference {
     std::size_t updates = 0;
     double last_seen_s = 0.0;
     std::size_t reached_index = 0;  // which goal, when reached_goal
+    // With learn_from_tracks: where it was first seen and the route map entries it walked through.
+    Vec2 first_position{};
+    Vec2 last_position{};
+    std::vector<std::size_t> route_entries;
   };
   struct Snapshot {
     std::vector<std::uint64_t> ids;
@@ -215,8 +227,15 @@ class GoalInference {
   const std::vector<double>& startingPrior(Vec2 first_position) const;
   motion::AgentState modelState(Vec2 position, Vec2 velocity, const FittedMotion& fit) const;
 
+  // learn_from_tracks: count a forgotten track into the learnt map and transitions.
+  void learnTrack(Track& track);
+  void rebuildTransitionPrior();
+  const RouteMap* routes() const { return learnt_routes_ ? learnt_routes_.get() : params_.routes.get(); }
+
   std::vector<Goal> goals_;
   std::vector<Vec2> goal_positions_;
+  std::shared_ptr<RouteMap> learnt_routes_;            // learn_from_tracks: the map being learnt
+  std::vector<std::vector<double>> learnt_transitions_;  // learn_from_tracks, no prior given: counts
   std::vector<double> log_initial_;                 // log of the normalised initial prior, floored
   std::vector<std::vector<double>> log_from_goal_;  // the same of each prior_from_goal row
   InferenceParams params_;

@@ -54,8 +54,7 @@ RouteMap::RouteMap(std::span<const Goal> goals, std::span<const RouteTrack> trac
     throw std::invalid_argument("RouteMap: the tracks span more than " + std::to_string(kMaxCells) + " cells of " +
                                 std::to_string(params.cell_m) + " m");
   tracks_.assign(grid_.nx * grid_.ny * kHeadings * goal_ids_.size(), 0.0);
-  const auto reach = static_cast<long>(std::ceil(params.smoothing_m / params.cell_m));
-  std::vector<std::size_t> touched;  // the entries one track adds 1 to (each once)
+  std::vector<std::size_t> touched;
   for (const RouteTrack& t : tracks) {
     if (t.size() < 2) continue;
     std::size_t g = 0;
@@ -65,22 +64,48 @@ RouteMap::RouteMap(std::span<const Goal> goals, std::span<const RouteTrack> trac
     touched.clear();
     for (std::size_t i = 1; i < t.size(); ++i) {
       const Vec2 step = t[i] - t[i - 1];
-      if (norm(step) < params.min_step_m) continue;
-      const std::size_t heading = headingBin(step);
-      const Vec2 mid = (t[i] + t[i - 1]) * 0.5;
-      const long cx = std::lround((mid.x - grid_.origin.x) / params.cell_m);
-      const long cy = std::lround((mid.y - grid_.origin.y) / params.cell_m);
-      for (long y = std::max(cy - reach, 0L); y <= std::min(cy + reach, static_cast<long>(grid_.ny) - 1); ++y)
-        for (long x = std::max(cx - reach, 0L); x <= std::min(cx + reach, static_cast<long>(grid_.nx) - 1); ++x)
-          for (std::size_t h : {heading + kHeadings - 1, heading, heading + 1})
-            touched.push_back(index(static_cast<std::size_t>(x), static_cast<std::size_t>(y), h % kHeadings) + g);
+      if (norm(step) >= params.min_step_m) entriesOf((t[i] + t[i - 1]) * 0.5, step, touched);
     }
-    if (touched.empty()) continue;
-    std::sort(touched.begin(), touched.end());
-    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
-    for (std::size_t i : touched) tracks_[i] += 1.0;
-    ++tracks_counted_;
+    addTrack(touched, g);
   }
+}
+
+RouteMap RouteMap::overGoals(std::span<const Goal> goals, double margin_m, const RouteMapParams& params) {
+  if (goals.empty()) throw std::invalid_argument("RouteMap: no goals");
+  if (!(margin_m >= 0.0) || !std::isfinite(margin_m)) throw std::invalid_argument("RouteMap: margin must be >= 0");
+  checkParams(params);
+  Vec2 lo = goals[0].position, hi = lo;
+  for (const Goal& g : goals) {
+    lo = {std::min(lo.x, g.position.x), std::min(lo.y, g.position.y)};
+    hi = {std::max(hi.x, g.position.x), std::max(hi.y, g.position.y)};
+  }
+  Grid grid;
+  grid.origin = lo - Vec2{margin_m, margin_m};
+  grid.nx = static_cast<std::size_t>(std::ceil((hi.x - lo.x + 2.0 * margin_m) / params.cell_m)) + 1;
+  grid.ny = static_cast<std::size_t>(std::ceil((hi.y - lo.y + 2.0 * margin_m) / params.cell_m)) + 1;
+  std::vector<int> ids;
+  for (const Goal& g : goals) ids.push_back(g.id);
+  return RouteMap(std::move(ids), grid, params, {});
+}
+
+void RouteMap::entriesOf(Vec2 p, Vec2 step, std::vector<std::size_t>& out) const {
+  if (tracks_.empty()) return;
+  const auto reach = static_cast<long>(std::ceil(params_.smoothing_m / params_.cell_m));
+  const std::size_t heading = headingBin(step);
+  const long cx = std::lround((p.x - grid_.origin.x) / params_.cell_m);
+  const long cy = std::lround((p.y - grid_.origin.y) / params_.cell_m);
+  for (long y = std::max(cy - reach, 0L); y <= std::min(cy + reach, static_cast<long>(grid_.ny) - 1); ++y)
+    for (long x = std::max(cx - reach, 0L); x <= std::min(cx + reach, static_cast<long>(grid_.nx) - 1); ++x)
+      for (std::size_t h : {heading + kHeadings - 1, heading, heading + 1})
+        out.push_back(index(static_cast<std::size_t>(x), static_cast<std::size_t>(y), h % kHeadings));
+}
+
+void RouteMap::addTrack(std::vector<std::size_t>& entries, std::size_t goal) {
+  if (entries.empty() || goal >= goal_ids_.size()) return;
+  std::sort(entries.begin(), entries.end());
+  entries.erase(std::unique(entries.begin(), entries.end()), entries.end());
+  for (std::size_t i : entries) tracks_[i + goal] += 1.0;
+  ++tracks_counted_;
 }
 
 RouteMap::RouteMap(std::vector<int> goal_ids, Grid grid, const RouteMapParams& params, std::span<const Count> counts)

@@ -55,6 +55,18 @@ class RouteMap {
   // outside the grid or the goals, negative or non-finite, a grid too large).
   RouteMap(std::vector<int> goal_ids, Grid grid, const RouteMapParams& params, std::span<const Count> counts);
 
+  // An empty map over the goals' bounding box widened by margin_m on every side, for a site that
+  // learns as it runs (addTrack).
+  static RouteMap overGoals(std::span<const Goal> goals, double margin_m, const RouteMapParams& params = {});
+
+  // The entries (cell and heading, one per goal) a step at p walking in direction `step` adds
+  // to, appended to out: every cell within smoothing_m, the step's heading bin and its two
+  // neighbours. Nothing outside the grid.
+  void entriesOf(Vec2 p, Vec2 step, std::vector<std::size_t>& out) const;
+  // One more track that touched `entries` (entriesOf's, repeats allowed; sorted and deduplicated
+  // here) and ended at goal index `goal`: each entry counts it once.
+  void addTrack(std::vector<std::size_t>& entries, std::size_t goal);
+
   std::span<const int> goalIds() const { return goal_ids_; }
   const Grid& grid() const { return grid_; }
   const RouteMapParams& params() const { return params_; }
