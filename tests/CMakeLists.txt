@@ -17,6 +17,7 @@ add_executable(intent_core_tests
   core/inference/test_goal_inference.cpp
   core/inference/test_prediction.cpp
   core/inference/test_goal_prior.cpp
+  core/inference/test_route_map.cpp
   core/eval/test_goal_evaluation.cpp
   core/eval/test_goal_scores.cpp
   core/eval/test_path_evaluation.cpp

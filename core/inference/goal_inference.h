@@ -88,7 +88,7 @@ struct InferenceParams {
   // transitions, used as prior_from_goal unless that is given). Everything learnt applies to
   // the people seen after it, never to the track itself.
   bool learn_from_tracks = false;
-  double learn_margin_m = 10.0;
+  double learn_margin_m = 20.0;  // m; exits ring a site, so its floor lies within their box
   RouteMapParams learnt_routes;  // the map's grid and smoothing when none is given
   MotionFitParams fit;
   // Fields the track does not determine (radius, neighbour distance and count, uncertainty
