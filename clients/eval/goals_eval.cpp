@@ -42,8 +42,8 @@ std::vector<SceneHistory> sceneHistories(const std::vector<GoalScene>& scenes, c
     inference::RouteMapParams route_params;
     route_params.max_goal_distance_m = params.max_goal_distance_m;
     h.routes = std::make_shared<const inference::RouteMap>(scene.goals, historyTracks(scene), route_params);
-    h.transitions = inference::goalTransitions(scene.goals, scene.history_starts, scene.history_ends,
-                                               params.max_goal_distance_m);
+    h.transitions =
+        inference::goalTransitions(scene.goals, scene.history_starts, scene.history_ends, params.max_goal_distance_m);
   }
   return out;
 }
@@ -315,6 +315,8 @@ int runFit(const FitOptions& o) {
   }
   const auto training = fitScenes(scenes, sceneHistories(scenes, {}), scenes.size());
   eval::FitResult fit = eval::fitInferenceParams(training, {}, eval::fitStart());
+  // The site learns as it runs (as intent-eval goals' *_learning methods): how much its routes count.
+  fit.params.learn_from_tracks = true;
   const eval::RouteFit route_fit = eval::fitRouteEvidence(training, {}, fit.params);
   fit.params.route_evidence_time_s = route_fit.route_evidence_time_s;
   json doc = fitJson(fit);

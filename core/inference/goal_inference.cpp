@@ -116,9 +116,10 @@ GoalInference::GoalInference(std::vector<Goal> goals, InferenceParams params)
     log_from_goal_.push_back(
         logPrior(params_.prior_from_goal[h], n, gap, "InferenceParams.prior_from_goal[" + std::to_string(h) + "]"));
   if (params_.learn_from_tracks) {
-    learnt_routes_ = params_.routes ? std::make_shared<RouteMap>(*params_.routes)
-                                    : std::make_shared<RouteMap>(RouteMap::overGoals(
-                                          goals_, params_.learn_margin_m, params_.learnt_routes));
+    learnt_routes_ =
+        params_.routes
+            ? std::make_shared<RouteMap>(*params_.routes)
+            : std::make_shared<RouteMap>(RouteMap::overGoals(goals_, params_.learn_margin_m, params_.learnt_routes));
     // Laplace's rule, as goalTransitions: a goal nobody went to yet keeps some weight.
     if (params_.prior_from_goal.empty()) learnt_transitions_.assign(n, std::vector<double>(n, 1.0));
   }
@@ -143,7 +144,8 @@ void GoalInference::learnTrack(Track& track) {
   learnt_routes_->addTrack(track.route_entries, to);
   if (learnt_transitions_.empty()) return;
   const std::size_t from = nearest(track.first_position);
-  if (norm(goal_positions_[from] - track.first_position) > reach || norm(goal_positions_[to] - track.last_position) > reach)
+  if (norm(goal_positions_[from] - track.first_position) > reach ||
+      norm(goal_positions_[to] - track.last_position) > reach)
     return;
   learnt_transitions_[from][to] += 1.0;
   rebuildTransitionPrior();

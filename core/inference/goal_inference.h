@@ -234,10 +234,10 @@ class GoalInference {
 
   std::vector<Goal> goals_;
   std::vector<Vec2> goal_positions_;
-  std::shared_ptr<RouteMap> learnt_routes_;            // learn_from_tracks: the map being learnt
+  std::shared_ptr<RouteMap> learnt_routes_;              // learn_from_tracks: the map being learnt
   std::vector<std::vector<double>> learnt_transitions_;  // learn_from_tracks, no prior given: counts
-  std::vector<double> log_initial_;                 // log of the normalised initial prior, floored
-  std::vector<std::vector<double>> log_from_goal_;  // the same of each prior_from_goal row
+  std::vector<double> log_initial_;                      // log of the normalised initial prior, floored
+  std::vector<std::vector<double>> log_from_goal_;       // the same of each prior_from_goal row
   InferenceParams params_;
   double last_stamp_ = 0.0;
   bool started_ = false;
