@@ -60,8 +60,8 @@ std::vector<eval::FitScene> fitScenes(const std::vector<GoalScene>& scenes, cons
 
 json routeFitJson(const eval::RouteFit& fit) {
   json tried = json::array();
-  for (const auto& [v, nll] : fit.tried) tried.push_back({{"route_evidence_time_s", v}, {"nll", nll}});
-  return {{"route_evidence_time_s", fit.route_evidence_time_s},
+  for (const auto& [v, nll] : fit.tried) tried.push_back({{"route_weight", v}, {"nll", nll}});
+  return {{"route_weight", fit.route_weight},
           {"trained_on", fit.trained_on},
           {"nll", fit.nll},
           {"tried", tried},
@@ -108,9 +108,9 @@ std::optional<int> readGoalsInput(const GoalsOptions& o, inference::InferencePar
 // from the scene's unscored history (inference/goal_prior.h; uniform where it has none): evidence
 // the standard constant_velocity does not use, reported apart.
 // With a route map too (`_routes`, and `_routes_transition_prior` with both), counted at the
-// route_evidence_time_s given (the fold's fit).
+// route_weight given (the fold's fit).
 std::vector<eval::Method> withHistoryPrior(std::vector<eval::Method> methods, const GoalScene& scene,
-                                           const SceneHistory& history, double route_evidence_time_s,
+                                           const SceneHistory& history, double route_weight,
                                            const eval::GoalEvalParams& params) {
   const auto prior = inference::goalPriorFromEnds(scene.goals, scene.history_ends, params.max_goal_distance_m);
   const std::size_t standard = methods.size();
@@ -126,7 +126,7 @@ std::vector<eval::Method> withHistoryPrior(std::vector<eval::Method> methods, co
     methods.push_back(with);
     with.name = methods[m].name + "_routes_transition_prior";
     with.params.routes = history.routes;
-    with.params.route_evidence_time_s = route_evidence_time_s;
+    with.params.route_weight = route_weight;
     methods.push_back(with);
     with.name = methods[m].name + "_routes";
     with.params.prior_from_goal.clear();
@@ -150,34 +150,34 @@ std::optional<int> scoreGoalScenes(const std::vector<GoalScene>& scenes, const s
     const GoalScene& scene = scenes[s];
     json& block = out["scenes"][scene.name];
     inference::InferenceParams used = product;
-    double route_time = product.route_evidence_time_s;
+    double route_weight = product.route_weight;
     if (chosen == "leave-one-scene-out") {
       const auto training = fitScenes(scenes, history, s);
       const eval::FitResult fit = eval::fitInferenceParams(training, params, eval::fitStart());
       used = fit.params;
       block["fit"] = fitJson(fit);
       const eval::RouteFit route_fit = eval::fitRouteEvidence(training, params, used);
-      route_time = route_fit.route_evidence_time_s;
+      route_weight = route_fit.route_weight;
       block["route_fit"] = routeFitJson(route_fit);
     }
-    double learning_time = product.learn_from_tracks ? product.route_evidence_time_s : 0.0;
+    double learning_weight = product.learn_from_tracks ? product.route_weight : 0.0;
     if (chosen == "leave-one-scene-out") {
       inference::InferenceParams learning = used;
       learning.learn_from_tracks = true;
       const eval::RouteFit learning_fit = eval::fitRouteEvidence(fitScenes(scenes, history, s), params, learning);
-      learning_time = learning_fit.route_evidence_time_s;
+      learning_weight = learning_fit.route_weight;
       block["learning_fit"] = routeFitJson(learning_fit);
     }
-    used.route_evidence_time_s = 0.0;  // the standard methods use no history
+    used.route_weight = 0.0;  // the standard methods use no history
     used.learn_from_tracks = false;
-    auto methods = withHistoryPrior(eval::standardMethods(used), scene, history[s], route_time, params);
+    auto methods = withHistoryPrior(eval::standardMethods(used), scene, history[s], route_weight, params);
     for (const char* name : {"counterfactual", "constant_velocity"})
       for (const eval::Method& m : std::vector<eval::Method>(methods))
         if (m.name == name) {
           eval::Method learning = m;
           learning.name += "_learning";
           learning.params.learn_from_tracks = true;
-          learning.params.route_evidence_time_s = learning_time;
+          learning.params.route_weight = learning_weight;
           methods.push_back(std::move(learning));
         }
     results.push_back(eval::evaluateGoals(scene.samples, scene.goals, scene.scored, methods, params));
@@ -318,7 +318,7 @@ int runFit(const FitOptions& o) {
   // The site learns as it runs (as intent-eval goals' *_learning methods): how much its routes count.
   fit.params.learn_from_tracks = true;
   const eval::RouteFit route_fit = eval::fitRouteEvidence(training, {}, fit.params);
-  fit.params.route_evidence_time_s = route_fit.route_evidence_time_s;
+  fit.params.route_weight = route_fit.route_weight;
   json doc = fitJson(fit);
   doc["fit"]["route_fit"] = routeFitJson(route_fit);
   std::ofstream file(o.out_path);

@@ -104,12 +104,12 @@ RouteFit fitRouteEvidence(std::span<const FitScene> scenes, const GoalEvalParams
   fit.nll = std::numeric_limits<double>::infinity();
   for (double v : candidates) {
     inference::InferenceParams trial = params;
-    trial.route_evidence_time_s = v;
+    trial.route_weight = v;
     const double nll = goalNll(scenes, trial, eval, with_history);
     fit.tried.emplace_back(v, nll);
     if (nll < fit.nll) {
       fit.nll = nll;
-      fit.route_evidence_time_s = v;
+      fit.route_weight = v;
     }
   }
   return fit;

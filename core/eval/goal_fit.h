@@ -26,8 +26,8 @@ struct FitScene {
   std::vector<std::vector<double>> prior_from_goal = {};
 };
 
-// route_evidence_time_s candidates, s (0: off).
-inline constexpr double kRouteEvidenceCandidates[] = {0.0, 0.7, 1.0, 1.5, 2.0, 3.0, 5.0};
+// route_weight candidates: the exponent of the route share (0: off).
+inline constexpr double kRouteWeightCandidates[] = {0.0, 0.5, 1.0, 1.5, 2.0, 3.0};
 
 struct FitParameter {
   std::string name;                // as in the params file
@@ -60,18 +60,18 @@ inference::InferenceParams fitStart();
 FitResult fitInferenceParams(std::span<const FitScene> scenes, const GoalEvalParams& eval,
                              const inference::InferenceParams& start, int passes = 1);
 
-// How much a site's route map counts (InferenceParams::route_evidence_time_s), the rest of params
+// How much a site's route map counts (InferenceParams::route_weight), the rest of params
 // as given: the candidate with the lowest mean NLL. With params.learn_from_tracks, on every
 // scene (each learns its own as it is replayed); otherwise on the scenes that have a history,
 // each with its own map and transition prior, and 0 (off) when none has.
 struct RouteFit {
-  double route_evidence_time_s = 0.0;
+  double route_weight = 0.0;
   double nll = 0.0;
   std::vector<std::string> trained_on;
   std::vector<std::pair<double, double>> tried;  // (candidate, NLL)
 };
 RouteFit fitRouteEvidence(std::span<const FitScene> scenes, const GoalEvalParams& eval,
                           const inference::InferenceParams& params,
-                          std::span<const double> candidates = kRouteEvidenceCandidates);
+                          std::span<const double> candidates = kRouteWeightCandidates);
 
 }  // namespace intent::eval

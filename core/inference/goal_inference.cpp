@@ -105,8 +105,8 @@ GoalInference::GoalInference(std::vector<Goal> goals, InferenceParams params)
   const double gap = params_.max_log_posterior_gap;
   log_initial_ = logPrior(params_.initial_prior, n, gap, "InferenceParams.initial_prior");
   checkPriorGoals(goals_, params_.prior_from_goal_ids);
-  if (!(params_.route_evidence_time_s >= 0.0) || !std::isfinite(params_.route_evidence_time_s))
-    throw std::invalid_argument("InferenceParams.route_evidence_time_s must be >= 0");
+  if (!(params_.route_weight >= 0.0) || !std::isfinite(params_.route_weight))
+    throw std::invalid_argument("InferenceParams.route_weight must be >= 0");
   if (params_.routes) checkRouteGoals(goals_, *params_.routes);
   if (!params_.prior_from_goal.empty() && params_.prior_from_goal.size() != n)
     throw std::invalid_argument("InferenceParams.prior_from_goal needs one row per goal");
@@ -267,9 +267,8 @@ void GoalInference::decideAmongRelevant(const Snapshot& previous, std::size_t k,
   motion::decideForGoals(world, 0, goal_positions_, scratch.decisions, scratch.decision);
 }
 
-void GoalInference::updatePosterior(Track& track, std::span<const Vec2> expected, const ObservedAgent& now,
-                                    const FittedMotion& fit, double dt_s, WorkerScratch& scratch) const {
-  const Vec2 observed = now.velocity;
+void GoalInference::updatePosterior(Track& track, std::span<const Vec2> expected, Vec2 observed,
+                                    const FittedMotion& fit, double dt_s) const {
   const std::size_t n = goals_.size();
   const double log_uniform = -std::log(static_cast<double>(n));
   std::vector<double>& lp = track.log_posterior;
@@ -294,11 +293,6 @@ void GoalInference::updatePosterior(Track& track, std::span<const Vec2> expected
     }
     lp[g] += weight * ll;
   }
-  if (routes() && params_.route_evidence_time_s > 0.0) {
-    routes()->logShare(now.position, now.velocity, scratch.route_share);
-    const double route_weight = dt_s / params_.route_evidence_time_s;
-    for (std::size_t g = 0; g < n; ++g) lp[g] += route_weight * scratch.route_share[g];
-  }
   // Normalise (log-sum-exp), then hold every goal within the gap of the best.
   const double best = *std::max_element(lp.begin(), lp.end());
   double sum = 0.0;
@@ -321,7 +315,7 @@ void GoalInference::updateAgent(const ObservedAgent& a, AgentUpdate& u, double s
     track.inside_goal = insideAnyGoal(a.position);
   } else if (u.in_last_update) {
     expectedVelocities(snapshot_, u.previous_index, a, dt, b.expected_velocities, scratch);
-    updatePosterior(track, b.expected_velocities, a, fit, dt, scratch);
+    updatePosterior(track, b.expected_velocities, a.velocity, fit, dt);
     ++track.updates;
     // Reaching a goal (entering its radius from outside) says where this person was going;
     // only leaving it again says they are heading somewhere new. Starting over on entry
@@ -359,10 +353,17 @@ void GoalInference::updateAgent(const ObservedAgent& a, AgentUpdate& u, double s
   b.motion = track.fitted;
   b.updates = track.updates;
 
-  const double best = *std::max_element(track.log_posterior.begin(), track.log_posterior.end());
+  // The belief: the recursion's posterior times the route share where the person is now.
+  std::vector<double>& log_belief = scratch.log_belief;
+  log_belief = track.log_posterior;
+  if (routes() && params_.route_weight > 0.0) {
+    routes()->logShare(a.position, a.velocity, scratch.route_share);
+    for (std::size_t g = 0; g < n; ++g) log_belief[g] += params_.route_weight * scratch.route_share[g];
+  }
+  const double best = *std::max_element(log_belief.begin(), log_belief.end());
   double sum = 0.0;
   b.posterior.resize(n);
-  for (std::size_t g = 0; g < n; ++g) sum += (b.posterior[g] = std::exp(track.log_posterior[g] - best));
+  for (std::size_t g = 0; g < n; ++g) sum += (b.posterior[g] = std::exp(log_belief[g] - best));
   for (double& p : b.posterior) p /= sum;
   b.most_likely =
       static_cast<std::size_t>(std::max_element(b.posterior.begin(), b.posterior.end()) - b.posterior.begin());

@@ -77,11 +77,13 @@ struct InferenceParams {
   // the walker's straight walk toward g would touch it within this many seconds. 0: off.
   double cone_horizon_s = 0.0;
   // The site's walkable layout (route_map.h): where the earlier people who walked here, this
-  // way, went. Each update adds dt / route_evidence_time_s times the log of that share to each
-  // goal's log posterior: the history counts as one more observation every that many seconds.
-  // Null or 0: off. The map's goal ids must be the goals'.
+  // way, went. The belief served is the recursion's posterior times that share at the person's
+  // current place and heading, raised to route_weight (0 or no map: off). It is not folded into
+  // the recursion: the share of one place is one piece of evidence however long the person
+  // stays, and counting it every update would weigh a slow walker's lane more than a fast one's.
+  // The map's goal ids must be the goals'.
   std::shared_ptr<const RouteMap> routes;
-  double route_evidence_time_s = 0.0;
+  double route_weight = 0.0;
   // The site learns as it runs: every track, once forgotten (forget_after_s unseen), is counted
   // where it walked (into a route map: `routes`' counts if given, else an empty one over the
   // goals widened by learn_margin_m) and where it went from where it started (the goal
@@ -201,7 +203,7 @@ class GoalInference {
     std::vector<motion::AgentState> local_agents;
     std::vector<Vec2> local_preferred, local_positions;
     HorizonScratch horizon;
-    std::vector<double> route_share;  // RouteMap::logShare's answer
+    std::vector<double> route_share, log_belief;  // RouteMap::logShare's answer; the belief before normalising
   };
   // One observed agent of an update: its track (taken out of tracks_), then its new belief.
   struct AgentUpdate {
@@ -218,8 +220,8 @@ class GoalInference {
                           std::vector<Vec2>& out, WorkerScratch& scratch) const;
   // expectedVelocities' HRVO decisions among k's relevant neighbours only, into scratch.decisions.
   void decideAmongRelevant(const Snapshot& previous, std::size_t k, double dt_s, WorkerScratch& scratch) const;
-  void updatePosterior(Track& track, std::span<const Vec2> expected, const ObservedAgent& now, const FittedMotion& fit,
-                       double dt_s, WorkerScratch& scratch) const;
+  void updatePosterior(Track& track, std::span<const Vec2> expected, Vec2 observed, const FittedMotion& fit,
+                       double dt_s) const;
   bool insideAnyGoal(Vec2 p) const;
   // The first goal whose radius holds p; goals_.size() for none.
   std::size_t insideGoal(Vec2 p) const;

@@ -9,7 +9,7 @@
 // through the cell walking that way (within one heading bin, ±67.5°) and where each of them
 // ended. A person here now, walking this way, goes where those people went, as often as they
 // did: the share of the tracks, smoothed toward uniform with prior_tracks tracks, is evidence
-// GoalInference adds to the counterfactual likelihood (InferenceParams::route_evidence_time_s).
+// GoalInference weighs its belief with (InferenceParams::route_weight).
 //
 // Counts are of tracks, not of samples, so a map learnt at 2.5 fps means the same at 9 fps.
 

@@ -92,7 +92,7 @@ InferenceParams withRoutes() {
   params.fit_velocity_noise = false;
   params.fixed_velocity_sigma_mps = 1.0;
   params.evidence_time_s = 0.4;
-  params.route_evidence_time_s = 1.0;
+  params.route_weight = 1.0;
   return params;
 }
 
@@ -108,7 +108,7 @@ TEST(RouteMap, GoalInferenceTakesTheRoutesAsEvidenceForTheGoalsTheyWereLearntFor
   EXPECT_GT(routed[0], plain[0] + 0.1);  // lane A's walkers went to A
   const std::vector<Goal> others{{7, "lane A", {20, 0}, 1}, {8, "elsewhere", {20, 3}, 1}};
   EXPECT_THROW(GoalInference(others, params), std::invalid_argument);
-  params.route_evidence_time_s = -1.0;
+  params.route_weight = -1.0;
   EXPECT_THROW(GoalInference(kGoals, params), std::invalid_argument);
 }
 
