@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <cstdlib>
 #include <optional>
 #include <string>
 #include <vector>
@@ -199,6 +200,7 @@ int runPaths(const PathsOptions& o) {
       for (const GoalScene& g : goal_scenes)
         if (g.name != scene.name) training.push_back({g.name, &g.samples, &g.goals, &g.scored});
       used = eval::fitInferenceParams(training, {}, eval::fitStart()).params;
+      if (std::getenv("PATHS_LEARN")) { used.learn_from_tracks = true; used.route_weight = 1.0; }
       served.turn_time_s = chooseTurnTime(scenes, scene.name, used, rule, block["path_fit"]);
     }
     scorePathScene(scene, used, served, rule, block, ade_sum, fde_sum);
