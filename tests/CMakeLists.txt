@@ -70,7 +70,7 @@ if(NOT INTENT_CORE_TESTS_ONLY)
   # Tests on the real third-party data read it in place and skip, saying so, where it is not there.
   set(INTENT_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Third-party data sets (shared/data)")
 
-  add_executable(intent_data_tests data/test_trajectories.cpp data/test_cameras.cpp data/test_frame_folder.cpp data/test_wildtrack.cpp data/test_opencv_xml.cpp data/test_inference_params.cpp data/test_goal_prior_json.cpp
+  add_executable(intent_data_tests data/test_trajectories.cpp data/test_cameras.cpp data/test_frame_folder.cpp data/test_wildtrack.cpp data/test_opencv_xml.cpp data/test_inference_params.cpp data/test_goal_prior_json.cpp data/test_route_map_json.cpp
   data/test_uneven_arrival.cpp)
   find_package(OpenCV REQUIRED COMPONENTS imgcodecs)
   target_link_libraries(intent_data_tests PRIVATE intent_data opencv_imgcodecs GTest::gtest_main intent_warnings)
@@ -182,6 +182,9 @@ if(NOT INTENT_CORE_TESTS_ONLY AND INTENT_PYTHON)
   add_test(NAME server.goal_prior_served
            COMMAND ${INTENT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/server/goal_prior_served_test.py $<TARGET_FILE:intentd>)
   set_tests_properties(server.goal_prior_served PROPERTIES LABELS "server;inference" TIMEOUT 90)
+  add_test(NAME server.route_map_served
+           COMMAND ${INTENT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/server/route_map_served_test.py $<TARGET_FILE:intentd>)
+  set_tests_properties(server.route_map_served PROPERTIES LABELS "server;inference" TIMEOUT 90)
 endif()
 
 if(NOT INTENT_CORE_TESTS_ONLY)

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "intent/data/goal_prior_json.h"
 #include "intent/data/inference_params_json.h"
 #include "intent/data/trajectories.h"
+#include "route_fit.h"
 
 namespace intent::eval_cli {
 
@@ -65,6 +67,12 @@ json priorFile(const FitPriorOptions& o, const std::vector<inference::Goal>& goa
                            "row h: 1 + the tracks that started nearest goal h and ended nearest each goal, "
                            "both within distance_m, normalised"}};
   doc["prior_from_goal"] = prior;
+  if (!o.no_routes) {
+    doc["routes"] = learntRoutes(goals, samples, o.trajectories, o.goals_file);
+    // How much it counts: --params' value when it has one, else the default.
+    json& given = doc["params"]["route_evidence_time_s"];
+    if (!given.is_number() || given.get<double>() == 0.0) given = kDefaultRouteEvidenceTimeS;
+  }
   return doc;
 }
 
@@ -84,6 +92,8 @@ CLI::App* addFitPriorCommand(CLI::App& app, FitPriorOptions& o) {
   cmd->add_option("--max-distance", o.max_distance_m,
                   "a track's start or end counts for its nearest goal within this many metres (default 6)")
       ->check(cli::positive());
+  cmd->add_flag("--no-routes", o.no_routes,
+                "leave out the route map (where the people walking each way went) and its route_evidence_time_s");
   cmd->add_flag("--dedupe", o.dedupe, "keep the first of rows repeating an (id, t) and count the rest");
   cmd->add_option("--out", o.out_path, "where to write the parameter file (for intentd --inference-params)")
       ->required()
@@ -103,6 +113,10 @@ int runFitPrior(const FitPriorOptions& o) {
   } catch (const data::DataFileError& e) {
     std::fprintf(stderr, "intent-eval: %s\n", e.what());
     return 1;
+  } catch (const std::invalid_argument& e) {
+    // RouteMap's refusals of the tracks themselves (a span of more cells than it takes).
+    std::fprintf(stderr, "intent-eval: %s: %s\n", o.trajectories.c_str(), e.what());
+    return 1;
   }
   std::ofstream file(o.out_path);
   file << doc.dump(2) << "\n";
@@ -115,6 +129,15 @@ int runFitPrior(const FitPriorOptions& o) {
       "goal transition prior over %zu goals from %zu tracks (%zu start and end within %.1f m of a goal) -> %s\n",
       doc["prior_from_goal"]["goals"].size(), from["tracks"].get<std::size_t>(),
       from["tracks_counted"].get<std::size_t>(), o.max_distance_m, o.out_path.c_str());
+  if (doc.contains("routes")) {
+    const json& routes = doc["routes"];
+    std::printf(
+        "route map of %zu x %zu cells of %.1f m from %zu tracks (%zu end within %.1f m of a goal), "
+        "route_evidence_time_s %g\n",
+        routes["size"][0].get<std::size_t>(), routes["size"][1].get<std::size_t>(), routes["cell_m"].get<double>(),
+        routes["learnt_from"]["tracks"].get<std::size_t>(), routes["learnt_from"]["tracks_counted"].get<std::size_t>(),
+        routes["max_goal_distance_m"].get<double>(), doc["params"]["route_evidence_time_s"].get<double>());
+  }
   return 0;
 }
 

@@ -207,10 +207,11 @@ Reply Api::putGoals(const ApiRequest& req) const {
   try {
     onlyMembers(*doc, {"goals"}, "");
     auto goals = parseGoals(member(*doc, "goals", ""), "/goals", runner_.site().floor);
-    // A transition prior learnt for the site's goals does not apply to others (its rows would
-    // describe the wrong places): refused here rather than dropped or misapplied later.
-    if (const std::string why = priorGoalsMismatch(runner_.site().inference, goals); !why.empty())
-      return errorReply(409, why);
+    // A transition prior or route map learnt for the site's goals does not apply to others (its
+    // rows and counts would describe the wrong places): refused here rather than dropped or
+    // misapplied later.
+    if (const GoalsMismatch m = goalsMismatch(runner_.site().inference, goals); !m.why.empty())
+      return errorReply(409, m.why);
     json accepted = data::goalsJson(goals);
     runner_.setGoals(std::move(goals));
     return Reply::json(200, accepted.dump());

@@ -115,11 +115,11 @@ SiteConfig parseSite(const json& doc) {
   site.walls.push_back({{f.min.x, f.max.y}, {f.min.x, f.min.y}});
 
   site.goals = parseGoals(member(doc, "goals", ""), "/goals", site.floor);
-  if (const std::string why = priorGoalsMismatch(site.inference, site.goals); !why.empty()) {
+  if (const GoalsMismatch m = goalsMismatch(site.inference, site.goals); !m.why.empty()) {
     const json& given = doc["inference_params"];  // inline, or --inference-params FILE inlined
     const std::string file =
         given.contains("file") && given["file"].is_string() ? " (" + given["file"].get<std::string>() + ")" : "";
-    throw JsonError("/inference_params/prior_from_goal/goals", why + file);
+    throw JsonError("/inference_params/" + m.member + "/goals", m.why + file);
   }
 
   // Before the cameras: a camera's rate is bounded by the clock's.

@@ -24,7 +24,7 @@ SiteInferenceParams parseSiteInferenceParams(const nlohmann::json& doc) {
   try {
     out.params = data::inferenceParamsFromJson(p, "site");
   } catch (const data::DataFileError& e) {
-    // The message reads "site: /params/x: reason" (or /prior_from_goal/...); the site's path is
+    // The message reads "site: /params/x: reason" (or /prior_from_goal/..., /routes/...); the site's path is
     // /inference_params/params/x.
     const std::string what = e.what();
     const auto slash = what.find(" /");
@@ -37,16 +37,32 @@ SiteInferenceParams parseSiteInferenceParams(const nlohmann::json& doc) {
   return out;
 }
 
-std::string priorGoalsMismatch(const SiteInferenceParams& site, const std::vector<inference::Goal>& goals) {
-  if (!site.params || site.params->prior_from_goal_ids.empty()) return "";
-  try {
-    inference::GoalInference check(goals, *site.params);
-  } catch (const std::invalid_argument& e) {
-    return std::string(e.what()) +
-           " (the site's goals, in order): learn the prior for these goals (intent-eval "
-           "fit-prior) or use the goals it was learnt for";
-  }
-  return "";
+GoalsMismatch goalsMismatch(const SiteInferenceParams& site, const std::vector<inference::Goal>& goals) {
+  if (!site.params) return {};
+  // Each learnt part checked alone, so that the refusal names the one at fault.
+  inference::InferenceParams prior_only = *site.params, routes_only = *site.params;
+  prior_only.routes = nullptr;
+  routes_only.prior_from_goal.clear();
+  routes_only.prior_from_goal_ids.clear();
+  const auto refusal = [&](const inference::InferenceParams& params) -> std::string {
+    try {
+      inference::GoalInference check(goals, params);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "";
+  };
+  if (!site.params->prior_from_goal_ids.empty())
+    if (const std::string why = refusal(prior_only); !why.empty())
+      return {"prior_from_goal", why +
+                                     " (the site's goals, in order): learn the prior for these goals (intent-eval "
+                                     "fit-prior) or use the goals it was learnt for"};
+  if (site.params->routes)
+    if (const std::string why = refusal(routes_only); !why.empty())
+      return {"routes", why +
+                            " (the site's goals, in order): learn the route map for these goals (intent-eval "
+                            "fit-prior) or use the goals it was learnt for"};
+  return {};
 }
 
 void loadSiteInferenceParams(SiteInferenceParams& site, nlohmann::json& document, const std::string& data_dir,
@@ -55,8 +71,8 @@ void loadSiteInferenceParams(SiteInferenceParams& site, nlohmann::json& document
   const std::string path = (std::filesystem::path(data_dir) / site.file).string();
   data::InferenceParamsFile file = data::readInferenceParams(path);
   site.params = file.params;
-  if (const std::string why = priorGoalsMismatch(site, goals); !why.empty())
-    throw data::DataFileError(path, 0, "/prior_from_goal/goals: " + why);
+  if (const GoalsMismatch m = goalsMismatch(site, goals); !m.why.empty())
+    throw data::DataFileError(path, 0, "/" + m.member + "/goals: " + m.why);
   nlohmann::json inlined = file.document;
   inlined["file"] = site.file;
   document["inference_params"] = inlined;

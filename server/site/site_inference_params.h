@@ -23,12 +23,17 @@ struct SiteInferenceParams {
 SiteInferenceParams parseSiteInferenceParams(const nlohmann::json& doc);
 // Reads a named file (relative to data_dir) and inlines it into document["inference_params"]
 // ({"file", "params", "fit"}). Throws data::DataFileError naming the file.
-// Then checks a transition prior's goals (prior_from_goal.goals) are the site's goals, in order.
+// Then checks a transition prior's and a route map's goals (prior_from_goal.goals,
+// routes.goals) are the site's goals, in order.
 void loadSiteInferenceParams(SiteInferenceParams& site, nlohmann::json& document, const std::string& data_dir,
                              const std::vector<inference::Goal>& goals);
-// Why params' transition prior cannot be used with these goals (learnt for other goals, or
-// another order); empty when it can or there is none. The site refuses to load such a pair, and
-// PUT /v1/goals to change the goals under it.
-std::string priorGoalsMismatch(const SiteInferenceParams& site, const std::vector<inference::Goal>& goals);
+// Why params' transition prior or route map cannot be used with these goals (learnt for other
+// goals, or another order): `member` is the file's member at fault ("prior_from_goal" or
+// "routes"), `why` the reason; both empty when they can or there is none. The site refuses to
+// load such a pair, and PUT /v1/goals to change the goals under it.
+struct GoalsMismatch {
+  std::string member, why;
+};
+GoalsMismatch goalsMismatch(const SiteInferenceParams& site, const std::vector<inference::Goal>& goals);
 
 }  // namespace intent::server

@@ -18,7 +18,8 @@ TEST(InferenceParamsJson, AFittedFileSetsTheProductsParametersAndRoundTrips) {
                       {"preferred_speed_from_observed", true},
                       {"obstacle_horizon_s", 2.0},
                       {"cone_horizon_s", 3.0},
-                      {"companion_distance_m", 1.5}}}};
+                      {"companion_distance_m", 1.5},
+                      {"route_evidence_time_s", 2.0}}}};
   const inference::InferenceParams p = inferenceParamsFromJson(doc, "p.json");
   EXPECT_FALSE(p.fit_velocity_noise);
   EXPECT_DOUBLE_EQ(p.fixed_velocity_sigma_mps, 0.3);
@@ -29,6 +30,7 @@ TEST(InferenceParamsJson, AFittedFileSetsTheProductsParametersAndRoundTrips) {
   EXPECT_DOUBLE_EQ(p.obstacle_horizon_s, 2.0);
   EXPECT_DOUBLE_EQ(p.cone_horizon_s, 3.0);
   EXPECT_DOUBLE_EQ(p.companion_distance_m, 1.5);
+  EXPECT_DOUBLE_EQ(p.route_evidence_time_s, 2.0);
   EXPECT_EQ(inferenceParamsJson(p), doc["params"]);
   // 0 sigma: the per-track fitted noise.
   EXPECT_TRUE(inferenceParamsFromJson({{"params", {{"velocity_sigma_mps", 0}}}}, "p.json").fit_velocity_noise);

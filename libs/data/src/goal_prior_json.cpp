@@ -19,20 +19,24 @@ std::string shortNumber(double v) {
   return text;
 }
 
-std::vector<int> priorGoalIds(const json& prior, const std::string& source) {
-  if (!prior.contains("goals") || !prior["goals"].is_array() || prior["goals"].empty())
-    throw DataFileError(source, 0, "/prior_from_goal/goals: expected a non-empty array of goal ids");
+}  // namespace
+
+std::vector<int> goalIdsFromJson(const json& object, const std::string& pointer, const std::string& source) {
+  if (!object.contains("goals") || !object["goals"].is_array() || object["goals"].empty())
+    throw DataFileError(source, 0, pointer + "/goals: expected a non-empty array of goal ids");
   std::vector<int> ids;
   std::set<int> seen;
-  for (std::size_t i = 0; i < prior["goals"].size(); ++i) {
-    const json& id = prior["goals"][i];
-    const std::string where = "/prior_from_goal/goals/" + std::to_string(i);
+  for (std::size_t i = 0; i < object["goals"].size(); ++i) {
+    const json& id = object["goals"][i];
+    const std::string where = pointer + "/goals/" + std::to_string(i);
     if (!id.is_number_integer()) throw DataFileError(source, 0, where + ": must be an integer goal id");
     if (!seen.insert(id.get<int>()).second) throw DataFileError(source, 0, where + ": duplicate goal id");
     ids.push_back(id.get<int>());
   }
   return ids;
 }
+
+namespace {
 
 std::vector<double> priorRow(const json& row, std::size_t h, std::size_t goals, const std::string& source) {
   const std::string where = "/prior_from_goal/rows/" + std::to_string(h);
@@ -62,7 +66,7 @@ void readGoalPrior(const json& doc, const std::string& source, inference::Infere
   for (const auto& [key, value] : prior.items())
     if (key != "goals" && key != "rows" && key != "distance_m" && key != "learnt_from")
       throw DataFileError(source, 0, "/prior_from_goal/" + key + ": unknown member");
-  const std::vector<int> ids = priorGoalIds(prior, source);
+  const std::vector<int> ids = goalIdsFromJson(prior, "/prior_from_goal", source);
   if (!prior.contains("rows") || !prior["rows"].is_array() || prior["rows"].size() != ids.size())
     throw DataFileError(source, 0,
                         "/prior_from_goal/rows: expected " + std::to_string(ids.size()) + " rows, one per goal");

@@ -21,6 +21,10 @@ namespace intent::data {
 
 inline constexpr double kRowSumTolerance = 1e-6;
 
+// The distinct integer ids of object["goals"] (non-empty), in order; `pointer` is object's JSON
+// path, for errors. Throws DataFileError.
+std::vector<int> goalIdsFromJson(const nlohmann::json& object, const std::string& pointer, const std::string& source);
+
 // Sets params' prior_from_goal, prior_from_goal_ids and prior_from_goal_distance_m from
 // doc["prior_from_goal"] (absent: params unchanged). Throws DataFileError naming `source` and
 // the JSON path of the bad value.

@@ -3,10 +3,11 @@
 // and by intentd (site "inference_params"):
 //   {"params": {"velocity_sigma_mps": 0.3, "evidence_time_s": 0.8, ...},
 //    "fit": {"trained_on": ["eth", ...], "nll": 0.61, "evaluations": 17}}
-// "params" holds the names of eval::fittedParameters() (units in the names); a missing name
-// keeps the default, an unknown one is an error. "fit" says where the values came from. An
-// optional "prior_from_goal" (intent-eval fit-prior) is a goal transition prior over named
-// goals (goal_prior_json.h).
+// "params" holds the names of eval::fittedParameters() and route_evidence_time_s (units in the
+// names); a missing name keeps the default, an unknown one is an error. "fit" says where the
+// values came from. An optional "prior_from_goal" (intent-eval fit-prior) is a goal transition
+// prior over named goals (goal_prior_json.h), an optional "routes" the site's route map over
+// the same goals (route_map_json.h).
 
 #include <string>
 
@@ -27,7 +28,7 @@ InferenceParamsFile readInferenceParams(const std::string& path);
 // Applies a {"params": {...}} document to base; `source` names it in errors.
 inference::InferenceParams inferenceParamsFromJson(const nlohmann::json& doc, const std::string& source,
                                                    inference::InferenceParams base = {});
-// {"velocity_sigma_mps": ..., ...}: the fitted parameters' values in params.
+// {"velocity_sigma_mps": ..., "route_evidence_time_s": ...}: the file's parameters' values in params.
 nlohmann::json inferenceParamsJson(const inference::InferenceParams& params);
 
 }  // namespace intent::data
