@@ -129,7 +129,8 @@ TEST(RouteMapJson, EachBadMapIsRefusedNamingTheFileAndItsPath) {
   names(with("/routes/origin/1", "a"), "/routes/origin/1: must be a finite number");
   names(without("size"), "/routes/size: expected [nx, ny]");
   names(with("/routes/size/0", -1), "/routes/size/0: a cell count must be an integer");
-  names(with("/routes/size", {100000, 100000}), "/routes: RouteMap: a grid of more than");
+  // Refused before it is allocated (10^10 cells).
+  names(with("/routes/size", {100000, 100000}), "/routes/size: 100000 x 100000 cells x 8 headings x 2 goals is more");
   names(without("counts"), "/routes/counts: expected an array");
   names(with("/routes/counts/0", {1, 0, 0}), "/routes/counts/0: expected [x, y, heading, goal_index, tracks]");
   names(with("/routes/counts/0/0", 4), "/routes/counts/0/0: x (a cell of size/0) must be an integer in 0..3");

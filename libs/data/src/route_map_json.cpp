@@ -19,6 +19,9 @@ using nlohmann::json;
 namespace {
 
 constexpr const char* kRoutes = "/routes";
+// Maps past this many counts (cells x 8 headings x goals, each a double held) are refused before
+// they are allocated: 128 MB. A site of 200 x 200 m in 2 m cells with 20 goals needs 1.6 million.
+constexpr std::uint64_t kMaxEntries = std::uint64_t{1} << 24;
 
 // A finite number at object[key]; absent: fallback when optional, else an error.
 double finiteNumber(const json& object, const std::string& key, double fallback, bool required,
@@ -126,11 +129,18 @@ void readRouteMap(const json& doc, const std::string& source, inference::Inferen
   std::vector<int> ids = goalIdsFromJson(routes, kRoutes, source);
   const inference::RouteMapParams route_params = routeParams(routes, source);
   const inference::RouteMap::Grid grid = routeGrid(routes, source);
+  const long double entries = static_cast<long double>(grid.nx) * static_cast<long double>(grid.ny) *
+                              inference::RouteMap::kHeadings * static_cast<long double>(ids.size());
+  if (entries > static_cast<long double>(kMaxEntries))
+    throw DataFileError(source, 0,
+                        std::string(kRoutes) + "/size: " + std::to_string(grid.nx) + " x " + std::to_string(grid.ny) +
+                            " cells x 8 headings x " + std::to_string(ids.size()) + " goals is more than " +
+                            std::to_string(kMaxEntries) + " counts (cell_m is in metres)");
   const std::vector<inference::RouteMap::Count> counts = routeCounts(routes, grid, ids.size(), source);
   try {
     params.routes = std::make_shared<const inference::RouteMap>(std::move(ids), grid, route_params, counts);
   } catch (const std::invalid_argument& e) {
-    // What is left for the constructor: a grid too large.
+    // The constructor checks what is checked above again; a refusal here is still named.
     throw DataFileError(source, 0, std::string(kRoutes) + ": " + e.what());
   }
 }
