@@ -13,8 +13,8 @@
 
 namespace intent::eval_cli {
 
-// When neither --params nor anything else says how much a route map counts, s. The value the
-// leave-one-scene-out fit on ETH/UCY chose (docs/inference.md).
+// How much the route map counts (InferenceParams::route_evidence_time_s) when --params gives
+// no non-zero value, s (docs/inference.md, "Learning it for a site, and serving it").
 inline constexpr double kDefaultRouteEvidenceTimeS = 1.5;
 
 // Every track's positions in time order, in id order.
