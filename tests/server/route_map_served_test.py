@@ -6,7 +6,8 @@ the east wall) and route_evidence_time_s. One person posted walking east along t
 y = 3.5, which points nearer the lower exit: without the map GET /v1/agents serves the lower exit
 as the more probable, with it (and nothing else changed) the upper, the lane's. A map over other goals, named
 by the site or given with --inference-params, is refused at start naming the file and the JSON
-path; PUT /v1/goals that would change the goals under it is refused with 409.
+path; PUT /v1/goals that would change the goals under it is refused with 409. A recording of the
+walk keeps the map: reprocessed without the file, it serves the walk as live did.
 
 usage: route_map_served_test.py INTENTD
 """
@@ -56,10 +57,10 @@ def site(params_file=None):
     return doc
 
 
-def served_walk(d, site_file):
+def served_walk(d, site_file, args=()):
     """p(goal) GET /v1/agents serves for one person posted walking east at 1.2 m/s along the
     lane for 2 s (a post every 0.1 s of their stamps and of the wall clock), and the server."""
-    server = Intentd(intentd, ["--site", site_file, "--data", d], token=TOKEN)
+    server = Intentd(intentd, ["--site", site_file, "--data", d, *args], token=TOKEN)
     client = IntentClient(server.url, token=TOKEN)
     try:
         for k in range(21):
@@ -91,12 +92,37 @@ with tempfile.TemporaryDirectory() as d:
 
     without, server = served_walk(d, os.path.join(d, "without.json"))
     server.stop()
-    with_routes, server = served_walk(d, os.path.join(d, "with.json"))
+    recording = os.path.join(d, "walk.mcap")
+    with_routes, server = served_walk(d, os.path.join(d, "with.json"), ["--record", recording])
+    server.stop()
     print("without the route map:", without, "with it:", with_routes)
     check(without[UPPER] < 0.45, "without the map, the exit the walk points nearer (the lower) is the more probable")
     check(with_routes[UPPER] > 0.7, "with it, the lane's exit (the upper) is served as the more probable")
 
+    # The recording keeps the map (inlined into the site document): reprocessed with the file
+    # gone, the walk is served as it was live.
+    os.rename(os.path.join(d, "routes.json"), os.path.join(d, "routes.json.gone"))
+    replay = Intentd(intentd, ["--replay", recording, "--reprocess", "--speed", "0", "--data", d])
+    client = IntentClient(replay.url)
+    replayed, ticks = {}, []
+    for _ in range(100):  # until the replay (as fast as it goes) has ended: its tick stands still
+        ticks.append(client.health()["tick"])
+        if len(ticks) >= 3 and ticks[-1] == ticks[-3] > 0:
+            people = [a for a in client.agents() if a["kind"] == "person" and a["goals"]]
+            replayed = {g["id"]: g["p"] for g in people[0]["goals"]} if people else {}
+            break
+        time.sleep(0.1)
+    kept = client.site()["inference_params"]
+    replay.stop()
+    os.rename(os.path.join(d, "routes.json.gone"), os.path.join(d, "routes.json"))
+    print("reprocessed from the recording:", replayed)
+    check(kept["routes"] == ROUTES and kept["params"] == PARAMS["params"],
+          "the recording's site document holds the map and its weight")
+    check(replayed.get(UPPER, 0) > 0.7 and abs(replayed[UPPER] - with_routes[UPPER]) < 0.05,
+          "a reprocess of the recording serves the lane's exit as live did")
+
     # The goals under the map cannot be changed to others; the same goals are fine.
+    server = Intentd(intentd, ["--site", os.path.join(d, "with.json"), "--data", d], token=TOKEN)
     client = IntentClient(server.url, token=TOKEN)
     try:
         client.set_goals(GOALS[:2])
