@@ -7,6 +7,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -279,8 +280,14 @@ int runGoals(const GoalsOptions& o) {
   std::vector<eval::SceneResult> results;
   out["protocol"] = chosen;
   std::ofstream* posteriors_out = o.given("--posteriors") ? &posteriors : nullptr;
-  if (const auto failed = scoreGoalScenes(scenes, chosen, product, params, posteriors_out, results, out))
-    return *failed;
+  try {
+    if (const auto failed = scoreGoalScenes(scenes, chosen, product, params, posteriors_out, results, out))
+      return *failed;
+  } catch (const std::invalid_argument& e) {
+    // GoalInference refusing the parameters for these goals (a prior or route map over others).
+    std::fprintf(stderr, "intent-eval: %s: %s\n", params_given ? o.params_file.c_str() : "parameters", e.what());
+    return 1;
+  }
   const eval::SceneResult total = eval::pool(results);
   const json pooled = goalResultJson(total, params.observed_fractions);
   for (const auto& [k, v] : pooled.items()) out[k] = v;

@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
-#include <cstdlib>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -200,10 +200,19 @@ int runPaths(const PathsOptions& o) {
       for (const GoalScene& g : goal_scenes)
         if (g.name != scene.name) training.push_back({g.name, &g.samples, &g.goals, &g.scored});
       used = eval::fitInferenceParams(training, {}, eval::fitStart()).params;
-      if (std::getenv("PATHS_LEARN")) { used.learn_from_tracks = true; used.route_weight = 1.0; }
+      // The site learns as it runs, as `intent-eval fit` ships it: the route weight of the four others.
+      used.learn_from_tracks = true;
+      used.route_weight = eval::fitRouteEvidence(training, {}, used).route_weight;
+      block["route_weight"] = used.route_weight;
       served.turn_time_s = chooseTurnTime(scenes, scene.name, used, rule, block["path_fit"]);
     }
-    scorePathScene(scene, used, served, rule, block, ade_sum, fde_sum);
+    try {
+      scorePathScene(scene, used, served, rule, block, ade_sum, fde_sum);
+    } catch (const std::invalid_argument& e) {
+      // GoalInference refusing the parameters for these goals (a prior or route map over others).
+      std::fprintf(stderr, "intent-eval: %s: %s\n", params_given ? o.params_file.c_str() : "parameters", e.what());
+      return 1;
+    }
   }
   for (const char* m : kMethods)
     out["methods"][m] = {{"ade", ade_sum[m] / static_cast<double>(scenes.size())},

@@ -70,8 +70,8 @@ json priorFile(const FitPriorOptions& o, const std::vector<inference::Goal>& goa
   if (!o.no_routes) {
     doc["routes"] = learntRoutes(goals, samples, o.trajectories, o.goals_file);
     // How much it counts: --params' value when it has one, else the default.
-    json& given = doc["params"]["route_evidence_time_s"];
-    if (!given.is_number() || given.get<double>() == 0.0) given = kDefaultRouteEvidenceTimeS;
+    json& given = doc["params"]["route_weight"];
+    if (!given.is_number() || given.get<double>() == 0.0) given = kDefaultRouteWeight;
   }
   return doc;
 }
@@ -93,7 +93,7 @@ CLI::App* addFitPriorCommand(CLI::App& app, FitPriorOptions& o) {
                   "a track's start or end counts for its nearest goal within this many metres (default 6)")
       ->check(cli::positive());
   cmd->add_flag("--no-routes", o.no_routes,
-                "leave out the route map (where the people walking each way went) and its route_evidence_time_s");
+                "leave out the route map (where the people walking each way went) and its route_weight");
   cmd->add_flag("--dedupe", o.dedupe, "keep the first of rows repeating an (id, t) and count the rest");
   cmd->add_option("--out", o.out_path, "where to write the parameter file (for intentd --inference-params)")
       ->required()
@@ -133,10 +133,10 @@ int runFitPrior(const FitPriorOptions& o) {
     const json& routes = doc["routes"];
     std::printf(
         "route map of %zu x %zu cells of %.1f m from %zu tracks (%zu end within %.1f m of a goal), "
-        "route_evidence_time_s %g\n",
+        "route_weight %g\n",
         routes["size"][0].get<std::size_t>(), routes["size"][1].get<std::size_t>(), routes["cell_m"].get<double>(),
         routes["learnt_from"]["tracks"].get<std::size_t>(), routes["learnt_from"]["tracks_counted"].get<std::size_t>(),
-        routes["max_goal_distance_m"].get<double>(), doc["params"]["route_evidence_time_s"].get<double>());
+        routes["max_goal_distance_m"].get<double>(), doc["params"]["route_weight"].get<double>());
   }
   return 0;
 }

@@ -13,9 +13,9 @@
 
 namespace intent::eval_cli {
 
-// How much the route map counts (InferenceParams::route_evidence_time_s) when --params gives
-// no non-zero value, s (docs/inference.md, "Learning it for a site, and serving it").
-inline constexpr double kDefaultRouteEvidenceTimeS = 1.5;
+// How much the route map counts (InferenceParams::route_weight) when --params gives
+// no non-zero value: the exponent the leave-one-scene-out folds chose (docs/inference.md).
+inline constexpr double kDefaultRouteWeight = 1.0;
 
 // Every track's positions in time order, in id order.
 std::vector<std::vector<Vec2>> tracksInTimeOrder(const std::vector<eval::TrajectorySample>& samples);

@@ -37,7 +37,7 @@ python3 - "$dir/prior.json" <<'PY'
 import json, sys
 d = json.load(open(sys.argv[1]))
 p = d["prior_from_goal"]
-assert d["params"] == {"route_evidence_time_s": 1.5}, d["params"]
+assert d["params"] == {"route_weight": 1.0}, d["params"]
 assert p["goals"] == [1, 2, 3, 4] and p["distance_m"] == 6.0, p
 assert len(p["rows"]) == 4 and all(len(r) == 4 and abs(sum(r) - 1) < 1e-9 and min(r) > 0 for r in p["rows"]), p
 counted = p["learnt_from"]["tracks_counted"]
@@ -68,12 +68,12 @@ PY
 echo '{"params": {"outlier_weight": 0.1}, "fit": {"trained_on": ["x"]}}' > "$dir/fitted.json"
 "$eval_bin" fit-prior --trajectories "$dir/tracks.csv" --goals "$dir/goals.csv" --params "$dir/fitted.json" \
   --out "$dir/both.json" > /dev/null
-python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); assert d["params"] == {"outlier_weight": 0.1, "route_evidence_time_s": 1.5} and d["fit"] and d["prior_from_goal"] and d["routes"]' "$dir/both.json"
-# A fitted route_evidence_time_s is kept; --no-routes leaves the map (and its weight) out.
-echo '{"params": {"route_evidence_time_s": 0.7}}' > "$dir/weighted.json"
+python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); assert d["params"] == {"outlier_weight": 0.1, "route_weight": 1.0} and d["fit"] and d["prior_from_goal"] and d["routes"]' "$dir/both.json"
+# A fitted route_weight is kept; --no-routes leaves the map (and its weight) out.
+echo '{"params": {"route_weight": 0.7}}' > "$dir/weighted.json"
 "$eval_bin" fit-prior --trajectories "$dir/tracks.csv" --goals "$dir/goals.csv" --params "$dir/weighted.json" \
   --out "$dir/weighted_out.json" > /dev/null
-python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); assert d["params"] == {"route_evidence_time_s": 0.7} and d["routes"], d["params"]' "$dir/weighted_out.json"
+python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); assert d["params"] == {"route_weight": 0.7} and d["routes"], d["params"]' "$dir/weighted_out.json"
 "$eval_bin" fit-prior --trajectories "$dir/tracks.csv" --goals "$dir/goals.csv" --no-routes --out "$dir/no_routes.json" \
   > "$dir/out"
 ! grep -q "route map" "$dir/out" || { cat "$dir/out"; exit 1; }

@@ -19,7 +19,9 @@ TEST(InferenceParamsJson, AFittedFileSetsTheProductsParametersAndRoundTrips) {
                       {"obstacle_horizon_s", 2.0},
                       {"cone_horizon_s", 3.0},
                       {"companion_distance_m", 1.5},
-                      {"route_evidence_time_s", 2.0}}}};
+                      {"route_weight", 2.0},
+                      {"learn_from_tracks", true},
+                      {"learn_margin_m", 15.0}}}};
   const inference::InferenceParams p = inferenceParamsFromJson(doc, "p.json");
   EXPECT_FALSE(p.fit_velocity_noise);
   EXPECT_DOUBLE_EQ(p.fixed_velocity_sigma_mps, 0.3);
@@ -30,7 +32,9 @@ TEST(InferenceParamsJson, AFittedFileSetsTheProductsParametersAndRoundTrips) {
   EXPECT_DOUBLE_EQ(p.obstacle_horizon_s, 2.0);
   EXPECT_DOUBLE_EQ(p.cone_horizon_s, 3.0);
   EXPECT_DOUBLE_EQ(p.companion_distance_m, 1.5);
-  EXPECT_DOUBLE_EQ(p.route_evidence_time_s, 2.0);
+  EXPECT_DOUBLE_EQ(p.route_weight, 2.0);
+  EXPECT_TRUE(p.learn_from_tracks);
+  EXPECT_DOUBLE_EQ(p.learn_margin_m, 15.0);
   EXPECT_EQ(inferenceParamsJson(p), doc["params"]);
   // 0 sigma: the per-track fitted noise.
   EXPECT_TRUE(inferenceParamsFromJson({{"params", {{"velocity_sigma_mps", 0}}}}, "p.json").fit_velocity_noise);
@@ -51,6 +55,8 @@ TEST(InferenceParamsJson, ABadValueIsNamedByItsPath) {
   EXPECT_NE(refusal({{"params", {{"outlier_weight", 1.0}}}}).find("outlier_weight must be in [0, 1)"),
             std::string::npos);
   EXPECT_NE(refusal(json::object()).find("/params: expected an object"), std::string::npos);
+  EXPECT_NE(refusal({{"params", {{"learn_from_tracks", 1}}}}).find("/params/learn_from_tracks: must be true or false"),
+            std::string::npos);
   EXPECT_THROW(readInferenceParams("/nonexistent/params.json"), DataFileError);
 }
 

@@ -30,7 +30,7 @@ inference::RouteMap learnt() {
 }
 
 json routesDoc() {
-  return {{"params", {{"route_evidence_time_s", 1.5}}},
+  return {{"params", {{"route_weight", 1.5}}},
           {"routes",
            {{"goals", {4, 7}},
             {"cell_m", 2.0},
@@ -54,9 +54,9 @@ std::string refusal(const json& doc) {
 TEST(RouteMapJson, ALearntMapRoundTripsThroughTheParamsFile) {
   const inference::RouteMap map = learnt();
   ASSERT_EQ(map.tracksCounted(), 4u);
-  const json doc = {{"params", {{"route_evidence_time_s", 1.5}}}, {"routes", routeMapJson(map)}};
+  const json doc = {{"params", {{"route_weight", 1.5}}}, {"routes", routeMapJson(map)}};
   const inference::InferenceParams read = inferenceParamsFromJson(doc, "p.json");
-  EXPECT_DOUBLE_EQ(read.route_evidence_time_s, 1.5);
+  EXPECT_DOUBLE_EQ(read.route_weight, 1.5);
   ASSERT_NE(read.routes, nullptr);
   const inference::RouteMap& back = *read.routes;
   EXPECT_EQ(std::vector<int>(back.goalIds().begin(), back.goalIds().end()), (std::vector<int>{4, 7}));
@@ -141,8 +141,8 @@ TEST(RouteMapJson, EachBadMapIsRefusedNamingTheFileAndItsPath) {
   names(with("/routes/counts/2/4", -1.0), "/routes/counts/2/4: tracks must be a finite number >= 0");
   names(with("/routes/counts/2", {1, 0, 0, 0, 1}), "/routes/counts/2: repeats an earlier count's cell");
   names(with("/routes/size", {0, 0}), "/routes/counts/0/0: x (a cell of size/0): there are none to index");
-  names(with("/params/route_evidence_time_s", -1.0), "/params/route_evidence_time_s: must be finite and >= 0");
-  names(with("/params/route_evidence_time_s", "x"), "/params/route_evidence_time_s: must be a number");
+  names(with("/params/route_weight", -1.0), "/params/route_weight: must be finite and >= 0");
+  names(with("/params/route_weight", "x"), "/params/route_weight: must be a number");
   // A prior and a map over different goals can serve no site.
   json both = routesDoc();
   both["prior_from_goal"] = {{"goals", {7, 4}}, {"rows", {{0.5, 0.5}, {0.5, 0.5}}}};

@@ -2,7 +2,7 @@
 """A site's route map, served: the real intentd on an ephemeral loopback port, a site naming a
 parameter file with "routes" (a small hand-made map: the earlier people walking east along a
 lane across the middle of the floor, 3 to 5 m, all went to the upper of two exits side by side on
-the east wall) and route_evidence_time_s. One person posted walking east along that lane at
+the east wall) and route_weight. One person posted walking east along that lane at
 y = 3.5, which points nearer the lower exit: without the map GET /v1/agents serves the lower exit
 as the more probable, with it (and nothing else changed) the upper, the lane's. A map over other goals, named
 by the site or given with --inference-params, is refused at start naming the file and the JSON
@@ -39,7 +39,7 @@ ROUTES = {"goals": [10, 11, 12], "cell_m": 2.0, "prior_tracks": 2.0,
 # One velocity noise for everyone (as a fitted file has): the per-track fitted noise of a posted,
 # perfectly straight walk is so small that its direction alone would decide.
 PLAIN = {"params": {"velocity_sigma_mps": 0.5}}
-PARAMS = {"params": {"velocity_sigma_mps": 0.5, "route_evidence_time_s": 1.0}, "routes": ROUTES}
+PARAMS = {"params": {"velocity_sigma_mps": 0.5, "route_weight": 1.0}, "routes": ROUTES}
 failures = []
 
 

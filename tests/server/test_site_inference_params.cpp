@@ -134,7 +134,7 @@ TEST(SiteInferenceParams, ANamedPriorIsKeptForReplayAndOneOverOtherGoalsRefusedN
 // A route map over the demo's goals (ids 1, 2, 3), or over others: two counts on a 3 x 2 grid.
 json withRoutes(std::vector<int> ids) {
   json p = kFitted;
-  p["params"]["route_evidence_time_s"] = 1.5;
+  p["params"]["route_weight"] = 1.5;
   p["routes"] = {{"goals", ids},         {"cell_m", 2.0},  {"prior_tracks", 2.0},
                  {"origin", {0.0, 0.0}}, {"size", {3, 2}}, {"counts", {{0, 0, 0, 1, 5}, {2, 1, 4, 2, 3}}}};
   return p;
@@ -147,7 +147,7 @@ TEST(SiteInferenceParams, ARouteMapOverTheSitesGoalsIsUsedAndOverOthersRefused) 
   ASSERT_TRUE(site.inference.params.has_value());
   ASSERT_NE(site.inference.params->routes, nullptr);
   EXPECT_EQ(site.inference.params->routes->counts().size(), 2u);
-  EXPECT_DOUBLE_EQ(site.inference.params->route_evidence_time_s, 1.5);
+  EXPECT_DOUBLE_EQ(site.inference.params->route_weight, 1.5);
   EXPECT_EQ(goalsMismatch(site.inference, site.goals).why, "");
   const GoalsMismatch fewer = goalsMismatch(site.inference, {site.goals[0], site.goals[1]});
   EXPECT_EQ(fewer.member, "routes") << "PUT /v1/goals is refused";
@@ -191,7 +191,7 @@ TEST(SiteInferenceParams, ANamedRouteMapIsKeptForReplayAndOneOverOtherGoalsRefus
     EXPECT_EQ(std::tie(a[i].x, a[i].y, a[i].heading, a[i].goal), std::tie(b[i].x, b[i].y, b[i].heading, b[i].goal));
     EXPECT_EQ(a[i].tracks, b[i].tracks);
   }
-  EXPECT_DOUBLE_EQ(replayed.inference.params->route_evidence_time_s, 1.5);
+  EXPECT_DOUBLE_EQ(replayed.inference.params->route_weight, 1.5);
 
   std::ofstream(dir / "routes.json") << withRoutes({1, 2, 4}).dump();
   SiteConfig site = parseSite(doc);

@@ -17,16 +17,26 @@ using nlohmann::json;
 
 namespace {
 
-// The file's "params": the fitted ones, and how much a route map counts (fitted apart from the
-// others, on scenes with a history: eval::fitRouteEvidence).
+// The file's "params": the fitted ones, how much a route map counts (fitted apart from the
+// others: eval::fitRouteEvidence), and whether the site learns as it runs.
 std::vector<eval::FitParameter> fileParameters() {
   std::vector<eval::FitParameter> out = eval::fittedParameters();
-  out.push_back({"route_evidence_time_s",
+  out.push_back({"route_weight",
                  {},
-                 [](inference::InferenceParams& p, double v) { p.route_evidence_time_s = v; },
-                 [](const inference::InferenceParams& p) { return p.route_evidence_time_s; }});
+                 [](inference::InferenceParams& p, double v) { p.route_weight = v; },
+                 [](const inference::InferenceParams& p) { return p.route_weight; }});
+  out.push_back({"learn_from_tracks",
+                 {},
+                 [](inference::InferenceParams& p, double v) { p.learn_from_tracks = v != 0.0; },
+                 [](const inference::InferenceParams& p) { return p.learn_from_tracks ? 1.0 : 0.0; }});
+  out.push_back({"learn_margin_m",
+                 {},
+                 [](inference::InferenceParams& p, double v) { p.learn_margin_m = v; },
+                 [](const inference::InferenceParams& p) { return p.learn_margin_m; }});
   return out;
 }
+
+bool isFlag(const std::string& name) { return name == "preferred_speed_from_observed" || name == "learn_from_tracks"; }
 
 std::string idList(std::span<const int> ids) {
   std::string out = "[";
@@ -66,6 +76,8 @@ inference::InferenceParams inferenceParamsFromJson(const json& doc, const std::s
       if (p.name == key) parameter = &p;
     if (parameter == nullptr) throw DataFileError(source, 0, where + ": unknown parameter");
     double v;
+    if (isFlag(key) && !value.is_boolean())
+      throw DataFileError(source, 0, where + ": must be true or false, got " + value.dump());
     if (value.is_boolean()) v = value.get<bool>() ? 1.0 : 0.0;
     else if (value.is_number()) v = value.get<double>();
     else throw DataFileError(source, 0, where + ": must be a number, got " + value.dump());
@@ -93,7 +105,7 @@ InferenceParamsFile readInferenceParams(const std::string& path) {
 json inferenceParamsJson(const inference::InferenceParams& params) {
   json out = json::object();
   for (const auto& p : fileParameters()) {
-    if (p.name == "preferred_speed_from_observed") out[p.name] = p.get(params) != 0.0;
+    if (isFlag(p.name)) out[p.name] = p.get(params) != 0.0;
     else out[p.name] = p.get(params);
   }
   return out;

@@ -3,8 +3,8 @@
 // and by intentd (site "inference_params"):
 //   {"params": {"velocity_sigma_mps": 0.3, "evidence_time_s": 0.8, ...},
 //    "fit": {"trained_on": ["eth", ...], "nll": 0.61, "evaluations": 17}}
-// "params" holds the names of eval::fittedParameters() and route_evidence_time_s (units in the
-// names); a missing name keeps the default, an unknown one is an error. "fit" says where the
+// "params" holds the names of eval::fittedParameters(), route_weight, learn_from_tracks and
+// learn_margin_m (units in the names; the flags true or false); a missing name keeps the default, an unknown one is an error. "fit" says where the
 // values came from. An optional "prior_from_goal" (intent-eval fit-prior) is a goal transition
 // prior over named goals (goal_prior_json.h), an optional "routes" the site's route map over
 // the same goals (route_map_json.h).
@@ -28,7 +28,7 @@ InferenceParamsFile readInferenceParams(const std::string& path);
 // Applies a {"params": {...}} document to base; `source` names it in errors.
 inference::InferenceParams inferenceParamsFromJson(const nlohmann::json& doc, const std::string& source,
                                                    inference::InferenceParams base = {});
-// {"velocity_sigma_mps": ..., "route_evidence_time_s": ...}: the file's parameters' values in params.
+// {"velocity_sigma_mps": ..., "route_weight": ...}: the file's parameters' values in params.
 nlohmann::json inferenceParamsJson(const inference::InferenceParams& params);
 
 }  // namespace intent::data

@@ -11,7 +11,7 @@
 // heading is 0..7 (0 = +x, counter-clockwise in 45° steps). Which goals is stated, so a site
 // whose goals differ is refused at load (GoalInference checks the map's goal ids) instead of
 // applying counts to the wrong goals. How much the map counts is "params"'
-// route_evidence_time_s (0: not at all).
+// route_weight (0: not at all).
 
 #include <string>
 
