@@ -59,14 +59,15 @@ std::vector<eval::FitScene> fitScenes(const std::vector<GoalScene>& scenes, cons
   return out;
 }
 
-json routeFitJson(const eval::RouteFit& fit) {
+json routeFitJson(const eval::RouteFit& fit, bool learning) {
   json tried = json::array();
   for (const auto& [v, nll] : fit.tried) tried.push_back({{"route_weight", v}, {"nll", nll}});
   return {{"route_weight", fit.route_weight},
           {"trained_on", fit.trained_on},
           {"nll", fit.nll},
           {"tried", tried},
-          {"objective", "mean NLL of the true goal, with each training scene's own routes and transition prior"}};
+          {"objective", learning ? "mean NLL of the true goal, each training scene learning as it is replayed"
+                                 : "mean NLL of the true goal, with each training scene's own routes and transition prior"}};
 }
 
 json fitJson(const eval::FitResult& fit) {
@@ -159,7 +160,7 @@ std::optional<int> scoreGoalScenes(const std::vector<GoalScene>& scenes, const s
       block["fit"] = fitJson(fit);
       const eval::RouteFit route_fit = eval::fitRouteEvidence(training, params, used);
       route_weight = route_fit.route_weight;
-      block["route_fit"] = routeFitJson(route_fit);
+      block["route_fit"] = routeFitJson(route_fit, false);
     }
     double learning_weight = product.learn_from_tracks ? product.route_weight : 0.0;
     if (chosen == "leave-one-scene-out") {
@@ -167,7 +168,7 @@ std::optional<int> scoreGoalScenes(const std::vector<GoalScene>& scenes, const s
       learning.learn_from_tracks = true;
       const eval::RouteFit learning_fit = eval::fitRouteEvidence(fitScenes(scenes, history, s), params, learning);
       learning_weight = learning_fit.route_weight;
-      block["learning_fit"] = routeFitJson(learning_fit);
+      block["learning_fit"] = routeFitJson(learning_fit, true);
     }
     used.route_weight = 0.0;  // the standard methods use no history
     used.learn_from_tracks = false;
@@ -327,7 +328,7 @@ int runFit(const FitOptions& o) {
   const eval::RouteFit route_fit = eval::fitRouteEvidence(training, {}, fit.params);
   fit.params.route_weight = route_fit.route_weight;
   json doc = fitJson(fit);
-  doc["fit"]["route_fit"] = routeFitJson(route_fit);
+  doc["fit"]["route_fit"] = routeFitJson(route_fit, true);
   std::ofstream file(o.out_path);
   file << doc.dump(2) << "\n";
   if (!file) return cannotWrite(o.out_path);
