@@ -4,7 +4,7 @@ target_link_libraries(intent-sim PRIVATE intent_core intent_runtime intent_cli i
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(intent-eval eval/intent_eval.cpp eval/tracking_eval.cpp eval/seed_summary.cpp eval/pets_eval.cpp eval/pets_sources.cpp eval/wildtrack_eval.cpp eval/recording_eval.cpp
   eval/goals_eval.cpp eval/goals_report.cpp eval/goal_scenes.cpp eval/paths_eval.cpp
-  eval/prior_fit.cpp eval/route_fit.cpp)
+  eval/prior_fit.cpp eval/route_fit.cpp eval/shipped_params.cpp)
 target_link_libraries(intent-eval PRIVATE intent_core intent_data intent_mcap intent_cli nlohmann_json::nlohmann_json intent_warnings)
 
 add_executable(intentctl ctl/intentctl.cpp)

@@ -16,6 +16,8 @@
 #include "eval/goal_fit.h"
 #include "goal_scenes.h"
 #include "goals_report.h"
+#include "route_fit.h"
+#include "shipped_params.h"
 #include "inference/goal_prior.h"
 #include "intent/cli/cli.h"
 #include "intent/data/data_file_error.h"
@@ -87,6 +89,13 @@ std::optional<int> readGoalsInput(const GoalsOptions& o, inference::InferencePar
       const auto file = data::readInferenceParams(o.params_file);
       product = file.params;
       out["params_file"] = o.params_file;
+    } else if (o.given("--trajectories")) {
+      // A held-out set is scored with the model fitted elsewhere: the shipped fit, if here.
+      if (const auto shipped = shippedParamsFile()) {
+        product = data::readInferenceParams(shipped->string()).params;
+        out["params_file"] = shipped->string();
+        if (!o.as_json) std::printf("params: %s (the shipped fit; --params to choose)\n", shipped->c_str());
+      }
     }
     if (o.given("--data")) {
       scenes = ethUcyGoalScenes(o.data_dir);
@@ -162,7 +171,7 @@ std::optional<int> scoreGoalScenes(const std::vector<GoalScene>& scenes, const s
       route_weight = route_fit.route_weight;
       block["route_fit"] = routeFitJson(route_fit, false);
     }
-    double learning_weight = product.learn_from_tracks ? product.route_weight : 0.0;
+    double learning_weight = product.learn_from_tracks ? product.route_weight : kDefaultRouteWeight;
     if (chosen == "leave-one-scene-out") {
       inference::InferenceParams learning = used;
       learning.learn_from_tracks = true;
