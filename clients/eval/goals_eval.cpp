@@ -16,13 +16,13 @@
 #include "eval/goal_fit.h"
 #include "goal_scenes.h"
 #include "goals_report.h"
-#include "route_fit.h"
-#include "shipped_params.h"
 #include "inference/goal_prior.h"
 #include "intent/cli/cli.h"
 #include "intent/data/data_file_error.h"
 #include "intent/data/inference_params_json.h"
 #include "intent/data/trajectories.h"
+#include "route_fit.h"
+#include "shipped_params.h"
 
 namespace intent::eval_cli {
 
@@ -68,8 +68,9 @@ json routeFitJson(const eval::RouteFit& fit, bool learning) {
           {"trained_on", fit.trained_on},
           {"nll", fit.nll},
           {"tried", tried},
-          {"objective", learning ? "mean NLL of the true goal, each training scene learning as it is replayed"
-                                 : "mean NLL of the true goal, with each training scene's own routes and transition prior"}};
+          {"objective", learning
+                            ? "mean NLL of the true goal, each training scene learning as it is replayed"
+                            : "mean NLL of the true goal, with each training scene's own routes and transition prior"}};
 }
 
 json fitJson(const eval::FitResult& fit) {
