@@ -46,7 +46,8 @@ Crowd makeCrowd(std::size_t agent_count, std::size_t goal_count) {
 // (server/sites/eth_ucy_inference_params.json): companions and a time horizon change which
 // neighbours each decision sees, the horizon per cone groups the goals by the neighbours
 // their straight walks meet (one decision per group), the robust likelihood adds a second
-// Gaussian per goal.
+// Gaussian per goal; the site learns as it runs (each update records where everyone walks and
+// weighs the belief with the route share).
 intent::inference::InferenceParams fittedParams() {
   intent::inference::InferenceParams p;
   p.fit_velocity_noise = false;
@@ -58,6 +59,8 @@ intent::inference::InferenceParams fittedParams() {
   p.cone_horizon_s = 1.0;
   p.companion_distance_m = 1.5;
   p.preferred_speed_from_observed = true;
+  p.learn_from_tracks = true;
+  p.route_weight = 1.0;
   return p;
 }
 

@@ -135,5 +135,28 @@ TEST(RouteMap, ASiteThatLearnsAsItRunsUsesOnlyTracksItHasForgotten) {
   EXPECT_GT(after[0], before[0] + 0.05);
 }
 
+TEST(RouteMap, ASiteThatLearnsAsItRunsLearnsWherePeopleGoFromEachGoal) {
+  const std::vector<Goal> goals{{1, "west", {0, 0}, 1}, {2, "east", {20, 0}, 1}, {3, "north", {10, 10}, 1}};
+  InferenceParams params = withRoutes();
+  params.learn_from_tracks = true;
+  GoalInference inference(goals, params);
+  double t = 0.0;
+  // Two people, one after the other, walk from west to east and are forgotten.
+  for (std::uint64_t id : {1u, 2u}) {
+    for (int i = 0; i <= 38; ++i, t += 0.4)
+      inference.update(t, std::vector<ObservedAgent>{{id, {0.52 * i, 0.0}, {1.3, 0}}});
+    t += 3.0;
+  }
+  // The update that forgets a track learns from it after its own agents: nobody is there yet.
+  inference.update(t, std::vector<ObservedAgent>{});
+  // A newcomer at west, before any step: the learnt row, (1 + 2) / (3 + 2) for east.
+  inference.update(t += 0.4, std::vector<ObservedAgent>{{3, {0.5, 0.0}, {0, 0}}});
+  EXPECT_NEAR(inference.belief(3)->posterior[1], 3.0 / 5.0, 1e-12);
+  EXPECT_NEAR(inference.belief(3)->posterior[0], 1.0 / 5.0, 1e-12);
+  // One far from every goal starts uniform.
+  inference.update(t + 0.4, std::vector<ObservedAgent>{{3, {0.5, 0.0}, {0, 0}}, {4, {10, -30}, {0, 0}}});
+  EXPECT_NEAR(inference.belief(4)->posterior[2], 1.0 / 3.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace intent::inference
