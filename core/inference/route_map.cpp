@@ -11,8 +11,26 @@ namespace intent::inference {
 
 namespace {
 
-// Grids past this many cells are refused: a map that large is a mistake in its units.
-constexpr std::size_t kMaxCells = 4'000'000;
+// Maps past this many counts (cells x headings x goals, 128 MB of doubles) are refused: a map that
+// large is a mistake in its units (the JSON reader holds stored maps to the same bound).
+constexpr std::size_t kMaxCounts = std::size_t{1} << 24;
+
+// nx x ny cells of kHeadings x goals counts each, within kMaxCounts (checked without overflow).
+bool fits(std::size_t nx, std::size_t ny, std::size_t goals) {
+  const std::size_t per_cell = 8 * goals;
+  return nx > 0 && ny > 0 && nx <= kMaxCounts / per_cell / ny;
+}
+
+// The grid covering [lo, hi] widened by margin on every side; throws when it would hold more
+// than kMaxCounts counts (sizes compared as doubles first, so no cast overflows).
+RouteMap::Grid gridOver(Vec2 lo, Vec2 hi, double margin, double cell, std::size_t goals, const char* what) {
+  const double nx = std::ceil((hi.x - lo.x + 2.0 * margin) / cell) + 1.0;
+  const double ny = std::ceil((hi.y - lo.y + 2.0 * margin) / cell) + 1.0;
+  if (!(nx * ny * 8.0 * static_cast<double>(goals) <= static_cast<double>(kMaxCounts)))
+    throw std::invalid_argument(std::string("RouteMap: ") + what + " span more than " + std::to_string(kMaxCounts) +
+                                " counts (cells of " + std::to_string(cell) + " m x 8 headings x goals)");
+  return {lo - Vec2{margin, margin}, static_cast<std::size_t>(nx), static_cast<std::size_t>(ny)};
+}
 
 void checkParams(const RouteMapParams& p) {
   if (!(p.cell_m > 0.0) || !std::isfinite(p.cell_m)) throw std::invalid_argument("RouteMap: cell_m must be > 0");
@@ -46,13 +64,7 @@ RouteMap::RouteMap(std::span<const Goal> goals, std::span<const RouteTrack> trac
       hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
     }
   if (!(lo.x <= hi.x)) return;  // no history: uniform everywhere
-  const double margin = params.smoothing_m;
-  grid_.origin = lo - Vec2{margin, margin};
-  grid_.nx = static_cast<std::size_t>(std::ceil((hi.x - lo.x + 2.0 * margin) / params.cell_m)) + 1;
-  grid_.ny = static_cast<std::size_t>(std::ceil((hi.y - lo.y + 2.0 * margin) / params.cell_m)) + 1;
-  if (grid_.nx * grid_.ny > kMaxCells)
-    throw std::invalid_argument("RouteMap: the tracks span more than " + std::to_string(kMaxCells) + " cells of " +
-                                std::to_string(params.cell_m) + " m");
+  grid_ = gridOver(lo, hi, params.smoothing_m, params.cell_m, goal_ids_.size(), "the tracks");
   tracks_.assign(grid_.nx * grid_.ny * kHeadings * goal_ids_.size(), 0.0);
   std::vector<std::size_t> touched;
   for (const RouteTrack& t : tracks) {
@@ -79,10 +91,7 @@ RouteMap RouteMap::overGoals(std::span<const Goal> goals, double margin_m, const
     lo = {std::min(lo.x, g.position.x), std::min(lo.y, g.position.y)};
     hi = {std::max(hi.x, g.position.x), std::max(hi.y, g.position.y)};
   }
-  Grid grid;
-  grid.origin = lo - Vec2{margin_m, margin_m};
-  grid.nx = static_cast<std::size_t>(std::ceil((hi.x - lo.x + 2.0 * margin_m) / params.cell_m)) + 1;
-  grid.ny = static_cast<std::size_t>(std::ceil((hi.y - lo.y + 2.0 * margin_m) / params.cell_m)) + 1;
+  const Grid grid = gridOver(lo, hi, margin_m, params.cell_m, goals.size(), "the goals and margin");
   std::vector<int> ids;
   for (const Goal& g : goals) ids.push_back(g.id);
   return RouteMap(std::move(ids), grid, params, {});
@@ -119,8 +128,9 @@ RouteMap::RouteMap(std::vector<int> goal_ids, Grid grid, const RouteMapParams& p
     grid_ = {};
     return;
   }
-  if (grid.nx > kMaxCells / grid.ny)
-    throw std::invalid_argument("RouteMap: a grid of more than " + std::to_string(kMaxCells) + " cells");
+  if (!fits(grid.nx, grid.ny, goal_ids_.size()))
+    throw std::invalid_argument("RouteMap: a grid of more than " + std::to_string(kMaxCounts) +
+                                " counts (cells x 8 headings x goals)");
   tracks_.assign(grid_.nx * grid_.ny * kHeadings * goal_ids_.size(), 0.0);
   for (std::size_t i = 0; i < counts.size(); ++i) {
     const Count& c = counts[i];

@@ -75,6 +75,12 @@ TEST(RouteMap, StoredCountsGiveTheSameMapAndBadOnesAreRefused) {
   refused({0, 0, 0, 2, 1.0});                 // two goals only
   refused({0, 0, 0, 0, -1.0});
   refused({0, 0, 0, 0, NAN});
+  // A map too large to be meant (more than 2^24 counts) is refused, however it would be made.
+  const std::vector<Goal> far{{7, "here", {0, 0}, 1}, {9, "a continent away", {1e6, 1e6}, 1}};
+  EXPECT_THROW(RouteMap::overGoals(far, 20.0), std::invalid_argument);
+  EXPECT_THROW(RouteMap(kGoals, std::vector<RouteTrack>{{{0, 0}, {1e300, 1e300}}}), std::invalid_argument);
+  EXPECT_THROW(RouteMap({7, 9}, {{0, 0}, 100000, 100000}, learnt.params(), std::vector<RouteMap::Count>{}),
+               std::invalid_argument);
   RouteMapParams bad;
   bad.cell_m = 0.0;
   EXPECT_THROW(RouteMap(kGoals, std::vector<RouteTrack>{}, bad), std::invalid_argument);

@@ -4,10 +4,11 @@
 //   {"params": {"velocity_sigma_mps": 0.3, "evidence_time_s": 0.8, ...},
 //    "fit": {"trained_on": ["eth", ...], "nll": 0.61, "evaluations": 17}}
 // "params" holds the names of eval::fittedParameters(), route_weight, learn_from_tracks and
-// learn_margin_m (units in the names; the flags true or false); a missing name keeps the default, an unknown one is an error. "fit" says where the
-// values came from. An optional "prior_from_goal" (intent-eval fit-prior) is a goal transition
-// prior over named goals (goal_prior_json.h), an optional "routes" the site's route map over
-// the same goals (route_map_json.h).
+// learn_margin_m (units in the names; the flags true or false); a missing name keeps the
+// default, an unknown one is an error. "fit" says where the values came from. An optional
+// "prior_from_goal" (intent-eval fit-prior) is a goal transition prior over named goals
+// (goal_prior_json.h), an optional "routes" the site's route map over the same goals
+// (route_map_json.h).
 
 #include <string>
 
