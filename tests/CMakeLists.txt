@@ -186,6 +186,9 @@ if(NOT INTENT_CORE_TESTS_ONLY AND INTENT_PYTHON)
   add_test(NAME server.route_map_served
            COMMAND ${INTENT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/server/route_map_served_test.py $<TARGET_FILE:intentd>)
   set_tests_properties(server.route_map_served PROPERTIES LABELS "server;inference" TIMEOUT 90)
+  add_test(NAME server.learning_served
+           COMMAND ${INTENT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/server/learning_served_test.py $<TARGET_FILE:intentd>)
+  set_tests_properties(server.learning_served PROPERTIES LABELS "server;inference" TIMEOUT 90)
 endif()
 
 if(NOT INTENT_CORE_TESTS_ONLY)
