@@ -49,12 +49,13 @@ SAMPLE_STEP = 20  # each walker's belief is read 2 s into their walk, at (5, 3.5
 # the first walker is read alone on the floor, as the new person is.
 EARLIER_PEOPLE, STAGGER_STEPS = 3, SAMPLE_STEP + 1
 FORGET_AFTER_S = 2.0  # InferenceParams.forget_after_s, the default (the file cannot set it)
-# Figures differ between the two servers by the wall clock alone (when each one's ticks fall
-# between the posts, which moves the tracker's velocities): for a walker alone on the floor, up
-# to 0.01 in eight runs (and with neither server learning); the margin allows for a
-# loaded machine. Walkers with others ahead of them differ more (up to 0.06: the neighbours'
-# velocities vary too), so only their order of exits is compared.
-SAME_TOLERANCE = 0.06
+# Figures differ by the wall clock alone (when a server's ticks fall between the posts, which
+# moves the tracker's velocities): for a walker alone on the floor, measured over 13 runs, up to
+# 0.02 between the two servers (also with neither learning) and up to 0.04 between two walks on
+# one server. What is learnt here moves p(upper) by about 0.5. Walkers with others ahead of them
+# differ more between servers (up to 0.06: the neighbours' velocities vary too), so only their
+# order of exits is compared.
+SAME_TOLERANCE = 0.1
 LEARNT_MARGIN = 0.3
 failures = []
 
