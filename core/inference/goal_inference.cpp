@@ -116,10 +116,8 @@ GoalInference::GoalInference(std::vector<Goal> goals, InferenceParams params)
     log_from_goal_.push_back(
         logPrior(params_.prior_from_goal[h], n, gap, "InferenceParams.prior_from_goal[" + std::to_string(h) + "]"));
   if (params_.learn_from_tracks) {
-    learnt_routes_ =
-        params_.routes
-            ? std::make_shared<RouteMap>(*params_.routes)
-            : std::make_shared<RouteMap>(RouteMap::overGoals(goals_, params_.learn_margin_m, params_.learnt_routes));
+    learnt_routes_.emplace(params_.routes ? *params_.routes
+                                          : RouteMap::overGoals(goals_, params_.learn_margin_m, params_.learnt_routes));
     // Laplace's rule, as goalTransitions: a goal nobody went to yet keeps some weight.
     if (params_.prior_from_goal.empty()) learnt_transitions_.assign(n, std::vector<double>(n, 1.0));
   }
@@ -341,10 +339,12 @@ void GoalInference::updateAgent(const ObservedAgent& a, AgentUpdate& u, double s
     track.last_position = a.position;
     // Where it walks, by its observed heading (not its step, which shrinks with the frame rate).
     if (norm(a.velocity) >= kMinLearntSpeedMps) learnt_routes_->entriesOf(a.position, a.velocity, track.route_entries);
-    if (track.route_entries.size() > kMaxRouteEntries) {
+    // Deduplicated when it doubles past the bound, so a long walk costs amortised O(log n) a step.
+    if (track.route_entries.size() > std::max(kMaxRouteEntries, 2 * track.route_entries_distinct)) {
       std::sort(track.route_entries.begin(), track.route_entries.end());
       track.route_entries.erase(std::unique(track.route_entries.begin(), track.route_entries.end()),
                                 track.route_entries.end());
+      track.route_entries_distinct = track.route_entries.size();
     }
   }
   track.fit.add(stamp_s, a.velocity);
@@ -401,7 +401,7 @@ void GoalInference::update(double stamp_s, std::span<const ObservedAgent> agents
       u.track = std::move(old->second);
       old_tracks.erase(old);
     } else {
-      u.track = Track{MotionFit(params_.fit), {}, {}, false, false, 0, 0.0, 0, {}, {}, {}};
+      u.track = Track{MotionFit(params_.fit), {}, {}, false, false, 0, 0.0, 0, {}, {}, {}, 0};
       u.track.fitted = u.track.fit.estimate();
     }
     const auto k = snapshot_.index.find(a.id);

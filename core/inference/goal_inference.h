@@ -14,11 +14,14 @@
 //   prior  = (1 - eps) * last posterior + eps / G, eps = 1 - exp(-switch_rate * dt);
 //   post   ∝ prior * L_g, in log space.
 // New agents start from the configured prior (uniform by default); leaving a goal's radius
-// after having entered it (reached it) starts the posterior over.
+// after having entered it (reached it) starts the posterior over. With a route map (routes,
+// or learnt as the site runs: learn_from_tracks) the belief is that posterior times the share
+// of earlier people who walked here, this way, and went to each goal (route_map.h).
 
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <unordered_map>
 #include <vector>
@@ -185,6 +188,7 @@ class GoalInference {
     Vec2 first_position{};
     Vec2 last_position{};
     std::vector<std::size_t> route_entries;
+    std::size_t route_entries_distinct = 0;  // its size when last deduplicated
   };
   struct Snapshot {
     std::vector<std::uint64_t> ids;
@@ -232,11 +236,12 @@ class GoalInference {
   // learn_from_tracks: count a forgotten track into the learnt map and transitions.
   void learnTrack(Track& track);
   void rebuildTransitionPrior();
-  const RouteMap* routes() const { return learnt_routes_ ? learnt_routes_.get() : params_.routes.get(); }
+  const RouteMap* routes() const { return learnt_routes_ ? &*learnt_routes_ : params_.routes.get(); }
 
   std::vector<Goal> goals_;
   std::vector<Vec2> goal_positions_;
-  std::shared_ptr<RouteMap> learnt_routes_;              // learn_from_tracks: the map being learnt
+  std::optional<RouteMap> learnt_routes_;                // learn_from_tracks: the map being learnt (owned, so a
+                                                         // copy of the inference learns on its own)
   std::vector<std::vector<double>> learnt_transitions_;  // learn_from_tracks, no prior given: counts
   std::vector<double> log_initial_;                      // log of the normalised initial prior, floored
   std::vector<std::vector<double>> log_from_goal_;       // the same of each prior_from_goal row

@@ -164,5 +164,19 @@ TEST(RouteMap, ASiteThatLearnsAsItRunsLearnsWherePeopleGoFromEachGoal) {
   EXPECT_NEAR(inference.belief(4)->posterior[2], 1.0 / 3.0, 1e-12);
 }
 
+TEST(RouteMap, ACopyOfALearningInferenceLearnsOnItsOwn) {
+  InferenceParams params = withRoutes();
+  params.learn_from_tracks = true;
+  GoalInference original(kGoals, params);
+  GoalInference copy = original;
+  double t = 0.0;
+  for (int i = 0; i <= 38; ++i, t += 0.4) copy.update(t, std::vector<ObservedAgent>{{1, {0.52 * i, 0.0}, {1.3, 0}}});
+  t += 3.0;
+  double t_original = t;
+  const auto taught = walkAndAsk(copy, t, 2, 0.0, 6);
+  const auto untaught = walkAndAsk(original, t_original, 2, 0.0, 6);
+  EXPECT_GT(taught[0], untaught[0] + 0.05);  // only the copy saw the first walker
+}
+
 }  // namespace
 }  // namespace intent::inference
