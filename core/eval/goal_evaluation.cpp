@@ -117,11 +117,8 @@ void selectScored(const std::vector<TrajectorySample>& samples, const std::vecto
       ++result.skipped_short;
       continue;
     }
-    const Vec2 end = samples[idx.back()].position;
-    std::size_t best = 0;
-    for (std::size_t g = 1; g < goals.size(); ++g)
-      if (normSq(goals[g].position - end) < normSq(goals[best].position - end)) best = g;
-    if (norm(goals[best].position - end) > params.max_goal_distance_m) {
+    const std::size_t best = inference::nearestGoal(goals, samples[idx.back()].position, params.max_goal_distance_m);
+    if (best == goals.size()) {
       ++result.skipped_far_from_goal;
       continue;
     }

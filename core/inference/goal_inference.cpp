@@ -130,21 +130,14 @@ void GoalInference::rebuildTransitionPrior() {
 }
 
 void GoalInference::learnTrack(Track& track) {
-  const double reach = params_.prior_from_goal_distance_m;
-  auto nearest = [&](Vec2 p) {
-    std::size_t best = 0;
-    for (std::size_t g = 1; g < goals_.size(); ++g)
-      if (normSq(goal_positions_[g] - p) < normSq(goal_positions_[best] - p)) best = g;
-    return best;
-  };
-  const std::size_t to = nearest(track.last_position);
-  if (norm(goal_positions_[to] - track.last_position) > learnt_routes_->params().max_goal_distance_m) return;
+  const std::size_t n = goals_.size();
+  const std::size_t to = nearestGoal(goals_, track.last_position, learnt_routes_->params().max_goal_distance_m);
+  if (to == n) return;
   learnt_routes_->addTrack(track.route_entries, to);
   if (learnt_transitions_.empty()) return;
-  const std::size_t from = nearest(track.first_position);
-  if (norm(goal_positions_[from] - track.first_position) > reach ||
-      norm(goal_positions_[to] - track.last_position) > reach)
-    return;
+  const double reach = params_.prior_from_goal_distance_m;
+  const std::size_t from = nearestGoal(goals_, track.first_position, reach);
+  if (from == n || nearestGoal(goals_, track.last_position, reach) == n) return;
   learnt_transitions_[from][to] += 1.0;
   rebuildTransitionPrior();
 }
@@ -186,11 +179,8 @@ std::size_t GoalInference::insideGoal(Vec2 p) const {
 
 const std::vector<double>& GoalInference::startingPrior(Vec2 first_position) const {
   if (log_from_goal_.empty()) return log_initial_;
-  std::size_t nearest = 0;
-  for (std::size_t g = 1; g < goals_.size(); ++g)
-    if (normSq(goal_positions_[g] - first_position) < normSq(goal_positions_[nearest] - first_position)) nearest = g;
-  return norm(goal_positions_[nearest] - first_position) <= params_.prior_from_goal_distance_m ? log_from_goal_[nearest]
-                                                                                               : log_initial_;
+  const std::size_t h = nearestGoal(goals_, first_position, params_.prior_from_goal_distance_m);
+  return h < goals_.size() ? log_from_goal_[h] : log_initial_;
 }
 
 void GoalInference::expectedVelocities(const Snapshot& previous, std::size_t k, const ObservedAgent& now, double dt,

@@ -7,14 +7,6 @@ namespace intent::inference {
 
 namespace {
 
-// The goal nearest p, or goals.size() when it is farther than max_distance_m.
-std::size_t nearestGoal(std::span<const Goal> goals, Vec2 p, double max_distance_m) {
-  std::size_t best = 0;
-  for (std::size_t g = 1; g < goals.size(); ++g)
-    if (normSq(goals[g].position - p) < normSq(goals[best].position - p)) best = g;
-  return norm(goals[best].position - p) <= max_distance_m ? best : goals.size();
-}
-
 void check(std::span<const Goal> goals, double max_distance_m, const char* what) {
   if (goals.empty()) throw std::invalid_argument(std::string(what) + ": no goals");
   if (!(max_distance_m > 0.0)) throw std::invalid_argument(std::string(what) + ": max_distance_m must be > 0");

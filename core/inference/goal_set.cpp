@@ -41,4 +41,12 @@ void validateGoals(const std::vector<Goal>& goals) {
   }
 }
 
+std::size_t nearestGoal(std::span<const Goal> goals, Vec2 p, double max_distance_m) {
+  if (goals.empty()) return 0;
+  std::size_t best = 0;
+  for (std::size_t g = 1; g < goals.size(); ++g)
+    if (normSq(goals[g].position - p) < normSq(goals[best].position - p)) best = g;
+  return norm(goals[best].position - p) <= max_distance_m ? best : goals.size();
+}
+
 }  // namespace intent::inference

@@ -2,6 +2,7 @@
 // Candidate goals: where agents might be heading.
 
 #include <cstddef>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -35,5 +36,9 @@ std::vector<Goal> sampledGoalGrid(const Region& region, const GoalGridParams& pa
 // Throws std::invalid_argument naming the first goal with a duplicate id, a non-finite position
 // or a non-positive radius.
 void validateGoals(const std::vector<Goal>& goals);
+
+// The index of the goal nearest p (the first of equals), or goals.size() when there are none or
+// it is farther than max_distance_m.
+std::size_t nearestGoal(std::span<const Goal> goals, Vec2 p, double max_distance_m);
 
 }  // namespace intent::inference

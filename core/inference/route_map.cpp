@@ -69,10 +69,8 @@ RouteMap::RouteMap(std::span<const Goal> goals, std::span<const RouteTrack> trac
   std::vector<std::size_t> touched;
   for (const RouteTrack& t : tracks) {
     if (t.size() < 2) continue;
-    std::size_t g = 0;
-    for (std::size_t k = 1; k < goals.size(); ++k)
-      if (normSq(goals[k].position - t.back()) < normSq(goals[g].position - t.back())) g = k;
-    if (norm(goals[g].position - t.back()) > params.max_goal_distance_m) continue;
+    const std::size_t g = nearestGoal(goals, t.back(), params.max_goal_distance_m);
+    if (g == goals.size()) continue;
     touched.clear();
     for (std::size_t i = 1; i < t.size(); ++i) {
       const Vec2 step = t[i] - t[i - 1];
