@@ -119,15 +119,20 @@ std::optional<int> readGoalsInput(const GoalsOptions& o, inference::InferencePar
 // The standard methods and, beside them, the product's and constant velocity's with a goal prior
 // from the scene's unscored history (inference/goal_prior.h; uniform where it has none): evidence
 // the standard constant_velocity does not use, reported apart.
-// With a route map too (`_routes`, and `_routes_transition_prior` with both), counted at the
-// route_weight given (the fold's fit).
+// With a route map too (`_routes`, and `_routes_transition_prior` with both), counted at
+// route_weight (the fold's fit); and learning as the site runs (`_learning`), at learning_weight.
 std::vector<eval::Method> withHistoryPrior(std::vector<eval::Method> methods, const GoalScene& scene,
-                                           const SceneHistory& history, double route_weight,
+                                           const SceneHistory& history, double route_weight, double learning_weight,
                                            const eval::GoalEvalParams& params) {
   const auto prior = inference::goalPriorFromEnds(scene.goals, scene.history_ends, params.max_goal_distance_m);
   const std::size_t standard = methods.size();
   for (std::size_t m = 0; m < standard; ++m) {
     if (methods[m].name != "counterfactual" && methods[m].name != "constant_velocity") continue;
+    eval::Method learning = methods[m];
+    learning.name += "_learning";
+    learning.params.learn_from_tracks = true;
+    learning.params.route_weight = learning_weight;
+    methods.push_back(std::move(learning));
     eval::Method with = methods[m];
     with.name += "_history_prior";
     with.params.initial_prior = prior;
@@ -163,6 +168,7 @@ std::optional<int> scoreGoalScenes(const std::vector<GoalScene>& scenes, const s
     json& block = out["scenes"][scene.name];
     inference::InferenceParams used = product;
     double route_weight = product.route_weight;
+    double learning_weight = product.learn_from_tracks ? product.route_weight : kDefaultRouteWeight;
     if (chosen == "leave-one-scene-out") {
       const auto training = fitScenes(scenes, history, s);
       const eval::FitResult fit = eval::fitInferenceParams(training, params, eval::fitStart());
@@ -171,27 +177,16 @@ std::optional<int> scoreGoalScenes(const std::vector<GoalScene>& scenes, const s
       const eval::RouteFit route_fit = eval::fitRouteEvidence(training, params, used);
       route_weight = route_fit.route_weight;
       block["route_fit"] = routeFitJson(route_fit, false);
-    }
-    double learning_weight = product.learn_from_tracks ? product.route_weight : kDefaultRouteWeight;
-    if (chosen == "leave-one-scene-out") {
       inference::InferenceParams learning = used;
       learning.learn_from_tracks = true;
-      const eval::RouteFit learning_fit = eval::fitRouteEvidence(fitScenes(scenes, history, s), params, learning);
+      const eval::RouteFit learning_fit = eval::fitRouteEvidence(training, params, learning);
       learning_weight = learning_fit.route_weight;
       block["learning_fit"] = routeFitJson(learning_fit, true);
     }
     used.route_weight = 0.0;  // the standard methods use no history
     used.learn_from_tracks = false;
-    auto methods = withHistoryPrior(eval::standardMethods(used), scene, history[s], route_weight, params);
-    for (const char* name : {"counterfactual", "constant_velocity"})
-      for (const eval::Method& m : std::vector<eval::Method>(methods))
-        if (m.name == name) {
-          eval::Method learning = m;
-          learning.name += "_learning";
-          learning.params.learn_from_tracks = true;
-          learning.params.route_weight = learning_weight;
-          methods.push_back(std::move(learning));
-        }
+    const auto methods =
+        withHistoryPrior(eval::standardMethods(used), scene, history[s], route_weight, learning_weight, params);
     results.push_back(eval::evaluateGoals(scene.samples, scene.goals, scene.scored, methods, params));
     if (posteriors) writePosteriors(*posteriors, scene.name, results.back(), params.observed_fractions);
     const json scored = goalResultJson(results.back(), params.observed_fractions);
