@@ -10,7 +10,6 @@ usage: goal_prior_served_test.py INTENTD
 """
 import json
 import os
-import subprocess
 import sys
 import tempfile
 import time
@@ -20,6 +19,7 @@ sys.path.insert(0, os.path.join(HERE, "..", "..", "clients", "python"))
 sys.path.insert(0, os.path.join(HERE, "..", "python"))
 from intent_client import IntentClient, IntentError  # noqa: E402
 from intentd_process import Intentd  # noqa: E402
+from served_checks import Checks, refused_start  # noqa: E402
 
 intentd = sys.argv[1]
 TOKEN = "goal-prior-test"
@@ -29,13 +29,7 @@ GOALS = [{"id": 10, "name": "west", "position": [1.5, 4.0], "radius": 0.8},
 PRIOR = {"params": {},
          "prior_from_goal": {"goals": [10, 11, 12],
                              "rows": [[0.02, 0.9, 0.08], [0.9, 0.02, 0.08], [0.45, 0.45, 0.1]]}}
-failures = []
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        failures.append(what)
+check = Checks()
 
 
 def site(params_file=None):
@@ -63,11 +57,6 @@ def served_posterior(d, site_file):
     except BaseException:
         server.stop()
         raise
-
-
-def refused_start(args):
-    run = subprocess.run([intentd, *args, "--port", "0"], capture_output=True, text=True, timeout=20)
-    return run.returncode, run.stderr
 
 
 with tempfile.TemporaryDirectory() as d:
@@ -103,13 +92,12 @@ with tempfile.TemporaryDirectory() as d:
         json.dump(other, f)
     with open(os.path.join(d, "other_site.json"), "w") as f:
         json.dump(site("other.json"), f)
-    code, err = refused_start(["--site", os.path.join(d, "other_site.json"), "--data", d])
+    code, err = refused_start(intentd, ["--site", os.path.join(d, "other_site.json"), "--data", d])
     check(code != 0 and "other.json: /prior_from_goal/goals: " in err and "[10, 12, 11]" in err,
           f"a site naming a prior over other goals is refused naming the file: {code} {err.strip()}")
-    code, err = refused_start(["--site", os.path.join(d, "without.json"), "--data", d,
+    code, err = refused_start(intentd, ["--site", os.path.join(d, "without.json"), "--data", d,
                                "--inference-params", os.path.join(d, "other.json")])
     check(code != 0 and "/inference_params/prior_from_goal/goals" in err and "other.json" in err,
           f"--inference-params with a prior over other goals is refused naming it: {code} {err.strip()}")
 
-print("FAILED: " + "; ".join(failures) if failures else "all passed")
-sys.exit(1 if failures else 0)
+check.finish()

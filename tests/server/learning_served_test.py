@@ -30,6 +30,7 @@ sys.path.insert(0, os.path.join(HERE, "..", "..", "clients", "python"))
 sys.path.insert(0, os.path.join(HERE, "..", "python"))
 from intent_client import IntentClient  # noqa: E402
 from intentd_process import Intentd  # noqa: E402
+from served_checks import Checks  # noqa: E402
 
 intentd = sys.argv[1]
 TOKEN = "learning-test"
@@ -57,13 +58,7 @@ FORGET_AFTER_S = 2.0  # InferenceParams.forget_after_s, the default (the file ca
 # order of exits is compared.
 SAME_TOLERANCE = 0.1
 LEARNT_MARGIN = 0.3
-failures = []
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        failures.append(what)
+check = Checks()
 
 
 def walk(polyline):
@@ -199,5 +194,4 @@ ids = {e[name][0] for e in earlier for name in e}
 check(new["learning"][0] not in {e["learning"][0] for e in earlier},
       f"the new person is a new track, not an earlier one's id reused: {new['learning'][0]} vs {sorted(ids)}")
 
-print("FAILED: " + "; ".join(failures) if failures else "all passed")
-sys.exit(1 if failures else 0)
+check.finish()

@@ -13,7 +13,6 @@ usage: route_map_served_test.py INTENTD
 """
 import json
 import os
-import subprocess
 import sys
 import tempfile
 import time
@@ -23,6 +22,7 @@ sys.path.insert(0, os.path.join(HERE, "..", "..", "clients", "python"))
 sys.path.insert(0, os.path.join(HERE, "..", "python"))
 from intent_client import IntentClient, IntentError  # noqa: E402
 from intentd_process import Intentd  # noqa: E402
+from served_checks import Checks, refused_start  # noqa: E402
 
 intentd = sys.argv[1]
 TOKEN = "route-map-test"
@@ -40,13 +40,7 @@ ROUTES = {"goals": [10, 11, 12], "cell_m": 2.0, "prior_tracks": 2.0,
 # perfectly straight walk is so small that its direction alone would decide.
 PLAIN = {"params": {"velocity_sigma_mps": 0.5}}
 PARAMS = {"params": {"velocity_sigma_mps": 0.5, "route_weight": 1.0}, "routes": ROUTES}
-failures = []
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        failures.append(what)
+check = Checks()
 
 
 def site(params_file=None):
@@ -75,11 +69,6 @@ def served_walk(d, site_file, args=()):
     except BaseException:
         server.stop()
         raise
-
-
-def refused_start(args):
-    run = subprocess.run([intentd, *args, "--port", "0"], capture_output=True, text=True, timeout=20)
-    return run.returncode, run.stderr
 
 
 with tempfile.TemporaryDirectory() as d:
@@ -141,10 +130,10 @@ with tempfile.TemporaryDirectory() as d:
         json.dump(other, f)
     with open(os.path.join(d, "other_site.json"), "w") as f:
         json.dump(site("other.json"), f)
-    code, err = refused_start(["--site", os.path.join(d, "other_site.json"), "--data", d])
+    code, err = refused_start(intentd, ["--site", os.path.join(d, "other_site.json"), "--data", d])
     check(code != 0 and "other.json: /routes/goals: " in err and "[10, 12, 11]" in err,
           f"a site naming a route map over other goals is refused naming the file: {code} {err.strip()}")
-    code, err = refused_start(["--site", os.path.join(d, "bare.json"), "--data", d,
+    code, err = refused_start(intentd, ["--site", os.path.join(d, "bare.json"), "--data", d,
                                "--inference-params", os.path.join(d, "other.json")])
     check(code != 0 and "/inference_params/routes/goals" in err and "other.json" in err,
           f"--inference-params with a route map over other goals is refused naming it: {code} {err.strip()}")
@@ -154,10 +143,9 @@ with tempfile.TemporaryDirectory() as d:
         json.dump(bad, f)
     with open(os.path.join(d, "bad_site.json"), "w") as f:
         json.dump(site("bad.json"), f)
-    code, err = refused_start(["--site", os.path.join(d, "bad_site.json"), "--data", d])
+    code, err = refused_start(intentd, ["--site", os.path.join(d, "bad_site.json"), "--data", d])
     check(code != 0 and "bad.json: /routes/counts/0/0: " in err,
           f"a site naming a map with a count outside its grid is refused naming the file and count: {code} "
           f"{err.strip()}")
 
-print("FAILED: " + "; ".join(failures) if failures else "all passed")
-sys.exit(1 if failures else 0)
+check.finish()
